@@ -1,0 +1,10 @@
+# Thin front ends: each app is its folder's .cpp files (subcommands register themselves).
+foreach(app graspgen graspselect)
+  file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/main.cpp)
+    add_executable(${app} ${APP_SOURCES})
+    target_include_directories(${app} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${app} PRIVATE graspgen_lib CLI11::CLI11)
+    set_target_properties(${app} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  endif()
+endforeach()

@@ -1,0 +1,23 @@
+# Every tests/<stage>/test_*.cpp is its own GoogleTest executable, registered with CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(stage ${dir} NAME)
+  set(target ${stage}_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE graspgen_lib GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    GRASPGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPGEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${stage})
+endforeach()
+# Whole-run tests (command line, goldens) live in tests/cli/*.sh and are registered there.
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script} ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli)
+endforeach()

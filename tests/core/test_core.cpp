@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/core/rng.hpp"
+
+using namespace graspgen;
+
+TEST(Rng, SameSeedSameStreamAndRange) {
+  Rng a(42), b(42), c(43);
+  bool differs = false;
+  for (int i = 0; i < 1000; ++i) {
+    const double x = a.uniform01();
+    EXPECT_EQ(x, b.uniform01());
+    EXPECT_GE(x, 0.0);
+    EXPECT_LT(x, 1.0);
+    differs |= x != c.uniform01();
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(Rng, KnownFirstValueIsLibraryIndependent) {
+  // mt19937_64 is specified by the standard: its 10000th output for the default seed is fixed
+  std::mt19937_64 g;
+  g.discard(9999);
+  EXPECT_EQ(g(), 9981545732273789042ULL);
+  Rng r(5489);
+  EXPECT_DOUBLE_EQ(r.uniform01(), static_cast<double>(14514284786278117030ULL >> 11) * 0x1.0p-53);
+}
+
+TEST(Rng, UnitVectorsAreUnitAndCentred) {
+  Rng r(1);
+  Vec3 mean = Vec3::Zero();
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 v = r.unitVector();
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+    mean += v / 20000.0;
+  }
+  EXPECT_LT(mean.norm(), 0.03);
+}
+
+TEST(Error, MessageNamesFileWhereAndFix) {
+  Error e("job.yaml", "line 3", "expected a number, got 'abc'", "write threads: 2");
+  EXPECT_STREQ(e.what(), "job.yaml:line 3: expected a number, got 'abc' (fix: write threads: 2)");
+  EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+}
+
+TEST(AtomicFile, WritesAndLeavesNoTemporary) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "graspgen_atomic_test";
+  fs::remove_all(dir);
+  writeFileAtomic(dir / "a.txt", "hello");
+  EXPECT_EQ(readFile(dir / "a.txt"), "hello");
+  int n = 0;
+  for (auto& e : fs::directory_iterator(dir)) (void)e, ++n;
+  EXPECT_EQ(n, 1);
+  EXPECT_THROW(readFile(dir / "missing.txt"), Error);
+  fs::remove_all(dir);
+}
