@@ -1,9 +1,21 @@
-# One library; a folder per pipeline stage under graspgen/. New .cpp files are picked up by the glob.
-file(GLOB_RECURSE GRASPGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspgen/*.cpp)
-add_library(graspgen_lib STATIC ${GRASPGEN_SOURCES})
-target_include_directories(graspgen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
-target_compile_definitions(graspgen_lib PUBLIC GRASPGEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(graspgen_lib PUBLIC
-  Eigen3::Eigen assimp::assimp fcl urdfdom::urdfdom_model yaml-cpp
-  Qhull::qhullcpp Qhull::qhull_r nlohmann_json::nlohmann_json
-  PkgConfig::IPOPT ${GLPK_LIBRARY} Threads::Threads)
+# A static library per pipeline stage (folder under graspgen/); graspgen_lib bundles them all.
+# New .cpp files are picked up by the globs.
+function(graspgen_stage name)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspgen/${name}/*.cpp)
+  add_library(graspgen_${name} STATIC ${srcs})
+  target_include_directories(graspgen_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(graspgen_${name} PUBLIC ${ARGN})
+endfunction()
+
+graspgen_stage(core Eigen3::Eigen Threads::Threads)
+target_compile_definitions(graspgen_core PUBLIC GRASPGEN_VERSION="${PROJECT_VERSION}")
+graspgen_stage(io graspgen_core yaml-cpp nlohmann_json::nlohmann_json)
+graspgen_stage(mesh graspgen_io assimp::assimp fcl)
+graspgen_stage(hand graspgen_mesh urdfdom::urdfdom_model yaml-cpp fcl)
+graspgen_stage(collision graspgen_hand graspgen_mesh fcl)
+graspgen_stage(grasp graspgen_collision Qhull::qhullcpp Qhull::qhull_r ${GLPK_LIBRARY})
+target_include_directories(graspgen_grasp PUBLIC ${GLPK_INCLUDE_DIR})
+graspgen_stage(select graspgen_grasp PkgConfig::IPOPT)
+
+add_library(graspgen_lib INTERFACE)
+target_link_libraries(graspgen_lib INTERFACE graspgen_select)

@@ -8,7 +8,12 @@ foreach(src ${TEST_SOURCES})
   get_filename_component(stage ${dir} NAME)
   set(target ${stage}_${name})
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE graspgen_lib GTest::gtest_main)
+  # a test of stage X links only graspgen_X (and what it needs), so stages build independently
+  if(TARGET graspgen_${stage})
+    target_link_libraries(${target} PRIVATE graspgen_${stage} GTest::gtest_main)
+  else()
+    target_link_libraries(${target} PRIVATE graspgen_lib GTest::gtest_main)
+  endif()
   target_compile_definitions(${target} PRIVATE
     GRASPGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPGEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60

@@ -1,0 +1,61 @@
+#pragma once
+// The grasp list: graspgen's output, graspselect's input. Written as CSV (flat, one row per grasp)
+// and YAML (structured, with a header); the YAML reader lives here so other tools can load lists.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "graspgen/core/types.hpp"
+
+namespace graspgen {
+
+// one finger of a grasp
+struct FingerContact {
+  std::string finger;             // finger name from hand.yaml
+  bool in_contact = false;        // false: the finger is at rest or its contact was filtered out
+  std::string status;             // "contact", "rest", "filtered:force_ellipsoid", "filtered:sharp_edge"
+  Vec3 p_O = Vec3::Zero();        // contact point on the surface, object frame
+  Vec3 n_O = Vec3::Zero();        // outward surface normal at p_O, object frame
+  int triangle = -1;              // mesh triangle of p_O
+  double curvature_score = 0.0;   // c = 1 - normalised mean curvature (3.6.3)
+};
+
+struct Grasp {
+  int rank = 0;                     // 1 = best
+  std::uint64_t frame_index = 0;    // index of the grasp frame in the job's frame sequence
+  Pose X_OP = Pose::Identity();     // palm (hand root link) pose in the object frame
+  int contact_count = 0;            // fingers in contact after filtering
+  double curvature_quality = 0.0;   // smallest curvature score among the contacts
+  double epsilon = 0.0;             // Ferrari-Canny L1 quality (0: on the boundary of closure)
+  std::vector<std::pair<std::string, double>> joints;  // every movable URDF joint, by name
+  std::vector<FingerContact> fingers;                   // planning order, thumb first
+};
+
+struct GraspListHeader {
+  std::string format = "graspgen-grasp-list/1";
+  std::string program_version;
+  std::string job;            // job file path as given
+  std::string hand_name;
+  std::string hand_yaml;      // absolute path
+  std::string hand_urdf;      // absolute path
+  std::string hand_digest;    // hash of the hand files: a list is only valid for this hand
+  std::string object_mesh;    // absolute path
+  double object_scale = 1.0;  // factor applied to the mesh coordinates (object frame = scaled mesh)
+  std::uint64_t seed = 0;
+  std::vector<std::pair<std::string, std::string>> parameters;  // job parameters, as written
+};
+
+struct GraspList {
+  GraspListHeader header;
+  std::vector<Grasp> grasps;  // best first
+};
+
+// YAML text of a list (deterministic: fixed key order, 17 significant digits)
+std::string graspListYaml(const GraspList& list);
+// CSV text of a list; joint columns in the order of the first grasp's joints
+std::string graspListCsv(const GraspList& list);
+// reads a YAML list written by graspListYaml; throws Error naming the file and line
+GraspList readGraspList(const std::string& path);
+
+}  // namespace graspgen
