@@ -1,0 +1,26 @@
+#pragma once
+// Loading meshes with assimp (STL, OBJ, PLY, OFF, 3DS, DAE, glTF...): node transforms applied,
+// identical vertices welded, scaled to metres.
+#include <string>
+
+#include "graspgen/mesh/triangle_mesh.hpp"
+
+namespace graspgen {
+
+struct MeshLoadOptions {
+  double scale = 1.0;        // multiply coordinates by this (ignored when target_size > 0)
+  double target_size = 0.0;  // > 0: scale so the largest side of the bounding box equals this
+};
+
+struct LoadedMesh {
+  TriangleMesh mesh;
+  double applied_scale = 1.0;  // the factor actually applied
+};
+
+// throws Error(path, ...) when the file is missing, unreadable, not a mesh or empty
+LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options = {});
+
+// writes a mesh with assimp; the format follows the extension (.ply, .stl, .obj, .glb, .gltf)
+void saveMesh(const std::string& path, const TriangleMesh& mesh);
+
+}  // namespace graspgen
