@@ -1,0 +1,185 @@
+#include "graspgen/io/grasp_list.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <sstream>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/io/number_format.hpp"
+
+namespace graspgen {
+namespace {
+
+std::string num(double v) { return formatDouble(v); }
+
+// a YAML flow sequence of numbers, e.g. [0.1, 2, -3]
+template <typename It>
+std::string flow(It begin, It end) {
+  std::string s = "[";
+  for (It it = begin; it != end; ++it) s += (it == begin ? "" : ", ") + num(*it);
+  return s + "]";
+}
+std::string flow(const Vec3& v) { return flow(v.data(), v.data() + 3); }
+
+// quotes a string for YAML (double-quoted style, escaping what needs it)
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') { out += "\\n"; continue; }
+    out += c;
+  }
+  return out + "\"";
+}
+
+Vec3 readVec3(const YAML::Node& n, const std::string& file, const char* key) {
+  const YAML::Node v = n[key];
+  if (!v || !v.IsSequence() || v.size() != 3)
+    throw Error(file, "line " + std::to_string(n.Mark().line + 1),
+                std::string("expected '") + key + "' as a list of 3 numbers", "regenerate the list with graspgen");
+  return {v[0].as<double>(), v[1].as<double>(), v[2].as<double>()};
+}
+
+}  // namespace
+
+std::string graspListYaml(const GraspList& list) {
+  const GraspListHeader& h = list.header;
+  std::ostringstream s;
+  s << "# grasp list written by graspgen " << h.program_version << "; best grasp first\n";
+  s << "format: " << quote(h.format) << "\n";
+  s << "header:\n";
+  s << "  program_version: " << quote(h.program_version) << "\n";
+  s << "  job: " << quote(h.job) << "\n";
+  s << "  hand: {name: " << quote(h.hand_name) << ", yaml: " << quote(h.hand_yaml)
+    << ", urdf: " << quote(h.hand_urdf) << ", digest: " << quote(h.hand_digest) << "}\n";
+  s << "  object: {mesh: " << quote(h.object_mesh) << ", scale: " << num(h.object_scale) << "}\n";
+  s << "  seed: " << h.seed << "\n";
+  s << "  parameters:\n";
+  for (const auto& [k, v] : h.parameters) s << "    " << k << ": " << quote(v) << "\n";
+  s << "grasps:\n";
+  for (const Grasp& g : list.grasps) {
+    const Quat q(g.X_OP.rotation());
+    const Vec3 t = g.X_OP.translation();
+    s << "  - rank: " << g.rank << "\n";
+    s << "    frame: " << g.frame_index << "\n";
+    s << "    palm_position: " << flow(t) << "\n";
+    s << "    palm_quaternion_wxyz: [" << num(q.w()) << ", " << num(q.x()) << ", " << num(q.y())
+      << ", " << num(q.z()) << "]\n";
+    s << "    contact_count: " << g.contact_count << "\n";
+    s << "    curvature_quality: " << num(g.curvature_quality) << "\n";
+    s << "    epsilon: " << num(g.epsilon) << "\n";
+    s << "    joints: {";
+    for (size_t i = 0; i < g.joints.size(); ++i)
+      s << (i ? ", " : "") << g.joints[i].first << ": " << num(g.joints[i].second);
+    s << "}\n";
+    s << "    fingers:\n";
+    for (const FingerContact& f : g.fingers) {
+      s << "      - {finger: " << f.finger << ", status: " << f.status;
+      if (f.status != "rest")
+        s << ", position: " << flow(f.p_O) << ", normal: " << flow(f.n_O) << ", triangle: " << f.triangle
+          << ", curvature_score: " << num(f.curvature_score);
+      s << "}\n";
+    }
+  }
+  return s.str();
+}
+
+std::string graspListCsv(const GraspList& list) {
+  std::ostringstream s;
+  s << "rank,frame,x,y,z,qw,qx,qy,qz,contacts,curvature_quality,epsilon";
+  const std::vector<std::pair<std::string, double>> none;
+  const auto& joints0 = list.grasps.empty() ? none : list.grasps.front().joints;
+  for (const auto& j : joints0) s << "," << j.first;
+  if (!list.grasps.empty())
+    for (const FingerContact& f : list.grasps.front().fingers)
+      for (const char* c : {"contact", "px", "py", "pz", "nx", "ny", "nz", "triangle", "curvature_score"})
+        s << "," << f.finger << "_" << c;
+  s << "\n";
+  for (const Grasp& g : list.grasps) {
+    const Quat q(g.X_OP.rotation());
+    const Vec3 t = g.X_OP.translation();
+    s << g.rank << "," << g.frame_index << "," << num(t.x()) << "," << num(t.y()) << "," << num(t.z()) << ","
+      << num(q.w()) << "," << num(q.x()) << "," << num(q.y()) << "," << num(q.z()) << "," << g.contact_count
+      << "," << num(g.curvature_quality) << "," << num(g.epsilon);
+    for (const auto& j : g.joints) s << "," << num(j.second);
+    for (const FingerContact& f : g.fingers) {
+      s << "," << (f.in_contact ? 1 : 0);
+      for (int k = 0; k < 3; ++k) s << "," << num(f.p_O[k]);
+      for (int k = 0; k < 3; ++k) s << "," << num(f.n_O[k]);
+      s << "," << f.triangle << "," << num(f.curvature_score);
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
+GraspList readGraspList(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw Error(path, {}, "cannot read the grasp list (missing or unreadable)", "check the path or run graspgen first");
+  } catch (const YAML::Exception& e) {
+    throw Error(path, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
+                "regenerate the list with graspgen");
+  }
+  GraspList list;
+  try {
+    if (!root["format"] || root["format"].as<std::string>() != list.header.format)
+      throw Error(path, "format", "expected a grasp list of format '" + list.header.format + "'",
+                  "pass a YAML grasp list written by graspgen");
+    const YAML::Node h = root["header"];
+    if (!h) throw Error(path, "header", "missing header", "regenerate the list with graspgen");
+    GraspListHeader& H = list.header;
+    H.program_version = h["program_version"].as<std::string>("");
+    H.job = h["job"].as<std::string>("");
+    H.hand_name = h["hand"]["name"].as<std::string>();
+    H.hand_yaml = h["hand"]["yaml"].as<std::string>();
+    H.hand_urdf = h["hand"]["urdf"].as<std::string>("");
+    H.hand_digest = h["hand"]["digest"].as<std::string>("");
+    H.object_mesh = h["object"]["mesh"].as<std::string>();
+    H.object_scale = h["object"]["scale"].as<double>(1.0);
+    H.seed = h["seed"].as<std::uint64_t>(0);
+    if (h["parameters"])
+      for (const auto& kv : h["parameters"]) H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
+    const YAML::Node gs = root["grasps"];
+    if (gs && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
+    for (const YAML::Node& gn : gs) {
+      Grasp g;
+      g.rank = gn["rank"].as<int>();
+      g.frame_index = gn["frame"].as<std::uint64_t>();
+      const Vec3 t = readVec3(gn, path, "palm_position");
+      const YAML::Node qn = gn["palm_quaternion_wxyz"];
+      if (!qn || qn.size() != 4) throw Error(path, "line " + std::to_string(gn.Mark().line + 1), "expected palm_quaternion_wxyz as 4 numbers", "regenerate the list");
+      Quat q(qn[0].as<double>(), qn[1].as<double>(), qn[2].as<double>(), qn[3].as<double>());
+      if (std::abs(q.norm() - 1.0) > 1e-6) throw Error(path, "line " + std::to_string(qn.Mark().line + 1), "palm quaternion is not unit", "regenerate the list");
+      g.X_OP = Pose::Identity();
+      g.X_OP.linear() = q.normalized().toRotationMatrix();
+      g.X_OP.translation() = t;
+      g.contact_count = gn["contact_count"].as<int>();
+      g.curvature_quality = gn["curvature_quality"].as<double>();
+      g.epsilon = gn["epsilon"].as<double>();
+      for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
+      for (const YAML::Node& fn : gn["fingers"]) {
+        FingerContact f;
+        f.finger = fn["finger"].as<std::string>();
+        f.status = fn["status"].as<std::string>();
+        f.in_contact = f.status == "contact";
+        if (f.status != "rest") {
+          f.p_O = readVec3(fn, path, "position");
+          f.n_O = readVec3(fn, path, "normal");
+          f.triangle = fn["triangle"].as<int>();
+          f.curvature_score = fn["curvature_score"].as<double>();
+        }
+        g.fingers.push_back(f);
+      }
+      list.grasps.push_back(std::move(g));
+    }
+  } catch (const YAML::Exception& e) {
+    throw Error(path, "line " + std::to_string(e.mark.line + 1), "unexpected content in grasp list: " + e.msg,
+                "regenerate the list with graspgen");
+  }
+  return list;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,101 @@
+#include "graspgen/io/job.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/io/number_format.hpp"
+#include "graspgen/io/yaml_reader.hpp"
+
+namespace graspgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& job_path, const std::string& p) {
+  if (p.empty()) return p;
+  fs::path q(p);
+  if (q.is_relative()) q = fs::absolute(job_path).parent_path() / q;
+  return q.lexically_normal().string();
+}
+
+std::string defaultCacheDir() {
+  if (const char* x = std::getenv("GRASPGEN_CACHE")) return x;
+  if (const char* x = std::getenv("XDG_CACHE_HOME")) return std::string(x) + "/graspgen";
+  if (const char* h = std::getenv("HOME")) return std::string(h) + "/.cache/graspgen";
+  return {};
+}
+
+double degrees(YamlMap& m, const std::string& key, double fallback_rad, double lo, double hi) {
+  return m.number(key, fallback_rad * 180.0 / M_PI, lo, hi) * M_PI / 180.0;
+}
+
+}  // namespace
+
+Job readJob(const std::string& path) {
+  YamlMap m = YamlMap::load(path);
+  Job j;
+  j.path = path;
+  j.hand_yaml = resolve(path, m.requiredText("hand"));
+  j.object = resolve(path, m.requiredText("object"));
+  j.object_scale = m.number("object_scale", 0.0, 0.0, 1e6);
+  j.object_target_size = m.number("object_target_size", 0.0, 0.0, 100.0);
+  if (j.object_scale > 0 && j.object_target_size > 0)
+    throw Error(path, m.where("object_target_size"), "both object_scale and object_target_size are given", "keep one of them");
+  j.positions = m.integer("positions", j.positions, 1, 100000000);
+  j.orientations = m.integer("orientations", j.orientations, 1, 100000000);
+  j.k_max = int(m.integer("k_max", j.k_max, 1, 10000));
+  j.r_min = m.number("r_min", j.r_min, 1e-5, 1.0);
+  j.sample_step = m.number("sample_step", j.sample_step, 0.0, 1.0);
+  if (m.has("sample_step") && j.sample_step < 1e-4)
+    throw Error(path, m.where("sample_step"), "expected a sample step of at least 0.1 mm", "use e.g. 0.0065 (half the fingertip radius)");
+  j.force_ellipsoid_angle = degrees(m, "force_ellipsoid_angle_deg", j.force_ellipsoid_angle, 0.0, 180.0);
+  j.sharp_edge_angle = degrees(m, "sharp_edge_angle_deg", j.sharp_edge_angle, 0.0, 180.0);
+  j.sharp_edge_distance = m.number("sharp_edge_distance", j.sharp_edge_distance, -1.0, 1.0);
+  j.use_hierarchy = m.boolean("use_hierarchy", j.use_hierarchy);
+  j.friction = m.number("friction", j.friction, 0.0, 10.0);
+  j.cone_edges = int(m.integer("cone_edges", j.cone_edges, 3, 64));
+  j.min_contacts = int(m.integer("min_contacts", j.min_contacts, 2, 20));
+  j.max_grasps = m.integer("max_grasps", j.max_grasps, 0, 1000000000);
+  j.remove_duplicates = m.boolean("remove_duplicates", j.remove_duplicates);
+  j.duplicate_tolerance = m.number("duplicate_tolerance", j.duplicate_tolerance, 0.0, 1.0);
+  j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));
+  j.threads = int(m.integer("threads", 1, 0, 1024));
+  YamlMap out = m.map("output");
+  j.out_dir = resolve(path, out.text("dir", "out"));
+  j.name = out.text("name", fs::path(path).stem().string());
+  if (j.name.empty() || j.name.find('/') != std::string::npos)
+    throw Error(path, out.where("name"), "expected a plain file stem, got '" + j.name + "'", "write e.g. name: mug_sah");
+  const auto formats = out.textList("formats", {"csv", "yaml"});
+  j.write_csv = j.write_yaml = false;
+  for (const auto& f : formats) {
+    if (f == "csv") j.write_csv = true;
+    else if (f == "yaml") j.write_yaml = true;
+    else throw Error(path, out.where("formats"), "unknown format '" + f + "'", "use csv and/or yaml");
+  }
+  j.scene_exports = int(out.integer("scenes", j.scene_exports, 0, 1000));
+  out.rejectUnknown();
+  j.cache_dir = m.has("cache_dir") ? resolve(path, m.text("cache_dir", "")) : defaultCacheDir();
+  m.rejectUnknown();
+
+  // the parameters that shape the list, as the header records them
+  auto P = [&](const std::string& k, const std::string& v) { j.parameters.emplace_back(k, v); };
+  P("positions", std::to_string(j.positions));
+  P("orientations", std::to_string(j.orientations));
+  P("k_max", std::to_string(j.k_max));
+  P("r_min", formatDouble(j.r_min));
+  P("sample_step", formatDouble(j.sample_step));
+  P("force_ellipsoid_angle_deg", formatDouble(j.force_ellipsoid_angle * 180 / M_PI));
+  P("sharp_edge_angle_deg", formatDouble(j.sharp_edge_angle * 180 / M_PI));
+  P("sharp_edge_distance", formatDouble(j.sharp_edge_distance));
+  P("use_hierarchy", j.use_hierarchy ? "true" : "false");
+  P("friction", formatDouble(j.friction));
+  P("cone_edges", std::to_string(j.cone_edges));
+  P("min_contacts", std::to_string(j.min_contacts));
+  P("max_grasps", std::to_string(j.max_grasps));
+  P("remove_duplicates", j.remove_duplicates ? "true" : "false");
+  P("duplicate_tolerance", formatDouble(j.duplicate_tolerance));
+  return j;
+}
+
+}  // namespace graspgen

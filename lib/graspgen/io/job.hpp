@@ -1,0 +1,55 @@
+#pragma once
+// The graspgen job file: what to plan (hand, object), how densely (positions x orientations), the
+// model parameters of the paper and where to write. Relative paths resolve against the job file.
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace graspgen {
+
+struct Job {
+  std::string path;  // the job file as given
+  // inputs (absolute paths)
+  std::string hand_yaml;
+  std::string object;            // an object descriptor (.yaml) or a mesh file
+  double object_scale = 0.0;     // > 0 overrides the descriptor's scale
+  double object_target_size = 0.0;  // > 0 overrides: largest bounding-box side in metres
+  // grasp frames (3.1)
+  long long positions = 64;
+  long long orientations = 72;
+  // workspace spheres (3.4, Algorithm 1)
+  int k_max = 40;
+  double r_min = 0.004;
+  // object surface model (3.3); 0 = half the smallest fingertip radius
+  double sample_step = 0.0;
+  // contacts and filters (3.5, 3.6.1)
+  double force_ellipsoid_angle = 60.0 * M_PI / 180.0;
+  double sharp_edge_angle = 80.0 * M_PI / 180.0;
+  double sharp_edge_distance = -1.0;  // < 0: the fingertip width (2 x radius), as in the paper
+  bool use_hierarchy = true;          // false: try finger IK on every surface point (benchmark)
+  // stability (3.6.2)
+  double friction = 0.5;
+  int cone_edges = 8;
+  int min_contacts = 3;
+  // list
+  long long max_grasps = 0;           // 0 = no cap
+  bool remove_duplicates = false;
+  double duplicate_tolerance = 0.005;  // metres, per contact
+  // run
+  std::uint64_t seed = 1;
+  int threads = 1;
+  // outputs
+  std::string out_dir;                 // absolute
+  std::string name;                    // file stem of the outputs
+  bool write_csv = true, write_yaml = true;
+  int scene_exports = 1;               // PLY scenes of the best N grasps
+  std::string cache_dir;               // workspace-sphere cache; "" = none
+  std::vector<std::pair<std::string, std::string>> parameters;  // as written, for the list header
+};
+
+// reads and checks a job; throws Error naming the file, line and key
+Job readJob(const std::string& path);
+
+}  // namespace graspgen

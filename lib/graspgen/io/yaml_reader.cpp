@@ -1,0 +1,142 @@
+#include "graspgen/io/yaml_reader.hpp"
+
+#include <sstream>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/io/number_format.hpp"
+
+namespace graspgen {
+
+YamlMap YamlMap::load(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw Error(path, {}, "cannot read the file (missing or unreadable)", "check the path");
+  } catch (const YAML::ParserException& e) {
+    throw Error(path, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
+                "fix the YAML syntax at that line");
+  }
+  if (!root.IsMap()) throw Error(path, "line 1", "expected a YAML map of 'key: value' lines", "see config/default.yaml for an example");
+  return YamlMap(root, path, "");
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string context)
+    : node_(std::move(node)), file_(std::move(file)), context_(std::move(context)) {}
+
+bool YamlMap::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+std::string YamlMap::where(const std::string& key) const {
+  const YAML::Node n = has(key) ? node_[key] : node_;
+  std::string s = "line " + std::to_string(n.Mark().line + 1);
+  const std::string full = context_.empty() ? key : context_ + "." + key;
+  if (!full.empty()) s += ", key '" + full + "'";
+  return s;
+}
+
+YAML::Node YamlMap::get(const std::string& key, const char* expected) {
+  used_.insert(key);
+  if (!has(key)) return YAML::Node();
+  YAML::Node n = node_[key];
+  if (!n.IsScalar()) throw Error(file_, where(key), std::string("expected ") + expected + ", got a list or map", "write a single value");
+  return n;
+}
+
+double YamlMap::number(const std::string& key, double fallback, double lo, double hi) {
+  YAML::Node n = get(key, "a number");
+  if (!n) return fallback;
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw Error(file_, where(key), "expected a number, got '" + n.Scalar() + "'", "write a number");
+  }
+  if (!(v >= lo && v <= hi))
+    throw Error(file_, where(key), "expected a number in [" + formatDouble(lo) + ", " + formatDouble(hi) + "], got " + n.Scalar(),
+                "choose a value in that range");
+  return v;
+}
+
+double YamlMap::requiredNumber(const std::string& key, double lo, double hi) {
+  if (!has(key)) throw Error(file_, where(), "missing key '" + key + "'", "add '" + key + ": <number>'");
+  return number(key, 0, lo, hi);
+}
+
+long long YamlMap::integer(const std::string& key, long long fallback, long long lo, long long hi) {
+  YAML::Node n = get(key, "a whole number");
+  if (!n) return fallback;
+  long long v;
+  try {
+    v = n.as<long long>();
+  } catch (const YAML::Exception&) {
+    throw Error(file_, where(key), "expected a whole number, got '" + n.Scalar() + "'", "write a whole number");
+  }
+  if (v < lo || v > hi)
+    throw Error(file_, where(key), "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n.Scalar(),
+                "choose a value in that range");
+  return v;
+}
+
+long long YamlMap::requiredInteger(const std::string& key, long long lo, long long hi) {
+  if (!has(key)) throw Error(file_, where(), "missing key '" + key + "'", "add '" + key + ": <whole number>'");
+  return integer(key, 0, lo, hi);
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback) {
+  YAML::Node n = get(key, "true or false");
+  if (!n) return fallback;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw Error(file_, where(key), "expected true or false, got '" + n.Scalar() + "'", "write true or false");
+  }
+}
+
+std::string YamlMap::text(const std::string& key, const std::string& fallback) {
+  YAML::Node n = get(key, "a text value");
+  return n ? n.Scalar() : fallback;
+}
+
+std::string YamlMap::requiredText(const std::string& key) {
+  if (!has(key)) throw Error(file_, where(), "missing key '" + key + "'", "add '" + key + ": <value>'");
+  return text(key, "");
+}
+
+std::vector<std::string> YamlMap::textList(const std::string& key, const std::vector<std::string>& fallback) {
+  used_.insert(key);
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence()) throw Error(file_, where(key), "expected a list of values", "write [a, b]");
+  std::vector<std::string> out;
+  for (const auto& e : n) {
+    if (!e.IsScalar()) throw Error(file_, where(key), "expected a list of plain values", "write [a, b]");
+    out.push_back(e.Scalar());
+  }
+  return out;
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  used_.insert(key);
+  const std::string ctx = context_.empty() ? key : context_ + "." + key;
+  if (!has(key)) return YamlMap(YAML::Node(YAML::NodeType::Map), file_, ctx);
+  const YAML::Node n = node_[key];
+  if (!n.IsMap()) throw Error(file_, where(key), "expected a map of 'key: value' lines", "indent the entries under '" + key + ":'");
+  return YamlMap(n, file_, ctx);
+}
+
+void YamlMap::rejectUnknown() const {
+  if (!node_.IsMap()) return;
+  std::ostringstream known;
+  for (const auto& k : used_) known << (known.tellp() ? ", " : "") << k;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!used_.count(k)) {
+      const std::string full = context_.empty() ? k : context_ + "." + k;
+      throw Error(file_, "line " + std::to_string(kv.first.Mark().line + 1) + ", key '" + full + "'",
+                  "unknown key", "remove it or use one of: " + known.str());
+    }
+  }
+}
+
+}  // namespace graspgen
