@@ -20,7 +20,12 @@ struct LoadedMesh {
 // throws Error(path, ...) when the file is missing, unreadable, not a mesh or empty
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options = {});
 
-// writes a mesh with assimp; the format follows the extension (.ply, .stl, .obj, .glb, .gltf)
+// merges vertices with exactly equal positions (non-finite ones are kept apart); returns how many
+// vertices were merged away
+int weldExactVertices(TriangleMesh& mesh);
+
+// writes a mesh with assimp; the format follows the extension (.ply, .stl, .glb; .obj is written
+// directly with 17 significant digits); throws Error on any other extension
 void saveMesh(const std::string& path, const TriangleMesh& mesh);
 
 }  // namespace graspgen

@@ -20,6 +20,8 @@ struct TriangleMesh {
   TriangleMesh transformed(const Pose& X) const;
   // appends other (indices offset)
   void append(const TriangleMesh& other);
+  // enclosed volume by the divergence theorem; > 0 for a closed outward mesh
+  double signedVolume() const;
 };
 
 }  // namespace graspgen

@@ -1,0 +1,217 @@
+// Loading through assimp. Choices:
+// - assimp triangulates polygons and joins identical vertices; we then weld vertices with exactly
+//   equal positions ourselves, because formats that store per-corner normals or uvs (STL, OBJ, 3DS)
+//   keep split copies of a position that differ only in those attributes.
+// - node transforms are applied by walking the node tree (a mesh referenced by two nodes appears
+//   twice). Collada files with <up_axis>Z_UP</up_axis> get assimp's root rotation to Y-up; we keep
+//   assimp's behaviour, so such a mesh arrives rotated by -90 deg about x compared with its file.
+// - points and lines in the file are ignored (they are no surface).
+#include "graspgen/mesh/mesh_io.hpp"
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <unordered_map>
+
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+
+namespace graspgen {
+namespace {
+
+Pose toPose(const aiMatrix4x4& m) {
+  Pose X = Pose::Identity();
+  Eigen::Matrix4d M;
+  M << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  X.matrix() = M;
+  return X;
+}
+
+// appends the meshes of node and its children, transformed into the scene root frame
+void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent, TriangleMesh& out,
+             std::size_t& skipped_primitives) {
+  const Eigen::Matrix4d M = parent * toPose(node.mTransformation).matrix();
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
+    const int offset = static_cast<int>(out.vertices.size());
+    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+      const aiVector3D& v = mesh.mVertices[i];
+      const Eigen::Vector4d p = M * Eigen::Vector4d(v.x, v.y, v.z, 1.0);
+      out.vertices.emplace_back(p.x(), p.y(), p.z());
+    }
+    const bool mirror = M.topLeftCorner<3, 3>().determinant() < 0.0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) { ++skipped_primitives; continue; }
+      std::array<int, 3> t{offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
+                           offset + static_cast<int>(face.mIndices[2])};
+      if (mirror) std::swap(t[1], t[2]);
+      out.triangles.push_back(t);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], M, out, skipped_primitives);
+}
+
+struct Vec3Hash {
+  std::size_t operator()(const Vec3& v) const {
+    std::size_t h = 1469598103934665603ull;
+    for (int i = 0; i < 3; ++i) {
+      double d = v[i] == 0.0 ? 0.0 : v[i];  // -0 and +0 are the same position
+      std::uint64_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return h;
+  }
+};
+struct Vec3Equal {
+  bool operator()(const Vec3& a, const Vec3& b) const { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
+};
+
+}  // namespace
+
+int weldExactVertices(TriangleMesh& mesh) {
+  std::unordered_map<Vec3, int, Vec3Hash, Vec3Equal> index;
+  index.reserve(mesh.vertices.size());
+  std::vector<int> remap(mesh.vertices.size());
+  std::vector<Vec3> kept;
+  kept.reserve(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& v = mesh.vertices[i];
+    if (!v.allFinite()) {  // NaN never equals itself: keep each one, validation refuses them
+      remap[i] = static_cast<int>(kept.size());
+      kept.push_back(v);
+      continue;
+    }
+    auto [it, inserted] = index.emplace(v, static_cast<int>(kept.size()));
+    if (inserted) kept.push_back(v);
+    remap[i] = it->second;
+  }
+  const int merged = static_cast<int>(mesh.vertices.size() - kept.size());
+  for (auto& f : mesh.triangles)
+    for (int& i : f) i = remap[static_cast<std::size_t>(i)];
+  mesh.vertices = std::move(kept);
+  return merged;
+}
+
+LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw Error(path, "", "expected a mesh file, got no such file", "check the path (relative paths start from the working folder)");
+  if (fs::is_directory(path, ec)) throw Error(path, "", "expected a mesh file, got a folder", "give the path of a mesh file");
+  if (!(options.scale > 0.0) || !std::isfinite(options.scale))
+    throw Error(path, "scale", "expected a positive finite scale, got " + std::to_string(options.scale), "use scale > 0");
+  if (!(options.target_size >= 0.0) || !std::isfinite(options.target_size))
+    throw Error(path, "target_size", "expected target_size >= 0, got " + std::to_string(options.target_size),
+                "use a positive size in metres (0 = use scale)");
+
+  Assimp::Importer importer;
+  // drop nothing assimp would otherwise keep apart (normals, uvs) from the weld
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS | aiComponent_COLORS |
+                                                          aiComponent_TANGENTS_AND_BITANGENTS);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (!scene || !scene->mRootNode)
+    throw Error(path, "", std::string("expected a mesh file assimp can read, got: ") + importer.GetErrorString(),
+                "convert it to STL, OBJ, PLY, OFF, 3DS, DAE or glTF");
+  TriangleMesh mesh;
+  std::size_t skipped = 0;
+  collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, skipped);
+  if (mesh.triangles.empty())
+    throw Error(path, "", "expected triangles, got none (" + std::to_string(skipped) + " points or lines)",
+                "export the object as a surface mesh");
+  weldExactVertices(mesh);
+
+  LoadedMesh out;
+  out.applied_scale = options.scale;
+  if (options.target_size > 0.0) {
+    const Aabb b = mesh.bounds();
+    const double side = b.size().maxCoeff();
+    if (!(side > 0.0) || !std::isfinite(side))
+      throw Error(path, "target_size", "expected a mesh with a finite, non-zero extent to scale, got largest side " +
+                                           std::to_string(side), "fix the mesh coordinates or use scale");
+    out.applied_scale = options.target_size / side;
+  }
+  if (out.applied_scale != 1.0)
+    for (Vec3& v : mesh.vertices) v *= out.applied_scale;
+  out.mesh = std::move(mesh);
+  return out;
+}
+
+namespace {
+// OBJ is written by hand: assimp's OBJ exporter adds a material file we do not want, and the text
+// is exact (17 significant digits) and the same on every machine
+std::string objText(const TriangleMesh& mesh) {
+  std::string s = "# graspgen mesh: " + std::to_string(mesh.vertices.size()) + " vertices, " +
+                  std::to_string(mesh.triangles.size()) + " triangles\n";
+  char buf[128];
+  for (const Vec3& v : mesh.vertices) {
+    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", v.x(), v.y(), v.z());
+    s += buf;
+  }
+  for (const auto& f : mesh.triangles) {
+    std::snprintf(buf, sizeof buf, "f %d %d %d\n", f[0] + 1, f[1] + 1, f[2] + 1);
+    s += buf;
+  }
+  return s;
+}
+}  // namespace
+
+void saveMesh(const std::string& path, const TriangleMesh& mesh) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".obj") {
+    writeFileAtomic(path, objText(mesh));
+    return;
+  }
+  const std::map<std::string, std::string> formats{{".ply", "plyb"}, {".stl", "stlb"}, {".glb", "glb2"}};
+  auto fmt = formats.find(ext);
+  if (fmt == formats.end())
+    throw Error(path, "", "expected an extension .obj, .ply, .stl, .glb or .gltf, got '" + ext + "'", "rename the output");
+
+  // a minimal scene: one mesh, one material (glTF wants one), the root node referencing the mesh;
+  // aiScene's destructor frees what we allocate with new here
+  auto scene = std::make_unique<aiScene>();
+  scene->mRootNode = new aiNode();
+  scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene->mNumMaterials = 1;
+  scene->mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene->mNumMeshes = 1;
+  scene->mRootNode->mMeshes = new unsigned[1]{0};
+  scene->mRootNode->mNumMeshes = 1;
+  aiMesh& m = *scene->mMeshes[0];
+  m.mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  m.mMaterialIndex = 0;
+  m.mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+  m.mVertices = new aiVector3D[m.mNumVertices];
+  for (unsigned i = 0; i < m.mNumVertices; ++i) {
+    const Vec3& v = mesh.vertices[i];
+    m.mVertices[i] = aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()), static_cast<ai_real>(v.z()));
+  }
+  m.mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+  m.mFaces = new aiFace[m.mNumFaces];
+  for (unsigned f = 0; f < m.mNumFaces; ++f) {
+    m.mFaces[f].mNumIndices = 3;
+    m.mFaces[f].mIndices = new unsigned[3];
+    for (int k = 0; k < 3; ++k) m.mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
+  }
+  Assimp::Exporter exporter;
+  const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), fmt->second);
+  if (!blob)
+    throw Error(path, "", std::string("assimp could not export the mesh: ") + exporter.GetErrorString(), "try .obj");
+  if (blob->next)
+    throw Error(path, "", "expected a single-file format, got a format with side files", "use .glb, .ply, .stl or .obj");
+  writeFileAtomic(path, std::string(static_cast<const char*>(blob->data), blob->size));
+}
+
+}  // namespace graspgen
