@@ -34,25 +34,25 @@ std::string YamlMap::where(const std::string& key) const {
   return s;
 }
 
-YAML::Node YamlMap::get(const std::string& key, const char* expected) {
+std::optional<YAML::Node> YamlMap::get(const std::string& key, const char* expected) {
   used_.insert(key);
-  if (!has(key)) return YAML::Node();
-  YAML::Node n = node_[key];
+  if (!has(key)) return std::nullopt;
+  const YAML::Node n = static_cast<const YAML::Node&>(node_)[key];
   if (!n.IsScalar()) throw Error(file_, where(key), std::string("expected ") + expected + ", got a list or map", "write a single value");
   return n;
 }
 
 double YamlMap::number(const std::string& key, double fallback, double lo, double hi) {
-  YAML::Node n = get(key, "a number");
+  const auto n = get(key, "a number");
   if (!n) return fallback;
   double v;
   try {
-    v = n.as<double>();
+    v = n->as<double>();
   } catch (const YAML::Exception&) {
-    throw Error(file_, where(key), "expected a number, got '" + n.Scalar() + "'", "write a number");
+    throw Error(file_, where(key), "expected a number, got '" + n->Scalar() + "'", "write a number");
   }
   if (!(v >= lo && v <= hi))
-    throw Error(file_, where(key), "expected a number in [" + formatDouble(lo) + ", " + formatDouble(hi) + "], got " + n.Scalar(),
+    throw Error(file_, where(key), "expected a number in [" + formatDouble(lo) + ", " + formatDouble(hi) + "], got " + n->Scalar(),
                 "choose a value in that range");
   return v;
 }
@@ -63,16 +63,16 @@ double YamlMap::requiredNumber(const std::string& key, double lo, double hi) {
 }
 
 long long YamlMap::integer(const std::string& key, long long fallback, long long lo, long long hi) {
-  YAML::Node n = get(key, "a whole number");
+  const auto n = get(key, "a whole number");
   if (!n) return fallback;
   long long v;
   try {
-    v = n.as<long long>();
+    v = n->as<long long>();
   } catch (const YAML::Exception&) {
-    throw Error(file_, where(key), "expected a whole number, got '" + n.Scalar() + "'", "write a whole number");
+    throw Error(file_, where(key), "expected a whole number, got '" + n->Scalar() + "'", "write a whole number");
   }
   if (v < lo || v > hi)
-    throw Error(file_, where(key), "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n.Scalar(),
+    throw Error(file_, where(key), "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n->Scalar(),
                 "choose a value in that range");
   return v;
 }
@@ -83,18 +83,18 @@ long long YamlMap::requiredInteger(const std::string& key, long long lo, long lo
 }
 
 bool YamlMap::boolean(const std::string& key, bool fallback) {
-  YAML::Node n = get(key, "true or false");
+  const auto n = get(key, "true or false");
   if (!n) return fallback;
   try {
-    return n.as<bool>();
+    return n->as<bool>();
   } catch (const YAML::Exception&) {
-    throw Error(file_, where(key), "expected true or false, got '" + n.Scalar() + "'", "write true or false");
+    throw Error(file_, where(key), "expected true or false, got '" + n->Scalar() + "'", "write true or false");
   }
 }
 
 std::string YamlMap::text(const std::string& key, const std::string& fallback) {
-  YAML::Node n = get(key, "a text value");
-  return n ? n.Scalar() : fallback;
+  const auto n = get(key, "a text value");
+  return n ? n->Scalar() : fallback;
 }
 
 std::string YamlMap::requiredText(const std::string& key) {

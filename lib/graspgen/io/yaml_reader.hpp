@@ -3,6 +3,7 @@
 // type and range; errors name the file, the line and the fix.
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,7 +36,8 @@ class YamlMap {
   void rejectUnknown() const;
 
  private:
-  YAML::Node get(const std::string& key, const char* expected);
+  // the scalar at key, or nothing when the key is absent (a default YAML::Node is not 'absent')
+  std::optional<YAML::Node> get(const std::string& key, const char* expected);
   YAML::Node node_;
   std::string file_, context_;
   mutable std::set<std::string> used_;

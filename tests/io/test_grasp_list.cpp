@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/io/number_format.hpp"
+
+using namespace graspgen;
+namespace fs = std::filesystem;
+
+namespace {
+
+GraspList sampleList() {
+  GraspList l;
+  l.header.program_version = "0.1.0";
+  l.header.job = "job.yaml";
+  l.header.hand_name = "sah";
+  l.header.hand_yaml = "/h/hand.yaml";
+  l.header.hand_digest = "abc";
+  l.header.object_mesh = "/o/mug.obj";
+  l.header.object_scale = 0.001;
+  l.header.seed = 3;
+  l.header.parameters = {{"friction", "0.5"}};
+  for (int i = 0; i < 2; ++i) {
+    Grasp g;
+    g.rank = i + 1;
+    g.frame_index = 10 + i;
+    g.X_OP = Pose::Identity();
+    g.X_OP.linear() = Eigen::AngleAxisd(0.3 + i, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    g.X_OP.translation() = Vec3(0.1, -0.2, 1.0 / 3.0);
+    g.contact_count = 3;
+    g.curvature_quality = 0.1 + 0.2;
+    g.epsilon = 1e-17;
+    g.joints = {{"j1", 0.5}, {"j2", -1.0 / 7.0}};
+    for (const char* f : {"thumb", "fore", "middle", "ring"}) {
+      FingerContact c;
+      c.finger = f;
+      c.status = std::string(f) == "ring" ? "rest" : "contact";
+      c.in_contact = c.status == "contact";
+      if (c.in_contact) {
+        c.p_O = Vec3(0.01, 0.02, 0.03);
+        c.n_O = Vec3(0, 0, 1);
+        c.triangle = 42;
+        c.curvature_score = 0.75;
+      }
+      g.fingers.push_back(c);
+    }
+    l.grasps.push_back(g);
+  }
+  return l;
+}
+
+}  // namespace
+
+TEST(NumberFormat, ShortestRoundTrip) {
+  for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 123456789.125, 1e-17}) EXPECT_EQ(std::stod(formatDouble(v)), v);
+  EXPECT_EQ(formatDouble(0.1), "0.1");
+  EXPECT_EQ(formatDouble(-0.0), "0");
+}
+
+TEST(GraspList, YamlRoundTripIsExact) {
+  const GraspList a = sampleList();
+  const fs::path p = fs::temp_directory_path() / "graspgen_list_test.yaml";
+  writeFileAtomic(p, graspListYaml(a));
+  const GraspList b = readGraspList(p.string());
+  ASSERT_EQ(b.grasps.size(), 2u);
+  EXPECT_EQ(b.header.hand_digest, "abc");
+  EXPECT_EQ(b.header.object_scale, 0.001);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(b.grasps[i].frame_index, a.grasps[i].frame_index);
+    EXPECT_LT((b.grasps[i].X_OP.matrix() - a.grasps[i].X_OP.matrix()).norm(), 1e-15);
+    EXPECT_EQ(b.grasps[i].joints, a.grasps[i].joints);
+    EXPECT_EQ(b.grasps[i].epsilon, a.grasps[i].epsilon);
+    EXPECT_EQ(b.grasps[i].fingers[3].status, "rest");
+    EXPECT_TRUE(b.grasps[i].fingers[0].in_contact);
+    EXPECT_EQ(b.grasps[i].fingers[0].triangle, 42);
+  }
+}
+
+TEST(GraspList, CsvHasOneRowPerGraspAndNamedColumns) {
+  const std::string csv = graspListCsv(sampleList());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_EQ(csv.rfind("rank,frame,x,y,z,qw,qx,qy,qz,contacts,curvature_quality,epsilon,j1,j2,thumb_contact", 0), 0u);
+}
+
+TEST(GraspList, BadFilesAreRefused) {
+  EXPECT_THROW(readGraspList("/nonexistent.yaml"), Error);
+  const fs::path p = fs::temp_directory_path() / "graspgen_list_bad.yaml";
+  writeFileAtomic(p, "format: something-else\n");
+  EXPECT_THROW(readGraspList(p.string()), Error);
+  writeFileAtomic(p, "format: \"graspgen-grasp-list/1\"\nheader: {hand: {name: x}}\n");
+  EXPECT_THROW(readGraspList(p.string()), Error);
+}
