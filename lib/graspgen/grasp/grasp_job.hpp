@@ -1,0 +1,57 @@
+#pragma once
+// A whole graspgen job: load the hand and the object, build (or load) the workspace spheres, plan,
+// rank, and write the grasp list (CSV, YAML), the run summary (JSON) and scenes (PLY).
+// Everything that can fail on bad input fails before the first output is written.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graspgen/grasp/grasp_planner.hpp"
+#include "graspgen/io/job.hpp"
+
+namespace graspgen {
+
+struct ObjectModel;
+struct HandModel;
+struct HandWorkspace;
+
+struct JobModels {
+  std::shared_ptr<const HandModel> hand;
+  std::shared_ptr<const ObjectModel> object;
+  std::shared_ptr<const HandWorkspace> workspace;
+  std::string object_mesh;      // absolute path of the mesh file
+  double object_scale = 1.0;    // factor applied to the mesh
+  double sample_step = 0.0;     // the step actually used
+  double sharp_edge_distance = 0.0;
+  double seconds_hand = 0, seconds_object = 0, seconds_workspace = 0;
+};
+
+// loads the hand, the object and the workspace spheres of a job
+JobModels loadJobModels(const Job& job);
+
+// the planner options of a job
+PlannerOptions plannerOptions(const Job& job, const JobModels& models);
+
+// the ranked list of a finished run as written to disk (header + grasps after dedupe and cap)
+GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Grasp> grasps);
+
+struct JobReport {
+  JobModels models;
+  PlannerResult result;
+  GraspList list;
+  std::uint64_t duplicates_removed = 0, capped = 0;
+  std::vector<std::string> outputs;  // files written
+  double seconds_write = 0, seconds_total = 0;
+};
+
+// runs the job and writes its outputs into job.out_dir
+JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
+
+// the JSON run summary (counts per stage, seconds per stage, threads)
+std::string runSummaryJson(const Job& job, const JobReport& report);
+
+// one mesh with the object (grey), the hand posed at grasp g (blue) and the contacts (red)
+void exportGraspScene(const std::string& path, const JobModels& models, const Grasp& g);
+
+}  // namespace graspgen

@@ -1,0 +1,73 @@
+#pragma once
+// The offline planner (paper Fig. 1, Alg. 2): for every grasp frame, fingers placed one by one
+// (thumb first) on surface points found by intersecting workspace spheres with the contact point
+// tree, then contact filters, force closure and ranking.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graspgen/grasp/grasp_frames.hpp"
+#include "graspgen/io/grasp_list.hpp"
+
+namespace graspgen {
+
+struct ObjectModel;
+struct HandModel;
+struct HandWorkspace;
+
+struct PlannerOptions {
+  std::uint64_t positions = 64, orientations = 72;
+  double force_ellipsoid_angle = 60.0 * M_PI / 180.0;  // contacts beyond it are filtered
+  double sharp_edge_distance = 0.026;                   // contacts closer to a sharp edge are filtered
+  double friction = 0.5;
+  int cone_edges = 8;
+  int min_contacts = 3;
+  bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
+  double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
+  int threads = 1;
+  // called now and then from a worker thread (serialised): frames done, grasps found so far
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
+};
+
+// what each stage removed; all counts are sums over frames (identical for any thread count)
+struct PlannerStats {
+  std::uint64_t frames = 0;
+  std::uint64_t rejected_early = 0;       // thumb workspace spheres touch no surface point (3.2)
+  std::uint64_t palm_collisions = 0;      // palm (or a link at rest) in collision at the start
+  std::uint64_t candidates = 0;           // surface points tried as a fingertip contact
+  std::uint64_t ik_failures = 0;
+  std::uint64_t finger_object_collisions = 0;
+  std::uint64_t finger_finger_collisions = 0;
+  std::uint64_t buried_links = 0;         // a link inside the object (FCL meshes are hollow)
+  std::uint64_t fingers_placed = 0;       // fingers that reached a contact
+  std::uint64_t fingers_at_rest = 0;      // fingers with no contact, left stretched
+  std::uint64_t rest_finger_collisions = 0;  // frames dropped because a resting finger collides
+  std::uint64_t filtered_force_ellipsoid = 0;
+  std::uint64_t filtered_sharp_edge = 0;
+  std::uint64_t too_few_contacts = 0;     // frames with fewer than min_contacts after filtering
+  std::uint64_t with_min_contacts = 0;    // frames reaching the stability test
+  std::uint64_t not_force_closure = 0;
+  std::uint64_t force_closure = 0;        // grasps kept
+  // thread-seconds spent per stage (summed over threads)
+  double t_rejection = 0, t_search = 0, t_ik = 0, t_collision = 0, t_filters = 0, t_stability = 0;
+  void add(const PlannerStats& o);
+};
+
+struct PlannerResult {
+  std::vector<Grasp> grasps;  // ranked best first
+  PlannerStats stats;
+  GraspFrameGrid frames;
+  double seconds = 0;         // wall clock of planGrasps
+  int threads = 1;
+};
+
+PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                         const PlannerOptions& options);
+
+// names and values of the stats in a fixed order (for summaries)
+std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats& s);
+
+}  // namespace graspgen
