@@ -130,9 +130,8 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   if (mesh.triangles.empty())
     throw Error(path, "", "expected triangles, got none (" + std::to_string(skipped) + " points or lines)",
                 "export the object as a surface mesh");
-  weldExactVertices(mesh);
-
   LoadedMesh out;
+  out.welded_vertices = weldExactVertices(mesh);
   out.applied_scale = options.scale;
   if (options.target_size > 0.0) {
     const Aabb b = mesh.bounds();

@@ -15,6 +15,7 @@ struct MeshLoadOptions {
 struct LoadedMesh {
   TriangleMesh mesh;
   double applied_scale = 1.0;  // the factor actually applied
+  int welded_vertices = 0;     // vertices merged by the exact-position weld
 };
 
 // throws Error(path, ...) when the file is missing, unreadable, not a mesh or empty

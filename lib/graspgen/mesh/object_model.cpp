@@ -1,0 +1,104 @@
+#include "graspgen/mesh/object_model.hpp"
+
+#include <cmath>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/mesh/mesh_topology.hpp"
+#include "graspgen/mesh/object_spec.hpp"
+
+namespace graspgen {
+namespace {
+
+void checkOptions(const ObjectModelOptions& o) {
+  if (!(o.sample_step > 0.0) || !std::isfinite(o.sample_step))
+    throw Error("", "sample_step", "expected a positive step in metres, got " + std::to_string(o.sample_step), "use e.g. 0.0065");
+  if (!(o.sharp_edge_angle >= 0.0 && o.sharp_edge_angle <= 3.14159265358979323846))
+    throw Error("", "sharp_edge_angle", "expected an angle in [0, pi] rad, got " + std::to_string(o.sharp_edge_angle),
+                "use e.g. 80 deg = 1.396 rad");
+  if (o.leaf_size < 1) throw Error("", "leaf_size", "expected >= 1, got " + std::to_string(o.leaf_size), "use 1");
+  if (!(o.buried_probe > 0.0 && o.buried_probe < 1.0))
+    throw Error("", "buried_probe", "expected a fraction of the step in (0, 1), got " + std::to_string(o.buried_probe), "use 0.01");
+}
+
+std::shared_ptr<const CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
+  auto bvh = std::make_shared<CollisionMesh>();
+  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& f : mesh.triangles) tris.emplace_back(f[0], f[1], f[2]);
+  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, tris);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
+  checkOptions(opt);
+  ensure(!mesh.triangles.empty(), "buildObjectModel needs a validated, non-empty mesh");
+  auto m = std::make_shared<ObjectModel>();
+  m->options = opt;
+  m->mesh = std::move(mesh);
+  m->report = std::move(report);
+  m->bounds = m->mesh.bounds();
+  const EdgeTopology topo = buildEdgeTopology(m->mesh);
+  m->curvature = computeMeanCurvature(m->mesh, topo);
+  m->sharp_edges = SharpEdges(m->mesh, topo, opt.sharp_edge_angle);
+  m->surface = SurfaceQuery(m->mesh);
+  m->collision = makeCollisionMesh(m->mesh);
+
+  std::vector<SurfaceSample> samples = sampleSurface(m->mesh, opt.sample_step, opt.seed);
+  if (opt.drop_buried_samples) {
+    std::vector<SurfaceSample> kept;
+    kept.reserve(samples.size());
+    const double probe = opt.buried_probe * opt.sample_step;
+    for (const SurfaceSample& s : samples)
+      if (!m->surface.inside(s.p + probe * s.n)) kept.push_back(s);
+    m->buried_samples_removed = static_cast<int>(samples.size() - kept.size());
+    samples = std::move(kept);
+  }
+  for (SurfaceSample& s : samples) {
+    s.curvature = interpolateCurvature(m->curvature, m->mesh, s.triangle, s.bary);
+    s.curvature_score = 1.0 - s.curvature;
+    s.sharp_edge_distance = m->sharp_edges.distance(s.p);
+  }
+  std::vector<Vec3> points(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) points[i] = samples[i].p;
+  m->samples = std::move(samples);
+  m->tree = ContactPointTree(std::move(points), opt.leaf_size);
+  return m;
+}
+
+}  // namespace
+
+std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
+  return build(std::move(mesh), std::move(report), opt);
+}
+
+std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, const std::string& name,
+                                                    const ObjectModelOptions& opt) {
+  MeshReport report = validateAndRepair(mesh, name);
+  auto m = build(std::move(mesh), std::move(report), opt);
+  m->source = name;
+  return m;
+}
+
+std::shared_ptr<const ObjectModel> loadObjectModel(const std::string& path, const MeshLoadOptions& load,
+                                                   const ObjectModelOptions& opt) {
+  std::string mesh_path = path;
+  MeshLoadOptions lo = load;
+  if (isObjectSpecPath(path)) {
+    const ObjectSpec spec = readObjectSpec(path);
+    mesh_path = spec.mesh_path;
+    if (load.scale == 1.0 && load.target_size == 0.0) lo = spec.load;
+  }
+  LoadedMesh l = loadMesh(mesh_path, lo);
+  MeshReport report = validateAndRepair(l.mesh, mesh_path);
+  report.welded_vertices = l.welded_vertices;
+  auto m = build(std::move(l.mesh), std::move(report), opt);
+  m->source = mesh_path;
+  m->applied_scale = l.applied_scale;
+  return m;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,68 @@
+#pragma once
+// The object surface model (paper 3.3, 3.6.1, 3.6.3) in one immutable bundle, built once and
+// shared by all planning threads (shared_ptr<const ObjectModel>): the repaired mesh, its report,
+// uniform surface samples with normals, curvature scores and sharp-edge distances, the contact
+// point tree over the samples, the FCL collision geometry and the inside / distance structure.
+// Everything is in the object frame (the mesh frame after scaling).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include "graspgen/mesh/contact_point_tree.hpp"
+#include "graspgen/mesh/curvature.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/mesh/mesh_validation.hpp"
+#include "graspgen/mesh/sharp_edges.hpp"
+#include "graspgen/mesh/surface_query.hpp"
+#include "graspgen/mesh/surface_sampling.hpp"
+
+namespace graspgen {
+
+struct ObjectModelOptions {
+  double sample_step = 0.0065;                              // h (m): half the SAH fingertip radius
+  double sharp_edge_angle = 80.0 * 3.14159265358979323846 / 180.0;  // rad (paper 3.6.1)
+  std::uint64_t seed = 1;                                   // sampling order
+  int leaf_size = 1;                                        // contact point tree leaves (paper: 1)
+  // drop samples on surface parts buried inside the solid (where closed parts overlap, e.g. the
+  // mug handle's ends in the wall): a sample whose point moved buried_probe * h along its normal
+  // is inside is no reachable contact
+  bool drop_buried_samples = true;
+  double buried_probe = 0.01;
+};
+
+using CollisionMesh = fcl::BVHModel<fcl::OBBRSSd>;
+
+struct ObjectModel {
+  std::string source;                  // the file it came from (may be empty)
+  TriangleMesh mesh;                   // validated and repaired, object frame
+  MeshReport report;                   // what validation found and fixed
+  Aabb bounds;                         // of the mesh
+  std::vector<SurfaceSample> samples;  // [ns] the contact point set
+  ContactPointTree tree;               // over samples[i].p
+  VertexCurvature curvature;           // per vertex of mesh
+  SharpEdges sharp_edges;              // edges of mesh
+  SurfaceQuery surface;                // inside test and closest points
+  std::shared_ptr<const CollisionMesh> collision;  // FCL geometry of mesh (object frame)
+  ObjectModelOptions options;          // as used
+  double applied_scale = 1.0;          // scale applied when loading (1 if built from a mesh)
+  int buried_samples_removed = 0;      // by drop_buried_samples
+
+  // curvature score c = 1 - curv at any point of triangle t (barycentric weights bary)
+  double curvatureScore(int t, const Vec3& bary) const { return 1.0 - interpolateCurvature(curvature, mesh, t, bary); }
+};
+
+// mesh must have been through validateAndRepair, whose report is kept; throws Error on bad options
+std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt);
+// validates and repairs mesh first (name is used in errors and as source)
+std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, const std::string& name,
+                                                    const ObjectModelOptions& opt);
+// loads a mesh file, or an object descriptor (.yaml/.yml, see object_spec.hpp) whose scale is used
+// unless load sets a scale != 1 or a target size; then validates and builds
+std::shared_ptr<const ObjectModel> loadObjectModel(const std::string& path, const MeshLoadOptions& load,
+                                                   const ObjectModelOptions& opt);
+
+}  // namespace graspgen

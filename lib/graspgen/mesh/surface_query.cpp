@@ -1,0 +1,116 @@
+#include "graspgen/mesh/surface_query.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace graspgen {
+
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh) : vertices_(mesh.vertices), triangles_(mesh.triangles) {
+  std::vector<Aabb> boxes(triangles_.size());
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    for (int i : triangles_[t]) boxes[t].extend(vertices_[i]);
+  tree_.build(boxes, 4);
+}
+
+const std::array<Vec3, SurfaceQuery::kRays>& SurfaceQuery::rayDirections() {
+  static const std::array<Vec3, kRays> dirs = [] {
+    // irrational multiples of pi for the angles: no axis or diagonal, no two close together
+    std::array<Vec3, kRays> d;
+    const double golden = 2.399963229728653;  // golden angle
+    for (int i = 0; i < kRays; ++i) {
+      const double z = 1.0 - (2.0 * i + 1.0) / kRays + 0.0123456789;
+      const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = 0.3183098861837907 + golden * i;
+      d[i] = Vec3(r * std::cos(phi), r * std::sin(phi), z).normalized();
+    }
+    return d;
+  }();
+  return dirs;
+}
+
+double SurfaceQuery::surfaceDistance(const Vec3& p, Vec3* closest, int* triangle) const {
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 best_point = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  int best_triangle = -1;
+  tree_.minimize([&](const Aabb& box) { return box.squaredDistance(p); },
+                 [&](int t, double current) {
+                   const auto& f = triangles_[t];
+                   const Vec3 q = closestPointOnTriangle(p, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]]);
+                   const double d2 = (q - p).squaredNorm();
+                   if (d2 < current) { best_point = q; best_triangle = t; }
+                   return d2;
+                 },
+                 best);
+  if (closest) *closest = best_point;
+  if (triangle) *triangle = best_triangle;
+  return std::sqrt(best);
+}
+
+int SurfaceQuery::signedCrossings(const Vec3& p, const Vec3& d) const {
+  const Vec3 inv(1.0 / d.x(), 1.0 / d.y(), 1.0 / d.z());
+  int sum = 0;
+  tree_.visit(
+      [&](const Aabb& box) {  // slab test of the ray t >= 0 against the box
+        double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 3; ++k) {
+          double a = (box.lo[k] - p[k]) * inv[k], b = (box.hi[k] - p[k]) * inv[k];
+          if (a > b) std::swap(a, b);
+          t0 = std::max(t0, a);
+          t1 = std::min(t1, b);
+        }
+        return t0 <= t1;
+      },
+      [&](int t) {  // Moeller-Trumbore; det < 0 means the ray leaves through the face's front
+        const auto& f = triangles_[t];
+        const Vec3& a = vertices_[f[0]];
+        const Vec3 e1 = vertices_[f[1]] - a, e2 = vertices_[f[2]] - a, q = d.cross(e2);
+        const double det = e1.dot(q);
+        if (det == 0.0) return false;
+        const Vec3 s = p - a;
+        const double u = s.dot(q) / det;
+        if (u < 0.0 || u > 1.0) return false;
+        const Vec3 r = s.cross(e1);
+        const double v = d.dot(r) / det;
+        if (v < 0.0 || u + v > 1.0) return false;
+        if (e2.dot(r) / det > 0.0) sum += det < 0.0 ? 1 : -1;
+        return false;
+      });
+  return sum;
+}
+
+bool SurfaceQuery::inside(const Vec3& p) const {
+  int in = 0, out = 0;
+  for (const Vec3& d : rayDirections()) {
+    (signedCrossings(p, d) != 0 ? in : out) += 1;
+    if (2 * in > kRays) return true;
+    if (2 * out > kRays) return false;
+  }
+  return 2 * in > kRays;
+}
+
+double SurfaceQuery::signedDistance(const Vec3& p) const {
+  const double d = surfaceDistance(p);
+  return inside(p) ? -d : d;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,47 @@
+#pragma once
+// Point queries against the object surface: closest point / distance, and inside or outside.
+// FCL meshes are hollow (a finger sunk in the object reports no contact), hence this test.
+//
+// Inside test: signed ray crossings (+1 leaving through an outward face, -1 entering) along five
+// fixed directions; a ray votes "inside" when its sum is not zero, and the majority decides. On a
+// closed outward mesh every ray's sum is the winding number, so overlapping closed parts (a mug
+// handle sunk into the wall) count as inside and cavity walls (inward) as outside. A ray that
+// grazes an edge, or escapes through a small defect (a hole, non-manifold edges), changes one
+// vote, not the answer. Both queries are const and allocation-free: safe from any thread.
+#include <array>
+#include <vector>
+
+#include "graspgen/mesh/aabb_tree.hpp"
+#include "graspgen/mesh/triangle_mesh.hpp"
+
+namespace graspgen {
+
+class SurfaceQuery {
+ public:
+  SurfaceQuery() = default;
+  // keeps its own copy of the mesh positions and faces
+  explicit SurfaceQuery(const TriangleMesh& mesh);
+
+  // unsigned distance from p to the surface; optionally the closest point and its triangle
+  double surfaceDistance(const Vec3& p, Vec3* closest = nullptr, int* triangle = nullptr) const;
+  // majority of the five ray votes
+  bool inside(const Vec3& p) const;
+  // -distance inside, +distance outside
+  double signedDistance(const Vec3& p) const;
+  // sum of signed crossings of the ray p + t d, t > 0 (the winding number on a closed mesh)
+  int signedCrossings(const Vec3& p, const Vec3& d) const;
+
+  static constexpr int kRays = 5;
+  // the fixed vote directions (unit, irrational-looking components, spread over the sphere)
+  static const std::array<Vec3, kRays>& rayDirections();
+
+ private:
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<int, 3>> triangles_;
+  AabbTree tree_;
+};
+
+// closest point to p on triangle (a, b, c) (Voronoi regions of the corners, edges and face)
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+}  // namespace graspgen

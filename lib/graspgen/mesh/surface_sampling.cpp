@@ -1,0 +1,111 @@
+#include "graspgen/mesh/surface_sampling.hpp"
+
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/core/rng.hpp"
+
+namespace graspgen {
+namespace {
+
+// beyond this the candidate set would not fit comfortably in memory: the step is too small
+constexpr double kMaxCandidates = 5e7;
+
+struct Candidate {
+  int triangle;
+  Vec3 bary;
+};
+
+// longest-edge bisection of triangle t (corners given as barycentric points) down to pieces
+// whose longest edge is <= max_edge; appends the pieces' centroids
+void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out) {
+  const auto& f = m.triangles[t];
+  const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+  auto pos = [&](const Vec3& w) { return Vec3(w[0] * a + w[1] * b + w[2] * c); };
+  struct Piece { Vec3 w[3]; };
+  std::vector<Piece> stack{{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}}};
+  const double max2 = max_edge * max_edge;
+  while (!stack.empty()) {
+    const Piece q = stack.back();
+    stack.pop_back();
+    const Vec3 p[3] = {pos(q.w[0]), pos(q.w[1]), pos(q.w[2])};
+    int longest = 0;  // edge k joins corners k and k+1
+    double l2 = -1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double e2 = (p[(k + 1) % 3] - p[k]).squaredNorm();
+      if (e2 > l2) { l2 = e2; longest = k; }
+    }
+    if (l2 <= max2) {
+      out.push_back({t, (q.w[0] + q.w[1] + q.w[2]) / 3.0});
+      continue;
+    }
+    const int i = longest, j = (longest + 1) % 3, k = (longest + 2) % 3;
+    const Vec3 mid = 0.5 * (q.w[i] + q.w[j]);
+    stack.push_back({{q.w[i], mid, q.w[k]}});
+    stack.push_back({{mid, q.w[j], q.w[k]}});
+  }
+}
+
+struct CellHash {
+  std::size_t operator()(const std::array<std::int64_t, 3>& c) const {
+    return static_cast<std::size_t>((c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791));
+  }
+};
+
+}  // namespace
+
+std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, std::uint64_t seed) {
+  if (!(step > 0.0) || !std::isfinite(step))
+    throw Error("", "sample_step", "expected a positive sampling step, got " + std::to_string(step), "use e.g. 0.0065 m");
+  const double area = mesh.area();
+  const double piece = 1.5 * step / kCandidateRatio;
+  // a piece of longest edge L has area <= L^2 sqrt(3)/4, and at least half of that after bisection
+  // on well-shaped triangles: estimate before allocating
+  if (area / (0.2 * piece * piece) > kMaxCandidates)
+    throw Error("", "sample_step", "expected a step giving a manageable sample count, got step " + std::to_string(step) +
+                                       " m for a surface of " + std::to_string(area) + " m^2",
+                "use a larger step or check the mesh scale (units)");
+  std::vector<Candidate> cand;
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) splitTriangle(mesh, t, piece, cand);
+
+  Rng rng(seed);
+  for (std::size_t i = cand.size(); i > 1; --i) std::swap(cand[i - 1], cand[rng.below(i)]);
+
+  const Vec3 origin = mesh.bounds().lo;
+  auto cellOf = [&](const Vec3& p) {
+    const Vec3 c = (p - origin) / step;
+    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(c.x())),
+                                       static_cast<std::int64_t>(std::floor(c.y())),
+                                       static_cast<std::int64_t>(std::floor(c.z()))};
+  };
+  std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> grid;
+  std::vector<SurfaceSample> out;
+  const double h2 = step * step;
+  for (const Candidate& c : cand) {
+    const auto& f = mesh.triangles[c.triangle];
+    const Vec3 p = c.bary[0] * mesh.vertices[f[0]] + c.bary[1] * mesh.vertices[f[1]] + c.bary[2] * mesh.vertices[f[2]];
+    const auto cell = cellOf(p);
+    bool free = true;
+    for (int dx = -1; dx <= 1 && free; ++dx)
+      for (int dy = -1; dy <= 1 && free; ++dy)
+        for (int dz = -1; dz <= 1 && free; ++dz) {
+          auto it = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          if (it == grid.end()) continue;
+          for (int s : it->second)
+            if ((out[s].p - p).squaredNorm() < h2) { free = false; break; }
+        }
+    if (!free) continue;
+    grid[cell].push_back(static_cast<int>(out.size()));
+    SurfaceSample s;
+    s.p = p;
+    s.n = mesh.faceNormal(c.triangle);
+    s.triangle = c.triangle;
+    s.bary = c.bary;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace graspgen

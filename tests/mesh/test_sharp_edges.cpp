@@ -1,0 +1,71 @@
+// Sharp edges: a cube has exactly 12 (its face diagonals are flat), an icosphere none, a
+// 48-segment cylinder its 2 x 48 rim edges; boundary edges are sharp; distances match brute force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "graspgen/core/rng.hpp"
+#include "graspgen/mesh/mesh_topology.hpp"
+#include "graspgen/mesh/primitives.hpp"
+#include "graspgen/mesh/sharp_edges.hpp"
+
+using namespace graspgen;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+SharpEdges sharpOf(const TriangleMesh& m, double deg = 80.0) { return SharpEdges(m, buildEdgeTopology(m), deg * kDeg); }
+}  // namespace
+
+TEST(SharpEdges, CubeHasTwelve) {
+  const double side = 0.06;
+  const TriangleMesh m = makeBox(Vec3::Constant(side));
+  const SharpEdges s = sharpOf(m);
+  EXPECT_EQ(s.size(), 12);
+  EXPECT_EQ(s.count(SharpEdgeKind::Dihedral), 12);
+  for (double a : s.angles()) EXPECT_NEAR(a, 90.0 * kDeg, 1e-12);
+  // face centre: half a side from the four edges of that face
+  EXPECT_NEAR(s.distance(Vec3(0.5 * side, 0, 0)), 0.5 * side, 1e-15);
+  EXPECT_NEAR(s.distance(Vec3(0, 0, 0)), std::sqrt(2.0) * 0.5 * side, 1e-15);  // centre to edge midpoints
+  // at 90 deg exactly nothing exceeds the threshold
+  EXPECT_EQ(sharpOf(m, 90.0).size(), 0);
+}
+
+TEST(SharpEdges, IcosphereHasNone) {
+  const SharpEdges s = sharpOf(makeIcosphere(0.04, 2));
+  EXPECT_EQ(s.size(), 0);
+  EXPECT_EQ(s.distance(Vec3::Zero()), std::numeric_limits<double>::infinity());
+}
+
+TEST(SharpEdges, CylinderRims) {
+  // side faces meet at 360/48 = 7.5 deg, rims at 90 deg, cap fans and side diagonals at 0
+  EXPECT_EQ(sharpOf(makeCylinder(0.035, 0.12, 48)).size(), 96);
+  EXPECT_EQ(sharpOf(makeCylinder(0.035, 0.12, 48), 5.0).size(), 96 + 48);
+}
+
+TEST(SharpEdges, BoundaryEdgesAreSharp) {
+  TriangleMesh m = makeBox(Vec3::Ones());
+  m.triangles.pop_back();
+  const SharpEdges s = sharpOf(m);
+  EXPECT_EQ(s.count(SharpEdgeKind::Boundary), 3);
+}
+
+TEST(SharpEdges, DistanceMatchesBruteForce) {
+  const TriangleMesh m = makeMug();
+  const SharpEdges s = sharpOf(m);
+  ASSERT_GT(s.size(), 0);
+  Rng rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p(rng.uniform(-0.06, 0.1), rng.uniform(-0.06, 0.06), rng.uniform(-0.02, 0.12));
+    double want = std::numeric_limits<double>::infinity();
+    for (const auto& e : s.edges()) want = std::min(want, pointSegmentDistance(p, m.vertices[e[0]], m.vertices[e[1]]));
+    ASSERT_NEAR(s.distance(p), want, 1e-15);
+  }
+}
+
+TEST(SharpEdges, SegmentDistance) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0);
+  EXPECT_DOUBLE_EQ(pointSegmentDistance(Vec3(0.5, 2, 0), a, b), 2.0);
+  EXPECT_DOUBLE_EQ(pointSegmentDistance(Vec3(-3, 4, 0), a, b), 5.0);  // beyond an end
+  EXPECT_DOUBLE_EQ(pointSegmentDistance(Vec3(1, 1, 0), a, a), std::sqrt(2.0));  // point segment
+}
