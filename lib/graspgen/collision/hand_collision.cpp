@@ -1,0 +1,66 @@
+#include "graspgen/collision/hand_collision.hpp"
+
+#include <fcl/narrowphase/collision.h>
+
+namespace graspgen {
+namespace {
+void poseLink(const HandModel& model, const HandData& data, const Pose& X_WP, int l, HandCollisionData& cd) {
+  const HandLink& L = model.links[static_cast<size_t>(l)];
+  const Pose X_WL = X_WP * data.X_PL[static_cast<size_t>(l)];
+  for (size_t s = 0; s < L.shapes.size(); ++s) {
+    fcl::CollisionObjectd& o = *cd.objects[static_cast<size_t>(l)][s];
+    o.setTransform(X_WL * L.shapes[s].X_LS);
+    o.computeAABB();
+  }
+}
+bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  if (!a.getAABB().overlap(b.getAABB())) return false;
+  fcl::CollisionRequestd req;  // boolean: one contact is enough
+  fcl::CollisionResultd res;
+  fcl::collide(&a, &b, req, res);
+  return res.isCollision();
+}
+}  // namespace
+
+HandCollisionData makeHandCollisionData(const HandModel& model) {
+  HandCollisionData cd;
+  cd.objects.resize(model.links.size());
+  for (size_t l = 0; l < model.links.size(); ++l)
+    for (const LinkShape& s : model.links[l].shapes) {
+      cd.objects[l].push_back(std::make_unique<fcl::CollisionObjectd>(s.geometry, s.X_LS));
+      cd.objects[l].back()->computeAABB();
+    }
+  return cd;
+}
+
+void poseHand(const HandModel& model, const HandData& data, const Pose& X_WP, HandCollisionData& cd) {
+  for (size_t l = 0; l < model.links.size(); ++l) poseLink(model, data, X_WP, static_cast<int>(l), cd);
+}
+
+void poseFinger(const HandModel& model, const HandData& data, const Pose& X_WP, int finger, HandCollisionData& cd) {
+  for (int l : model.fingers[static_cast<size_t>(finger)].links) poseLink(model, data, X_WP, l, cd);
+}
+
+bool linkCollides(HandCollisionData& cd, int link, const fcl::CollisionObjectd& other) {
+  for (const auto& o : cd.objects[static_cast<size_t>(link)])
+    if (collide(*o, other)) return true;
+  return false;
+}
+
+bool linksCollide(const HandModel& model, HandCollisionData& cd, int a, int b) {
+  if (a == b || model.adjacent(a, b)) return false;
+  for (const auto& oa : cd.objects[static_cast<size_t>(a)])
+    for (const auto& ob : cd.objects[static_cast<size_t>(b)])
+      if (collide(*oa, *ob)) return true;
+  return false;
+}
+
+TriangleMesh handMesh(const HandModel& model, const HandData& data, const Pose& X_WP) {
+  TriangleMesh out;
+  for (size_t l = 0; l < model.links.size(); ++l)
+    for (const LinkShape& s : model.links[l].shapes)
+      out.append(s.mesh.transformed(X_WP * data.X_PL[l] * s.X_LS));
+  return out;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,31 @@
+#pragma once
+// FCL adapters for the hand (FCL style: geometry in the model, poses and queries here).
+// One fcl::CollisionObjectd per link shape, posed from FK data; per thread.
+#include <fcl/narrowphase/collision_object.h>
+
+#include <memory>
+#include <vector>
+
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/kinematics.hpp"
+
+namespace graspgen {
+
+// per-thread collision objects of the hand (geometry shared with the model)
+struct HandCollisionData {
+  std::vector<std::vector<std::unique_ptr<fcl::CollisionObjectd>>> objects;  // [links][shapes]
+};
+
+HandCollisionData makeHandCollisionData(const HandModel& model);
+// poses every link shape at X_WP * X_PL * X_LS (after FK)
+void poseHand(const HandModel& model, const HandData& data, const Pose& X_WP, HandCollisionData& cd);
+// poses only that finger's links
+void poseFinger(const HandModel& model, const HandData& data, const Pose& X_WP, int finger, HandCollisionData& cd);
+// any shape of the link touches or overlaps other (FCL boolean collision; hollow meshes: see FACTS)
+bool linkCollides(HandCollisionData& cd, int link, const fcl::CollisionObjectd& other);
+// any shape pair of the two links collides; false if they are adjacent (parent/child) or equal
+bool linksCollide(const HandModel& model, HandCollisionData& cd, int link_a, int link_b);
+// the posed hand as one triangle mesh (shapes tessellated), for scene export
+TriangleMesh handMesh(const HandModel& model, const HandData& data, const Pose& X_WP);
+
+}  // namespace graspgen

@@ -1,0 +1,39 @@
+#include "graspgen/hand/hand_model.hpp"
+
+namespace graspgen {
+
+std::vector<std::string> HandModel::movableJointNames() const {
+  std::vector<std::string> names;
+  for (const HandJoint& j : joints)
+    if (j.movable()) names.push_back(j.name);
+  return names;
+}
+
+VecX HandModel::movableJointValues(const VecX& q) const {
+  std::vector<double> v;
+  for (const HandJoint& j : joints)
+    if (j.movable()) v.push_back(jointValue(j, q));
+  return Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+bool HandModel::adjacent(int link_a, int link_b) const {
+  auto parentOf = [&](int l) {
+    const int j = links[static_cast<size_t>(l)].parent_joint;
+    return j < 0 ? -1 : joints[static_cast<size_t>(j)].parent_link;
+  };
+  return parentOf(link_a) == link_b || parentOf(link_b) == link_a;
+}
+
+int HandModel::linkIndex(const std::string& n) const {
+  for (size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+int HandModel::jointIndex(const std::string& n) const {
+  for (size_t i = 0; i < joints.size(); ++i)
+    if (joints[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace graspgen

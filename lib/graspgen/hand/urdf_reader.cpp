@@ -1,0 +1,300 @@
+#include "graspgen/hand/urdf_reader.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+namespace fs = std::filesystem;
+
+namespace graspgen {
+namespace {
+
+// one XML start/end tag of the file, with the attributes we look at
+struct Tag {
+  std::string name;
+  bool closing = false, self_closing = false;
+  std::map<std::string, std::string> attr;
+  int line = 1;
+};
+
+// a small tokenizer good enough to explain why urdfdom refused a file (urdfdom only returns null)
+std::vector<Tag> scanTags(const std::string& xml, const std::string& path) {
+  std::vector<Tag> tags;
+  int line = 1;
+  size_t i = 0;
+  auto countLines = [&](size_t from, size_t to) {
+    for (size_t k = from; k < to && k < xml.size(); ++k) line += xml[k] == '\n';
+  };
+  while (true) {
+    const size_t lt = xml.find('<', i);
+    if (lt == std::string::npos) break;
+    countLines(i, lt);
+    const auto skipTo = [&](const char* end, const char* what) {
+      const size_t e = xml.find(end, lt);
+      if (e == std::string::npos)
+        throw Error(path, "line " + std::to_string(line), std::string("unterminated ") + what, "close it");
+      countLines(lt, e);
+      i = e + std::string(end).size();
+    };
+    if (xml.compare(lt, 4, "<!--") == 0) { skipTo("-->", "comment"); continue; }
+    if (xml.compare(lt, 9, "<![CDATA[") == 0) { skipTo("]]>", "CDATA section"); continue; }
+    if (xml.compare(lt, 2, "<?") == 0) { skipTo("?>", "processing instruction"); continue; }
+    if (xml.compare(lt, 2, "<!") == 0) { skipTo(">", "declaration"); continue; }
+    const size_t gt = xml.find('>', lt);
+    if (gt == std::string::npos) throw Error(path, "line " + std::to_string(line), "unterminated tag", "close it with '>'");
+    Tag t;
+    t.line = line;
+    std::string body = xml.substr(lt + 1, gt - lt - 1);
+    countLines(lt, gt);
+    i = gt + 1;
+    if (!body.empty() && body[0] == '/') { t.closing = true; body.erase(0, 1); }
+    if (!body.empty() && body.back() == '/') { t.self_closing = true; body.pop_back(); }
+    size_t k = 0;
+    while (k < body.size() && !std::isspace(static_cast<unsigned char>(body[k]))) ++k;
+    t.name = body.substr(0, k);
+    while (k < body.size()) {  // attributes: key="value" or key='value'
+      while (k < body.size() && std::isspace(static_cast<unsigned char>(body[k]))) ++k;
+      const size_t eq = body.find('=', k);
+      if (eq == std::string::npos) break;
+      std::string key = body.substr(k, eq - k);
+      while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
+      size_t q = eq + 1;
+      while (q < body.size() && std::isspace(static_cast<unsigned char>(body[q]))) ++q;
+      if (q >= body.size() || (body[q] != '"' && body[q] != '\''))
+        throw Error(path, "line " + std::to_string(t.line), "attribute '" + key + "' of <" + t.name + "> is not quoted", "write " + key + "=\"...\"");
+      const size_t qe = body.find(body[q], q + 1);
+      if (qe == std::string::npos) throw Error(path, "line " + std::to_string(t.line), "unterminated attribute value", "close the quote");
+      t.attr[key] = body.substr(q + 1, qe - q - 1);
+      k = qe + 1;
+    }
+    tags.push_back(std::move(t));
+  }
+  return tags;
+}
+
+// explains a file urdfdom refused: XML structure, joints without limits, two parents, unknown links
+[[noreturn]] void explainUrdfFailure(const std::string& xml, const std::string& path) {
+  const std::vector<Tag> tags = scanTags(xml, path);
+  std::vector<const Tag*> stack;
+  std::set<std::string> links;
+  std::map<std::string, std::string> parent_joint_of;  // child link -> joint
+  for (const Tag& t : tags)
+    if (!t.closing && t.name == "link" && t.attr.count("name")) links.insert(t.attr.at("name"));
+  const Tag* joint = nullptr;
+  bool has_limit = false;
+  for (const Tag& t : tags) {
+    const std::string at = "line " + std::to_string(t.line);
+    if (t.closing) {
+      if (stack.empty() || stack.back()->name != t.name)
+        throw Error(path, at, "malformed XML: </" + t.name + "> does not close " +
+                                  (stack.empty() ? std::string("any open element") : "<" + stack.back()->name + "> of line " + std::to_string(stack.back()->line)),
+                    "balance the XML elements");
+      stack.pop_back();
+    } else if (!t.self_closing) {
+      stack.push_back(&t);
+    }
+    if (!t.closing && t.name == "joint" && t.attr.count("type")) { joint = &t; has_limit = false; }
+    if (joint && !t.closing && t.name == "limit") has_limit = true;
+    if (joint && !t.closing && (t.name == "parent" || t.name == "child")) {
+      const std::string l = t.attr.count("link") ? t.attr.at("link") : "";
+      const std::string jn = joint->attr.count("name") ? joint->attr.at("name") : "?";
+      if (!links.count(l))
+        throw Error(path, at + ", joint '" + jn + "'", "<" + t.name + " link=\"" + l + "\"> names no <link> of the file", "declare the link or fix the name");
+      if (t.name == "child") {
+        if (parent_joint_of.count(l))
+          throw Error(path, at + ", joint '" + jn + "'", "link '" + l + "' already has parent joint '" + parent_joint_of[l] + "' (a URDF must be a tree: no cycles, one parent per link)",
+                      "remove one of the two joints");
+        parent_joint_of[l] = jn;
+      }
+    }
+    if (joint && (t.closing || t.self_closing) && t.name == "joint") {
+      const std::string type = joint->attr.at("type");
+      if ((type == "revolute" || type == "prismatic") && !has_limit)
+        throw Error(path, "line " + std::to_string(joint->line) + ", joint '" + (joint->attr.count("name") ? joint->attr.at("name") : "?") + "'",
+                    "a " + type + " joint needs a <limit lower= upper= effort= velocity=>", "add the limit element");
+      joint = nullptr;
+    }
+  }
+  if (!stack.empty())
+    throw Error(path, "line " + std::to_string(stack.back()->line), "malformed XML: <" + stack.back()->name + "> is never closed", "close the element");
+  if (tags.empty() || tags.front().name != "robot")
+    throw Error(path, "", "expected a URDF <robot> element at the top", "check that this is a URDF file");
+  throw Error(path, "", "urdfdom could not parse the URDF (its own message is printed above)",
+              "check joint types, names, and that every link except one has a parent");
+}
+
+Pose toPose(const urdf::Pose& p) {
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  Quat q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  X.linear() = q.normalized().toRotationMatrix();
+  return X;
+}
+
+// a mesh file name of the URDF: relative to the URDF, file://, or package://pkg/rest
+std::string resolveMesh(const std::string& name, const fs::path& urdf_dir, const std::string& urdf_path,
+                        const std::string& where) {
+  std::vector<fs::path> tries;
+  if (name.rfind("file://", 0) == 0) {
+    tries.push_back(name.substr(7));
+  } else if (name.rfind("package://", 0) == 0) {
+    const std::string rest = name.substr(10);
+    const size_t slash = rest.find('/');
+    const std::string in_pkg = slash == std::string::npos ? rest : rest.substr(slash + 1);
+    for (fs::path d = urdf_dir; !d.empty(); d = d.parent_path()) {
+      tries.push_back(d / in_pkg);
+      tries.push_back(d / rest);
+      if (d == d.parent_path()) break;
+    }
+  } else {
+    tries.push_back(fs::path(name).is_absolute() ? fs::path(name) : urdf_dir / name);
+  }
+  for (const auto& t : tries)
+    if (fs::is_regular_file(t)) return t.string();
+  throw Error(urdf_path, where, "mesh file '" + name + "' not found (tried " + tries.front().string() + ")",
+              "put the mesh beside the URDF or give a path relative to it");
+}
+
+LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& urdf_path,
+                    const std::string& where, std::vector<std::string>& mesh_files) {
+  LinkShape s;
+  s.X_LS = toPose(c.origin);
+  if (!c.geometry) throw Error(urdf_path, where, "collision element without geometry", "add a <geometry>");
+  switch (c.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+      const Vec3 size(b.dim.x, b.dim.y, b.dim.z);
+      if (!(size.minCoeff() > 0)) throw Error(urdf_path, where, "box sizes must be positive", "fix <box size>");
+      s.geometry = std::make_shared<fcl::Boxd>(size);  // FCL boxes take full side lengths
+      s.mesh = makeBox(size);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
+      if (!(cy.radius > 0 && cy.length > 0)) throw Error(urdf_path, where, "cylinder radius and length must be positive", "fix <cylinder>");
+      s.geometry = std::make_shared<fcl::Cylinderd>(cy.radius, cy.length);  // along z, like URDF
+      s.mesh = makeCylinder(cy.radius, cy.length, 24);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sp = static_cast<const urdf::Sphere&>(*c.geometry);
+      if (!(sp.radius > 0)) throw Error(urdf_path, where, "sphere radius must be positive", "fix <sphere radius>");
+      s.geometry = std::make_shared<fcl::Sphered>(sp.radius);
+      s.mesh = makeIcosphere(sp.radius, 2);
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+      const std::string file = resolveMesh(m.filename, urdf_dir, urdf_path, where);
+      mesh_files.push_back(file);
+      s.mesh = loadMesh(file).mesh;
+      const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
+      for (Vec3& v : s.mesh.vertices) v = v.cwiseProduct(scale);
+      if (scale.prod() < 0)  // a mirroring scale flips the triangle orientation
+        for (auto& t : s.mesh.triangles) std::swap(t[1], t[2]);
+      auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Triangle> tris;
+      for (const auto& t : s.mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
+      bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(s.mesh.vertices.size()));
+      bvh->addSubModel(s.mesh.vertices, tris);
+      bvh->endModel();
+      s.geometry = bvh;
+      break;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link, const std::string& hand_yaml,
+                      const std::string& where_root) {
+  if (!fs::is_regular_file(urdf_path))
+    throw Error(hand_yaml, "key 'urdf'", "URDF file '" + urdf_path + "' does not exist", "give a path relative to the hand.yaml");
+  const std::string xml = readFile(urdf_path);
+  const size_t first = xml.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || xml[first] != '<')
+    throw Error(urdf_path, "line 1", "expected an XML file starting with '<'", "check that this is a URDF file");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) explainUrdfFailure(xml, urdf_path);
+
+  const urdf::LinkConstSharedPtr root = model->getLink(root_link);
+  if (!root) throw Error(hand_yaml, where_root, "palm link '" + root_link + "' is not a link of " + urdf_path, "use a <link name> of the URDF");
+
+  UrdfTree tree;
+  const fs::path dir = fs::path(urdf_path).parent_path();
+  std::vector<urdf::LinkConstSharedPtr> order{root};
+  std::map<std::string, int> link_index;
+  for (size_t i = 0; i < order.size(); ++i) {  // breadth first: parents before children
+    const auto& L = order[i];
+    link_index[L->name] = static_cast<int>(i);
+    HandLink hl;
+    hl.name = L->name;
+    int ci = 0;
+    for (const auto& c : L->collision_array) {
+      if (c) hl.shapes.push_back(makeShape(*c, dir, urdf_path, "link '" + L->name + "' collision " + std::to_string(ci), tree.mesh_files));
+      ++ci;
+    }
+    tree.links.push_back(std::move(hl));
+    for (const auto& J : L->child_joints) {
+      const std::string where = "joint '" + J->name + "'";
+      HandJoint hj;
+      hj.name = J->name;
+      hj.parent_link = static_cast<int>(i);
+      hj.X_parent_joint = toPose(J->parent_to_joint_origin_transform);
+      Vec3 axis(J->axis.x, J->axis.y, J->axis.z);
+      switch (J->type) {
+        case urdf::Joint::REVOLUTE: hj.type = JointType::Revolute; break;
+        case urdf::Joint::CONTINUOUS: hj.type = JointType::Continuous; break;
+        case urdf::Joint::PRISMATIC: hj.type = JointType::Prismatic; break;
+        case urdf::Joint::FIXED: hj.type = JointType::Fixed; break;
+        default:
+          throw Error(urdf_path, where, "unsupported joint type (floating/planar)", "use revolute, continuous, prismatic or fixed");
+      }
+      if (hj.movable()) {
+        if (!(axis.norm() > 1e-12)) throw Error(urdf_path, where, "joint axis is zero", "give a non-zero <axis xyz>");
+        hj.axis = axis.normalized();
+      }
+      if (hj.type == JointType::Continuous) {
+        hj.lower = -M_PI;
+        hj.upper = M_PI;
+      } else if (hj.movable()) {
+        if (!J->limits) throw Error(urdf_path, where, "missing <limit>", "add <limit lower= upper=>");
+        hj.lower = J->limits->lower;
+        hj.upper = J->limits->upper;
+        if (!(hj.lower <= hj.upper) || !std::isfinite(hj.lower) || !std::isfinite(hj.upper))
+          throw Error(urdf_path, where, "expected limits lower <= upper, got " + std::to_string(hj.lower) + " > " + std::to_string(hj.upper), "fix <limit>");
+      }
+      std::string mimic;
+      if (J->mimic) {
+        mimic = J->mimic->joint_name;
+        hj.mimic_multiplier = J->mimic->multiplier;
+        hj.mimic_offset = J->mimic->offset;
+        if (!hj.movable()) throw Error(urdf_path, where, "a fixed joint cannot mimic", "remove <mimic>");
+      }
+      const auto child = model->getLink(J->child_link_name);
+      if (!child) throw Error(urdf_path, where, "child link '" + J->child_link_name + "' does not exist", "declare it");
+      hj.child_link = static_cast<int>(order.size());
+      order.push_back(child);
+      tree.joints.push_back(hj);
+      tree.mimic_of.push_back(mimic);
+    }
+  }
+  // parent_joint of each link; joints are already in topological (breadth-first) order
+  for (size_t j = 0; j < tree.joints.size(); ++j) tree.links[static_cast<size_t>(tree.joints[j].child_link)].parent_joint = static_cast<int>(j);
+  return tree;
+}
+
+}  // namespace graspgen

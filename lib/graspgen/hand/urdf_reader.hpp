@@ -1,0 +1,23 @@
+#pragma once
+// The only file pair that includes urdfdom (Pinocchio style): URDF -> links, joints and collision
+// shapes of the subtree below a given root link, in topological order.
+#include <string>
+#include <vector>
+
+#include "graspgen/hand/hand_model.hpp"
+
+namespace graspgen {
+
+struct UrdfTree {
+  std::vector<HandLink> links;    // topological order, root first; finger = -1
+  std::vector<HandJoint> joints;  // topological order; actuated/mimic not yet resolved
+  std::vector<std::string> mimic_of;  // [joints] name of the mimicked joint ("" if none)
+  std::vector<std::string> mesh_files;  // resolved paths of the collision meshes (for the digest)
+};
+
+// parses urdf_path and keeps the subtree below root_link; throws Error naming the file and the
+// element (hand_yaml/where_root name the hand.yaml key that chose root_link)
+UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link,
+                      const std::string& hand_yaml, const std::string& where_root);
+
+}  // namespace graspgen
