@@ -65,11 +65,16 @@ ForceClosureResult forceClosureLP(const MatX& W) {
   ia.reserve(1 + d * N);
   ja.reserve(1 + d * N);
   ar.reserve(1 + d * N);
+  const MatX A = W.colwise() - P;  // rows of the LP: (w_j - P)^T
+  // centring leaves rounding noise (~1e-17) where a coefficient is exactly 0; such entries
+  // wreck GLPK's geometric-mean scaling (seen: optimum 1/6 reported instead of 1), so they are
+  // dropped: an error below 1e-13 relative, far inside kLpClosureMargin
+  const double drop = 1e-13 * A.cwiseAbs().maxCoeff();
   for (int j = 0; j < N; ++j) {
     glp_set_row_bnds(lp, j + 1, GLP_UP, 0.0, 1.0);
     for (int k = 0; k < d; ++k) {
-      const double a = W(k, j) - P[k];
-      if (a == 0.0) continue;
+      const double a = A(k, j);
+      if (std::abs(a) <= drop) continue;
       ia.push_back(j + 1);
       ja.push_back(k + 1);
       ar.push_back(a);
@@ -81,7 +86,7 @@ ForceClosureResult forceClosureLP(const MatX& W) {
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
   parm.presolve = GLP_OFF;  // x = 0 is feasible: the standard basis is a primal feasible start
-  glp_scale_prob(lp, GLP_SF_AUTO);
+  glp_scale_prob(lp, GLP_SF_EQ);  // max-norm equilibration only: wrench rows are ~unit already
   int ret = glp_simplex(lp, &parm);
   if (ret != 0) {  // a singular or ill-conditioned basis: retry from an advanced basis
     glp_adv_basis(lp, 0);

@@ -17,10 +17,11 @@ struct ForceClosureResult {
 
 // closure margin: lp_value must be below 1 - kLpClosureMargin (a relative noise guard)
 inline constexpr double kLpClosureMargin = 1e-9;
-// relative singular value threshold of the rank test
+// relative pivot threshold of the rank test
 inline constexpr double kRankTolerance = 1e-10;
 
-// numerical rank of W (columns are wrenches): singular values above kRankTolerance * largest
+// numerical rank of W (columns are wrenches): pivots of a column-pivoted QR of W^T above
+// kRankTolerance times the largest
 int wrenchRank(const MatX& W);
 
 // Liu 1999: rank(W) = d is checked first; with P the mean of the columns w_j, solve

@@ -28,8 +28,8 @@ GraspQuality ferrariCannyL1(const MatX& W);
 GraspQuality ferrariCannyL1(const std::vector<Vec6>& wrenches);
 
 // both tests on the contact wrenches: force_closure is the LP verdict (exact); epsilon is the
-// hull measure when the LP finds closure (0 otherwise, and the hull is not built). If qhull fails
-// on a grasp the LP accepts (near-degenerate input) the hull is retried joggled (QJ).
+// hull measure when the LP finds closure (0 otherwise, and the hull is not built; if qhull still
+// fails on a grasp the LP accepts, epsilon is 0 and hull_ok false).
 // Thread-safe; called concurrently on different data.
 GraspQuality evaluateGrasp(const std::vector<ContactPoint>& contacts, const WrenchOptions& options);
 
