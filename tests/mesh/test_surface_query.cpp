@@ -1,0 +1,159 @@
+// Inside test and closest points: analytic box and sphere cases, the mug (open cup interior is
+// outside, the wall and the handle inside, the overlap of both inside), closest points against
+// brute force on the horse, majority-vote robustness on the horse's defects, and thread safety.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+#include "graspgen/core/rng.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/mesh/mesh_validation.hpp"
+#include "graspgen/mesh/primitives.hpp"
+#include "graspgen/mesh/surface_query.hpp"
+#include "graspgen/mesh/surface_sampling.hpp"
+#include "mesh_test_util.hpp"
+
+using namespace graspgen;
+
+TEST(SurfaceQuery, BoxAnalytic) {
+  const Vec3 h(0.03, 0.03, 0.05);
+  const SurfaceQuery q(makeBox(2.0 * h));
+  Rng rng(1);
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p(rng.uniform(-0.06, 0.06), rng.uniform(-0.06, 0.06), rng.uniform(-0.08, 0.08));
+    const Vec3 out = (p.cwiseAbs() - h).cwiseMax(0.0);
+    const bool in = (p.cwiseAbs().array() < h.array()).all();
+    // outside: distance to the box; inside: to the nearest face
+    const double want = in ? (h - p.cwiseAbs()).minCoeff() : out.norm();
+    ASSERT_NEAR(q.surfaceDistance(p), want, 1e-15) << p.transpose();
+    if (std::abs(q.surfaceDistance(p)) > 1e-9) {
+      ASSERT_EQ(q.inside(p), in) << p.transpose();
+    }
+    ASSERT_NEAR(q.signedDistance(p), in ? -want : want, 1e-15);
+  }
+  Vec3 c;
+  int t = -1;
+  EXPECT_NEAR(q.surfaceDistance(Vec3(0.1, 0, 0), &c, &t), 0.07, 1e-15);
+  EXPECT_NEAR((c - Vec3(0.03, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_GE(t, 0);
+}
+
+TEST(SurfaceQuery, SphereInsideAndWindingNumbers) {
+  const double r = 0.05;
+  const TriangleMesh m = makeIcosphere(r, 4);
+  const SurfaceQuery q(m);
+  // the inscribed polyhedron's faces are at least r cos(edge angle) ~ 0.9994 r from the centre
+  Rng rng(2);
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p = rng.unitVector() * rng.uniform(0.0, 2.0 * r);
+    const double d = p.norm();
+    if (d < 0.99 * r) {
+      ASSERT_TRUE(q.inside(p));
+    } else if (d > r) {
+      ASSERT_FALSE(q.inside(p));
+    }
+  }
+  for (const Vec3& d : SurfaceQuery::rayDirections()) {
+    EXPECT_NEAR(d.norm(), 1.0, 1e-15);
+    EXPECT_EQ(q.signedCrossings(Vec3::Zero(), d), 1);        // winding number 1 inside
+    EXPECT_EQ(q.signedCrossings(Vec3(0.2, 0, 0), d), 0);     // 0 outside
+  }
+  // two nested copies the right way (outer outward, inner inward) make a shell
+  TriangleMesh shell = makeIcosphere(r, 3);
+  TriangleMesh inner = makeIcosphere(0.5 * r, 3);
+  for (auto& f : inner.triangles) std::swap(f[1], f[2]);
+  shell.append(inner);
+  const SurfaceQuery s(shell);
+  EXPECT_FALSE(s.inside(Vec3::Zero()));
+  EXPECT_TRUE(s.inside(Vec3(0.75 * r, 0, 0)));
+}
+
+TEST(SurfaceQuery, MugCupIsOutsideWallAndHandleInside) {
+  const MugShape shape;
+  const SurfaceQuery q(makeMug(shape));
+  const double R = shape.outer_radius, Ri = R - shape.wall, H = shape.height;
+  EXPECT_FALSE(q.inside(Vec3(0, 0, 0.5 * H)));   // the cup interior: open at the top
+  EXPECT_FALSE(q.inside(Vec3(0.02, 0.01, 0.09)));
+  EXPECT_FALSE(q.inside(Vec3(0, 0, H + 0.01)));  // above the rim
+  EXPECT_FALSE(q.inside(Vec3(0, 0, -0.001)));    // below the bottom
+  EXPECT_TRUE(q.inside(Vec3(0, 0, 0.5 * shape.bottom)));  // in the bottom plate
+  for (int k = 0; k < 12; ++k) {  // in the wall all around (polygon: stay inside the flats)
+    const double a = 2 * 3.14159265358979 * (k + 0.5) / 12;
+    const double rr = 0.5 * (Ri + R * std::cos(3.14159265358979 / shape.segments));
+    EXPECT_TRUE(q.inside(Vec3(rr * std::cos(a), rr * std::sin(a), 0.3 * H))) << k;
+  }
+  const double xc = R + shape.handle_offset;
+  EXPECT_TRUE(q.inside(Vec3(xc + shape.handle_radius, 0, 0.5 * H)));  // the handle's arc
+  EXPECT_TRUE(q.inside(Vec3(xc, 0, 0.5 * H + shape.handle_radius)));  // its top arm
+  EXPECT_TRUE(q.inside(Vec3(R - 0.5 * shape.wall, 0, 0.5 * H + shape.handle_radius)));  // arm sunk in the wall
+  EXPECT_FALSE(q.inside(Vec3(R + 0.5 * (xc + shape.handle_radius - shape.handle_thickness - R), 0, 0.5 * H)));  // the hole
+  // a 13 mm fingertip fits through the hole: its centre is >= 13 mm from the surface
+  EXPECT_GE(q.surfaceDistance(Vec3(xc + 0.003, 0, 0.5 * H)), 0.013);
+}
+
+TEST(SurfaceQuery, ClosestPointMatchesBruteForce) {
+  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
+  MeshLoadOptions o;
+  o.target_size = 0.2;
+  LoadedMesh l = loadMesh(test::horsePath(), o);
+  validateAndRepair(l.mesh, test::horsePath());
+  const TriangleMesh& m = l.mesh;
+  const SurfaceQuery q(m);
+  const Aabb b = m.bounds();
+  Rng rng(3);
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p(rng.uniform(b.lo.x() - 0.02, b.hi.x() + 0.02), rng.uniform(b.lo.y() - 0.02, b.hi.y() + 0.02),
+                 rng.uniform(b.lo.z() - 0.02, b.hi.z() + 0.02));
+    double want = std::numeric_limits<double>::infinity();
+    for (const auto& f : m.triangles)
+      want = std::min(want, (closestPointOnTriangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - p).norm());
+    Vec3 c;
+    int t;
+    const double d = q.surfaceDistance(p, &c, &t);
+    ASSERT_NEAR(d, want, 1e-15);
+    const auto& f = m.triangles[t];
+    ASSERT_NEAR((closestPointOnTriangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - c).norm(), 0.0, 1e-15);
+  }
+}
+
+TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
+  // the horse has 24 non-manifold edges; points 0.3 mm off the surface along the face normal
+  // must be outside, 0.3 mm inside must be inside (legs and ears are several mm thick)
+  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
+  MeshLoadOptions o;
+  o.target_size = 0.2;
+  LoadedMesh l = loadMesh(test::horsePath(), o);
+  validateAndRepair(l.mesh, test::horsePath());
+  const SurfaceQuery q(l.mesh);
+  const auto samples = sampleSurface(l.mesh, 0.004, 1);
+  int wrong = 0;
+  for (const auto& s : samples) {
+    wrong += q.inside(s.p + 3e-4 * s.n);
+    wrong += !q.inside(s.p - 3e-4 * s.n);
+  }
+  EXPECT_LE(wrong, static_cast<int>(samples.size()) / 100) << "of " << 2 * samples.size();
+  EXPECT_FALSE(q.inside(l.mesh.bounds().hi + Vec3::Constant(0.01)));
+}
+
+TEST(SurfaceQuery, ThreadsAgreeWithSerial) {
+  const SurfaceQuery q(makeMug());
+  Rng rng(4);
+  std::vector<Vec3> pts(4000);
+  for (Vec3& p : pts) p = Vec3(rng.uniform(-0.05, 0.1), rng.uniform(-0.05, 0.05), rng.uniform(-0.01, 0.11));
+  std::vector<char> serial(pts.size());
+  std::vector<double> dist(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) { serial[i] = q.inside(pts[i]); dist[i] = q.surfaceDistance(pts[i]); }
+  std::vector<char> a(pts.size()), b(pts.size());
+  std::vector<double> da(pts.size()), db(pts.size());
+  std::thread t1([&] { for (std::size_t i = 0; i < pts.size(); ++i) { a[i] = q.inside(pts[i]); da[i] = q.surfaceDistance(pts[i]); } });
+  std::thread t2([&] { for (std::size_t i = pts.size(); i-- > 0;) { b[i] = q.inside(pts[i]); db[i] = q.surfaceDistance(pts[i]); } });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+  EXPECT_EQ(da, dist);
+  EXPECT_EQ(db, dist);
+}
