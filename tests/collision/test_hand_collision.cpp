@@ -1,0 +1,128 @@
+// Hand collision: a finger pushed into a box collides and pulled back does not; adjacent links
+// never count; the rest configuration is collision free; the SAH fingers never hit themselves;
+// posing and the exported mesh follow FK.
+#include <fcl/geometry/shape/box.h>
+#include <gtest/gtest.h>
+
+#include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/core/rng.hpp"
+
+using namespace graspgen;
+
+namespace {
+const std::string kSah = std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml";
+const std::string kBarrett = std::string(GRASPGEN_SOURCE_DIR) + "/hands/barrett/hand.yaml";
+
+VecX randomQ(const HandModel& H, Rng& rng) {
+  VecX q(H.nq());
+  for (int i = 0; i < H.nq(); ++i) q[i] = rng.uniform(H.q_lower[i], H.q_upper[i]);
+  return q;
+}
+Pose randomPose(Rng& rng) {
+  Pose X = Pose::Identity();
+  X.linear() = rng.rotation().toRotationMatrix();
+  X.translation() = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+  return X;
+}
+}  // namespace
+
+TEST(HandCollision, FingerPushedIntoBox) {
+  const auto H = loadHand(kSah);
+  HandData d = makeHandData(*H);
+  HandCollisionData cd = makeHandCollisionData(*H);
+  Rng rng(4);
+  const int f = 2;  // middle finger, stretched at rest, pointing +z
+  const Finger& F = H->fingers[f];
+  const Vec3 tip = fingertipCentre(*H, d, f);
+  const double top = tip.z() + F.tip_radius;  // highest point of the fingertip sphere
+  for (int trial = 0; trial < 20; ++trial) {
+    const Pose X_WP = randomPose(rng);
+    poseHand(*H, d, X_WP, cd);
+    auto box = std::make_shared<fcl::Boxd>(0.1, 0.1, 0.1);
+    for (double gap : {0.002, -0.002}) {  // box bottom 2 mm above the tip, then 2 mm into it
+      Pose X_PB = Pose::Identity();
+      X_PB.translation() = Vec3(tip.x(), tip.y(), top + gap + 0.05);
+      fcl::CollisionObjectd obj(box, X_WP * X_PB);
+      obj.computeAABB();
+      EXPECT_EQ(linkCollides(cd, F.tip_link, obj), gap < 0) << "gap " << gap;
+      // only the tip link reaches that high
+      for (size_t l = 0; l < H->links.size(); ++l)
+        if (static_cast<int>(l) != F.tip_link) { EXPECT_FALSE(linkCollides(cd, static_cast<int>(l), obj)) << H->links[l].name; }
+    }
+  }
+}
+
+TEST(HandCollision, AdjacentLinksNeverCollideAndRestIsFree) {
+  for (const std::string& path : {kSah, kBarrett}) {
+    const auto H = loadHand(path);
+    HandData d = makeHandData(*H);
+    HandCollisionData cd = makeHandCollisionData(*H);
+    poseHand(*H, d, Pose::Identity(), cd);
+    const int n = static_cast<int>(H->links.size());
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) EXPECT_FALSE(linksCollide(*H, cd, a, b)) << H->name << " rest: " << H->links[static_cast<size_t>(a)].name << " vs " << H->links[static_cast<size_t>(b)].name;
+    // adjacent links touch at their joint (the SAH phalanx cylinders meet there) but never count
+    Rng rng(9);
+    for (int t = 0; t < 200; ++t) {
+      forwardKinematics(*H, d, randomQ(*H, rng));
+      poseHand(*H, d, Pose::Identity(), cd);
+      for (const HandJoint& J : H->joints) {
+        EXPECT_FALSE(linksCollide(*H, cd, J.parent_link, J.child_link));
+        EXPECT_FALSE(linksCollide(*H, cd, J.child_link, J.parent_link));
+      }
+    }
+  }
+}
+
+TEST(HandCollision, SahFingerNeverHitsItself) {
+  // non-adjacent links of one SAH finger (e.g. proximal vs distal fully curled) stay apart
+  const auto H = loadHand(kSah);
+  HandData d = makeHandData(*H);
+  HandCollisionData cd = makeHandCollisionData(*H);
+  Rng rng(10);
+  for (int t = 0; t < 2000; ++t) {
+    VecX q = randomQ(*H, rng);
+    if (t < 16)  // the corners of the flexion box
+      for (const Finger& F : H->fingers)
+        for (size_t k = 1; k < F.joints.size(); ++k) q[F.joints[k]] = ((t >> (k - 1)) & 1) ? H->q_upper[F.joints[k]] : H->q_lower[F.joints[k]];
+    forwardKinematics(*H, d, q);
+    poseHand(*H, d, Pose::Identity(), cd);
+    for (const Finger& F : H->fingers)
+      for (int a : F.links)
+        for (int b : F.links) EXPECT_FALSE(linksCollide(*H, cd, a, b)) << F.name << " " << a << " " << b;
+  }
+}
+
+TEST(HandCollision, PoseFingerAndMesh) {
+  const auto H = loadHand(kSah);
+  HandData d = makeHandData(*H);
+  HandCollisionData cd = makeHandCollisionData(*H);
+  Rng rng(12);
+  const Pose X_WP = randomPose(rng);
+  poseHand(*H, d, X_WP, cd);
+  const int f = 1;
+  VecX q = H->q_rest;
+  for (int a : H->fingers[f].joints) q[a] = 0.5 * (H->q_lower[a] + H->q_upper[a]);
+  fingerForwardKinematics(*H, d, q, f);
+  const int palm_shapes = static_cast<int>(cd.objects[0].size());
+  ASSERT_GT(palm_shapes, 0);
+  const Pose palm_before = Pose(cd.objects[0][0]->getTransform());
+  poseFinger(*H, d, X_WP, f, cd);
+  for (int l : H->fingers[f].links)
+    for (size_t s = 0; s < cd.objects[static_cast<size_t>(l)].size(); ++s) {
+      const Pose expected = X_WP * d.X_PL[static_cast<size_t>(l)] * H->links[static_cast<size_t>(l)].shapes[s].X_LS;
+      EXPECT_TRUE(Pose(cd.objects[static_cast<size_t>(l)][s]->getTransform()).isApprox(expected, 1e-12));
+    }
+  EXPECT_TRUE(Pose(cd.objects[0][0]->getTransform()).isApprox(palm_before, 0));
+  // the exported mesh: every shape's triangles, and the fingertip sphere's top point on it
+  const TriangleMesh m = handMesh(*H, d, X_WP);
+  size_t tris = 0;
+  for (const HandLink& L : H->links)
+    for (const LinkShape& s : L.shapes) tris += s.mesh.triangles.size();
+  EXPECT_EQ(m.triangles.size(), tris);
+  const Vec3 tip_W = X_WP * fingertipCentre(*H, d, f);
+  double farthest = 0;
+  for (const Vec3& v : m.vertices)
+    if ((v - tip_W).norm() < H->fingers[f].tip_radius + 1e-9) farthest = std::max(farthest, (v - tip_W).norm());
+  EXPECT_NEAR(farthest, H->fingers[f].tip_radius, 1e-9);  // icosphere vertices lie on the sphere
+}

@@ -1,0 +1,92 @@
+// loadHand on bad input: every error names the file and the element (YAML line, URDF element).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/hand/hand_model.hpp"
+
+using namespace graspgen;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kSahDir = fs::path(GRASPGEN_SOURCE_DIR) / "hands/sah";
+
+// a copy of the SAH with hand.yaml / sah.urdf text replaced; returns the hand.yaml path
+std::string variant(const std::string& name, const std::string& yaml_from, const std::string& yaml_to,
+                    const std::string& urdf_from = {}, const std::string& urdf_to = {},
+                    const std::string& yaml_from2 = {}, const std::string& yaml_to2 = {}) {
+  const fs::path d = fs::path(GRASPGEN_BINARY_DIR) / "test_tmp/hand_model" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::string y = readFile(kSahDir / "hand.yaml"), u = readFile(kSahDir / "sah.urdf");
+  if (!yaml_from.empty()) {
+    const size_t at = y.find(yaml_from);
+    EXPECT_NE(at, std::string::npos) << yaml_from;
+    y.replace(at, yaml_from.size(), yaml_to);
+  }
+  if (!yaml_from2.empty()) y.replace(y.find(yaml_from2), yaml_from2.size(), yaml_to2);
+  if (!urdf_from.empty()) {
+    const size_t at = u.find(urdf_from);
+    EXPECT_NE(at, std::string::npos) << urdf_from;
+    u.replace(at, urdf_from.size(), urdf_to);
+  }
+  writeFileAtomic(d / "hand.yaml", y);
+  writeFileAtomic(d / "sah.urdf", u);
+  return (d / "hand.yaml").string();
+}
+
+// loadHand must throw an Error whose text contains every piece
+void expectError(const std::string& path, const std::vector<std::string>& pieces) {
+  try {
+    loadHand(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const Error& e) {
+    for (const auto& p : pieces) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what() << "\n  missing: " << p;
+  }
+}
+}  // namespace
+
+TEST(LoadHand, ShippedHandsLoad) {
+  EXPECT_NO_THROW(loadHand((kSahDir / "hand.yaml").string()));
+  EXPECT_NO_THROW(loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/barrett/hand.yaml"));
+}
+
+TEST(LoadHand, YamlErrorsNameFileAndLine) {
+  expectError(variant("unknown_key", "name: sah", "name: sah\ncolour: red"), {"hand.yaml", "line 5", "colour", "unknown key"});
+  expectError(variant("unknown_finger_key", "    abduction_joint: fore_abduction", "    abduction_joint: fore_abduction\n    stiffness: 3"),
+              {"hand.yaml", "fingers[1].stiffness", "unknown key"});
+  expectError(variant("tip_link", "tip_link: ring_distal", "tip_link: ring_nail"), {"hand.yaml", "tip_link", "ring_nail", "not below the palm"});
+  expectError(variant("palm", "palm_link: palm", "palm_link: wrist"), {"hand.yaml", "palm_link", "wrist"});
+  expectError(variant("joint_above_palm", "palm_link: palm", "palm_link: fore_proximal"), {"hand.yaml", "thumb_opposition", "not below the palm"});
+  expectError(variant("tip_above_palm", "fixed_joints:\n  thumb_opposition: 1.5707963267948966", "", "", "", "palm_link: palm", "palm_link: fore_base"),
+              {"hand.yaml", "tip_link", "thumb_distal", "not below the palm link 'fore_base'"});
+  expectError(variant("fixed_unknown", "thumb_opposition: 1.5707963267948966", "thumb_oppose: 1.5"), {"hand.yaml", "fixed_joints.thumb_oppose", "unknown joint"});
+  expectError(variant("fixed_range", "thumb_opposition: 1.5707963267948966", "thumb_opposition: 2.5"), {"hand.yaml", "fixed_joints.thumb_opposition", "expected a value in"});
+  expectError(variant("abduction", "abduction_joint: ring_abduction", "abduction_joint: fore_abduction"), {"hand.yaml", "abduction_joint", "fore_abduction"});
+  expectError(variant("rest", "name: sah", "name: sah\nrest:\n  fore_distal: 0.2"), {"hand.yaml", "rest.fore_distal", "not an actuated joint"});
+  expectError(variant("margin", "workspace_margin: 5%", "workspace_margin: lots"), {"hand.yaml", "workspace_margin", "lots"});
+  expectError(variant("tip_offset", "tip_offset: [0, 0.0295, 0]", "tip_offset: [0, 0.0295]"), {"hand.yaml", "tip_offset", "[x, y, z]"});
+  expectError(variant("no_urdf", "urdf: sah.urdf", "urdf: nothere.urdf"), {"hand.yaml", "nothere.urdf", "does not exist"});
+  // a finger whose only moving joints are held fixed for planning
+  expectError(variant("no_joint", "  thumb_opposition: 1.5707963267948966",
+                      "  thumb_opposition: 1.5707963267948966\n  ring_abduction: 0\n  ring_proximal: 0\n  ring_middle: 0.1\n  ring_distal: 0.1"),
+              {"hand.yaml", "ring", "no movable joint"});
+}
+
+TEST(LoadHand, UrdfErrorsNameFileAndElement) {
+  // a revolute joint without <limit>
+  expectError(variant("no_limit", "", "", "<limit lower=\"-0.2617993877991494\" upper=\"0.2617993877991494\" effort=\"2\" velocity=\"1\"/>", ""),
+              {"sah.urdf", "joint 'thumb_abduction'", "<limit"});
+  // a second parent for a link (a cycle)
+  expectError(variant("two_parents", "", "", "<parent link=\"fore_base\"/><child link=\"fore_proximal\"/>",
+                      "<parent link=\"fore_base\"/><child link=\"middle_proximal\"/>"),
+              {"sah.urdf", "middle_proximal", "already has parent joint"});
+  // malformed XML
+  expectError(variant("xml", "", "", "</robot>", "</robt>"), {"sah.urdf", "line", "malformed XML"});
+  // not XML at all
+  expectError(variant("not_xml", "", "", "<?xml version=\"1.0\"?>", "hello"), {"sah.urdf", "line 1", "XML"});
+  // a joint naming a link that does not exist
+  expectError(variant("no_link", "", "", "<child link=\"ring_distal\"/>", "<child link=\"ring_tip\"/>"), {"sah.urdf", "ring_tip"});
+}
