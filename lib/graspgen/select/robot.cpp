@@ -1,0 +1,85 @@
+#include "graspgen/select/robot.hpp"
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/select/yaml_fields.hpp"
+
+namespace graspgen {
+
+std::shared_ptr<const RobotModel> loadRobot(const std::string& path) {
+  YamlMap top = YamlMap::load(path);
+  auto robot = std::make_shared<RobotModel>();
+  robot->path = path;
+
+  YamlMap arm = top.map("arm");
+  if (!top.has("arm")) throw Error(path, top.where(), "missing key 'arm'", "add the arm section");
+  const std::string urdf = readPath(arm, "urdf");
+  const std::string base = arm.requiredText("base_link"), flange = arm.requiredText("flange_link");
+  try {
+    robot->arm = loadArm(urdf, base, flange);
+  } catch (const Error& e) {
+    // name both files: the robot file chose the links, the URDF lacks them
+    throw Error(e.file(), e.where(), e.problem() + " (links named in " + path + ", " + arm.where("base_link") + ")", e.fix());
+  }
+  const std::string ik = arm.text("ik", "numeric");
+  if (ik == "ur") {
+    robot->ik.method = IkMethod::UrClosedForm;
+    if (arm.has("dh")) {
+      const auto d = readNumbers(arm, "dh", 6, -10, 10);
+      robot->ik.dh = UrDh{d[0], d[1], d[2], d[3], d[4], d[5]};
+    }
+    checkUrChain(*robot->arm, robot->ik.dh, path);
+  } else if (ik == "numeric") {
+    robot->ik.method = IkMethod::Numeric;
+  } else {
+    throw Error(path, arm.where("ik"), "expected ik: ur or numeric, got '" + ik + "'", "write ur or numeric");
+  }
+  robot->ik.numeric_solutions = int(arm.integer("numeric_solutions", 4, 1, 64));
+  arm.rejectUnknown();
+
+  YamlMap hand = top.map("hand");
+  if (!top.has("hand")) throw Error(path, top.where(), "missing key 'hand'", "add the hand section");
+  robot->hand = loadHand(readPath(hand, "yaml"));
+  YamlMap mount = hand.map("mount");
+  robot->X_FP = readPose(mount);
+  mount.rejectUnknown();
+  hand.rejectUnknown();
+
+  YamlMap mb = top.map("mobile_base");
+  if (!top.has("mobile_base")) throw Error(path, top.where(), "missing key 'mobile_base'", "add the mobile_base section");
+  YamlMap fp = mb.map("footprint");
+  robot->footprint = boxShape(readVec3(fp, "size", 1e-3, 100));
+  robot->X_MB = readPose(fp);
+  fp.rejectUnknown();
+  YamlMap am = mb.map("arm_mount");
+  if (!mb.has("arm_mount")) throw Error(path, mb.where(), "missing key 'mobile_base.arm_mount'", "give the arm base pose on the mobile base");
+  robot->X_MA = readPose(am);
+  am.rejectUnknown();
+  mb.rejectUnknown();
+
+  YamlMap allowed = top.map("allowed_collisions");
+  for (const auto& kv : allowed.node()) {
+    const std::string a = kv.first.Scalar();
+    const auto known = [&](const std::string& n) {
+      return robot->arm->linkIndex(n) >= 0 || robot->hand->linkIndex(n) >= 0;
+    };
+    if (!known(a))
+      throw Error(path, allowed.where(a), "expected an arm or hand link name, got '" + a + "'", "use link names of the URDFs");
+    for (const std::string& b : allowed.textList(a, {})) {
+      if (!known(b))
+        throw Error(path, allowed.where(a), "expected an arm or hand link name, got '" + b + "'", "use link names of the URDFs");
+      robot->allowed.insert(a < b ? std::make_pair(a, b) : std::make_pair(b, a));
+    }
+  }
+  allowed.rejectUnknown();
+  top.rejectUnknown();
+
+  // reach bound: sum of the joint-origin offsets after the first movable joint
+  const ArmModel& A = *robot->arm;
+  const int first = A.joints.front().link;
+  for (std::size_t i = first + 1; i < A.links.size(); ++i) robot->reach += A.links[i].X_PJ.translation().norm();
+  for (const ArmJoint& j : A.joints)
+    if (j.prismatic) robot->reach += std::max(std::abs(j.lower), std::abs(j.upper));
+  return robot;
+}
+
+}  // namespace graspgen

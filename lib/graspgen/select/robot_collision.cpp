@@ -1,0 +1,174 @@
+#include "graspgen/select/robot_collision.hpp"
+
+namespace graspgen {
+namespace {
+
+fcl::CollisionObjectd makeObject(const std::shared_ptr<fcl::CollisionGeometryd>& g, const Pose& X) {
+  fcl::CollisionObjectd o(g, toFcl(X));
+  o.computeAABB();
+  return o;
+}
+
+void place(fcl::CollisionObjectd& o, const Pose& X) {
+  o.setTransform(toFcl(X));
+  o.computeAABB();
+}
+
+bool anyCollides(const std::vector<fcl::CollisionObjectd>& a, const fcl::CollisionObjectd& b) {
+  for (const auto& o : a)
+    if (objectsCollide(o, b)) return true;
+  return false;
+}
+
+bool anyCollides(const std::vector<fcl::CollisionObjectd>& a, const std::vector<fcl::CollisionObjectd>& b) {
+  for (const auto& o : b)
+    if (anyCollides(a, o)) return true;
+  return false;
+}
+
+CollisionVerdict hit(const std::string& reason, const std::string& obstacle, const std::string& links) {
+  return {false, reason, obstacle, links};
+}
+
+// fingertip link shapes vs the object: every contact point must lie near the recorded contact
+bool tipTouchesOnlyAtContact(const std::vector<fcl::CollisionObjectd>& shapes, const fcl::CollisionObjectd& object,
+                             const Vec3& p_W, double allowed) {
+  for (const auto& o : shapes) {
+    if (!o.getAABB().overlap(object.getAABB())) continue;
+    fcl::CollisionRequestd request(100000, true);
+    fcl::CollisionResultd result;
+    if (fcl::collide(&o, &object, request, result) == 0) continue;
+    for (std::size_t k = 0; k < result.numContacts(); ++k)
+      if ((result.getContact(k).pos - p_W).norm() > allowed) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RobotCollisionModel makeRobotCollisionModel(std::shared_ptr<const RobotModel> robot, const Scene& scene,
+                                            ShapeGeometry object, const Pose& X_WO) {
+  RobotCollisionModel m;
+  m.robot = robot;
+  m.scene = &scene;
+  m.object = std::move(object);
+  m.X_WO = X_WO;
+  const ArmModel& A = *robot->arm;
+  const HandModel& H = *robot->hand;
+  const int flange_body = A.links.back().body;
+  for (int i = 0; i < int(A.links.size()); ++i) {
+    for (int j = i + 1; j < int(A.links.size()); ++j) {
+      if (A.links[i].shapes.empty() || A.links[j].shapes.empty()) continue;
+      if (std::abs(A.links[i].body - A.links[j].body) < 2) continue;  // rigidly joined or adjacent
+      if (robot->allowedPair(A.links[i].name, A.links[j].name)) continue;
+      m.arm_self_pairs.emplace_back(i, j);
+    }
+    m.arm_vs_base.push_back(A.links[i].body > 0 && !A.links[i].shapes.empty() &&
+                            !robot->allowedPair(A.links[i].name, "mobile_base"));
+    for (int h = 0; h < int(H.links.size()); ++h) {
+      // the flange body carries the hand: never counted; every other arm link is
+      if (A.links[i].body == flange_body || A.links[i].shapes.empty() || H.links[h].shapes.empty()) continue;
+      if (robot->allowedPair(A.links[i].name, H.links[h].name)) continue;
+      m.arm_hand_pairs.emplace_back(i, h);
+    }
+  }
+  return m;
+}
+
+RobotCollisionData makeRobotCollisionData(const RobotCollisionModel& model) {
+  RobotCollisionData d;
+  const ArmModel& A = *model.robot->arm;
+  const HandModel& H = *model.robot->hand;
+  for (const ArmLink& l : A.links) {
+    d.arm.emplace_back();
+    for (const ArmShape& s : l.shapes) d.arm.back().push_back(makeObject(s.geometry, s.X_LS));
+  }
+  for (const HandLink& l : H.links) {
+    d.hand.emplace_back();
+    for (const LinkShape& s : l.shapes) d.hand.back().push_back(makeObject(s.geometry, s.X_LS));
+  }
+  for (const Obstacle& o : model.scene->obstacles) d.scene.push_back(makeObject(o.shape.geometry, o.X_WS));
+  d.object = std::make_unique<fcl::CollisionObjectd>(makeObject(model.object.geometry, model.X_WO));
+  d.base = std::make_unique<fcl::CollisionObjectd>(makeObject(model.robot->footprint.geometry, model.robot->X_MB));
+  d.hand_data = makeHandData(H);
+  return d;
+}
+
+CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisionData& data,
+                                 const Pose& X_WP, const VecX& q, const Grasp& grasp,
+                                 std::vector<std::vector<Pose>>& X_WS) {
+  const HandModel& H = *model.robot->hand;
+  forwardKinematics(H, data.hand_data, q);
+  X_WS.resize(H.links.size());
+  for (std::size_t l = 0; l < H.links.size(); ++l) {
+    X_WS[l].resize(H.links[l].shapes.size());
+    for (std::size_t s = 0; s < H.links[l].shapes.size(); ++s)
+      X_WS[l][s] = X_WP * data.hand_data.X_PL[l] * H.links[l].shapes[s].X_LS;
+  }
+  placeHand(data, X_WS);
+  for (std::size_t k = 0; k < data.scene.size(); ++k)
+    for (std::size_t l = 0; l < H.links.size(); ++l)
+      if (anyCollides(data.hand[l], data.scene[k])) return hit("hand_vs_scene", model.scene->obstacles[k].name, H.links[l].name);
+  // fingertips touching at their contact points are the grasp itself
+  std::vector<int> tip_finger(H.links.size(), -1);
+  std::vector<Vec3> tip_contact(H.links.size(), Vec3::Zero());
+  for (const FingerContact& c : grasp.fingers) {
+    if (!c.in_contact) continue;
+    for (std::size_t f = 0; f < H.fingers.size(); ++f)
+      if (H.fingers[f].name == c.finger) {
+        tip_finger[H.fingers[f].tip_link] = int(f);
+        tip_contact[H.fingers[f].tip_link] = model.X_WO * c.p_O;
+      }
+  }
+  for (std::size_t l = 0; l < H.links.size(); ++l) {
+    if (tip_finger[l] >= 0) {
+      const double allowed = H.fingers[tip_finger[l]].tip_radius + model.tip_allowance;
+      if (!tipTouchesOnlyAtContact(data.hand[l], *data.object, tip_contact[l], allowed))
+        return hit("hand_vs_object", "object", H.links[l].name);
+    } else if (anyCollides(data.hand[l], *data.object)) {
+      return hit("hand_vs_object", "object", H.links[l].name);
+    }
+  }
+  return {};
+}
+
+void placeHand(RobotCollisionData& data, const std::vector<std::vector<Pose>>& X_WS) {
+  for (std::size_t l = 0; l < X_WS.size(); ++l)
+    for (std::size_t s = 0; s < X_WS[l].size(); ++s) place(data.hand[l][s], X_WS[l][s]);
+}
+
+CollisionVerdict checkBase(const RobotCollisionModel& model, RobotCollisionData& data, const Pose& X_WM) {
+  place(*data.base, X_WM * model.robot->X_MB);
+  for (std::size_t k = 0; k < data.scene.size(); ++k)
+    if (objectsCollide(*data.base, data.scene[k])) return hit("base_vs_scene", model.scene->obstacles[k].name, "mobile_base");
+  if (objectsCollide(*data.base, *data.object)) return hit("base_vs_scene", "object", "mobile_base");
+  return {};
+}
+
+CollisionVerdict checkHandVsBase(const RobotCollisionModel& model, RobotCollisionData& data) {
+  const HandModel& H = *model.robot->hand;
+  for (std::size_t l = 0; l < H.links.size(); ++l)
+    if (anyCollides(data.hand[l], *data.base)) return hit("hand_vs_mobile_base", "mobile_base", H.links[l].name);
+  return {};
+}
+
+CollisionVerdict checkArm(const RobotCollisionModel& model, RobotCollisionData& data, const std::vector<Pose>& X_WL) {
+  const ArmModel& A = *model.robot->arm;
+  const HandModel& H = *model.robot->hand;
+  for (std::size_t l = 0; l < A.links.size(); ++l)
+    for (std::size_t s = 0; s < A.links[l].shapes.size(); ++s) place(data.arm[l][s], X_WL[l] * A.links[l].shapes[s].X_LS);
+  for (const auto& [i, j] : model.arm_self_pairs)
+    if (anyCollides(data.arm[i], data.arm[j])) return hit("self_collision", "", A.links[i].name + "|" + A.links[j].name);
+  for (const auto& [i, h] : model.arm_hand_pairs)
+    if (anyCollides(data.arm[i], data.hand[h])) return hit("arm_vs_hand", "", A.links[i].name + "|" + H.links[h].name);
+  for (std::size_t l = 0; l < A.links.size(); ++l)
+    if (model.arm_vs_base[l] && anyCollides(data.arm[l], *data.base)) return hit("arm_vs_mobile_base", "mobile_base", A.links[l].name);
+  for (std::size_t l = 0; l < A.links.size(); ++l)
+    if (anyCollides(data.arm[l], *data.object)) return hit("arm_vs_object", "object", A.links[l].name);
+  for (std::size_t k = 0; k < data.scene.size(); ++k)
+    for (std::size_t l = 0; l < A.links.size(); ++l)
+      if (anyCollides(data.arm[l], data.scene[k])) return hit("arm_vs_scene", model.scene->obstacles[k].name, A.links[l].name);
+  return {};
+}
+
+}  // namespace graspgen

@@ -1,0 +1,70 @@
+#include "graspgen/select/scene.hpp"
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/select/yaml_fields.hpp"
+
+namespace graspgen {
+namespace {
+
+Obstacle readObstacle(YamlMap& m, const std::string& name) {
+  Obstacle o;
+  o.name = name;
+  const int kinds = int(m.has("box")) + int(m.has("cylinder")) + int(m.has("sphere")) + int(m.has("mesh"));
+  if (kinds != 1)
+    throw Error(m.file(), m.where(), "expected exactly one of box, cylinder, sphere, mesh for obstacle '" + name + "', got " + std::to_string(kinds),
+                "give the obstacle one shape");
+  if (m.has("box")) {
+    const Vec3 s = readVec3(m, "box", 1e-6, 1e3);
+    o.shape = boxShape(s);
+  } else if (m.has("cylinder")) {
+    const auto c = readNumbers(m, "cylinder", 2, 1e-6, 1e3);
+    o.shape = cylinderShape(c[0], c[1]);
+  } else if (m.has("sphere")) {
+    o.shape = sphereShape(m.requiredNumber("sphere", 1e-6, 1e3));
+  } else {
+    const std::string path = readPath(m, "mesh");
+    MeshLoadOptions opt;
+    if (m.has("scale") && m.has("size"))
+      throw Error(m.file(), m.where("size"), "expected one of scale, size, got both", "keep one");
+    opt.scale = m.number("scale", 1.0, 1e-9, 1e9);
+    opt.target_size = m.number("size", 0.0, 1e-6, 1e3);
+    LoadedMesh loaded = loadMesh(path, opt);
+    o.shape = meshShape(loaded.mesh);
+  }
+  o.X_WS = readPose(m);
+  if (m.has("color")) {
+    const auto c = readNumbers(m, "color", 3, 0, 255);
+    o.color = {std::uint8_t(c[0]), std::uint8_t(c[1]), std::uint8_t(c[2])};
+  }
+  m.rejectUnknown();
+  return o;
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path) {
+  YamlMap top = YamlMap::load(path);
+  Scene scene;
+  scene.path = path;
+  if (top.has("obstacles") && !top.node()["obstacles"].IsNull()) {
+    YamlMap obs = top.map("obstacles");
+    for (const auto& kv : obs.node()) {
+      const std::string name = kv.first.Scalar();
+      for (const Obstacle& o : scene.obstacles)
+        if (o.name == name)
+          throw Error(path, obs.where(name), "expected unique obstacle names, got '" + name + "' twice", "rename one");
+      if (name == "object" || name == "mobile_base")
+        throw Error(path, obs.where(name), "obstacle name '" + name + "' is reserved", "rename it");
+      YamlMap m = obs.map(name);
+      scene.obstacles.push_back(readObstacle(m, name));
+    }
+    obs.rejectUnknown();
+  } else {
+    top.map("obstacles");  // an empty scene is allowed
+  }
+  top.rejectUnknown();
+  return scene;
+}
+
+}  // namespace graspgen

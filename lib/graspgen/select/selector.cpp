@@ -1,0 +1,281 @@
+#include "graspgen/select/selector.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/select/robot_collision.hpp"
+
+namespace graspgen {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// a grasp made ready once for every base: world poses and the base-independent hand checks
+struct PreparedGrasp {
+  int index = 0;
+  VecX q_hand;
+  Pose X_WP, X_WF;
+  std::vector<std::vector<Pose>> X_WS;  // hand shapes in the world
+  CollisionVerdict hand;
+};
+
+// one base's share of the work, merged in base order
+struct BaseOutcome {
+  BasePose base;
+  SelectSummary counts;  // this base's counts (summary fields only)
+  std::vector<SelectSolution> solutions;
+};
+
+struct Worker {
+  RobotCollisionData collision;
+  ArmData arm;
+  ArmIkData ik;
+  std::vector<VecX> branches;
+  std::vector<Pose> X_WL;
+};
+
+void countFailure(SelectSummary& s, const CollisionVerdict& v) {
+  ++s.reasons[v.reason];
+  if (!v.obstacle.empty()) ++s.obstacles[v.obstacle];
+  if (!v.links.empty()) ++s.links[v.links];
+}
+
+void addCounts(SelectSummary& a, const SelectSummary& b) {
+  a.bases_sampled += b.bases_sampled;
+  a.bases_in_collision += b.bases_in_collision;
+  a.candidates += b.candidates;
+  a.unreachable += b.unreachable;
+  a.hand_vs_mobile_base += b.hand_vs_mobile_base;
+  a.ik_branches += b.ik_branches;
+  a.joint_limits += b.joint_limits;
+  a.configurations += b.configurations;
+  a.valid += b.valid;
+  for (const auto& [k, v] : b.reasons) a.reasons[k] += v;
+  for (const auto& [k, v] : b.obstacles) a.obstacles[k] += v;
+  for (const auto& [k, v] : b.links) a.links[k] += v;
+}
+
+// actuated hand joints of a grasp from its joints-by-name; the grasp's other movable joints must
+// match the hand model's fixed/mimic values
+VecX handJoints(const HandModel& H, const Grasp& g, const std::string& path) {
+  VecX q(H.nq());
+  const std::string where = "grasp rank " + std::to_string(g.rank);
+  for (int i = 0; i < H.nq(); ++i) {
+    auto it = std::find_if(g.joints.begin(), g.joints.end(), [&](const auto& j) { return j.first == H.q_names[i]; });
+    if (it == g.joints.end())
+      throw Error(path, where, "expected a value for hand joint '" + H.q_names[i] + "' of hand '" + H.name + "', got none",
+                  "use a grasp list made for this hand");
+    q[i] = it->second;
+  }
+  const auto names = H.movableJointNames();
+  const VecX values = H.movableJointValues(q);
+  for (const auto& [name, v] : g.joints) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end())
+      throw Error(path, where, "expected joints of hand '" + H.name + "', got unknown joint '" + name + "'",
+                  "use a grasp list made for this hand");
+    if (std::abs(values[it - names.begin()] - v) > 1e-6)
+      throw Error(path, where, "joint '" + name + "' is " + std::to_string(v) + " in the list but " +
+                                   std::to_string(values[it - names.begin()]) + " in the hand model (fixed or mimic joint)",
+                  "use a grasp list made with this hand.yaml");
+  }
+  return q;
+}
+
+Pose basePoseWorld(const BasePose& b, double height) {
+  Pose X = b.X_WM();
+  X.translation().z() = height;
+  return X;
+}
+
+void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM,
+             const std::vector<PreparedGrasp>& grasps, Worker& w, int b, BaseOutcome& out, Clock::time_point t0) {
+  const RobotModel& R = *P.robot;
+  const ArmModel& A = *R.arm;
+  out.base = sampleBasePose(O.ring, P.X_WO.translation(), O.seed, std::uint64_t(b));
+  out.counts.bases_sampled = 1;
+  const Pose X_WM = basePoseWorld(out.base, O.ring.base_height);
+  const CollisionVerdict bv = checkBase(CM, w.collision, X_WM);
+  if (!bv.free) {
+    out.counts.bases_in_collision = 1;
+    countFailure(out.counts, bv);
+    return;
+  }
+  const Pose X_WA = X_WM * R.X_MA;
+  const Pose X_AW = X_WA.inverse();
+  // first movable joint origin at q = 0: the reach bound is measured from there
+  const Vec3 p_A_J1 = [&] {
+    Pose X = Pose::Identity();
+    for (int l = 1; l <= A.joints.front().link; ++l) X = X * A.links[l].X_PJ;
+    return Vec3(X.translation());
+  }();
+  const VecX ref = VecX::Zero(A.nq());
+  for (const PreparedGrasp& g : grasps) {
+    if (!g.hand.free) continue;
+    ++out.counts.candidates;
+    const Pose X_AF = X_AW * g.X_WF;
+    if ((X_AF.translation() - p_A_J1).norm() > R.reach + 1e-9) {
+      ++out.counts.unreachable;
+      ++out.counts.reasons["unreachable"];
+      continue;
+    }
+    w.branches.clear();
+    Rng rng = Rng(O.seed ^ 0x5e1ec7ULL).split(std::uint64_t(b) * 1000003ULL + std::uint64_t(g.index));
+    const ArmIkOutcome ik = solveArmIk(A, R.ik, w.ik, X_AF, ref, rng, w.branches);
+    out.counts.ik_branches += ik.branches;
+    if (ik.branches == 0) {
+      ++out.counts.unreachable;
+      ++out.counts.reasons["unreachable"];
+      continue;
+    }
+    out.counts.joint_limits += ik.limit_rejected;
+    if (ik.limit_rejected) out.counts.reasons["joint_limits"] += ik.limit_rejected;
+    if (w.branches.empty()) continue;
+    placeHand(w.collision, g.X_WS);
+    const CollisionVerdict hb = checkHandVsBase(CM, w.collision);
+    if (!hb.free) {
+      ++out.counts.hand_vs_mobile_base;
+      countFailure(out.counts, hb);
+      continue;
+    }
+    for (std::size_t k = 0; k < w.branches.size(); ++k) {
+      const VecX& q = w.branches[k];
+      ++out.counts.configurations;
+      forwardKinematics(A, w.arm, q);
+      for (std::size_t l = 0; l < A.links.size(); ++l) w.X_WL[l] = X_WA * w.arm.X_BL[l];
+      const CollisionVerdict av = checkArm(CM, w.collision, w.X_WL);
+      if (!av.free) {
+        countFailure(out.counts, av);
+        continue;
+      }
+      ++out.counts.valid;
+      SelectSolution s;
+      s.base_index = b;
+      s.base = out.base;
+      s.X_WM = X_WM;
+      s.X_WA = X_WA;
+      s.grasp_index = g.index;
+      const Grasp& G = P.grasps->grasps[std::size_t(g.index)];
+      s.grasp_rank = G.rank;
+      s.frame_index = G.frame_index;
+      s.branch = int(k);
+      s.X_WP = g.X_WP;
+      s.X_WF = g.X_WF;
+      s.q_arm = q;
+      s.q_hand = g.q_hand;
+      const auto names = A.jointNames();
+      for (int i = 0; i < A.nq(); ++i) s.arm_joints.emplace_back(names[i], q[i]);
+      s.hand_joints = G.joints;
+      s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      out.solutions.push_back(std::move(s));
+      if (int(out.solutions.size()) >= O.solutions_per_base) return;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Pose> armLinkPoses(const RobotModel& robot, const SelectSolution& s) {
+  ArmData d = makeArmData(*robot.arm);
+  forwardKinematics(*robot.arm, d, s.q_arm);
+  std::vector<Pose> X(d.X_BL.size());
+  for (std::size_t l = 0; l < X.size(); ++l) X[l] = s.X_WA * d.X_BL[l];
+  return X;
+}
+
+SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
+  const auto t0 = Clock::now();
+  ensure(P.robot && P.scene && P.grasps, "selectGrasps: incomplete problem");
+  const RobotModel& R = *P.robot;
+  const RobotCollisionModel CM = makeRobotCollisionModel(P.robot, *P.scene, P.object, P.X_WO);
+  const int threads = std::max(1, O.threads);
+  std::vector<Worker> workers(static_cast<std::size_t>(threads));
+  for (Worker& w : workers) {
+    w.collision = makeRobotCollisionData(CM);
+    w.arm = makeArmData(*R.arm);
+    w.ik = makeArmIkData(*R.arm);
+    w.X_WL.assign(R.arm->links.size(), Pose::Identity());
+  }
+  const Pose X_PF = R.X_FP.inverse();
+
+  // grasps: joints by name, world poses, hand vs scene and object (independent of the base)
+  const int n_grasps = O.max_grasps > 0 ? std::min<int>(O.max_grasps, int(P.grasps->grasps.size()))
+                                        : int(P.grasps->grasps.size());
+  std::vector<PreparedGrasp> grasps(static_cast<std::size_t>(n_grasps));
+  for (int i = 0; i < n_grasps; ++i) {  // joint checks first, in order: the first bad grasp is named
+    grasps[i].index = i;
+    grasps[i].q_hand = handJoints(*R.hand, P.grasps->grasps[std::size_t(i)], P.grasps_path);
+  }
+  {
+    std::atomic<int> next{0};
+    auto prep = [&](Worker& w) {
+      for (int i = next++; i < n_grasps; i = next++) {
+        PreparedGrasp& g = grasps[std::size_t(i)];
+        g.X_WP = P.X_WO * P.grasps->grasps[std::size_t(i)].X_OP;
+        g.X_WF = g.X_WP * X_PF;
+        g.hand = checkHandStatic(CM, w.collision, g.X_WP, g.q_hand, P.grasps->grasps[std::size_t(i)], g.X_WS);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(prep, std::ref(workers[std::size_t(t)]));
+    prep(workers[0]);
+    for (auto& th : pool) th.join();
+  }
+
+  // bases: taken in increasing order; once the finished prefix holds enough solutions, no
+  // later base is started (and any later base already running is dropped from the merge)
+  const int N = O.base_samples;
+  std::vector<BaseOutcome> outcomes(static_cast<std::size_t>(N));
+  std::vector<char> done(static_cast<std::size_t>(N), 0);
+  std::atomic<int> next{0}, cutoff{N};
+  std::mutex mutex;
+  int prefix_end = 0;
+  long prefix_solutions = 0;
+  auto work = [&](Worker& w) {
+    for (;;) {
+      const int b = next++;
+      if (b >= N || b >= cutoff.load()) return;
+      runBase(P, O, CM, grasps, w, b, outcomes[std::size_t(b)], t0);
+      std::lock_guard<std::mutex> lock(mutex);
+      done[std::size_t(b)] = 1;
+      while (prefix_end < cutoff.load() && done[std::size_t(prefix_end)]) {
+        prefix_solutions += long(outcomes[std::size_t(prefix_end)].solutions.size());
+        ++prefix_end;
+        if (prefix_solutions >= O.solutions) cutoff = prefix_end;
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(workers[std::size_t(t)]));
+    work(workers[0]);
+    for (auto& th : pool) th.join();
+  }
+
+  SelectResult result;
+  SelectSummary& S = result.summary;
+  S.threads = threads;
+  S.grasps_in_list = long(P.grasps->grasps.size());
+  S.grasps_tried = n_grasps;
+  for (const PreparedGrasp& g : grasps)
+    if (!g.hand.free) {
+      ++S.grasps_hand_in_collision;
+      countFailure(S, g.hand);
+    }
+  const int end = cutoff.load();
+  for (int b = 0; b < end; ++b) {
+    addCounts(S, outcomes[std::size_t(b)].counts);
+    for (SelectSolution& s : outcomes[std::size_t(b)].solutions)
+      if (int(result.solutions.size()) < O.solutions) result.solutions.push_back(std::move(s));
+  }
+  S.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!result.solutions.empty()) S.seconds_to_first = result.solutions.front().seconds;
+  return result;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,87 @@
+#pragma once
+// The online phase (paper 3.7): sample mobile-base poses in a ring around the object; for each
+// base and each grasp of the list, best first: palm pose X_WP = X_WO X_OP, flange pose
+// X_WF = X_WP X_PF, arm IK (every branch), then joint limits and collisions. Parallel over bases;
+// the result is merged in a fixed order (base index, grasp rank, IK branch), so it does not
+// depend on the thread count.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/select/base_ring.hpp"
+#include "graspgen/select/robot.hpp"
+#include "graspgen/select/scene.hpp"
+
+namespace graspgen {
+
+struct SelectProblem {
+  std::shared_ptr<const RobotModel> robot;
+  const Scene* scene = nullptr;
+  const GraspList* grasps = nullptr;
+  std::string grasps_path;       // for messages
+  ShapeGeometry object;          // object frame (the grasp list's frame)
+  Pose X_WO = Pose::Identity();  // object in the world
+};
+
+struct SelectOptions {
+  RingSpec ring;
+  int base_samples = 50;
+  int max_grasps = 0;           // 0 = all
+  std::uint64_t seed = 1;
+  int solutions = 5;
+  int solutions_per_base = 1;
+  int threads = 1;              // >= 1
+};
+
+struct SelectSolution {
+  int base_index = 0;
+  BasePose base;
+  Pose X_WM = Pose::Identity();  // mobile base frame in the world
+  Pose X_WA = Pose::Identity();  // arm base_link in the world
+  int grasp_index = 0;           // position in the list (0 = best)
+  int grasp_rank = 0;
+  std::uint64_t frame_index = 0;
+  int branch = 0;                // IK branch index
+  Pose X_WP = Pose::Identity();  // palm in the world
+  Pose X_WF = Pose::Identity();  // flange in the world
+  VecX q_arm;                    // [arm nq]
+  VecX q_hand;                   // [hand nq] actuated
+  std::vector<std::pair<std::string, double>> arm_joints;   // by URDF name
+  std::vector<std::pair<std::string, double>> hand_joints;  // every movable hand joint by name
+  double seconds = 0;            // when it was found, since the start of the search
+};
+
+// what was tried and why candidates failed
+struct SelectSummary {
+  long bases_sampled = 0;       // bases examined (in merge order up to the last one needed)
+  long bases_in_collision = 0;  // mobile base hits the scene or the object
+  long grasps_in_list = 0, grasps_tried = 0;
+  long grasps_hand_in_collision = 0;  // hand at the grasp hits the scene or the object (base-independent)
+  long candidates = 0;          // (base, grasp) pairs tried
+  long unreachable = 0;         // no IK branch at all
+  long hand_vs_mobile_base = 0;
+  long ik_branches = 0;         // IK solutions before limits
+  long joint_limits = 0;        // branches outside the limits
+  long configurations = 0;      // in-limit configurations checked for collision
+  long valid = 0;               // collision-free configurations found (before the solutions cut)
+  std::map<std::string, long> reasons;    // failure reason -> count
+  std::map<std::string, long> obstacles;  // obstacle name ("object", "mobile_base" too) -> collisions
+  std::map<std::string, long> links;      // robot link or link pair -> collisions
+  int threads = 1;
+  double seconds_total = 0, seconds_to_first = -1;  // timing (not part of the deterministic output)
+};
+
+struct SelectResult {
+  std::vector<SelectSolution> solutions;  // merge order, at most options.solutions
+  SelectSummary summary;
+};
+
+// runs the selection; throws Error when a grasp lacks a hand joint of the robot's hand
+SelectResult selectGrasps(const SelectProblem& problem, const SelectOptions& options);
+
+// arm link poses in the world for a solution (for exports and re-checks) [arm links]
+std::vector<Pose> armLinkPoses(const RobotModel& robot, const SelectSolution& s);
+
+}  // namespace graspgen
