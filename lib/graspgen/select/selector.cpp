@@ -74,6 +74,10 @@ VecX handJoints(const HandModel& H, const Grasp& g, const std::string& path) {
   }
   const auto names = H.movableJointNames();
   const VecX values = H.movableJointValues(q);
+  for (const std::string& n : names)
+    if (std::none_of(g.joints.begin(), g.joints.end(), [&](const auto& j) { return j.first == n; }))
+      throw Error(path, where, "expected every movable joint of hand '" + H.name + "', got no value for '" + n + "'",
+                  "use a grasp list made for this hand");
   for (const auto& [name, v] : g.joints) {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end())
