@@ -12,6 +12,7 @@
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/object_spec.hpp"
 #include "graspgen/mesh/primitives.hpp"
+#include "mesh_test_util.hpp"
 
 using namespace graspgen;
 namespace fs = std::filesystem;
@@ -24,22 +25,6 @@ fs::path tmpDir() {
 }
 void writeText(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 
-// triangles of each connected piece (vertex-connected), by union-find
-std::vector<TriangleMesh> pieces(const TriangleMesh& m) {
-  std::vector<int> parent(m.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int v) { while (parent[v] != v) v = parent[v] = parent[parent[v]]; return v; };
-  for (const auto& f : m.triangles) { parent[find(f[1])] = find(f[0]); parent[find(f[2])] = find(f[0]); }
-  std::map<int, TriangleMesh> by_root;
-  for (const auto& f : m.triangles) {
-    TriangleMesh& p = by_root[find(f[0])];
-    p.vertices = m.vertices;
-    p.triangles.push_back(f);
-  }
-  std::vector<TriangleMesh> out;
-  for (auto& [r, p] : by_root) out.push_back(std::move(p));
-  return out;
-}
 }  // namespace
 
 TEST(ObjectModel, BoxFieldsAreConsistent) {
@@ -76,7 +61,7 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
 
 TEST(ObjectModel, DeterministicAndSeedDependent) {
   ObjectModelOptions o;
-  o.sample_step = 0.005;
+  o.sample_step = 0.01;
   auto a = buildObjectModel(makeMug(), "mug", o), b = buildObjectModel(makeMug(), "mug", o);
   ASSERT_EQ(a->samples.size(), b->samples.size());
   for (std::size_t i = 0; i < a->samples.size(); ++i) EXPECT_EQ(a->samples[i].p, b->samples[i].p);
@@ -87,7 +72,7 @@ TEST(ObjectModel, DeterministicAndSeedDependent) {
 
 TEST(ObjectModel, MugBuriedSamplesAreExactlyTheOverlap) {
   const TriangleMesh mug = makeMug();
-  const auto parts = pieces(mug);
+  const auto parts = test::connectedPieces(mug);
   ASSERT_EQ(parts.size(), 2u);  // cup and handle
   std::vector<SurfaceQuery> part_query;
   for (const auto& p : parts) part_query.emplace_back(p);

@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/mesh/mesh_io.hpp"
 #include "graspgen/mesh/primitives.hpp"
+#include "mesh_test_util.hpp"
 
 using namespace graspgen;
 
@@ -92,6 +94,24 @@ TEST(Primitives, MugIsTwoClosedOutwardParts) {
   EXPECT_THROW(makeMug(MugShape{0.04, 0.0005, 0.10, 0.008, 0.028, 0.008}), Error);  // tube thicker than the wall allows
 }
 
+TEST(Primitives, NoSelfIntersections) {
+  EXPECT_EQ(test::countSelfIntersections(makeBox(Vec3(0.06, 0.06, 0.10))), 0);
+  EXPECT_EQ(test::countSelfIntersections(makeCylinder(0.035, 0.12, 64)), 0);
+  EXPECT_EQ(test::countSelfIntersections(makeIcosphere(0.04, 3)), 0);
+  EXPECT_EQ(test::countSelfIntersections(makeCapsule(0.01, 0.04, 24)), 0);
+  // the mug: cup and handle are each clean; they cross each other where the handle enters the wall
+  const TriangleMesh mug = makeMug();
+  const auto parts = test::connectedPieces(mug);
+  ASSERT_EQ(parts.size(), 2u);
+  for (const auto& p : parts) EXPECT_EQ(test::countSelfIntersections(p), 0);
+  EXPECT_GT(test::countSelfIntersections(mug), 0);
+  // the checker itself: two crossing triangles
+  TriangleMesh x;
+  x.vertices = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(0.5, 0.5, -1), Vec3(0.5, 0.5, 1), Vec3(3, 3, 0.5)};
+  x.triangles = {{0, 1, 2}, {3, 4, 5}};
+  EXPECT_EQ(test::countSelfIntersections(x), 1);
+}
+
 TEST(Primitives, BadArgumentsThrow) {
   EXPECT_THROW(makeBox(Vec3(0.1, 0.0, 0.1)), Error);
   EXPECT_THROW(makeCylinder(0.1, 0.1, 2), Error);
@@ -134,6 +154,77 @@ TEST(MeshIo, ErrorsNameTheFile) {
   }
   EXPECT_THROW(loadMesh(junk), Error);
   EXPECT_THROW(saveMesh((tmpDir() / "x.xyz").string(), makeBox(Vec3::Ones())), Error);
+}
+
+TEST(MeshIo, OffQuadsAreTriangulated) {
+  const auto path = (tmpDir() / "cube.off").string();
+  {
+    std::ofstream f(path);
+    f << R"(OFF
+8 6 0
+-1 -1 -1
+1 -1 -1
+1 1 -1
+-1 1 -1
+-1 -1 1
+1 -1 1
+1 1 1
+-1 1 1
+4 0 3 2 1
+4 4 5 6 7
+4 0 1 5 4
+4 2 3 7 6
+4 1 2 6 5
+4 0 4 7 3
+)";
+  }
+  const LoadedMesh l = loadMesh(path);
+  EXPECT_EQ(l.mesh.triangles.size(), 12u);  // 6 quads
+  EXPECT_EQ(l.mesh.vertices.size(), 8u);
+  EXPECT_NEAR(l.mesh.signedVolume(), 8.0, 1e-12);
+}
+
+TEST(MeshIo, ColladaNodeTransformAndZUp) {
+  // a triangle (0,0,0) (1,0,0) (0,0,1) under a node translated by (0,0,5), in a Z_UP file.
+  // assimp turns Z_UP scenes to Y-up with a root rotation of -90 deg about x, (x,y,z) -> (x,z,-y);
+  // we keep that, so the triangle arrives at (0,5,0) (1,5,0) (0,6,0)
+  const auto path = (tmpDir() / "tri.dae").string();
+  {
+    std::ofstream f(path);
+    f << R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="g" name="g">
+      <mesh>
+        <source id="g-pos">
+          <float_array id="g-pos-array" count="9">0 0 0 1 0 0 0 0 1</float_array>
+          <technique_common><accessor source="#g-pos-array" count="3" stride="3">
+            <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+          </accessor></technique_common>
+        </source>
+        <vertices id="g-vtx"><input semantic="POSITION" source="#g-pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#g-vtx" offset="0"/><p>0 1 2</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="s" name="s">
+      <node id="n" name="n">
+        <translate>0 0 5</translate>
+        <instance_geometry url="#g"/>
+      </node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+  }
+  const LoadedMesh l = loadMesh(path);
+  ASSERT_EQ(l.mesh.vertices.size(), 3u);
+  EXPECT_NEAR((l.mesh.vertices[0] - Vec3(0, 5, 0)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((l.mesh.vertices[1] - Vec3(1, 5, 0)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((l.mesh.vertices[2] - Vec3(0, 6, 0)).norm(), 0.0, 1e-6);
 }
 
 TEST(MeshIo, ShippedGlmarkMeshesLoad) {

@@ -50,7 +50,13 @@ void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Ca
 
 struct CellHash {
   std::size_t operator()(const std::array<std::int64_t, 3>& c) const {
-    return static_cast<std::size_t>((c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791));
+    // splitmix64 finaliser over a mix of the three cell coordinates
+    std::uint64_t x = static_cast<std::uint64_t>(c[0]) * 0x9E3779B97F4A7C15ull ^
+                      static_cast<std::uint64_t>(c[1]) * 0xC2B2AE3D27D4EB4Full ^
+                      static_cast<std::uint64_t>(c[2]) * 0x165667B19E3779F9ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(x ^ (x >> 31));
   }
 };
 
