@@ -401,3 +401,30 @@ TEST(SelectRun, NoSolutionIsReportedNotThrown) {
   EXPECT_FALSE(fs::exists(out / "sel_scene.ply"));
   EXPECT_NE(readFile(out / "sel_summary.json").find("no solution"), std::string::npos);
 }
+
+// FCL meshes are hollow: a small sphere wholly inside a mesh ball reports no FCL contact, the
+// inside test catches it; the same sphere outside the ball is free
+TEST(Selector, ShapeBuriedInAMeshIsCaught) {
+  const ShapeGeometry ball = meshShape(makeIcosphere(0.2, 3));
+  const SurfaceQuery solid(ball.mesh);
+  Pose X_WS = Pose::Identity();
+  X_WS.translation() = Vec3(1, 2, 3);
+  auto obs = object(ball.geometry, X_WS);
+  obs.computeAABB();
+  const ShapeGeometry small = sphereShape(0.02);
+  Pose X = X_WS;
+  X.translation() += Vec3(0.05, 0, 0);
+  auto inner = object(small.geometry, X);
+  inner.computeAABB();
+  EXPECT_FALSE(touch(inner, obs));  // the FCL pitfall
+  EXPECT_TRUE(shapeHits(inner, obs, &solid, X_WS));
+  EXPECT_FALSE(shapeHits(inner, obs, nullptr, X_WS));
+  X.translation() += Vec3(0.3, 0, 0);
+  auto outer = object(small.geometry, X);
+  outer.computeAABB();
+  EXPECT_FALSE(shapeHits(outer, obs, &solid, X_WS));
+  X.translation() = X_WS.translation() + Vec3(0.2, 0, 0);  // across the surface
+  auto across = object(small.geometry, X);
+  across.computeAABB();
+  EXPECT_TRUE(shapeHits(across, obs, &solid, X_WS));
+}

@@ -26,6 +26,14 @@ bool anyCollides(const std::vector<fcl::CollisionObjectd>& a, const std::vector<
   return false;
 }
 
+// shapes vs an obstacle that may be a hollow mesh with an inside test
+bool anyHits(const std::vector<fcl::CollisionObjectd>& a, const fcl::CollisionObjectd& b, const SurfaceQuery* solid,
+             const Pose& X_WS) {
+  for (const auto& o : a)
+    if (shapeHits(o, b, solid, X_WS)) return true;
+  return false;
+}
+
 CollisionVerdict hit(const std::string& reason, const std::string& obstacle, const std::string& links) {
   return {false, reason, obstacle, links};
 }
@@ -46,12 +54,20 @@ bool tipTouchesOnlyAtContact(const std::vector<fcl::CollisionObjectd>& shapes, c
 
 }  // namespace
 
+bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& obs, const SurfaceQuery* solid,
+               const Pose& X_WS) {
+  if (!shape.getAABB().overlap(obs.getAABB())) return false;
+  if (objectsCollide(shape, obs)) return true;
+  return solid && solid->inside(X_WS.inverse() * Vec3(shape.getTranslation()));
+}
+
 RobotCollisionModel makeRobotCollisionModel(std::shared_ptr<const RobotModel> robot, const Scene& scene,
                                             ShapeGeometry object, const Pose& X_WO) {
   RobotCollisionModel m;
   m.robot = robot;
   m.scene = &scene;
   m.object = std::move(object);
+  m.object_solid = std::make_shared<const SurfaceQuery>(m.object.mesh);
   m.X_WO = X_WO;
   const ArmModel& A = *robot->arm;
   const HandModel& H = *robot->hand;
@@ -108,7 +124,8 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
   placeHand(data, X_WS);
   for (std::size_t k = 0; k < data.scene.size(); ++k)
     for (std::size_t l = 0; l < H.links.size(); ++l)
-      if (anyCollides(data.hand[l], data.scene[k])) return hit("hand_vs_scene", model.scene->obstacles[k].name, H.links[l].name);
+      if (anyHits(data.hand[l], data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
+        return hit("hand_vs_scene", model.scene->obstacles[k].name, H.links[l].name);
   // fingertips touching at their contact points are the grasp itself
   std::vector<int> tip_finger(H.links.size(), -1);
   std::vector<Vec3> tip_contact(H.links.size(), Vec3::Zero());
@@ -125,7 +142,7 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
       const double allowed = H.fingers[tip_finger[l]].tip_radius + model.tip_allowance;
       if (!tipTouchesOnlyAtContact(data.hand[l], *data.object, tip_contact[l], allowed))
         return hit("hand_vs_object", "object", H.links[l].name);
-    } else if (anyCollides(data.hand[l], *data.object)) {
+    } else if (anyHits(data.hand[l], *data.object, model.object_solid.get(), model.X_WO)) {
       return hit("hand_vs_object", "object", H.links[l].name);
     }
   }
@@ -140,8 +157,9 @@ void placeHand(RobotCollisionData& data, const std::vector<std::vector<Pose>>& X
 CollisionVerdict checkBase(const RobotCollisionModel& model, RobotCollisionData& data, const Pose& X_WM) {
   place(*data.base, X_WM * model.robot->X_MB);
   for (std::size_t k = 0; k < data.scene.size(); ++k)
-    if (objectsCollide(*data.base, data.scene[k])) return hit("base_vs_scene", model.scene->obstacles[k].name, "mobile_base");
-  if (objectsCollide(*data.base, *data.object)) return hit("base_vs_scene", "object", "mobile_base");
+    if (shapeHits(*data.base, data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
+      return hit("base_vs_scene", model.scene->obstacles[k].name, "mobile_base");
+  if (shapeHits(*data.base, *data.object, model.object_solid.get(), model.X_WO)) return hit("base_vs_scene", "object", "mobile_base");
   return {};
 }
 
@@ -164,10 +182,11 @@ CollisionVerdict checkArm(const RobotCollisionModel& model, RobotCollisionData& 
   for (std::size_t l = 0; l < A.links.size(); ++l)
     if (model.arm_vs_base[l] && anyCollides(data.arm[l], *data.base)) return hit("arm_vs_mobile_base", "mobile_base", A.links[l].name);
   for (std::size_t l = 0; l < A.links.size(); ++l)
-    if (anyCollides(data.arm[l], *data.object)) return hit("arm_vs_object", "object", A.links[l].name);
+    if (anyHits(data.arm[l], *data.object, model.object_solid.get(), model.X_WO)) return hit("arm_vs_object", "object", A.links[l].name);
   for (std::size_t k = 0; k < data.scene.size(); ++k)
     for (std::size_t l = 0; l < A.links.size(); ++l)
-      if (anyCollides(data.arm[l], data.scene[k])) return hit("arm_vs_scene", model.scene->obstacles[k].name, A.links[l].name);
+      if (anyHits(data.arm[l], data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
+        return hit("arm_vs_scene", model.scene->obstacles[k].name, A.links[l].name);
   return {};
 }
 

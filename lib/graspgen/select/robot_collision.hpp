@@ -27,6 +27,7 @@ struct RobotCollisionModel {
   std::shared_ptr<const RobotModel> robot;
   const Scene* scene = nullptr;
   ShapeGeometry object;                     // object frame
+  std::shared_ptr<const SurfaceQuery> object_solid;  // inside test of the object mesh
   Pose X_WO = Pose::Identity();
   std::vector<std::pair<int, int>> arm_self_pairs;  // arm link pairs checked (non-adjacent, not allowed)
   std::vector<std::pair<int, int>> arm_hand_pairs;  // (arm link, hand link) checked
@@ -48,6 +49,12 @@ struct RobotCollisionData {
 };
 
 RobotCollisionData makeRobotCollisionData(const RobotCollisionModel& model);
+
+// true when shape intersects obstacle obs (pose X_WS), or lies wholly inside it: FCL meshes
+// are hollow, so when solid is given, a shape whose AABB overlaps obs without touching the surface
+// is tested by its origin (inside the mesh means buried)
+bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& obs, const SurfaceQuery* solid,
+               const Pose& X_WS);
 
 // the hand at palm pose X_WP with actuated joints q against the scene and the object; fingertip
 // links of fingers in contact may touch the object within tip_radius + tip_allowance of their

@@ -31,6 +31,7 @@ Obstacle readObstacle(YamlMap& m, const std::string& name) {
     opt.target_size = m.number("size", 0.0, 1e-6, 1e3);
     LoadedMesh loaded = loadMesh(path, opt);
     o.shape = meshShape(loaded.mesh);
+    o.solid = std::make_shared<const SurfaceQuery>(loaded.mesh);
   }
   o.X_WS = readPose(m);
   if (m.has("color")) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "graspgen/mesh/surface_query.hpp"
 #include "graspgen/select/shape_geometry.hpp"
 
 namespace graspgen {
@@ -16,6 +17,8 @@ struct Obstacle {
   ShapeGeometry shape;                            // geometry and drawing in the obstacle frame
   Pose X_WS = Pose::Identity();                   // obstacle frame in the world
   std::array<std::uint8_t, 3> color{150, 120, 90};  // scene export colour
+  // meshes only: inside test (FCL meshes are hollow; a robot shape wholly inside is caught by it)
+  std::shared_ptr<const SurfaceQuery> solid;
 };
 
 struct Scene {
