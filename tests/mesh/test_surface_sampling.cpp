@@ -1,6 +1,7 @@
-// Surface sampling: both Poisson-disk properties checked by brute force (no pair closer than h;
-// every surface point within h (1 + 1/kCandidateRatio) of a sample), determinism per seed and
-// the consistency of each sample's fields.
+// Surface sampling: both Poisson-disk properties checked by brute force (no pair of samples
+// facing within 120 deg closer than h; every surface point within h (1 + 1/kCandidateRatio) of a
+// sample facing within 120 deg of it), thin walls sampled on both sides, determinism per seed
+// and the consistency of each sample's fields.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -20,14 +21,21 @@ namespace {
 void checkPoissonProperties(const TriangleMesh& m, double h, std::uint64_t seed) {
   const auto s = sampleSurface(m, h, seed);
   ASSERT_GT(s.size(), 3u);
+  // pairs facing within 120 deg of each other are at least h apart
   double min_pair = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.size(); ++i)
-    for (std::size_t j = i + 1; j < s.size(); ++j) min_pair = std::min(min_pair, (s[i].p - s[j].p).norm());
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      if (s[i].n.dot(s[j].n) > kOppositeCos) min_pair = std::min(min_pair, (s[i].p - s[j].p).norm());
   EXPECT_GE(min_pair, h);
+  // every surface point has a sample facing within 120 deg of it within h (1 + 1/8)
   double cover = 0.0;
-  for (const Vec3& q : test::randomSurfacePoints(m, 20000, seed + 99)) {
+  std::vector<int> tri;
+  const auto q = test::randomSurfacePoints(m, 20000, seed + 99, &tri);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const Vec3 nq = m.faceNormal(tri[k]);
     double d = std::numeric_limits<double>::infinity();
-    for (const auto& x : s) d = std::min(d, (x.p - q).norm());
+    for (const auto& x : s)
+      if (x.n.dot(nq) > kOppositeCos) d = std::min(d, (x.p - q[k]).norm());
     cover = std::max(cover, d);
   }
   EXPECT_LE(cover, h * (1.0 + 1.0 / kCandidateRatio));
@@ -52,6 +60,20 @@ TEST(SurfaceSampling, BoxPoissonProperties) { checkPoissonProperties(makeBox(Vec
 TEST(SurfaceSampling, SliverTrianglesOfACoarseCylinder) {
   // 8 segments: long thin side triangles (12 cm x 2.7 cm) and flat cap fans
   checkPoissonProperties(makeCylinder(0.035, 0.12, 8), 0.0065, 3);
+}
+
+TEST(SurfaceSampling, ThinPlateBothSidesCovered) {
+  // a 2 mm plate: top and bottom samples 2 mm apart must not suppress each other; each side has
+  // its own full Poisson set (about the same count on both sides)
+  const TriangleMesh m = makeBox(Vec3(0.1, 0.1, 0.002));
+  checkPoissonProperties(m, 0.0065, 9);
+  int top = 0, bottom = 0;
+  for (const auto& s : sampleSurface(m, 0.0065, 9)) {
+    top += s.n.z() > 0.5;
+    bottom += s.n.z() < -0.5;
+  }
+  EXPECT_GT(top, 150);  // 0.01 m^2 / (1.44 h^2) ~ 164
+  EXPECT_GT(bottom, 150);
 }
 
 TEST(SurfaceSampling, MugPoissonProperties) { checkPoissonProperties(makeMug(), 0.0065, 5); }

@@ -92,6 +92,7 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
   for (const Candidate& c : cand) {
     const auto& f = mesh.triangles[c.triangle];
     const Vec3 p = c.bary[0] * mesh.vertices[f[0]] + c.bary[1] * mesh.vertices[f[1]] + c.bary[2] * mesh.vertices[f[2]];
+    const Vec3 n = mesh.faceNormal(c.triangle);
     const auto cell = cellOf(p);
     bool free = true;
     for (int dx = -1; dx <= 1 && free; ++dx)
@@ -100,13 +101,13 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
           auto it = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
           if (it == grid.end()) continue;
           for (int s : it->second)
-            if ((out[s].p - p).squaredNorm() < h2) { free = false; break; }
+            if ((out[s].p - p).squaredNorm() < h2 && out[s].n.dot(n) > kOppositeCos) { free = false; break; }
         }
     if (!free) continue;
     grid[cell].push_back(static_cast<int>(out.size()));
     SurfaceSample s;
     s.p = p;
-    s.n = mesh.faceNormal(c.triangle);
+    s.n = n;
     s.triangle = c.triangle;
     s.bary = c.bary;
     out.push_back(s);

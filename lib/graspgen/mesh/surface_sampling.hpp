@@ -5,9 +5,14 @@
 //    then lies within h / kCandidateRatio of a candidate (a centroid is within 2/3 of the longest
 //    edge from every point of its piece), and the count follows the area (plus the perimeter).
 // 2. greedy elimination in a random order (graspgen::Rng, so a seed fixes the result): a
-//    candidate is kept unless a kept sample lies closer than h (spatial hash with cells of h).
-// Result: no two samples closer than h, and every surface point within h (1 + 1/kCandidateRatio)
-// of a sample (a rejected candidate has a sample within h). Distances are Euclidean.
+//    candidate is kept unless a kept sample lies closer than h with a normal less than 120 deg
+//    from its own (spatial hash with cells of h). The normal condition keeps the two sides of a
+//    wall thinner than h (a cup wall, a plate) from thinning each other out: a fingertip touches
+//    one side only.
+// Result: no two samples closer than h unless their normals differ by more than 120 deg, and
+// every surface point within h (1 + 1/kCandidateRatio) of a sample whose normal is within
+// 120 deg of the point's own (a rejected candidate has such a sample within h). Distances are
+// Euclidean.
 // The normal of a sample is its triangle's face normal (not interpolated): contact normals then
 // match what a collision checker sees on the same mesh, and sharp edges stay sharp.
 #include <cstdint>
@@ -28,6 +33,7 @@ struct SurfaceSample {
 };
 
 constexpr int kCandidateRatio = 8;
+constexpr double kOppositeCos = -0.5;  // cos 120 deg: samples facing further apart never conflict
 
 // samples positions, normals, triangles and barycentric coordinates (the other fields are left at
 // their defaults; buildObjectModel fills them); throws Error for step <= 0 or too many samples
