@@ -26,7 +26,30 @@ struct Solve {
     return fingertipCentre(M, D, f);
   }
   double error() { return (tip() - t).norm(); }
+  // d tip / d q[a] at the last FK (a must be one of the finger's joints)
+  Vec3 column(int a) const {
+    const Finger& F = M.fingers[static_cast<size_t>(f)];
+    const Eigen::Matrix3Xd J = fingertipJacobian(M, D, f);
+    return J.col(static_cast<Eigen::Index>(std::find(F.joints.begin(), F.joints.end(), a) - F.joints.begin()));
+  }
 };
+
+// safeguarded Newton for a root of g in [a, z] where g(a), g(z) differ in sign; gd(x) returns
+// (g, g') at x
+template <class G>
+double bracketedNewton(G&& gd, double a, double ga, double z) {
+  double x = 0.5 * (a + z);
+  for (int it = 0; it < 40; ++it) {
+    const auto [gx, dx] = gd(x);
+    if (gx == 0) return x;
+    if ((gx < 0) == (ga < 0)) { a = x; ga = gx; } else z = x;
+    double next = dx != 0 ? x - gx / dx : 0.5 * (a + z);
+    if (!(next > std::min(a, z) && next < std::max(a, z))) next = 0.5 * (a + z);
+    if (std::abs(next - x) < 1e-14) return next;
+    x = next;
+  }
+  return x;
+}
 
 // v + k * period inside [lo, hi] when some k allows it, else the clamped value nearest to one
 double wrapInto(double v, double lo, double hi, double period) {
@@ -150,9 +173,30 @@ double solveNumeric(Solve& s, const std::vector<int>& free, int restarts, int it
 double solvePlanar(Solve& s, const FingerIKStructure& S) {
   const HandModel& M = s.M;
   const int b = S.q_b;
-  if (S.q_c < 0) {  // one variable: the nearest point of a curve
-    auto f = [&](double x) { s.q[b] = x; return (s.tip() - s.t).squaredNorm(); };
-    s.q[b] = minimise1D(f, M.q_lower[b], M.q_upper[b]);
+  if (S.q_c < 0) {  // one variable: the nearest point of a curve (samples, then Gauss-Newton)
+    const double lo = M.q_lower[b], hi = M.q_upper[b];
+    constexpr int N = 8;
+    double fs[N + 1];
+    for (int i = 0; i <= N; ++i) { s.q[b] = lo + (hi - lo) * i / N; fs[i] = (s.tip() - s.t).squaredNorm(); }
+    double best_x = lo, best_f = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= N; ++i) {
+      if ((i > 0 && fs[i] > fs[i - 1]) || (i < N && fs[i] > fs[i + 1])) continue;  // not a local minimum
+      double x = lo + (hi - lo) * i / N;
+      for (int it = 0; it < 30; ++it) {
+        s.q[b] = x;
+        const Vec3 r = s.tip() - s.t;
+        const Vec3 j = s.column(b);
+        const double jj = j.squaredNorm();
+        if (!(jj > 0)) break;
+        const double next = std::clamp(x - r.dot(j) / jj, lo, hi);
+        if (std::abs(next - x) < 1e-14) { x = next; break; }
+        x = next;
+      }
+      s.q[b] = x;
+      const double fx = (s.tip() - s.t).squaredNorm();
+      if (fx < best_f) { best_f = fx; best_x = x; }
+    }
+    s.q[b] = best_x;
     return s.error();
   }
   // two variables: |tip - o1| depends on q_c only; solve it equal to the target distance in the plane
@@ -164,7 +208,13 @@ double solvePlanar(Solve& s, const FingerIKStructure& S) {
   const Vec3 tp = s.t - n * n.dot(s.t - o1);  // target projected into the plane of motion
   const double dist = (tp - o1).norm();
   auto g = [&](double x) { s.q[c] = x; return (s.tip() - o1).norm() - dist; };
-  constexpr int N = 32;
+  auto gd = [&](double x) {
+    s.q[c] = x;
+    const Vec3 v = s.tip() - o1;
+    const double nv = v.norm();
+    return std::pair<double, double>(nv - dist, nv > 0 ? v.dot(s.column(c)) / nv : 0.0);
+  };
+  constexpr int N = 8;
   const double lo = M.q_lower[c], hi = M.q_upper[c];
   std::vector<double> roots;
   double prev_x = lo, prev_g = g(lo);
@@ -172,14 +222,7 @@ double solvePlanar(Solve& s, const FingerIKStructure& S) {
   for (int i = 1; i <= N && hi > lo; ++i) {
     const double x = lo + (hi - lo) * i / N, gx = g(x);
     if (gx == 0) roots.push_back(x);
-    else if ((prev_g < 0) != (gx < 0) && prev_g != 0) {
-      double a = prev_x, ga = prev_g, z = x;
-      for (int k = 0; k < 48; ++k) {
-        const double m = 0.5 * (a + z), gm = g(m);
-        if ((gm < 0) == (ga < 0)) { a = m; ga = gm; } else z = m;
-      }
-      roots.push_back(0.5 * (a + z));
-    }
+    else if ((prev_g < 0) != (gx < 0) && prev_g != 0) roots.push_back(bracketedNewton(gd, prev_x, prev_g, x));
     prev_x = x;
     prev_g = gx;
   }
@@ -221,8 +264,13 @@ double solveClosedForm(Solve& s, const FingerIKStructure& S, const std::vector<b
       azimuths.push_back(s.q[a]);
     } else {
       const double delta = std::atan2(u.dot(w.cross(tperp)), w.dot(tperp));
-      for (double d : {delta, delta + M_PI, delta - M_PI})
-        azimuths.push_back(wrapInto(s.q[a] + d / m, M.q_lower[a], M.q_upper[a], period));
+      std::vector<double> clamped;
+      for (double d : {delta, delta + M_PI}) {  // towards the target, and reaching over the axis
+        const double raw = s.q[a] + d / m, v = wrapInto(raw, M.q_lower[a], M.q_upper[a], period);
+        const double off = std::remainder(v - raw, period);  // 0 when no clamping was needed
+        (std::abs(off) < 1e-12 ? azimuths : clamped).push_back(v);
+      }
+      if (azimuths.empty()) azimuths = clamped;
     }
   } else {
     azimuths.push_back(S.azimuth_q >= 0 ? s.q[S.azimuth_q] : 0.0);

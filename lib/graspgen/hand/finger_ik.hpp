@@ -6,6 +6,7 @@
 // a 1-D root search). Otherwise, or as a polish, damped least squares (Levenberg-Marquardt) with
 // joint-limit clamping and deterministic restarts. Fingers with fewer than 3 DOF (Barrett) get the
 // least-squares best configuration; `reached` tells whether it is within tolerance.
+#include <cstdint>
 #include <vector>
 
 #include "graspgen/hand/hand_model.hpp"
@@ -38,5 +39,18 @@ FingerIKResult solveFingerIK(const HandModel& model, HandData& scratch, int fing
 
 // closed-form structure of a finger (called by loadHand; rest: FK data at q_rest)
 FingerIKStructure analyseFingerIK(const HandModel& model, const HandData& rest, int finger);
+
+}  // namespace graspgen
+
+namespace graspgen {
+
+// solve rate and time of finger IK on targets from FK of random in-limit configurations
+struct FingerIKStats {
+  int targets = 0, solved = 0;
+  double mean_seconds = 0;  // per solveFingerIK call
+  double worst_error = 0;   // among solved targets (m)
+};
+// IK starts from q_rest; seed fixes the targets
+FingerIKStats measureFingerIK(const HandModel& model, int finger, int targets, FingerIKMethod method, std::uint64_t seed);
 
 }  // namespace graspgen

@@ -1,0 +1,138 @@
+// graspgen hand-info HAND.yaml [--k-max K] [--r-min R] [--samples N] [--cache-dir DIR]
+//                   [--ik-targets N] [--spheres-ply OUT] [--workspace-ply OUT]
+// Prints the hand model (fingers, joints, limits, couplings), quick finger IK figures, and the
+// workspace spheres (Algorithm 1) with coverage and soundness. Bad hand files: exit code 2.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "common/command.hpp"
+#include "graspgen/hand/finger_ik.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/io/ply_writer.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+namespace {
+
+struct HandInfoArgs {
+  std::string path, spheres_ply, workspace_ply, cache_dir;
+  int k_max = 40, samples = 0, ik_targets = 2000;
+  double r_min = 0.004;
+};
+
+// finger colours in planning order (paper Fig. 5: red, green, blue, magenta)
+std::array<std::uint8_t, 3> colour(size_t f) {
+  static const std::array<std::uint8_t, 3> c[] = {{220, 40, 40}, {40, 180, 40}, {40, 80, 220}, {200, 40, 200}, {40, 200, 200}, {220, 180, 40}};
+  return c[f % 6];
+}
+
+const char* typeName(graspgen::JointType t) {
+  switch (t) {
+    case graspgen::JointType::Revolute: return "revolute";
+    case graspgen::JointType::Continuous: return "continuous";
+    case graspgen::JointType::Prismatic: return "prismatic";
+    case graspgen::JointType::Fixed: return "fixed";
+  }
+  return "?";
+}
+
+int handInfo(const HandInfoArgs& a) {
+  using namespace graspgen;
+  const auto H = loadHand(a.path);
+  std::printf("hand: %s\nurdf: %s\ndigest: %s\n", H->name.c_str(), H->urdf_path.c_str(), H->digest.c_str());
+  std::printf("links: %zu, joints: %zu (movable %zu), actuated: %d\n", H->links.size(), H->joints.size(), H->movableJointNames().size(), H->nq());
+  std::printf("\njoints (value: q = actuated, m*q[src]+o = mimic, fixed = held for planning):\n");
+  for (const HandJoint& J : H->joints) {
+    if (!J.movable()) continue;
+    std::printf("  %-22s %-10s [%9.5f, %9.5f]", J.name.c_str(), typeName(J.type), J.lower, J.upper);
+    if (J.actuated >= 0)
+      std::printf("  q[%d] in [%.5f, %.5f], rest %.5f, workspace [%.5f, %.5f]\n", J.actuated, H->q_lower[J.actuated], H->q_upper[J.actuated],
+                  H->q_rest[J.actuated], H->ws_lower[J.actuated], H->ws_upper[J.actuated]);
+    else if (J.mimic_source >= 0)
+      std::printf("  mimic %.4g * %s + %.4g\n", J.mimic_multiplier, H->q_names[static_cast<size_t>(J.mimic_source)].c_str(), J.mimic_offset);
+    else
+      std::printf("  fixed at %.6f for planning\n", J.fixed_value);
+  }
+  std::printf("\nfingers (planning order):\n");
+  for (const Finger& F : H->fingers) {
+    std::printf("  %-10s tip %s offset (%.4f %.4f %.4f) radius %.4f; joints:", F.name.c_str(), H->links[static_cast<size_t>(F.tip_link)].name.c_str(),
+                F.tip_offset.x(), F.tip_offset.y(), F.tip_offset.z(), F.tip_radius);
+    for (int q : F.joints) std::printf(" %s%s", H->q_names[static_cast<size_t>(q)].c_str(), q == F.abduction ? "(abduction)" : "");
+    std::printf("\n             IK: %s\n", F.ik.closed_form ? "closed form (azimuth + planar 1-D)" : ("numeric: " + F.ik.reason).c_str());
+  }
+  std::printf("\nfinger IK on %d FK targets each (from rest, tolerance 1e-4 m):\n", a.ik_targets);
+  for (size_t f = 0; f < H->fingers.size(); ++f) {
+    const FingerIKStats c = measureFingerIK(*H, static_cast<int>(f), a.ik_targets, FingerIKMethod::Auto, 1000 + f);
+    const FingerIKStats n = measureFingerIK(*H, static_cast<int>(f), a.ik_targets, FingerIKMethod::Numeric, 1000 + f);
+    std::printf("  %-10s auto: %6.2f %% solved, %7.2f us/call | numeric: %6.2f %% solved, %7.2f us/call\n", H->fingers[f].name.c_str(),
+                100.0 * c.solved / std::max(1, c.targets), 1e6 * c.mean_seconds, 100.0 * n.solved / std::max(1, n.targets), 1e6 * n.mean_seconds);
+  }
+  WorkspaceOptions o;
+  o.k_max = a.k_max;
+  o.r_min = a.r_min;
+  o.samples_per_joint = a.samples;
+  o.cache_dir = a.cache_dir;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ws = buildHandWorkspace(*H, o);
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("\nworkspace spheres (Algorithm 1, k_max %d, r_min %.4g m): %.3f s%s\n", a.k_max, a.r_min, sec, ws->from_cache ? " (from cache)" : "");
+  for (size_t f = 0; f < ws->fingers.size(); ++f) {
+    const FingerWorkspace& w = ws->fingers[f];
+    std::printf("  %-10s %2zu spheres", H->fingers[f].name.c_str(), w.spheres.size());
+    if (!w.spheres.empty()) std::printf(", radii %.4f .. %.4f m", w.spheres.front().radius, w.spheres.back().radius);
+    std::printf(", coverage %.1f %%, soundness %.1f %% (%d points, median IK error %.2g m), dimension %d, W %d, E %d, grid %d/joint, h %.4f m%s\n",
+                100 * w.coverage, 100 * w.soundness, w.soundness_samples, w.soundness_median_error, w.dimension, w.interior_points,
+                w.envelope_points, w.samples_per_joint, w.envelope_spacing,
+                w.dimension < 3 ? "  [degenerate: spheres enclose a zero-volume workspace]" : "");
+  }
+  std::printf("grasp centre (palm frame): %.5f %.5f %.5f, depth %.5f m\n", ws->grasp_centre_P.x(), ws->grasp_centre_P.y(), ws->grasp_centre_P.z(),
+              ws->grasp_centre_depth);
+  if (!a.spheres_ply.empty()) {
+    PlyMesh all;
+    for (size_t f = 0; f < ws->fingers.size(); ++f)
+      for (const WorkspaceSphere& s : ws->fingers[f].spheres) {
+        const TriangleMesh m = makeIcosphere(s.radius, 2);
+        PlyMesh pm;
+        for (const Vec3& v : m.vertices) pm.vertices.push_back(v + s.centre_P);
+        pm.triangles = m.triangles;
+        appendMesh(all, pm, colour(f));
+      }
+    writePly(a.spheres_ply, all);
+    std::printf("wrote %s (%zu triangles)\n", a.spheres_ply.c_str(), all.triangles.size());
+  }
+  if (!a.workspace_ply.empty()) {
+    PlyPoints pts;
+    std::vector<double> finger, envelope;
+    for (size_t f = 0; f < H->fingers.size(); ++f) {
+      const FingerSamples S = sampleFinger(*H, static_cast<int>(f), a.samples);
+      for (int e = 0; e < 2; ++e)
+        for (const Vec3& p : e ? S.envelope : S.interior) {
+          pts.positions.push_back(p);
+          pts.colors.push_back(colour(f));
+          finger.push_back(static_cast<double>(f));
+          envelope.push_back(e);
+        }
+    }
+    pts.fields = {{"finger", finger}, {"envelope", envelope}};
+    writePly(a.workspace_ply, pts);
+    std::printf("wrote %s (%zu points)\n", a.workspace_ply.c_str(), pts.positions.size());
+  }
+  return 0;
+}
+
+const graspgen::app::Register reg{{"hand-info", "hand model, finger IK figures, workspace spheres (Algorithm 1)",
+                                   [](CLI::App& app) {
+                                     auto a = std::make_shared<HandInfoArgs>();
+                                     app.add_option("HAND", a->path, "hand.yaml")->required();
+                                     app.add_option("--k-max", a->k_max, "maximum spheres per finger, default 40")->check(CLI::Range(1, 100000));
+                                     app.add_option("--r-min", a->r_min, "minimum sphere radius (m), default 0.004")->check(CLI::Range(0.0, 1.0));
+                                     app.add_option("--samples", a->samples, "grid samples per joint (0: auto)")->check(CLI::Range(0, 1000));
+                                     app.add_option("--cache-dir", a->cache_dir, "workspace cache folder (default: none)");
+                                     app.add_option("--ik-targets", a->ik_targets, "FK targets per finger for the IK figures, default 2000")->check(CLI::Range(0, 10000000));
+                                     app.add_option("--spheres-ply", a->spheres_ply, "write the spheres (tessellated, coloured by finger)");
+                                     app.add_option("--workspace-ply", a->workspace_ply, "write the sampled workspace points (W and E)");
+                                     return [a] { return handInfo(*a); };
+                                   }}};
+
+}  // namespace
