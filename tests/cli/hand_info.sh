@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# graspgen hand-info on every shipped hand (exit 0, figures printed, PLY files written) and on a
+# broken hand.yaml (exit 2, the message names the file and the key).
+# usage: bash hand_info.sh BIN_DIR SOURCE_DIR
+set -u
+BIN="$1/graspgen"
+SRC="$2"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+for hand in "$SRC"/hands/*/hand.yaml; do
+  name=$(basename "$(dirname "$hand")")
+  out="$TMP/$name.txt"
+  "$BIN" hand-info "$hand" --ik-targets 300 --spheres-ply "$TMP/$name-spheres.ply" \
+      --workspace-ply "$TMP/$name-ws.ply" --cache-dir "$TMP/cache" >"$out" 2>&1 || { cat "$out"; fail "$name: exit $?"; }
+  grep -q "^fingers (planning order):" "$out" || fail "$name: no finger list"
+  grep -q "auto: .* % solved" "$out" || fail "$name: no IK figures"
+  grep -q "coverage .* soundness" "$out" || fail "$name: no coverage/soundness"
+  grep -q "grasp centre" "$out" || fail "$name: no grasp centre"
+  head -c 3 "$TMP/$name-spheres.ply" | grep -q ply || fail "$name: spheres PLY missing"
+  head -c 3 "$TMP/$name-ws.ply" | grep -q ply || fail "$name: workspace PLY missing"
+  # a second run loads the cached workspace
+  "$BIN" hand-info "$hand" --ik-targets 10 --cache-dir "$TMP/cache" >"$out.2" 2>&1 || fail "$name: second run"
+  grep -q "(from cache)" "$out.2" || fail "$name: cache not used"
+  # the figures are the same, loaded or computed
+  diff <(grep "spheres, radii" "$out") <(grep "spheres, radii" "$out.2") >/dev/null || fail "$name: cached figures differ"
+done
+
+# the SAH workspace is sound (>= 99 % of the points inside the spheres are reached by IK)
+grep -E "^  (thumb|fore|middle|ring) " "$TMP/sah.txt" | grep "soundness" | while read -r line; do
+  s=$(echo "$line" | sed -E 's/.*soundness ([0-9.]+) %.*/\1/')
+  awk -v s="$s" 'BEGIN { exit !(s >= 99.0) }' || fail "sah soundness $s: $line"
+done || exit 1
+
+# broken hand.yaml: unknown key -> exit 2, message names file and key
+mkdir -p "$TMP/broken"
+cp "$SRC/hands/sah/sah.urdf" "$TMP/broken/"
+sed 's/^name: sah/name: sah\nfinger_count: 4/' "$SRC/hands/sah/hand.yaml" >"$TMP/broken/hand.yaml"
+"$BIN" hand-info "$TMP/broken/hand.yaml" >"$TMP/broken.txt" 2>&1
+code=$?
+[ "$code" -eq 2 ] || { cat "$TMP/broken.txt"; fail "broken hand.yaml: exit $code, expected 2"; }
+grep -q "broken/hand.yaml" "$TMP/broken.txt" || fail "message does not name the file: $(cat "$TMP/broken.txt")"
+grep -q "finger_count" "$TMP/broken.txt" || fail "message does not name the key: $(cat "$TMP/broken.txt")"
+# missing file -> exit 2
+"$BIN" hand-info "$TMP/none.yaml" >/dev/null 2>&1
+[ $? -eq 2 ] || fail "missing hand.yaml: expected exit 2"
+echo "PASS"
