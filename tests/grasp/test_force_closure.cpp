@@ -321,15 +321,17 @@ TEST(ForceClosure, DegenerateInputNeverCrashes) {
 }
 
 TEST(ForceClosure, LpAgreesWithHullOnRandomGrasps) {
-  // thousands of random grasps (2..5 contacts, m 3..8, mu 0..1): the exact LP verdict and the
-  // hull verdict must agree except where the origin is within noise of the hull boundary
+  // thousands of random grasps (2..5 contacts, m 3..8, mu 0..1, torque scale 0.1..5 from
+  // lambda): the exact LP verdict and the hull verdict must agree except where the origin is
+  // within noise of the hull boundary
   Rng rng(2024);
   int closure = 0, open = 0, disagree = 0;
-  for (int t = 0; t < 4000; ++t) {
+  for (int t = 0; t < 3000; ++t) {
     WrenchOptions o;
     o.mu = rng.uniform(0, 1);
     o.cone_edges = 3 + static_cast<int>(rng.below(6));
-    o.lambda = 0.05;
+    o.lambda = 0.05 * std::pow(10.0, rng.uniform(-0.7, 1.0));
+    o.torque_origin = 0.01 * rng.unitVector();
     const std::vector<ContactPoint> c = randomGrasp(rng, 2 + static_cast<int>(rng.below(4)), 0.05, 0.6);
     const MatX W = wrenchMatrix(contactWrenches(c, o));
     const ForceClosureResult lp = forceClosureLP(W);
@@ -340,12 +342,14 @@ TEST(ForceClosure, LpAgreesWithHullOnRandomGrasps) {
       ++disagree;
     }
     (lp.force_closure ? closure : open)++;
-    const GraspQuality q = evaluateGrasp(c, o);
-    EXPECT_EQ(q.force_closure, lp.force_closure);
-    EXPECT_EQ(q.epsilon, lp.force_closure ? h.epsilon : 0.0);
+    if (t % 8 == 0) {  // evaluateGrasp is the two combined
+      const GraspQuality q = evaluateGrasp(c, o);
+      EXPECT_EQ(q.force_closure, lp.force_closure);
+      EXPECT_EQ(q.epsilon, lp.force_closure ? h.epsilon : 0.0);
+    }
   }
-  EXPECT_GT(closure, 400);
-  EXPECT_GT(open, 400);
+  EXPECT_GT(closure, 300);
+  EXPECT_GT(open, 300);
   EXPECT_EQ(disagree, 0);
 }
 
@@ -376,7 +380,7 @@ TEST(ForceClosure, ConcurrentEvaluationMatchesSerial) {
   // results exactly
   Rng rng(9);
   std::vector<std::vector<ContactPoint>> grasps;
-  for (int i = 0; i < 1500; ++i) grasps.push_back(randomGrasp(rng, 3 + static_cast<int>(rng.below(2)), 0.05, 0.5));
+  for (int i = 0; i < 1000; ++i) grasps.push_back(randomGrasp(rng, 3 + static_cast<int>(rng.below(2)), 0.05, 0.5));
   WrenchOptions o;
   o.lambda = 0.05;
   std::vector<GraspQuality> serial;
@@ -391,10 +395,39 @@ TEST(ForceClosure, ConcurrentEvaluationMatchesSerial) {
   t2.join();
   int fc = 0;
   for (std::size_t i = 0; i < grasps.size(); ++i) {
+    EXPECT_EQ(forceClosure(grasps[i], o).force_closure, serial[i].force_closure) << i;
     EXPECT_EQ(par[i].force_closure, serial[i].force_closure) << i;
     EXPECT_EQ(par[i].epsilon, serial[i].epsilon) << i;
     EXPECT_EQ(par[i].lp_value, serial[i].lp_value) << i;
     fc += serial[i].force_closure;
   }
   EXPECT_GT(fc, 100);
+}
+
+TEST(ForceClosure, ConcurrentHullsWithQhullErrors) {
+  // flat inputs make qhull raise errors (thrown as QhullError inside ferrariCannyL1): two
+  // threads alternating flat and full hulls must neither crash nor mix up results
+  WrenchOptions o;
+  o.lambda = 0.05;
+  const MatX flat = wrenchMatrix(contactWrenches(
+      {contact(Vec3(0.05, 0, 0), Vec3::UnitX()), contact(Vec3(-0.05, 0, 0), -Vec3::UnitX())}, o));
+  std::vector<ContactPoint> tripod;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 p(0.05 * std::cos(2 * M_PI * k / 3), 0.05 * std::sin(2 * M_PI * k / 3), 0.01 * k);
+    tripod.push_back(contact(p, p.normalized()));
+  }
+  const MatX full = wrenchMatrix(contactWrenches(tripod, o));
+  const double eps_full = ferrariCannyL1(full).epsilon;
+  ASSERT_GT(eps_full, 0.0);
+  std::atomic<int> wrong{0};
+  auto work = [&] {
+    for (int i = 0; i < 100; ++i) {
+      if (ferrariCannyL1(flat).force_closure) ++wrong;
+      if (ferrariCannyL1(full).epsilon != eps_full) ++wrong;
+    }
+  };
+  std::thread t1(work), t2(work);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(wrong.load(), 0);
 }

@@ -272,10 +272,12 @@ TEST(SO3Grid, SizesAndLevels) {
 
 TEST(SO3Grid, EachLevelIsExactlyTheHopfGridOfItsResolution) {
   // the level-L block must hold every (HEALPix pixel at Nside 2^L) x (psi cell centre
-  // (k + 1/2) 60 deg / 2^L) exactly once: 72 * 8^L cells, brute-force matched to the product set
+  // (k + 1/2) 60 deg / 2^L) exactly once: 72 * 8^L cells, brute-force matched to the product set.
+  // Level 3 checks the psi halving (the published C++ code steps psi by 30/level deg, integer
+  // division, which equals 30/2^(level-1) only for levels 1 and 2)
   IncrementalSO3Grid grid;
   std::uint64_t first = 0;
-  for (int L = 0; L <= 2; ++L) {
+  for (int L = 0; L <= 3; ++L) {
     const std::uint64_t nside = 1ULL << L, npix = healpixPixels(nside);
     const int npsi = 6 << L;
     std::map<std::pair<long long, long long>, std::uint64_t> pixel_of;  // rounded (theta, phi)

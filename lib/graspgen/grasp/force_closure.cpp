@@ -109,4 +109,8 @@ ForceClosureResult forceClosureLP(const std::vector<Vec6>& wrenches) {
   return forceClosureLP(wrenchMatrix(wrenches));
 }
 
+ForceClosureResult forceClosure(const std::vector<ContactPoint>& contacts, const WrenchOptions& options) {
+  return forceClosureLP(wrenchMatrix(contactWrenches(contacts, options)));
+}
+
 }  // namespace graspgen

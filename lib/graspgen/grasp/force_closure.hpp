@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "graspgen/core/types.hpp"
+#include "graspgen/grasp/grasp_wrench.hpp"
 
 namespace graspgen {
 
@@ -33,5 +34,8 @@ int wrenchRank(const MatX& W);
 // each thread's environment is freed when the thread ends. Throws Error on non-finite input.
 ForceClosureResult forceClosureLP(const MatX& W);
 ForceClosureResult forceClosureLP(const std::vector<Vec6>& wrenches);
+
+// the LP test on the contacts' friction-cone wrenches (the cheap filter; no hull, no epsilon)
+ForceClosureResult forceClosure(const std::vector<ContactPoint>& contacts, const WrenchOptions& options);
 
 }  // namespace graspgen

@@ -1,14 +1,15 @@
 #include "graspgen/grasp/grasp_quality.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
+#include <sstream>
 #include <vector>
 
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
+#include <libqhullcpp/Qhull.h>
+#include <libqhullcpp/QhullError.h>
+#include <libqhullcpp/QhullFacet.h>
+#include <libqhullcpp/QhullFacetList.h>
+#include <libqhullcpp/QhullHyperplane.h>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/force_closure.hpp"
@@ -16,42 +17,31 @@ extern "C" {
 namespace graspgen {
 namespace {
 
-// qhull's message sink: a process-wide /dev/null stream (stdio locks it per write, so threads may
-// share it); qhull must never write on the user's stderr
-FILE* qhullSink() {
-  static FILE* sink = std::fopen("/dev/null", "w");
-  ensure(sink != nullptr, "cannot open /dev/null for qhull messages");
-  return sink;
-}
-
 // min over facets of -offset (origin distance, positive inside) from one qhull run; false when
-// qhull fails (flat or degenerate input)
+// qhull fails (flat or degenerate input). One Qhull object per call (reentrant qhull_r inside);
+// its messages go to a local string stream, never to the user's terminal. The C++ interface is
+// used rather than qhT: Debian's libqhullcpp.so overrides qh_fprintf for the whole process and
+// exits on any message from a plain qhT once it is loaded.
 bool hullMinOffset(const MatX& W, const char* options, double& min_dist) {
   const int d = static_cast<int>(W.rows());
   const int N = static_cast<int>(W.cols());
-  // qhull wants row-major points: Eigen's column-major d x N matrix is exactly that
-  std::vector<coordT> pts(W.data(), W.data() + W.size());
-  std::vector<char> cmd(options, options + std::strlen(options) + 1);
-  FILE* sink = qhullSink();
-  qhT qh_qh;
-  qhT* qh = &qh_qh;
-  qh_zero(qh, sink);
-  const int exitcode = qh_new_qhull(qh, d, N, pts.data(), False, cmd.data(), nullptr, sink);
-  bool ok = exitcode == 0;
   min_dist = std::numeric_limits<double>::infinity();
-  if (ok) {
-    facetT* facet;
-    FORALLfacets {
+  std::ostringstream sink;
+  try {
+    orgQhull::Qhull qh;
+    qh.setErrorStream(&sink);
+    qh.setOutputStream(&sink);
+    // qhull reads points row-major: Eigen's column-major d x N matrix is exactly that
+    qh.runQhull("", d, N, W.data(), options);
+    for (const orgQhull::QhullFacet& f : qh.facetList()) {
       // facet plane: normal . x + offset = 0 with an outward unit normal, so the origin lies at
       // signed distance offset (negative inside)
-      min_dist = std::min(min_dist, -facet->offset);
+      min_dist = std::min(min_dist, -f.hyperplane().offset());
     }
-    if (!std::isfinite(min_dist)) ok = false;
+  } catch (const orgQhull::QhullError&) {
+    return false;
   }
-  qh_freeqhull(qh, !qh_ALL);
-  int curlong = 0, totlong = 0;
-  qh_memfreeshort(qh, &curlong, &totlong);
-  return ok;
+  return std::isfinite(min_dist);
 }
 
 GraspQuality hullQuality(const MatX& W) {
@@ -64,7 +54,7 @@ GraspQuality hullQuality(const MatX& W) {
   double min_dist = 0;
   // unmerged hull first (Q0: 3-4x faster in 6-D, equal offsets to 1e-15 on random grasps);
   // when it hits a precision error (symmetric, coplanar input) the default merged hull (Qx)
-  q.hull_ok = hullMinOffset(W, "qhull Q0", min_dist) || hullMinOffset(W, "qhull", min_dist);
+  q.hull_ok = hullMinOffset(W, "Q0", min_dist) || hullMinOffset(W, "", min_dist);
   if (!q.hull_ok) return q;
   const double scale = W.colwise().norm().maxCoeff();
   if (min_dist > kHullClosureTolerance * scale) {

@@ -20,7 +20,7 @@ struct GraspQuality {
 // epsilon below this (relative to the largest wrench norm) counts as "origin on the boundary"
 inline constexpr double kHullClosureTolerance = 1e-10;
 
-// qhull (reentrant, one qhT per call, messages to /dev/null) of the columns of W (d x N, d >= 2):
+// qhull (reentrant: one orgQhull::Qhull per call, messages kept off the terminal) of the columns of W (d x N, d >= 2):
 // epsilon = min over facets of the origin's distance to the facet plane if the origin is strictly
 // inside, else 0 and force_closure = false. Flat or degenerate input (qhull error, e.g. two
 // contacts, mu = 0) -> not force closure, never a crash. Throws Error on non-finite input.
