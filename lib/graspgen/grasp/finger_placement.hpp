@@ -7,6 +7,7 @@
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/hand/kinematics.hpp"
+#include "graspgen/mesh/surface_sampling.hpp"
 
 namespace fcl {
 template <typename S> class CollisionObject;
@@ -23,11 +24,20 @@ class FramePlanner {
   bool plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& stats);
 
  private:
-  // Alg. 2 for one finger: the first candidate (largest sphere first, nearest its centre first)
-  // that the finger reaches without collision; -1 when none
+  enum class Candidate { Rejected, Filtered, Accepted };
+  // Alg. 2 for one finger. Candidates in the paper's order: largest workspace sphere first, and
+  // in a sphere the fingertip centre nearest the sphere's centre first (farthest from the joint
+  // limits). The first one the finger reaches without collision AND that passes the contact
+  // filters is chosen; failing that, the first reachable collision-free one (the filters then
+  // drop its contact but the finger keeps its configuration). -1 when none.
   int placeFinger(int finger, PlannerStats& stats);
-  // IK + collision for fingertip contact at sample s; q_ is updated only on success
-  bool tryContact(int finger, int s, PlannerStats& stats);
+  // IK, filters and collision for a fingertip contact at sample s; q_ changes only when Accepted
+  // (a collision-free Filtered candidate is kept in fallback_q_ when want_fallback)
+  Candidate tryContact(int finger, int s, bool want_fallback, PlannerStats& stats);
+  // nullptr when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
+  const char* filterVerdict(int finger, const SurfaceSample& sample) const;
+  // back to q_saved_ for the finger, with its FK and collision poses
+  void restoreFinger(int finger);
   // the finger's links (posed) against the object, the fingers before it and the palm
   bool fingerCollides(int finger, PlannerStats& stats);
   bool tipLinkCollides(int finger);
@@ -49,6 +59,8 @@ class FramePlanner {
   std::vector<int> query_;              // tree query output
   std::vector<std::pair<double, int>> ordered_;
   std::vector<int> contact_sample_;     // [fingers] chosen sample or -1
+  int fallback_sample_ = -1;            // first collision-free filtered candidate of a search
+  VecX fallback_q_;
   std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)
 };
 

@@ -1,0 +1,97 @@
+// graspgen [run] JOB.yaml [--threads N] [--seed S] [--out DIR] [--quiet]
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <cstdio>
+#include <iostream>
+
+#include "common/command.hpp"
+#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/io/job.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace {
+
+struct RunArgs {
+  std::string job;
+  int threads = -1;
+  long long seed = -1;
+  std::string out;
+  bool quiet = false;
+};
+
+// the stage that removed the most frames, for a run that found nothing
+std::string emptyRunReason(const graspgen::PlannerStats& s) {
+  if (s.frames == 0) return "no grasp frame was sampled";
+  std::vector<std::pair<std::uint64_t, std::string>> stages = {
+      {s.rejected_early, "early rejection (the thumb's workspace spheres reach no surface point: is the object too small, too large, or scaled wrong?)"},
+      {s.palm_collisions, "palm collision"},
+      {s.rest_finger_collisions, "a stretched finger colliding with the object"},
+      {s.too_few_contacts, "too few contacts after IK, collision and filters"},
+      {s.not_force_closure, "the force-closure test"}};
+  std::sort(stages.begin(), stages.end(), [](auto& a, auto& b) { return a.first > b.first; });
+  return stages.front().second + " removed the most frames (" + std::to_string(stages.front().first) + " of " +
+         std::to_string(s.frames) + ")";
+}
+
+int run(const RunArgs& a) {
+  graspgen::Job job = graspgen::readJob(a.job);
+  if (a.threads >= 0) job.threads = a.threads;
+  if (a.seed >= 0) job.seed = std::uint64_t(a.seed);
+  if (!a.out.empty()) job.out_dir = std::filesystem::absolute(a.out).lexically_normal().string();
+  const bool show_progress = !a.quiet && ::isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t total = std::uint64_t(job.positions) * std::uint64_t(job.orientations);
+  std::function<void(std::uint64_t, std::uint64_t)> progress = [&](std::uint64_t done, std::uint64_t found) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = done / std::max(el, 1e-9);
+    std::fprintf(stderr, "\r  frames %llu/~%llu  grasps %llu  %.0f frames/s  ETA %.0f s   ",
+                 (unsigned long long)done, (unsigned long long)total, (unsigned long long)found, rate,
+                 done < total ? (total - done) / std::max(rate, 1e-9) : 0.0);
+  };
+  if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.seed << ")\n";
+  const graspgen::JobReport r = graspgen::runJob(job, show_progress ? progress : nullptr);
+  if (show_progress) std::cerr << "\r" << std::string(78, ' ') << "\r";
+  const auto& s = r.result.stats;
+  if (!a.quiet) {
+    std::cerr << "graspgen: " << r.models.hand->name << " on " << r.models.object_mesh << ": "
+              << r.models.object->samples.size() << " surface samples, " << s.frames << " frames\n"
+              << "  frames " << s.frames << " -> past early rejection " << s.frames - s.rejected_early
+              << " -> palm free " << s.frames - s.rejected_early - s.palm_collisions << " -> >= min contacts "
+              << s.with_min_contacts << " -> force closure " << s.force_closure << " -> written "
+              << r.list.grasps.size() << "\n"
+              << "  IK calls " << s.candidates << " (failed " << s.ik_failures << "), finger collisions "
+              << s.finger_object_collisions + s.finger_finger_collisions << ", buried " << s.buried_links
+              << ", filtered: force ellipsoid " << s.filtered_force_ellipsoid << ", sharp edge "
+              << s.filtered_sharp_edge << "\n"
+              << "  " << r.result.threads << " thread(s), planning " << r.result.seconds << " s, total "
+              << r.seconds_total << " s\n";
+    if (r.list.grasps.empty()) std::cerr << "graspgen: no grasp found: " << emptyRunReason(s) << "\n";
+  }
+  std::cout << "wrote:\n";
+  for (const auto& o : r.outputs) std::cout << "  " << o << "\n";
+  const size_t top = std::min<size_t>(5, r.list.grasps.size());
+  if (top) std::cout << "top grasps (rank, frame, contacts, curvature quality, epsilon):\n";
+  for (size_t i = 0; i < top; ++i) {
+    const auto& g = r.list.grasps[i];
+    std::cout << "  " << g.rank << "  frame " << g.frame_index << "  " << g.contact_count << " contacts  "
+              << g.curvature_quality << "  " << g.epsilon << "\n";
+  }
+  return 0;
+}
+
+graspgen::app::Register reg({"run", "plan the grasp list of a job (the default command)", [](CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  app.add_option("job", a->job, "job file (YAML)")->required();
+  app.add_option("--threads", a->threads, "worker threads (0 = all cores); overrides the job");
+  app.add_option("--seed", a->seed, "random seed; overrides the job");
+  app.add_option("--out", a->out, "folder for every output of the run; overrides the job");
+  app.add_flag("--quiet", a->quiet, "no progress or summary on stderr");
+  return [a] { return run(*a); };
+}});
+
+}  // namespace

@@ -1,0 +1,311 @@
+#include "graspgen/grasp/finger_placement.hpp"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/grasp/contact_filters.hpp"
+#include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/hand/finger_ik.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+namespace {
+
+// adds the seconds since construction to a stage's counter
+class StageTimer {
+ public:
+  explicit StageTimer(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() { acc_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+
+ private:
+  double& acc_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace
+
+FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                           const PlannerOptions& options)
+    : object_(object),
+      hand_(hand),
+      workspace_(workspace),
+      options_(options),
+      data_(makeHandData(hand)),
+      collision_(makeHandCollisionData(hand)),
+      object_co_(std::make_unique<fcl::CollisionObjectd>(std::const_pointer_cast<CollisionMesh>(object.collision))),
+      visited_(object.samples.size(), 0),
+      contact_sample_(hand.fingers.size(), -1),
+      link_finger_order_(hand.links.size(), -1) {
+  for (size_t f = 0; f < hand.fingers.size(); ++f)
+    for (int l : hand.fingers[f].links) link_finger_order_[l] = int(f);
+  // torques are divided by the largest distance from the torque origin to the surface, so that
+  // forces and torques weigh alike in the wrench space (Ferrari-Canny)
+  const Vec3 c = object.bounds.centre();
+  for (const Vec3& v : object.mesh.vertices) torque_scale_ = std::max(torque_scale_, (v - c).norm());
+}
+
+FramePlanner::~FramePlanner() = default;
+
+bool FramePlanner::linkBuried(int link) const {
+  // a shape that does not touch the surface is wholly in or out: its centre tells which
+  for (const LinkShape& s : hand_.links[link].shapes) {
+    const Vec3 c_O = X_OP_ * (data_.X_PL[link] * s.X_LS).translation();
+    if (object_.surface.inside(c_O)) return true;
+  }
+  return false;
+}
+
+bool FramePlanner::tipLinkCollides(int finger) {
+  const Finger& F = hand_.fingers[finger];
+  const Vec3 tip_O = X_OP_ * fingertipCentre(hand_, data_, finger);
+  // the fingertip sphere must touch, not sink: exact distance to the mesh, and outside it
+  if (object_.surface.surfaceDistance(tip_O) < F.tip_radius - options_.contact_tolerance) return true;
+  if (object_.surface.inside(tip_O)) return true;
+  // other geometry of the tip link: FCL contacts inside the fingertip sphere are the contact itself
+  fcl::CollisionRequestd req(16, true);
+  for (const auto& co : collision_.objects[F.tip_link]) {
+    fcl::CollisionResultd res;
+    fcl::collide(co.get(), object_co_.get(), req, res);
+    for (size_t i = 0; i < res.numContacts(); ++i)
+      if ((res.getContact(i).pos - tip_O).norm() > F.tip_radius + options_.contact_tolerance) return true;
+  }
+  return false;
+}
+
+bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
+  StageTimer timer(st.t_collision);
+  const Finger& F = hand_.fingers[finger];
+  for (int l : F.links) {
+    const bool hit = l == F.tip_link ? tipLinkCollides(finger) : linkCollides(collision_, l, *object_co_);
+    if (hit) { ++st.finger_object_collisions; return true; }
+  }
+  for (int l : F.links)
+    if (linkBuried(l)) { ++st.buried_links; return true; }
+  // against the palm and the fingers already placed or left at rest (paper: fingers 1..i)
+  for (int l : F.links)
+    for (size_t m = 0; m < hand_.links.size(); ++m) {
+      const int owner = link_finger_order_[m];
+      if (owner >= finger) continue;
+      if (linksCollide(hand_, collision_, l, int(m))) { ++st.finger_finger_collisions; return true; }
+    }
+  return false;
+}
+
+const char* FramePlanner::filterVerdict(int finger, const SurfaceSample& sm) const {
+  const Finger& F = hand_.fingers[finger];
+  const auto col = std::find(F.joints.begin(), F.joints.end(), F.abduction) - F.joints.begin();
+  const Eigen::Matrix3Xd J = withoutColumn(fingertipJacobian(hand_, data_, finger), F.abduction >= 0 ? int(col) : -1);
+  if (forceEllipsoidAngle(J, X_PO_.linear() * sm.n) > options_.force_ellipsoid_angle) return "filtered:force_ellipsoid";
+  if (sm.sharp_edge_distance < options_.sharp_edge_distance) return "filtered:sharp_edge";
+  return nullptr;
+}
+
+void FramePlanner::restoreFinger(int finger) {
+  q_ = q_saved_;
+  fingerForwardKinematics(hand_, data_, q_, finger);
+  poseFinger(hand_, data_, X_OP_, finger, collision_);
+}
+
+FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fallback, PlannerStats& st) {
+  const Finger& F = hand_.fingers[finger];
+  const SurfaceSample& sample = object_.samples[s];
+  const Vec3 target_P = X_PO_ * (sample.p + F.tip_radius * sample.n);
+  q_saved_ = q_;
+  {
+    StageTimer timer(st.t_ik);
+    FingerIKRequest req;
+    req.locked = &locked_;
+    if (!solveFingerIK(hand_, data_, finger, target_P, q_, req).reached) {
+      ++st.ik_failures;
+      q_ = q_saved_;
+      return Candidate::Rejected;
+    }
+    fingerForwardKinematics(hand_, data_, q_, finger);
+  }
+  bool passes;
+  {
+    StageTimer timer(st.t_filters);
+    passes = filterVerdict(finger, sample) == nullptr;
+  }
+  if (!passes && !want_fallback) {
+    q_ = q_saved_;  // poses are refreshed by whoever uses this finger next
+    return Candidate::Rejected;
+  }
+  poseFinger(hand_, data_, X_OP_, finger, collision_);
+  if (fingerCollides(finger, st)) {
+    restoreFinger(finger);
+    return Candidate::Rejected;
+  }
+  if (passes) return Candidate::Accepted;
+  fallback_q_ = q_;
+  restoreFinger(finger);
+  return Candidate::Filtered;
+}
+
+int FramePlanner::placeFinger(int finger, PlannerStats& st) {
+  const Finger& F = hand_.fingers[finger];
+  if (++stamp_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
+    std::fill(visited_.begin(), visited_.end(), 0);
+    stamp_ = 1;
+  }
+  fallback_sample_ = -1;
+  auto tryOrdered = [&]() {
+    std::sort(ordered_.begin(), ordered_.end());
+    for (const auto& [d2, s] : ordered_) {
+      visited_[s] = stamp_;
+      ++st.candidates;
+      const Candidate c = tryContact(finger, s, fallback_sample_ < 0, st);
+      if (c == Candidate::Accepted) return s;
+      if (c == Candidate::Filtered) fallback_sample_ = s;
+    }
+    return -1;
+  };
+  // no candidate survives the filters: the first reachable, collision-free one is taken, as in the
+  // paper (its finger configuration is kept, the contact is then filtered out)
+  auto fallback = [&]() {
+    if (fallback_sample_ < 0) return -1;
+    q_ = fallback_q_;
+    fingerForwardKinematics(hand_, data_, q_, finger);
+    poseFinger(hand_, data_, X_OP_, finger, collision_);
+    return fallback_sample_;
+  };
+  if (!options_.use_hierarchy) {
+    // the baseline without the hierarchy: every surface point, nearest the first sphere first
+    const Vec3 c_O = X_OP_ * workspace_.fingers[finger].spheres.front().centre_P;
+    ordered_.clear();
+    for (size_t s = 0; s < object_.samples.size(); ++s) {
+      const auto& sm = object_.samples[s];
+      ordered_.emplace_back((sm.p + F.tip_radius * sm.n - c_O).squaredNorm(), int(s));
+    }
+    const int s = tryOrdered();
+    return s >= 0 ? s : fallback();
+  }
+  for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres) {
+    const Vec3 c_O = X_OP_ * sphere.centre_P;
+    {
+      StageTimer timer(st.t_search);
+      query_.clear();
+      // a surface point p is a candidate when the fingertip centre p + r n lies in the sphere,
+      // so p itself lies within radius + r of the centre
+      object_.tree.querySphere(c_O, sphere.radius + F.tip_radius, query_);
+      ordered_.clear();
+      const double r2 = sphere.radius * sphere.radius;
+      for (int s : query_) {
+        if (visited_[s] == stamp_) continue;
+        const auto& sm = object_.samples[s];
+        const double d2 = (sm.p + F.tip_radius * sm.n - c_O).squaredNorm();
+        if (d2 <= r2) ordered_.emplace_back(d2, s);
+      }
+    }
+    const int s = tryOrdered();
+    if (s >= 0) return s;
+  }
+  return fallback();
+}
+
+bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& st) {
+  ++st.frames;
+  X_OP_ = X_OP;
+  X_PO_ = X_OP.inverse();
+  const int nf = int(hand_.fingers.size());
+  // 3.2: no thumb, no stable grasp; drop the frame before any IK when the thumb reaches nothing
+  if (options_.use_hierarchy) {
+    StageTimer timer(st.t_rejection);
+    const double r = hand_.fingers[0].tip_radius;
+    bool reachable = false;
+    for (const WorkspaceSphere& s : workspace_.fingers[0].spheres)
+      if (object_.tree.anyInSphere(X_OP_ * s.centre_P, s.radius + r)) { reachable = true; break; }
+    if (!reachable) { ++st.rejected_early; return false; }
+  }
+  q_ = hand_.q_rest;
+  forwardKinematics(hand_, data_, q_);
+  poseHand(hand_, data_, X_OP_, collision_);
+  {
+    StageTimer timer(st.t_collision);
+    if (linkCollides(collision_, hand_.palm_link, *object_co_) || linkBuried(hand_.palm_link)) {
+      ++st.palm_collisions;
+      return false;
+    }
+  }
+  locked_.assign(hand_.nq(), false);
+  for (int fi = 0; fi < nf; ++fi) {
+    const Finger& F = hand_.fingers[fi];
+    contact_sample_[fi] = placeFinger(fi, st);
+    if (contact_sample_[fi] >= 0) {
+      ++st.fingers_placed;
+    } else {
+      // no contact: the finger stays stretched, and must then be free of collision itself
+      ++st.fingers_at_rest;
+      fingerForwardKinematics(hand_, data_, q_, fi);  // the IK may have left scratch poses
+      poseFinger(hand_, data_, X_OP_, fi, collision_);
+      if (fingerCollides(fi, st)) { ++st.rest_finger_collisions; return false; }
+    }
+    for (int j : F.joints) locked_[j] = true;
+  }
+
+  // 3.6.1 filters on the final configuration
+  forwardKinematics(hand_, data_, q_);
+  g = Grasp();
+  g.frame_index = f;
+  g.X_OP = X_OP_;
+  std::vector<ContactPoint> contacts;
+  {
+    StageTimer timer(st.t_filters);
+    for (int fi = 0; fi < nf; ++fi) {
+      const Finger& F = hand_.fingers[fi];
+      FingerContact fc;
+      fc.finger = F.name;
+      fc.status = "rest";
+      const int s = contact_sample_[fi];
+      if (s >= 0) {
+        const SurfaceSample& sm = object_.samples[s];
+        fc.p_O = sm.p;
+        fc.n_O = sm.n;
+        fc.triangle = sm.triangle;
+        fc.curvature_score = sm.curvature_score;
+        const char* verdict = filterVerdict(fi, sm);
+        if (verdict) {
+          fc.status = verdict;
+          ++(fc.status == "filtered:force_ellipsoid" ? st.filtered_force_ellipsoid : st.filtered_sharp_edge);
+        } else {
+          fc.status = "contact";
+          fc.in_contact = true;
+          contacts.push_back({sm.p, sm.n});
+        }
+      }
+      g.fingers.push_back(fc);
+    }
+  }
+  if (int(contacts.size()) < options_.min_contacts) { ++st.too_few_contacts; return false; }
+  ++st.with_min_contacts;
+  // 3.6.2 stability: force closure with point contacts with friction
+  GraspQuality quality;
+  {
+    StageTimer timer(st.t_stability);
+    WrenchOptions wo;
+    wo.mu = options_.friction;
+    wo.cone_edges = options_.cone_edges;
+    wo.torque_origin = object_.bounds.centre();
+    wo.lambda = torque_scale_;
+    quality = evaluateGrasp(contacts, wo);
+  }
+  if (!quality.force_closure) { ++st.not_force_closure; return false; }
+  ++st.force_closure;
+  g.contact_count = int(contacts.size());
+  g.epsilon = quality.epsilon;
+  g.curvature_quality = 1.0;
+  for (const FingerContact& fc : g.fingers)
+    if (fc.in_contact) g.curvature_quality = std::min(g.curvature_quality, fc.curvature_score);
+  const auto names = hand_.movableJointNames();
+  const VecX values = hand_.movableJointValues(q_);
+  for (size_t i = 0; i < names.size(); ++i) g.joints.emplace_back(names[i], values[i]);
+  return true;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,213 @@
+#include "graspgen/grasp/grasp_job.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <limits>
+
+#include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/grasp/ranking.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/kinematics.hpp"
+#include "graspgen/io/ply_writer.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/mesh/mesh_validation.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_spec.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+namespace graspgen {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+JobModels loadJobModels(const Job& job) {
+  JobModels m;
+  auto t0 = Clock::now();
+  m.hand = loadHand(job.hand_yaml);
+  m.seconds_hand = since(t0);
+
+  t0 = Clock::now();
+  MeshLoadOptions load;
+  if (isObjectSpecPath(job.object)) {
+    const ObjectSpec spec = readObjectSpec(job.object);
+    m.object_mesh = spec.mesh_path;
+    load = spec.load;
+  } else {
+    m.object_mesh = job.object;
+  }
+  if (job.object_scale > 0) load = MeshLoadOptions{job.object_scale, 0.0};
+  if (job.object_target_size > 0) load = MeshLoadOptions{1.0, job.object_target_size};
+  LoadedMesh loaded = loadMesh(m.object_mesh, load);
+  m.object_scale = loaded.applied_scale;
+  MeshReport report = validateAndRepair(loaded.mesh, m.object_mesh);
+  double min_tip = std::numeric_limits<double>::infinity();
+  for (const Finger& f : m.hand->fingers) min_tip = std::min(min_tip, f.tip_radius);
+  // the paper derives the sampling step from the fingertip radius; half of it by default
+  m.sample_step = job.sample_step > 0 ? job.sample_step : 0.5 * min_tip;
+  // the paper's sharp-edge distance: the width of the fingertips
+  m.sharp_edge_distance = job.sharp_edge_distance >= 0 ? job.sharp_edge_distance : 2.0 * min_tip;
+  ObjectModelOptions oo;
+  oo.sample_step = m.sample_step;
+  oo.sharp_edge_angle = job.sharp_edge_angle;
+  oo.seed = job.seed;
+  m.object = buildObjectModel(std::move(loaded.mesh), std::move(report), oo);
+  m.seconds_object = since(t0);
+
+  t0 = Clock::now();
+  WorkspaceOptions wo;
+  wo.k_max = job.k_max;
+  wo.r_min = job.r_min;
+  wo.cache_dir = job.cache_dir;
+  m.workspace = buildHandWorkspace(*m.hand, wo);
+  m.seconds_workspace = since(t0);
+  for (size_t f = 0; f < m.workspace->fingers.size(); ++f)
+    if (m.workspace->fingers[f].spheres.empty())
+      throw Error(job.path, "k_max/r_min", "finger '" + m.hand->fingers[f].name + "' got no workspace sphere",
+                  "lower r_min or raise k_max");
+  return m;
+}
+
+PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
+  PlannerOptions o;
+  o.positions = std::uint64_t(job.positions);
+  o.orientations = std::uint64_t(job.orientations);
+  o.force_ellipsoid_angle = job.force_ellipsoid_angle;
+  o.sharp_edge_distance = models.sharp_edge_distance;
+  o.friction = job.friction;
+  o.cone_edges = job.cone_edges;
+  o.min_contacts = job.min_contacts;
+  o.use_hierarchy = job.use_hierarchy;
+  o.threads = job.threads;
+  return o;
+}
+
+GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Grasp> grasps) {
+  GraspList list;
+  GraspListHeader& h = list.header;
+  h.program_version = GRASPGEN_VERSION;
+  h.job = job.path;
+  h.hand_name = models.hand->name;
+  h.hand_yaml = models.hand->yaml_path;
+  h.hand_urdf = models.hand->urdf_path;
+  h.hand_digest = models.hand->digest;
+  h.object_mesh = models.object_mesh;
+  h.object_scale = models.object_scale;
+  h.seed = job.seed;
+  h.parameters = job.parameters;
+  list.grasps = std::move(grasps);
+  return list;
+}
+
+JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+  const auto t_start = Clock::now();
+  JobReport r;
+  r.models = loadJobModels(job);
+  PlannerOptions po = plannerOptions(job, r.models);
+  po.progress = progress;
+  r.result = planGrasps(*r.models.object, *r.models.hand, *r.models.workspace, po);
+
+  std::vector<Grasp> grasps = r.result.grasps;
+  if (job.remove_duplicates) {
+    const size_t before = grasps.size();
+    removeDuplicateGrasps(grasps, job.duplicate_tolerance);
+    r.duplicates_removed = before - grasps.size();
+  }
+  if (job.max_grasps > 0 && grasps.size() > size_t(job.max_grasps)) {
+    r.capped = grasps.size() - size_t(job.max_grasps);
+    grasps.resize(size_t(job.max_grasps));
+  }
+  r.list = makeGraspList(job, r.models, std::move(grasps));
+
+  const auto t_write = Clock::now();
+  const fs::path dir(job.out_dir);
+  auto out = [&](const std::string& suffix) { return (dir / (job.name + suffix)).string(); };
+  if (job.write_csv) { writeFileAtomic(out(".csv"), graspListCsv(r.list)); r.outputs.push_back(out(".csv")); }
+  if (job.write_yaml) { writeFileAtomic(out(".yaml"), graspListYaml(r.list)); r.outputs.push_back(out(".yaml")); }
+  for (int i = 0; i < job.scene_exports && i < int(r.list.grasps.size()); ++i) {
+    const std::string p = out(".grasp" + std::to_string(i + 1) + ".ply");
+    exportGraspScene(p, r.models, r.list.grasps[i]);
+    r.outputs.push_back(p);
+  }
+  r.seconds_write = since(t_write);
+  r.seconds_total = since(t_start);
+  r.outputs.push_back(out(".summary.json"));
+  writeFileAtomic(out(".summary.json"), runSummaryJson(job, r));
+  return r;
+}
+
+std::string runSummaryJson(const Job& job, const JobReport& r) {
+  nlohmann::ordered_json j;
+  j["program_version"] = GRASPGEN_VERSION;
+  j["job"] = job.path;
+  j["hand"] = r.models.hand->name;
+  j["object"] = r.models.object_mesh;
+  j["object_scale"] = r.models.object_scale;
+  j["seed"] = job.seed;
+  j["threads"] = r.result.threads;
+  j["surface_samples"] = r.models.object->samples.size();
+  j["sample_step"] = r.models.sample_step;
+  j["grid"] = {{"positions", r.result.frames.positions_O.size()},
+               {"orientations", r.result.frames.orientations.size()},
+               {"position_step", r.result.frames.step}};
+  nlohmann::ordered_json counts;
+  for (const auto& [k, v] : statCounts(r.result.stats)) counts[k] = v;
+  counts["duplicates_removed"] = r.duplicates_removed;
+  counts["capped"] = r.capped;
+  counts["written"] = r.list.grasps.size();
+  j["counts"] = counts;
+  std::vector<nlohmann::ordered_json> spheres;
+  for (size_t f = 0; f < r.models.workspace->fingers.size(); ++f)
+    spheres.push_back({{"finger", r.models.hand->fingers[f].name},
+                       {"spheres", r.models.workspace->fingers[f].spheres.size()}});
+  j["workspace_spheres"] = spheres;
+  const PlannerStats& s = r.result.stats;
+  j["seconds"] = {{"load_hand", r.models.seconds_hand},
+                  {"object_model", r.models.seconds_object},
+                  {"workspace", r.models.seconds_workspace},
+                  {"planning_wall", r.result.seconds},
+                  {"write", r.seconds_write},
+                  {"total", r.seconds_total}};
+  j["thread_seconds"] = {{"early_rejection", s.t_rejection}, {"contact_search", s.t_search},
+                         {"finger_ik", s.t_ik},            {"collision", s.t_collision},
+                         {"contact_filters", s.t_filters}, {"stability", s.t_stability}};
+  j["outputs"] = r.outputs;
+  return j.dump(2) + "\n";
+}
+
+void exportGraspScene(const std::string& path, const JobModels& models, const Grasp& g) {
+  const HandModel& hand = *models.hand;
+  // the grasp's joint values by name back into the actuated vector
+  VecX q = hand.q_rest;
+  for (const auto& [name, value] : g.joints)
+    for (int i = 0; i < hand.nq(); ++i)
+      if (hand.q_names[i] == name) q[i] = value;
+  HandData data = makeHandData(hand);
+  forwardKinematics(hand, data, q);
+  PlyMesh scene;
+  auto add = [&](const TriangleMesh& m, std::array<std::uint8_t, 3> c) {
+    PlyMesh pm;
+    pm.vertices = m.vertices;
+    pm.triangles = m.triangles;
+    appendMesh(scene, pm, c);
+  };
+  add(models.object->mesh, {190, 190, 190});
+  add(handMesh(hand, data, g.X_OP), {70, 110, 220});
+  for (const FingerContact& f : g.fingers) {
+    if (!f.in_contact) continue;
+    Pose X = Pose::Identity();
+    X.translation() = f.p_O;
+    add(makeIcosphere(0.003, 1).transformed(X), {230, 40, 40});
+  }
+  writePly(path, scene);
+}
+
+}  // namespace graspgen

@@ -1,0 +1,116 @@
+#include "graspgen/grasp/grasp_planner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/grasp/finger_placement.hpp"
+#include "graspgen/grasp/ranking.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+
+void PlannerStats::add(const PlannerStats& o) {
+  frames += o.frames; rejected_early += o.rejected_early; palm_collisions += o.palm_collisions;
+  candidates += o.candidates; ik_failures += o.ik_failures;
+  finger_object_collisions += o.finger_object_collisions; finger_finger_collisions += o.finger_finger_collisions;
+  buried_links += o.buried_links; fingers_placed += o.fingers_placed; fingers_at_rest += o.fingers_at_rest;
+  rest_finger_collisions += o.rest_finger_collisions; filtered_force_ellipsoid += o.filtered_force_ellipsoid;
+  filtered_sharp_edge += o.filtered_sharp_edge; too_few_contacts += o.too_few_contacts;
+  with_min_contacts += o.with_min_contacts; not_force_closure += o.not_force_closure; force_closure += o.force_closure;
+  t_rejection += o.t_rejection; t_search += o.t_search; t_ik += o.t_ik; t_collision += o.t_collision;
+  t_filters += o.t_filters; t_stability += o.t_stability;
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats& s) {
+  return {{"frames", s.frames},
+          {"rejected_early", s.rejected_early},
+          {"palm_collisions", s.palm_collisions},
+          {"candidates", s.candidates},
+          {"ik_failures", s.ik_failures},
+          {"finger_object_collisions", s.finger_object_collisions},
+          {"finger_finger_collisions", s.finger_finger_collisions},
+          {"buried_links", s.buried_links},
+          {"fingers_placed", s.fingers_placed},
+          {"fingers_at_rest", s.fingers_at_rest},
+          {"rest_finger_collisions", s.rest_finger_collisions},
+          {"filtered_force_ellipsoid", s.filtered_force_ellipsoid},
+          {"filtered_sharp_edge", s.filtered_sharp_edge},
+          {"too_few_contacts", s.too_few_contacts},
+          {"with_min_contacts", s.with_min_contacts},
+          {"not_force_closure", s.not_force_closure},
+          {"force_closure", s.force_closure}};
+}
+
+PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                         const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ensure(workspace.fingers.size() == hand.fingers.size(), "workspace and hand disagree on fingers");
+  PlannerResult result;
+  result.frames = makeGraspFrameGrid(object.bounds, options.positions, options.orientations);
+  const std::uint64_t n = result.frames.size();
+  int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = int(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(1, n)));
+  result.threads = threads;
+
+  // frames are handed out in small chunks; each result lands in its frame's slot, so the merged
+  // list is the same whatever the thread count
+  std::vector<std::vector<Grasp>> per_thread(threads);
+  std::vector<PlannerStats> stats(threads);
+  std::atomic<std::uint64_t> next{0}, done{0}, found{0};
+  std::mutex progress_mutex;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  constexpr std::uint64_t kChunk = 16;
+  auto work = [&](int t) {
+    try {
+      FramePlanner planner(object, hand, workspace, options);
+      while (true) {
+        const std::uint64_t begin = next.fetch_add(kChunk);
+        if (begin >= n) break;
+        const std::uint64_t end = std::min(n, begin + kChunk);
+        for (std::uint64_t f = begin; f < end; ++f) {
+          Grasp g;
+          if (planner.plan(f, palmPose(result.frames.frame(f), workspace.grasp_centre_P), g, stats[t])) {
+            per_thread[t].push_back(std::move(g));
+            found.fetch_add(1);
+          }
+        }
+        const std::uint64_t d = done.fetch_add(end - begin) + (end - begin);
+        if (options.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          options.progress(d, found.load());
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next.store(n);
+    }
+  };
+  if (threads == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  for (int t = 0; t < threads; ++t) {
+    result.stats.add(stats[t]);
+    for (Grasp& g : per_thread[t]) result.grasps.push_back(std::move(g));
+  }
+  // canonical order before ranking: by frame index
+  std::sort(result.grasps.begin(), result.grasps.end(),
+            [](const Grasp& a, const Grasp& b) { return a.frame_index < b.frame_index; });
+  rankGrasps(result.grasps);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace graspgen

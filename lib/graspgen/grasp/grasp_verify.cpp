@@ -1,0 +1,88 @@
+#include "graspgen/grasp/grasp_verify.hpp"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <map>
+
+#include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/kinematics.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+
+GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const Grasp& g, const VerifyOptions& o) {
+  GraspCheck c;
+  auto fail = [&](const std::string& s) { c.ok = false; c.problems.push_back(s); };
+  // joints: every movable joint by name, actuated ones within limits, couplings consistent
+  std::map<std::string, double> by_name(g.joints.begin(), g.joints.end());
+  VecX q = hand.q_rest;
+  for (int i = 0; i < hand.nq(); ++i) {
+    const auto it = by_name.find(hand.q_names[i]);
+    if (it == by_name.end()) { fail("joint " + hand.q_names[i] + " missing"); continue; }
+    q[i] = it->second;
+    if (q[i] < hand.q_lower[i] - 1e-9 || q[i] > hand.q_upper[i] + 1e-9) fail("joint " + hand.q_names[i] + " outside its limits");
+  }
+  const auto names = hand.movableJointNames();
+  const VecX values = hand.movableJointValues(q);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const auto it = by_name.find(names[i]);
+    if (it == by_name.end()) fail("joint " + names[i] + " missing");
+    else if (std::abs(it->second - values[i]) > 1e-9) fail("joint " + names[i] + " breaks its coupling");
+  }
+  if (!c.ok) return c;
+
+  HandData data = makeHandData(hand);
+  forwardKinematics(hand, data, q);
+  HandCollisionData hcd = makeHandCollisionData(hand);
+  poseHand(hand, data, g.X_OP, hcd);
+  fcl::CollisionObjectd obj(std::const_pointer_cast<CollisionMesh>(object.collision));
+
+  std::vector<ContactPoint> contacts;
+  std::vector<int> tip_of_link(hand.links.size(), -1);
+  for (size_t f = 0; f < hand.fingers.size(); ++f) tip_of_link[hand.fingers[f].tip_link] = int(f);
+  for (size_t f = 0; f < g.fingers.size() && f < hand.fingers.size(); ++f) {
+    const FingerContact& fc = g.fingers[f];
+    const Finger& F = hand.fingers[f];
+    const Vec3 tip_O = g.X_OP * fingertipCentre(hand, data, int(f));
+    const double d = object.surface.surfaceDistance(tip_O);
+    if (d < F.tip_radius - o.contact_tolerance) fail(F.name + ": fingertip sinks into the object");
+    if (object.surface.inside(tip_O)) fail(F.name + ": fingertip centre inside the object");
+    if (fc.status == "rest") continue;
+    if (std::abs((tip_O - fc.p_O).norm() - F.tip_radius) > o.contact_tolerance)
+      fail(F.name + ": fingertip does not touch the recorded contact");
+    if (object.surface.surfaceDistance(fc.p_O) > 1e-6) fail(F.name + ": contact point is not on the surface");
+    if ((tip_O - fc.p_O).normalized().dot(fc.n_O) < 0.99) fail(F.name + ": fingertip is not on the normal's side");
+    if (fc.in_contact) contacts.push_back({fc.p_O, fc.n_O});
+  }
+  // no link collides with the object (the fingertip spheres touching at their contacts aside)
+  fcl::CollisionRequestd req(16, true);
+  for (size_t l = 0; l < hand.links.size(); ++l) {
+    for (size_t s = 0; s < hcd.objects[l].size(); ++s) {
+      fcl::CollisionResultd res;
+      fcl::collide(hcd.objects[l][s].get(), &obj, req, res);
+      for (size_t k = 0; k < res.numContacts(); ++k) {
+        const int f = tip_of_link[l];
+        const bool at_tip = f >= 0 && (res.getContact(k).pos - g.X_OP * fingertipCentre(hand, data, f)).norm() <=
+                                          hand.fingers[f].tip_radius + o.contact_tolerance;
+        if (!at_tip) { fail("link " + hand.links[l].name + " collides with the object"); break; }
+      }
+      const Vec3 centre = g.X_OP * (data.X_PL[l] * hand.links[l].shapes[s].X_LS).translation();
+      if (object.surface.inside(centre)) fail("link " + hand.links[l].name + " is buried in the object");
+    }
+    for (size_t m = l + 1; m < hand.links.size(); ++m)
+      if (linksCollide(hand, hcd, int(l), int(m))) fail("links " + hand.links[l].name + " and " + hand.links[m].name + " collide");
+  }
+  if (int(contacts.size()) != g.contact_count) fail("contact count does not match the fingers in contact");
+  if (int(contacts.size()) < o.min_contacts) fail("fewer contacts than the minimum");
+  WrenchOptions wo;
+  wo.mu = o.friction;
+  wo.cone_edges = o.cone_edges;
+  wo.torque_origin = object.bounds.centre();
+  if (!contacts.empty() && !evaluateGrasp(contacts, wo).force_closure) fail("not force closure");
+  return c;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "graspgen/grasp/grasp_planner.hpp"
+#include "graspgen/grasp/grasp_verify.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/mesh_validation.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+using namespace graspgen;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Models {
+  std::shared_ptr<const HandModel> hand;
+  std::shared_ptr<const ObjectModel> object;
+  std::shared_ptr<const HandWorkspace> workspace;
+};
+
+Models models(const TriangleMesh& mesh) {
+  Models m;
+  m.hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml");
+  TriangleMesh copy = mesh;
+  MeshReport report = validateAndRepair(copy, "test mesh");
+  ObjectModelOptions oo;
+  oo.sample_step = 0.0065;
+  m.object = buildObjectModel(std::move(copy), std::move(report), oo);
+  WorkspaceOptions wo;
+  wo.cache_dir = (fs::temp_directory_path() / "graspgen_test_cache").string();
+  m.workspace = buildHandWorkspace(*m.hand, wo);
+  return m;
+}
+
+PlannerOptions options(int threads) {
+  PlannerOptions o;
+  o.positions = 8;
+  o.orientations = 72;
+  o.threads = threads;
+  return o;
+}
+
+}  // namespace
+
+TEST(Planner, CylinderGraspsAreValidAndIdenticalForOneAndTwoThreads) {
+  const Models m = models(makeCylinder(0.03, 0.12, 48));
+  const PlannerResult r1 = planGrasps(*m.object, *m.hand, *m.workspace, options(1));
+  const PlannerResult r2 = planGrasps(*m.object, *m.hand, *m.workspace, options(2));
+  EXPECT_EQ(r1.stats.frames, r1.frames.size());
+  ASSERT_GT(r1.grasps.size(), 0u) << "a 6 cm cylinder must be graspable by the SAH hand";
+  ASSERT_EQ(r1.grasps.size(), r2.grasps.size());
+  GraspList a, b;
+  a.grasps = r1.grasps;
+  b.grasps = r2.grasps;
+  EXPECT_EQ(graspListYaml(a), graspListYaml(b));
+  EXPECT_EQ(statCounts(r1.stats), statCounts(r2.stats));
+  // the funnel adds up
+  const PlannerStats& s = r1.stats;
+  EXPECT_EQ(s.frames, s.rejected_early + s.palm_collisions + s.rest_finger_collisions + s.too_few_contacts +
+                          s.not_force_closure + s.force_closure);
+  EXPECT_EQ(s.force_closure, r1.grasps.size());
+  VerifyOptions vo;
+  for (const Grasp& g : r1.grasps) {
+    const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
+    EXPECT_TRUE(c.ok) << "grasp " << g.rank << ": " << (c.problems.empty() ? "" : c.problems.front());
+    EXPECT_GE(g.contact_count, 3);
+    EXPECT_GT(g.epsilon, 0.0);
+    EXPECT_EQ(g.fingers.size(), m.hand->fingers.size());
+  }
+  for (size_t i = 0; i < r1.grasps.size(); ++i) EXPECT_EQ(r1.grasps[i].rank, int(i + 1));
+}
+
+TEST(Planner, FramesDeepInsideABigBoxAreRejectedEarly) {
+  // grid points of a 40 cm box lie deep inside it: the thumb's workspace spheres (a few cm from
+  // the palm) hold no surface point for most frames, which must then be dropped before any IK
+  const Models m = models(makeBox(Vec3(0.4, 0.4, 0.4)));
+  const PlannerResult r = planGrasps(*m.object, *m.hand, *m.workspace, options(1));
+  EXPECT_GT(r.stats.rejected_early, r.stats.frames / 2);
+  EXPECT_EQ(r.stats.frames, r.frames.size());
+}
+
+TEST(Planner, HierarchyOffFindsGraspsToo) {
+  const Models m = models(makeCylinder(0.03, 0.12, 48));
+  PlannerOptions o = options(1);
+  o.positions = 2;
+  o.orientations = 16;
+  o.use_hierarchy = false;
+  const PlannerResult r = planGrasps(*m.object, *m.hand, *m.workspace, o);
+  EXPECT_EQ(r.stats.rejected_early, 0u);
+  EXPECT_GT(r.stats.candidates, 0u);
+  for (const Grasp& g : r.grasps) EXPECT_TRUE(verifyGrasp(*m.object, *m.hand, g, {}).ok);
+}
