@@ -7,7 +7,7 @@
 set -u
 gen="$1/graspgen"
 sel="$1/graspselect"
-src="$2"
+src=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0

@@ -323,6 +323,11 @@ TEST(Selector, FingertipTouchesOnlyAtItsContact) {
     if (c.finger == finger.name) { c.in_contact = true; c.status = "contact"; c.p_O = p_contact; c.n_O = Vec3::UnitZ(); }
   v = checkHandStatic(model, data, X_OP, H.q_rest, g, X_WS);
   EXPECT_TRUE(v.free) << v.reason << " " << v.links;
+  // a contact dropped by a filter still has the fingertip on the surface there: allowed too
+  for (FingerContact& c : g.fingers)
+    if (c.finger == finger.name) { c.in_contact = false; c.status = "filtered:force_ellipsoid"; }
+  v = checkHandStatic(model, data, X_OP, H.q_rest, g, X_WS);
+  EXPECT_TRUE(v.free) << v.reason << " " << v.links;
   // recorded 2 cm away: not the grasp's contact
   for (FingerContact& c : g.fingers)
     if (c.finger == finger.name) c.p_O = p_contact + Vec3(0.02, 0, 0);

@@ -130,7 +130,8 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
   std::vector<int> tip_finger(H.links.size(), -1);
   std::vector<Vec3> tip_contact(H.links.size(), Vec3::Zero());
   for (const FingerContact& c : grasp.fingers) {
-    if (!c.in_contact) continue;
+    // a filtered contact is not counted for stability, but the fingertip still touches there
+    if (!c.in_contact && (c.status.empty() || c.status == "rest")) continue;
     for (std::size_t f = 0; f < H.fingers.size(); ++f)
       if (H.fingers[f].name == c.finger) {
         tip_finger[H.fingers[f].tip_link] = int(f);

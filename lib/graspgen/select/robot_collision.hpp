@@ -57,8 +57,8 @@ bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& 
                const Pose& X_WS);
 
 // the hand at palm pose X_WP with actuated joints q against the scene and the object; fingertip
-// links of fingers in contact may touch the object within tip_radius + tip_allowance of their
-// recorded contact point (p_O in the grasp), nowhere else
+// links of fingers placed on the surface (status "contact" or "filtered:...") may touch the
+// object within tip_radius + tip_allowance of their recorded contact point p_O, nowhere else
 // X_WS receives the world pose of every hand shape [hand links][shapes] for placeHand
 CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisionData& data,
                                  const Pose& X_WP, const VecX& q, const Grasp& grasp,
