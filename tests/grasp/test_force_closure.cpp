@@ -431,3 +431,22 @@ TEST(ForceClosure, ConcurrentHullsWithQhullErrors) {
   t2.join();
   EXPECT_EQ(wrong.load(), 0);
 }
+
+TEST(ForceClosure, VerdictIsIndependentOfTorqueOriginAndLambda) {
+  // moving the torque origin (tau -> tau + (c - c') x f) and scaling torques by 1/lambda are
+  // invertible linear maps of wrench space: the origin stays strictly inside or outside, so the
+  // verdict cannot change (epsilon does). The planner and the verifier may pick different ones.
+  Rng rng(31);
+  int closure = 0;
+  for (int t = 0; t < 600; ++t) {
+    const std::vector<ContactPoint> c = randomGrasp(rng, 3 + static_cast<int>(rng.below(2)), 0.05, 0.6);
+    WrenchOptions a, b;
+    a.lambda = 0.05;
+    b.lambda = 1.0;
+    b.torque_origin = 0.03 * rng.unitVector();
+    const ForceClosureResult ra = forceClosure(c, a), rb = forceClosure(c, b);
+    EXPECT_EQ(ra.force_closure, rb.force_closure) << t << " lp " << ra.lp_value << " " << rb.lp_value;
+    closure += ra.force_closure;
+  }
+  EXPECT_GT(closure, 100);
+}
