@@ -65,7 +65,8 @@ int inspect(const InspectArgs& a) {
   if (r.closed) std::printf("volume: %.6g m^3\n", r.signed_volume);
   std::printf("edges: %d boundary, %d non-manifold\n", r.boundary_edges, r.non_manifold_edges);
   std::printf("patches: %d (%d closed)\n", r.patches, r.closed_patches);
-  std::printf("validation: %s\n", r.notes.empty() ? "no problem found" : "");
+  if (r.notes.empty()) std::printf("validation: no problem found\n");
+  else std::printf("validation: %zu finding%s\n", r.notes.size(), r.notes.size() == 1 ? "" : "s");
   for (const auto& n : r.notes) std::printf("  - %s\n", n.c_str());
   std::printf("sample step: %.6g m (seed %llu)\n", opt.sample_step, static_cast<unsigned long long>(opt.seed));
   std::printf("surface samples: %zu", m->samples.size());
