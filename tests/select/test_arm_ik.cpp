@@ -77,7 +77,9 @@ TEST(ArmModel, UrdfChainForwardMatchesReferenceValuesAndDh) {
   EXPECT_EQ(arm->jointNames().front(), "shoulder_pan_joint");
   EXPECT_EQ(arm->joints[2].lower, -M_PI);  // elbow +-pi
   ArmData data = makeArmData(*arm);
-  VecX q(6);
+  VecX q = VecX::Zero(6);
+  forwardKinematics(*arm, data, q);
+  EXPECT_NEAR((flangePose(data).translation() - Vec3(-0.81725, -0.19145, -0.005491)).norm(), 0, 2e-6);
   q << 0, 0, 1, 0, 1, 0;
   forwardKinematics(*arm, data, q);
   EXPECT_NEAR((flangePose(data).translation() - Vec3(-0.594706, -0.153617, -0.350322)).norm(), 0, 2e-6);

@@ -60,13 +60,13 @@ std::shared_ptr<const RobotModel> loadRobot(const std::string& path) {
   for (const auto& kv : allowed.node()) {
     const std::string a = kv.first.Scalar();
     const auto known = [&](const std::string& n) {
-      return robot->arm->linkIndex(n) >= 0 || robot->hand->linkIndex(n) >= 0;
+      return robot->arm->linkIndex(n) >= 0 || robot->hand->linkIndex(n) >= 0 || n == "mobile_base";
     };
     if (!known(a))
-      throw Error(path, allowed.where(a), "expected an arm or hand link name, got '" + a + "'", "use link names of the URDFs");
+      throw Error(path, allowed.where(a), "expected an arm or hand link name or mobile_base, got '" + a + "'", "use link names of the URDFs");
     for (const std::string& b : allowed.textList(a, {})) {
       if (!known(b))
-        throw Error(path, allowed.where(a), "expected an arm or hand link name, got '" + b + "'", "use link names of the URDFs");
+        throw Error(path, allowed.where(a), "expected an arm or hand link name or mobile_base, got '" + b + "'", "use link names of the URDFs");
       robot->allowed.insert(a < b ? std::make_pair(a, b) : std::make_pair(b, a));
     }
   }
