@@ -114,12 +114,15 @@ const graspgen::app::Register reg{{"inspect", "object surface model: validation,
                                    [](CLI::App& app) {
                                      auto a = std::make_shared<InspectArgs>();
                                      app.add_option("MESH", a->path, "mesh file or object descriptor (.yaml)")->required();
-                                     auto* s = app.add_option("--scale", a->scale, "multiply coordinates by S");
-                                     app.add_option("--target-size", a->target_size, "scale so the largest box side is L (m)")->excludes(s);
-                                     app.add_option("--step", a->step, "sampling step h (m), default 0.0065");
-                                     app.add_option("--sharp-angle", a->sharp_deg, "sharp-edge dihedral threshold (deg), default 80");
-                                     app.add_option("--seed", a->seed, "sampling seed, default 1");
-                                     app.add_option("--leaf-size", a->leaf_size, "contact point tree leaf size, default 1");
+                                     auto* s = app.add_option("--scale", a->scale, "multiply coordinates by S")->check(CLI::PositiveNumber);
+                                     app.add_option("--target-size", a->target_size, "scale so the largest box side is L (m)")
+                                         ->check(CLI::PositiveNumber)
+                                         ->excludes(s);
+                                     app.add_option("--step", a->step, "sampling step h (m), default 0.0065")->check(CLI::PositiveNumber);
+                                     app.add_option("--sharp-angle", a->sharp_deg, "sharp-edge dihedral threshold (deg), default 80")
+                                         ->check(CLI::Range(0.0, 180.0));
+                                     app.add_option("--seed", a->seed, "sampling seed, default 1")->check(CLI::NonNegativeNumber);
+                                     app.add_option("--leaf-size", a->leaf_size, "contact point tree leaf size, default 1")->check(CLI::PositiveNumber);
                                      app.add_option("--samples-ply", a->samples_ply, "write the samples (normals, curvature score, colour)");
                                      return [a] { return inspect(*a); };
                                    }}};

@@ -69,6 +69,18 @@ check "open mesh exit 0" test $? -eq 0
 check "open mesh not closed" contains "$tmp/open.out" "closed: no"
 check "open mesh boundary" contains "$tmp/open.out" "4 boundary edges"
 
+# 7. the shipped generated meshes are what make-object writes today (byte for byte)
+"$bin" make-object box "$tmp/box.obj" --size 0.06 0.06 0.10 >/dev/null 2>&1
+check "objects/box.obj regenerates" cmp -s "$tmp/box.obj" "$src/objects/box.obj"
+"$bin" make-object cylinder "$tmp/cylinder.obj" --radius 0.035 --height 0.12 --segments 64 >/dev/null 2>&1
+check "objects/cylinder.obj regenerates" cmp -s "$tmp/cylinder.obj" "$src/objects/cylinder.obj"
+"$bin" make-object sphere "$tmp/sphere.obj" --radius 0.04 --subdivisions 4 >/dev/null 2>&1
+check "objects/sphere.obj regenerates" cmp -s "$tmp/sphere.obj" "$src/objects/sphere.obj"
+"$bin" make-object mug "$tmp/mug.obj" >/dev/null 2>&1
+check "objects/mug.obj regenerates" cmp -s "$tmp/mug.obj" "$src/objects/mug.obj"
+"$bin" make-object teapot "$tmp/t.obj" >/dev/null 2>"$tmp/kind.err"
+check "unknown kind exit 2" test $? -eq 2
+
 if [ $fail -ne 0 ]; then
   for f in "$tmp"/*.err; do echo "== $f"; cat "$f"; done
 fi
