@@ -138,6 +138,46 @@ TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
   EXPECT_FALSE(q.inside(l.mesh.bounds().hi + Vec3::Constant(0.01)));
 }
 
+namespace {
+// generalised winding number (sum of signed solid angles / 4 pi, Van Oosterom-Strackee): the
+// slow, defect-tolerant oracle for the fast ray vote
+double windingNumber(const TriangleMesh& m, const Vec3& p) {
+  double w = 0.0;
+  for (const auto& f : m.triangles) {
+    const Vec3 a = m.vertices[f[0]] - p, b = m.vertices[f[1]] - p, c = m.vertices[f[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    w += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb);
+  }
+  return w / (4.0 * 3.14159265358979323846);
+}
+
+void compareWithWindingNumber(const TriangleMesh& m, int n, std::uint64_t seed) {
+  const SurfaceQuery q(m);
+  const Aabb b = m.bounds();
+  Rng rng(seed);
+  int inside = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p(rng.uniform(b.lo.x(), b.hi.x()), rng.uniform(b.lo.y(), b.hi.y()), rng.uniform(b.lo.z(), b.hi.z()));
+    const bool want = windingNumber(m, p) > 0.5;
+    inside += want;
+    ASSERT_EQ(q.inside(p), want) << p.transpose() << " winding " << windingNumber(m, p);
+  }
+  EXPECT_GT(inside, n / 50);  // both answers represented
+}
+}  // namespace
+
+TEST(SurfaceQuery, MugAgreesWithWindingNumber) { compareWithWindingNumber(makeMug(), 1500, 8); }
+
+TEST(SurfaceQuery, HorseAgreesWithWindingNumber) {
+  // 24 non-manifold edges, 13 patches: the vote matches the defect-tolerant winding number
+  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
+  MeshLoadOptions o;
+  o.target_size = 0.2;
+  LoadedMesh l = loadMesh(test::horsePath(), o);
+  validateAndRepair(l.mesh, test::horsePath());
+  compareWithWindingNumber(l.mesh, 800, 9);
+}
+
 TEST(SurfaceQuery, ThreadsAgreeWithSerial) {
   const SurfaceQuery q(makeMug());
   Rng rng(4);
