@@ -17,6 +17,16 @@
 namespace graspgen {
 namespace {
 
+// barycentric coordinates of p (on the triangle's plane) in triangle (a, b, c)
+Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 v0 = b - a, v1 = c - a, v2 = p - a;
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (den <= 0) return Vec3(1, 0, 0);
+  const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+  return Vec3(1 - v - w, v, w).cwiseMax(0.0) / std::max(1e-300, (Vec3(1 - v - w, v, w).cwiseMax(0.0)).sum());
+}
+
 // adds the seconds since construction to a stage's counter
 class StageTimer {
  public:
@@ -40,7 +50,7 @@ FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, con
       collision_(makeHandCollisionData(hand)),
       object_co_(std::make_unique<fcl::CollisionObjectd>(std::const_pointer_cast<CollisionMesh>(object.collision))),
       visited_(object.samples.size(), 0),
-      contact_sample_(hand.fingers.size(), -1),
+      contacts_(hand.fingers.size()),
       link_finger_order_(hand.links.size(), -1) {
   for (size_t f = 0; f < hand.fingers.size(); ++f)
     for (int l : hand.fingers[f].links) link_finger_order_[l] = int(f);
@@ -97,7 +107,7 @@ bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   return false;
 }
 
-const char* FramePlanner::filterVerdict(int finger, const SurfaceSample& sm) const {
+const char* FramePlanner::filterVerdict(int finger, const SurfaceContact& sm) const {
   const Finger& F = hand_.fingers[finger];
   const auto col = std::find(F.joints.begin(), F.joints.end(), F.abduction) - F.joints.begin();
   const Eigen::Matrix3Xd J = withoutColumn(fingertipJacobian(hand_, data_, finger), F.abduction >= 0 ? int(col) : -1);
@@ -112,16 +122,60 @@ void FramePlanner::restoreFinger(int finger) {
   poseFinger(hand_, data_, X_OP_, finger, collision_);
 }
 
+bool FramePlanner::touchSurface(int finger, SurfaceContact& c) {
+  // Gauss-Newton on g(q) = distance(tip centre, surface) - r over the finger's free joints: the
+  // nearest configuration whose fingertip sphere touches the surface
+  const Finger& F = hand_.fingers[finger];
+  const Mat3 R_OP = X_OP_.linear();
+  for (int it = 0; it < 12; ++it) {
+    const Vec3 tip_O = X_OP_ * fingertipCentre(hand_, data_, finger);
+    Vec3 closest;
+    int tri = -1;
+    const double d = object_.surface.surfaceDistance(tip_O, &closest, &tri);
+    if (d < 1e-9 || tri < 0) return false;
+    const Vec3 u = (tip_O - closest) / d;  // gradient of the distance at the tip centre
+    const double g = d - F.tip_radius;
+    if (std::abs(g) <= 0.25 * options_.contact_tolerance) {
+      c.p = closest;
+      c.n = u;
+      c.triangle = tri;
+      const auto& t = object_.mesh.triangles[tri];
+      const Vec3 bary = barycentric(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
+      c.curvature_score = object_.curvatureScore(tri, bary);
+      c.sharp_edge_distance = object_.sharp_edges.distance(closest);
+      return true;
+    }
+    const Eigen::Matrix3Xd J = R_OP * fingertipJacobian(hand_, data_, finger);
+    Eigen::VectorXd grad = J.transpose() * u;
+    for (size_t k = 0; k < F.joints.size(); ++k)
+      if (locked_[F.joints[k]]) grad[k] = 0;
+    const double n2 = grad.squaredNorm();
+    if (n2 < 1e-12) return false;
+    const Eigen::VectorXd dq = -g / n2 * grad;
+    for (size_t k = 0; k < F.joints.size(); ++k) {
+      const int j = F.joints[k];
+      q_[j] = std::clamp(q_[j] + dq[k], hand_.q_lower[j], hand_.q_upper[j]);
+    }
+    fingerForwardKinematics(hand_, data_, q_, finger);
+  }
+  return false;
+}
+
 FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fallback, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
   const SurfaceSample& sample = object_.samples[s];
   const Vec3 target_P = X_PO_ * (sample.p + F.tip_radius * sample.n);
   q_saved_ = q_;
+  SurfaceContact contact{sample.p, sample.n, sample.triangle, sample.curvature_score, sample.sharp_edge_distance};
   {
     StageTimer timer(st.t_ik);
     FingerIKRequest req;
     req.locked = &locked_;
-    if (!solveFingerIK(hand_, data_, finger, target_P, q_, req).reached) {
+    const FingerIKResult ik = solveFingerIK(hand_, data_, finger, target_P, q_, req);
+    // a finger with fewer free joints than 3 reaches a surface or a curve, almost never the
+    // sample itself: when it passes within one sampling step, it touches the surface nearby
+    const bool near = !ik.reached && ik.error <= options_.touch_radius;
+    if (!ik.reached && !(near && touchSurface(finger, contact))) {
       ++st.ik_failures;
       q_ = q_saved_;
       return Candidate::Rejected;
@@ -131,7 +185,7 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
   bool passes;
   {
     StageTimer timer(st.t_filters);
-    passes = filterVerdict(finger, sample) == nullptr;
+    passes = filterVerdict(finger, contact) == nullptr;
   }
   if (!passes && !want_fallback) {
     q_ = q_saved_;  // poses are refreshed by whoever uses this finger next
@@ -142,38 +196,44 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
     restoreFinger(finger);
     return Candidate::Rejected;
   }
-  if (passes) return Candidate::Accepted;
+  if (passes) {
+    contacts_[finger] = contact;
+    return Candidate::Accepted;
+  }
   fallback_q_ = q_;
+  fallback_contact_ = contact;
   restoreFinger(finger);
   return Candidate::Filtered;
 }
 
-int FramePlanner::placeFinger(int finger, PlannerStats& st) {
+bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
+  contacts_[finger].triangle = -1;
   const Finger& F = hand_.fingers[finger];
   if (++stamp_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
     std::fill(visited_.begin(), visited_.end(), 0);
     stamp_ = 1;
   }
-  fallback_sample_ = -1;
+  bool have_fallback = false;
   auto tryOrdered = [&]() {
     std::sort(ordered_.begin(), ordered_.end());
     for (const auto& [d2, s] : ordered_) {
       visited_[s] = stamp_;
       ++st.candidates;
-      const Candidate c = tryContact(finger, s, fallback_sample_ < 0, st);
-      if (c == Candidate::Accepted) return s;
-      if (c == Candidate::Filtered) fallback_sample_ = s;
+      const Candidate c = tryContact(finger, s, !have_fallback, st);
+      if (c == Candidate::Accepted) return true;
+      have_fallback |= c == Candidate::Filtered;
     }
-    return -1;
+    return false;
   };
   // no candidate survives the filters: the first reachable, collision-free one is taken, as in the
   // paper (its finger configuration is kept, the contact is then filtered out)
   auto fallback = [&]() {
-    if (fallback_sample_ < 0) return -1;
+    if (!have_fallback) return false;
     q_ = fallback_q_;
+    contacts_[finger] = fallback_contact_;
     fingerForwardKinematics(hand_, data_, q_, finger);
     poseFinger(hand_, data_, X_OP_, finger, collision_);
-    return fallback_sample_;
+    return true;
   };
   if (!options_.use_hierarchy) {
     // the baseline without the hierarchy: every surface point, nearest the first sphere first
@@ -183,8 +243,7 @@ int FramePlanner::placeFinger(int finger, PlannerStats& st) {
       const auto& sm = object_.samples[s];
       ordered_.emplace_back((sm.p + F.tip_radius * sm.n - c_O).squaredNorm(), int(s));
     }
-    const int s = tryOrdered();
-    return s >= 0 ? s : fallback();
+    return tryOrdered() || fallback();
   }
   for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres) {
     const Vec3 c_O = X_OP_ * sphere.centre_P;
@@ -203,8 +262,7 @@ int FramePlanner::placeFinger(int finger, PlannerStats& st) {
         if (d2 <= r2) ordered_.emplace_back(d2, s);
       }
     }
-    const int s = tryOrdered();
-    if (s >= 0) return s;
+    if (tryOrdered()) return true;
   }
   return fallback();
 }
@@ -236,8 +294,7 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
   locked_.assign(hand_.nq(), false);
   for (int fi = 0; fi < nf; ++fi) {
     const Finger& F = hand_.fingers[fi];
-    contact_sample_[fi] = placeFinger(fi, st);
-    if (contact_sample_[fi] >= 0) {
+    if (placeFinger(fi, st)) {
       ++st.fingers_placed;
     } else {
       // no contact: the finger stays stretched, and must then be free of collision itself
@@ -262,9 +319,8 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
       FingerContact fc;
       fc.finger = F.name;
       fc.status = "rest";
-      const int s = contact_sample_[fi];
-      if (s >= 0) {
-        const SurfaceSample& sm = object_.samples[s];
+      const SurfaceContact& sm = contacts_[fi];
+      if (sm.triangle >= 0) {
         fc.p_O = sm.p;
         fc.n_O = sm.n;
         fc.triangle = sm.triangle;
@@ -282,6 +338,10 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
       g.fingers.push_back(fc);
     }
   }
+  int placed = 0;
+  for (const SurfaceContact& c : contacts_) placed += c.triangle >= 0;
+  ++st.placed_histogram[std::min<size_t>(placed, 5)];
+  ++st.contact_histogram[std::min<size_t>(contacts.size(), 5)];
   if (int(contacts.size()) < options_.min_contacts) { ++st.too_few_contacts; return false; }
   ++st.with_min_contacts;
   // 3.6.2 stability: force closure with point contacts with friction

@@ -30,12 +30,21 @@ class FramePlanner {
   // limits). The first one the finger reaches without collision AND that passes the contact
   // filters is chosen; failing that, the first reachable collision-free one (the filters then
   // drop its contact but the finger keeps its configuration). -1 when none.
-  int placeFinger(int finger, PlannerStats& stats);
+  bool placeFinger(int finger, PlannerStats& stats);
   // IK, filters and collision for a fingertip contact at sample s; q_ changes only when Accepted
   // (a collision-free Filtered candidate is kept in fallback_q_ when want_fallback)
   Candidate tryContact(int finger, int s, bool want_fallback, PlannerStats& stats);
+  // a fingertip contact: a surface sample, or where a finger with too few joints touches near one
+  struct SurfaceContact {
+    Vec3 p = Vec3::Zero(), n = Vec3::Zero();  // point and outward normal, object frame
+    int triangle = -1;                        // -1: no contact
+    double curvature_score = 0, sharp_edge_distance = 0;
+  };
   // nullptr when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
-  const char* filterVerdict(int finger, const SurfaceSample& sample) const;
+  const char* filterVerdict(int finger, const SurfaceContact& contact) const;
+  // moves the finger's free joints from the current q_ until its fingertip sphere touches the
+  // surface; fills c from the touching point (FK left at the result)
+  bool touchSurface(int finger, SurfaceContact& c);
   // back to q_saved_ for the finger, with its FK and collision poses
   void restoreFinger(int finger);
   // the finger's links (posed) against the object, the fingers before it and the palm
@@ -58,8 +67,8 @@ class FramePlanner {
   std::uint32_t stamp_ = 0;
   std::vector<int> query_;              // tree query output
   std::vector<std::pair<double, int>> ordered_;
-  std::vector<int> contact_sample_;     // [fingers] chosen sample or -1
-  int fallback_sample_ = -1;            // first collision-free filtered candidate of a search
+  std::vector<SurfaceContact> contacts_;  // [fingers] chosen contact (triangle -1: none)
+  SurfaceContact fallback_contact_;       // first collision-free filtered candidate of a search
   VecX fallback_q_;
   std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)
 };

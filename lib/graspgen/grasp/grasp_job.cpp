@@ -87,6 +87,7 @@ PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
   o.min_contacts = job.min_contacts;
   o.use_hierarchy = job.use_hierarchy;
   o.threads = job.threads;
+  o.touch_radius = models.sample_step;
   return o;
 }
 
@@ -164,6 +165,9 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   counts["capped"] = r.capped;
   counts["written"] = r.list.grasps.size();
   j["counts"] = counts;
+  // frames that reached the filters, by fingers placed and by contacts left (last bin: 5 or more)
+  j["fingers_placed_histogram"] = r.result.stats.placed_histogram;
+  j["contacts_histogram"] = r.result.stats.contact_histogram;
   std::vector<nlohmann::ordered_json> spheres;
   for (size_t f = 0; f < r.models.workspace->fingers.size(); ++f)
     spheres.push_back({{"finger", r.models.hand->fingers[f].name},

@@ -23,6 +23,10 @@ void PlannerStats::add(const PlannerStats& o) {
   rest_finger_collisions += o.rest_finger_collisions; filtered_force_ellipsoid += o.filtered_force_ellipsoid;
   filtered_sharp_edge += o.filtered_sharp_edge; too_few_contacts += o.too_few_contacts;
   with_min_contacts += o.with_min_contacts; not_force_closure += o.not_force_closure; force_closure += o.force_closure;
+  for (size_t i = 0; i < placed_histogram.size(); ++i) {
+    placed_histogram[i] += o.placed_histogram[i];
+    contact_histogram[i] += o.contact_histogram[i];
+  }
   t_rejection += o.t_rejection; t_search += o.t_search; t_ik += o.t_ik; t_collision += o.t_collision;
   t_filters += o.t_filters; t_stability += o.t_stability;
 }

@@ -27,6 +27,7 @@ struct PlannerOptions {
   int min_contacts = 3;
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
+  double touch_radius = 0.0;        // IK misses up to this may still touch nearby (fingers with < 3 free joints)
   int threads = 1;
   // called now and then from a worker thread (serialised): frames done, grasps found so far
   std::function<void(std::uint64_t, std::uint64_t)> progress;
@@ -51,6 +52,8 @@ struct PlannerStats {
   std::uint64_t with_min_contacts = 0;    // frames reaching the stability test
   std::uint64_t not_force_closure = 0;
   std::uint64_t force_closure = 0;        // grasps kept
+  // frames reaching the filters, by number of fingers placed / contacts left after the filters
+  std::array<std::uint64_t, 6> placed_histogram{}, contact_histogram{};  // index min(n, 5)
   // thread-seconds spent per stage (summed over threads)
   double t_rejection = 0, t_search = 0, t_ik = 0, t_collision = 0, t_filters = 0, t_stability = 0;
   void add(const PlannerStats& o);
