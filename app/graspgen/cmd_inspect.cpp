@@ -71,6 +71,7 @@ int inspect(const InspectArgs& a) {
   std::printf("sample step: %.6g m (seed %llu)\n", opt.sample_step, static_cast<unsigned long long>(opt.seed));
   std::printf("surface samples: %zu", m->samples.size());
   if (m->buried_samples_removed) std::printf(" (%d buried samples dropped)", m->buried_samples_removed);
+  if (!m->buried_filter_applied) std::printf(" (no buried-sample filter: the surface is open)");
   std::printf("\n");
   std::printf("contact point tree: %zu nodes, depth %d, leaf size %d\n", m->tree.nodes().size(), m->tree.depth(),
               m->tree.leafSize());

@@ -35,6 +35,7 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
   ASSERT_GT(m->samples.size(), 100u);
   EXPECT_EQ(m->tree.points().size(), m->samples.size());
   EXPECT_EQ(m->buried_samples_removed, 0);
+  EXPECT_TRUE(m->buried_filter_applied);
   ASSERT_TRUE(m->collision);
   EXPECT_EQ(m->collision->num_tris, 12);
   EXPECT_EQ(m->collision->num_vertices, 8);
@@ -92,6 +93,27 @@ TEST(ObjectModel, MugBuriedSamplesAreExactlyTheOverlap) {
   EXPECT_EQ(kept->buried_samples_removed, buried);
   EXPECT_EQ(kept->samples.size() + buried, all->samples.size());
   for (const auto& s : kept->samples) EXPECT_FALSE(kept->surface.inside(s.p + probe * s.n));
+}
+
+TEST(ObjectModel, OpenSurfaceKeepsAllSamples) {
+  // a tray: an open-top box (5 faces) whose normals face into it. Every ray vote from above its
+  // floor hits a wall or the floor from the front, so the probes would all count as inside
+  // (all samples dropped); but a surface that has no inside buries nothing
+  TriangleMesh m = makeBox(Vec3(0.1, 0.1, 0.1));
+  std::vector<std::array<int, 3>> kept;
+  for (int t = 0; t < 12; ++t)
+    if (m.faceNormal(t).z() < 0.5) kept.push_back({m.triangles[t][0], m.triangles[t][2], m.triangles[t][1]});
+  m.triangles = kept;
+  ObjectModelOptions off;
+  off.drop_buried_samples = false;
+  auto a = buildObjectModel(m, "open box", ObjectModelOptions{});
+  auto b = buildObjectModel(m, "open box", off);
+  EXPECT_FALSE(a->buried_filter_applied);
+  EXPECT_EQ(a->samples.size(), b->samples.size());
+  EXPECT_EQ(a->report.boundary_edges, 4);
+  int probes_inside = 0;
+  for (const auto& x : b->samples) probes_inside += b->surface.inside(x.p + off.buried_probe * off.sample_step * x.n);
+  EXPECT_GT(probes_inside, static_cast<int>(b->samples.size()) / 2);  // what the filter would have done
 }
 
 TEST(ObjectModel, BadOptionsThrow) {

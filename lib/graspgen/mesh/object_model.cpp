@@ -48,7 +48,9 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   m->collision = makeCollisionMesh(m->mesh);
 
   std::vector<SurfaceSample> samples = sampleSurface(m->mesh, opt.sample_step, opt.seed);
-  if (opt.drop_buried_samples) {
+  // an open surface (boundary edges) has no inside to be buried in
+  m->buried_filter_applied = opt.drop_buried_samples && m->report.boundary_edges == 0;
+  if (m->buried_filter_applied) {
     std::vector<SurfaceSample> kept;
     kept.reserve(samples.size());
     const double probe = opt.buried_probe * opt.sample_step;

@@ -28,8 +28,9 @@ struct ObjectModelOptions {
   std::uint64_t seed = 1;                                   // sampling order
   int leaf_size = 1;                                        // contact point tree leaves (paper: 1)
   // drop samples on surface parts buried inside the solid (where closed parts overlap, e.g. the
-  // mug handle's ends in the wall): a sample whose point moved buried_probe * h along its normal
-  // is inside is no reachable contact
+  // mug handle's ends in the wall, or faces folded into the body): a sample whose point moved
+  // buried_probe * h along its normal is inside is no reachable contact. Skipped on surfaces
+  // with boundary edges (an open surface has no inside)
   bool drop_buried_samples = true;
   double buried_probe = 0.01;
 };
@@ -50,6 +51,7 @@ struct ObjectModel {
   ObjectModelOptions options;          // as used
   double applied_scale = 1.0;          // scale applied when loading (1 if built from a mesh)
   int buried_samples_removed = 0;      // by drop_buried_samples
+  bool buried_filter_applied = false;  // drop_buried_samples and no boundary edge
 
   // curvature score c = 1 - curv at any point of triangle t (barycentric weights bary)
   double curvatureScore(int t, const Vec3& bary) const { return 1.0 - interpolateCurvature(curvature, mesh, t, bary); }

@@ -7,7 +7,8 @@
 // closed outward mesh every ray's sum is the winding number, so overlapping closed parts (a mug
 // handle sunk into the wall) count as inside and cavity walls (inward) as outside. A ray that
 // grazes an edge, or escapes through a small defect (a hole, non-manifold edges), changes one
-// vote, not the answer. Both queries are const and allocation-free: safe from any thread.
+// vote, not the answer. An open sheet (large boundary) has no inside: the answer there means
+// little. Both queries are const and allocation-free: safe from any thread.
 #include <array>
 #include <vector>
 
