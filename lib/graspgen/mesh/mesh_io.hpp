@@ -1,6 +1,8 @@
 #pragma once
-// Loading meshes with assimp (STL, OBJ, PLY, OFF, 3DS, DAE, glTF...): node transforms applied,
-// identical vertices welded, scaled to metres.
+// Loading meshes with assimp (STL, OBJ, PLY, OFF, 3DS, DAE, glTF...): polygons triangulated,
+// node transforms applied, identical vertices welded (assimp's JoinIdenticalVertices, then our own
+// exact-position weld), scaled to metres. Collada files with <up_axis>Z_UP</up_axis> keep assimp's
+// root rotation to Y-up: (x, y, z) in the file arrives as (x, z, -y).
 #include <string>
 
 #include "graspgen/mesh/triangle_mesh.hpp"
