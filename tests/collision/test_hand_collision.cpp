@@ -12,6 +12,7 @@ using namespace graspgen;
 namespace {
 const std::string kSah = std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml";
 const std::string kBarrett = std::string(GRASPGEN_SOURCE_DIR) + "/hands/barrett/hand.yaml";
+const std::string kAllegro = std::string(GRASPGEN_SOURCE_DIR) + "/hands/allegro/hand.yaml";
 
 VecX randomQ(const HandModel& H, Rng& rng) {
   VecX q(H.nq());
@@ -53,7 +54,7 @@ TEST(HandCollision, FingerPushedIntoBox) {
 }
 
 TEST(HandCollision, AdjacentLinksNeverCollideAndRestIsFree) {
-  for (const std::string& path : {kSah, kBarrett}) {
+  for (const std::string& path : {kSah, kBarrett, kAllegro}) {
     const auto H = loadHand(path);
     HandData d = makeHandData(*H);
     HandCollisionData cd = makeHandCollisionData(*H);

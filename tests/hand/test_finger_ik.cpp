@@ -10,6 +10,7 @@ using namespace graspgen;
 namespace {
 const std::string kSah = std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml";
 const std::string kBarrett = std::string(GRASPGEN_SOURCE_DIR) + "/hands/barrett/hand.yaml";
+const std::string kAllegro = std::string(GRASPGEN_SOURCE_DIR) + "/hands/allegro/hand.yaml";
 
 VecX randomQ(const HandModel& H, Rng& rng) {
   VecX q(H.nq());
@@ -52,13 +53,13 @@ Rate solveRandomTargets(const HandModel& H, int f, int n, FingerIKMethod method,
 }  // namespace
 
 TEST(FingerIK, ShippedFingersSolveFkTargets) {
-  for (const std::string& path : {kSah, kBarrett}) {
+  for (const std::string& path : {kSah, kBarrett, kAllegro}) {
     const auto H = loadHand(path);
     for (int f = 0; f < static_cast<int>(H->fingers.size()); ++f) {
       const Rate r = solveRandomTargets(*H, f, 10000, FingerIKMethod::Auto, 1234 + static_cast<std::uint64_t>(f));
       EXPECT_GE(r.solved, 9950) << H->name << " " << H->fingers[static_cast<size_t>(f)].name;
       EXPECT_LE(r.worst, 1e-4);
-      std::printf("%s %s closed form: %d / %d solved, worst %.3g m\n", H->name.c_str(), H->fingers[static_cast<size_t>(f)].name.c_str(), r.solved, r.total, r.worst);
+      std::printf("%s %s auto: %d / %d solved, worst %.3g m\n", H->name.c_str(), H->fingers[static_cast<size_t>(f)].name.c_str(), r.solved, r.total, r.worst);
     }
   }
 }
@@ -74,7 +75,7 @@ TEST(FingerIK, NumericPathOnSah) {
 }
 
 TEST(FingerIK, UnreachableTargetsAreReported) {
-  for (const std::string& path : {kSah, kBarrett}) {
+  for (const std::string& path : {kSah, kBarrett, kAllegro}) {
     const auto H = loadHand(path);
     HandData d = makeHandData(*H);
     Rng rng(5);

@@ -13,6 +13,7 @@ using namespace graspgen;
 namespace {
 const std::string kSah = std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml";
 const std::string kBarrett = std::string(GRASPGEN_SOURCE_DIR) + "/hands/barrett/hand.yaml";
+const std::string kAllegro = std::string(GRASPGEN_SOURCE_DIR) + "/hands/allegro/hand.yaml";
 
 VecX randomQ(const HandModel& H, Rng& rng) {
   VecX q(H.nq());
@@ -85,7 +86,7 @@ TEST(HandKinematics, SahRestPoses) {
 }
 
 TEST(HandKinematics, JacobianMatchesCentralDifferences) {
-  for (const std::string& path : {kSah, kBarrett}) {
+  for (const std::string& path : {kSah, kBarrett, kAllegro}) {
     const auto H = loadHand(path);
     HandData d = makeHandData(*H);
     Rng rng(11);
@@ -139,4 +140,13 @@ TEST(HandKinematics, Couplings) {
   EXPECT_EQ(B->fingers[2].joints.front(), actuated(*B, "j11"));
   EXPECT_EQ(B->fingers[2].abduction, actuated(*B, "j11"));
   for (const Finger& F : B->fingers) EXPECT_TRUE(F.ik.closed_form) << F.name << ": " << F.ik.reason;
+}
+
+TEST(HandModel, AllegroIsRedundantAndNumeric) {
+  const auto H = loadHand(kAllegro);
+  EXPECT_EQ(H->nq(), 16);
+  for (const Finger& F : H->fingers) {
+    EXPECT_EQ(F.joints.size(), 4u);
+    EXPECT_FALSE(F.ik.closed_form);  // 4 joints for a 3-D position: the numeric solver
+  }
 }

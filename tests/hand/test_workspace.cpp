@@ -166,3 +166,16 @@ TEST(HandWorkspace, GraspCentreIsTheMaximinPoint) {
   EXPECT_GE(active, 2);
   std::printf("grasp centre (%.4f %.4f %.4f) depth %.4f\n", ws->grasp_centre_P.x(), ws->grasp_centre_P.y(), ws->grasp_centre_P.z(), ws->grasp_centre_depth);
 }
+
+TEST(FingerWorkspace, RedundantAllegroUsesVoxelEnvelope) {
+  // 4 joints for a 3-D tip: joint-limit faces land inside the workspace, so the envelope is the
+  // boundary of the voxelised samples; the spheres must still be sound
+  const auto H = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/allegro/hand.yaml");
+  WorkspaceOptions o;
+  o.soundness_samples = 300;
+  const FingerWorkspace w = buildFingerWorkspace(*H, 1, o);
+  EXPECT_EQ(w.dimension, 3);
+  EXPECT_GE(w.spheres.size(), 10u);
+  EXPECT_GE(w.soundness, 0.99);
+  EXPECT_GT(w.coverage, 0.1);
+}

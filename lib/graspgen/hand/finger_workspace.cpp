@@ -28,6 +28,45 @@ int autoSamples(int dof) {
   return static_cast<int>(std::clamp(n, 6.0, 400.0));
 }
 
+// A redundant finger (more than 3 joints for a 3-D tip) maps joint-limit faces into the inside of
+// its workspace, so they are no envelope there. Instead: voxels of side c holding a sample are the
+// workspace; the centres of those with an empty face neighbour are the envelope; the true boundary
+// is within c*sqrt(3)/2 of one of them (radial margin).
+void voxelEnvelope(FingerSamples& S) {
+  Aabb box;
+  for (const Vec3& p : S.interior) box.extend(p);
+  for (const Vec3& p : S.envelope) box.extend(p);
+  const double c = std::max(box.size().maxCoeff() / 48.0, 1e-6);
+  const Eigen::Vector3i n = ((box.size() / c).array().floor().cast<int>() + 3).matrix();  // one empty layer around
+  std::vector<std::uint8_t> occ(static_cast<size_t>(n.x()) * static_cast<size_t>(n.y()) * static_cast<size_t>(n.z()), 0);
+  auto cell = [&](const Vec3& p) -> Eigen::Vector3i {
+    const Eigen::Vector3i i = (((p - box.lo) / c).array().floor().cast<int>() + 1).matrix();
+    return i.cwiseMax(Eigen::Vector3i::Zero()).cwiseMin(n - Eigen::Vector3i::Ones());
+  };
+  auto at = [&](const Eigen::Vector3i& i) -> std::uint8_t& {
+    return occ[(static_cast<size_t>(i.z()) * static_cast<size_t>(n.y()) + static_cast<size_t>(i.y())) * static_cast<size_t>(n.x()) + static_cast<size_t>(i.x())];
+  };
+  for (const Vec3& p : S.interior) at(cell(p)) = 1;
+  for (const Vec3& p : S.envelope) at(cell(p)) = 1;
+  std::vector<Vec3> env;
+  for (int z = 1; z + 1 < n.z(); ++z)
+    for (int y = 1; y + 1 < n.y(); ++y)
+      for (int x = 1; x + 1 < n.x(); ++x) {
+        const Eigen::Vector3i i(x, y, z);
+        if (!at(i)) continue;
+        bool boundary = false;
+        for (int k = 0; k < 6 && !boundary; ++k) {
+          Eigen::Vector3i j = i;
+          j[k / 2] += k % 2 ? 1 : -1;
+          boundary = !at(j);
+        }
+        if (boundary) env.push_back(box.lo + (i.cast<double>() - Eigen::Vector3d::Constant(0.5)) * c);
+      }
+  S.envelope.swap(env);
+  S.envelope_spacing = 0;
+  S.radial_margin = c * std::sqrt(3.0) / 2;
+}
+
 }  // namespace
 
 double sphereSetDepth(const std::vector<WorkspaceSphere>& spheres, const Vec3& x) {
@@ -92,6 +131,7 @@ FingerSamples sampleFinger(const HandModel& M, int f, int samples_per_joint) {
     }
   // covering radius of a (dof-1)-dimensional grid cell with edges <= spacing
   out.envelope_spacing = spacing * std::sqrt(static_cast<double>(std::max(dof - 1, 0))) / 2;
+  if (dof > 3) voxelEnvelope(out);
   return out;
 }
 
@@ -103,7 +143,7 @@ FingerWorkspace buildFingerWorkspace(const HandModel& M, int f, const WorkspaceO
   ws.samples_per_joint = S.samples_per_joint;
   ws.interior_points = static_cast<int>(S.interior.size());
   ws.envelope_points = static_cast<int>(S.envelope.size());
-  ws.envelope_spacing = S.envelope_spacing;
+  ws.envelope_spacing = S.envelope_spacing + S.radial_margin;
   // dimension: the largest rank of the fingertip Jacobian over a subset of the interior grid
   {
     HandData d = makeHandData(M);
@@ -127,8 +167,8 @@ FingerWorkspace buildFingerWorkspace(const HandModel& M, int f, const WorkspaceO
   const PointKdTree tree(S.envelope);
   const double h2 = S.envelope_spacing * S.envelope_spacing;
   std::vector<double> dmin(S.interior.size());
-  for (size_t i = 0; i < S.interior.size(); ++i)
-    dmin[i] = std::sqrt(std::max(0.0, tree.nearestSquaredDistance(S.interior[i]) - h2));
+  for (size_t i = 0; i < S.interior.size() && tree.size() > 0; ++i)  // no envelope: no sphere is safe
+    dmin[i] = std::max(0.0, std::sqrt(std::max(0.0, tree.nearestSquaredDistance(S.interior[i]) - h2)) - S.radial_margin);
   std::vector<int> alive(S.interior.size());
   for (size_t i = 0; i < alive.size(); ++i) alive[i] = static_cast<int>(i);
   while (static_cast<int>(ws.spheres.size()) < opt.k_max && !alive.empty()) {

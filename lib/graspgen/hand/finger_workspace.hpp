@@ -6,7 +6,8 @@
 // with one joint at a reduced limit (lower, then upper). Greedy: the W point farthest from E and
 // from the earlier spheres is the next centre; radius = that distance, made conservative for the
 // envelope sampling (r = sqrt(d^2 - h^2), h = covering radius of the envelope samples); until
-// k_max spheres or a radius below r_min. Largest first.
+// k_max spheres or a radius below r_min. Largest first. Redundant fingers (more than 3 joints)
+// map limit faces inside their workspace: their E is the boundary of a voxelised W instead.
 //
 // Degenerate fingers (fewer than 3 DOF, e.g. Barrett: the tip reaches a surface or a curve) run
 // the same algorithm without looping or crashing; their spheres are a neighbourhood of the
@@ -63,7 +64,8 @@ struct FingerSamples {
   std::vector<Vec3> interior;   // W, palm frame
   std::vector<Vec3> envelope;   // E, palm frame
   int samples_per_joint = 0;
-  double envelope_spacing = 0;  // covering radius h of E (m)
+  double envelope_spacing = 0;  // covering radius h of E (m): radius = sqrt(d^2 - h^2) - radial_margin
+  double radial_margin = 0;     // redundant fingers: E is a voxel boundary, accurate to this (m)
 };
 FingerSamples sampleFinger(const HandModel& model, int finger, int samples_per_joint);
 
