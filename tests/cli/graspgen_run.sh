@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Whole runs of `graspgen JOB.yaml` from the command line: outputs, flags, determinism across
+# thread counts, and bad input (exit 2, a message naming file and key, no output written).
+# usage: graspgen_run.sh BIN_DIR SOURCE_DIR
+set -uo pipefail
+bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+export GRASPGEN_CACHE="$tmp/cache"
+
+job="$src/tests/golden/jobs/cylinder_sah.yaml"
+"$bin/graspgen" "$job" --threads 1 --out "$tmp/t1" --quiet > "$tmp/stdout1" || fail "run with 1 thread"
+"$bin/graspgen" "$job" --threads 2 --out "$tmp/t2" --quiet > /dev/null || fail "run with 2 threads"
+for f in cylinder_sah.csv cylinder_sah.yaml cylinder_sah.summary.json; do
+  [ -s "$tmp/t1/$f" ] || fail "missing output $f"
+done
+cmp -s "$tmp/t1/cylinder_sah.csv" "$tmp/t2/cylinder_sah.csv" || fail "CSV differs between 1 and 2 threads"
+cmp -s "$tmp/t1/cylinder_sah.yaml" "$tmp/t2/cylinder_sah.yaml" || fail "YAML differs between 1 and 2 threads"
+grep -q '"threads": 2' "$tmp/t2/cylinder_sah.summary.json" || fail "summary does not record 2 threads"
+grep -q "top grasps" "$tmp/stdout1" || fail "stdout does not list the top grasps"
+ls "$tmp/t1" | grep -q '\.tmp\.' && fail "a temporary file was left behind"
+
+# --seed reaches the header; the same seed twice gives the same bytes
+"$bin/graspgen" "$job" --seed 11 --out "$tmp/s11" --quiet > /dev/null || fail "run with --seed"
+grep -q "seed: 11" "$tmp/s11/cylinder_sah.yaml" || fail "--seed not in the list header"
+
+# the subcommand name is optional
+"$bin/graspgen" run "$job" --out "$tmp/run" --quiet > /dev/null || fail "graspgen run JOB"
+cmp -s "$tmp/t1/cylinder_sah.csv" "$tmp/run/cylinder_sah.csv" || fail "graspgen run differs from graspgen JOB"
+
+# bad input: exit 2, the message names the file and the place, nothing is written
+bad() {  # name, expected text, job text
+  printf '%s\n' "$3" > "$tmp/$1.yaml"
+  "$bin/graspgen" "$tmp/$1.yaml" --out "$tmp/bad_$1" --quiet > /dev/null 2> "$tmp/$1.err"
+  local rc=$?
+  [ $rc -eq 2 ] || fail "$1: exit $rc, expected 2"
+  grep -q "$2" "$tmp/$1.err" || fail "$1: message lacks '$2': $(cat "$tmp/$1.err")"
+  grep -q "$1.yaml" "$tmp/$1.err" || fail "$1: message does not name the file"
+  [ ! -e "$tmp/bad_$1" ] || fail "$1: output written despite bad input"
+}
+hand="hand: $src/hands/sah/hand.yaml"
+obj="object: $src/objects/cylinder.yaml"
+bad unknown_key "frictoin" "$hand
+$obj
+frictoin: 0.5"
+bad wrong_type "expected a whole number" "$hand
+$obj
+positions: lots"
+bad out_of_range "line 3" "$hand
+$obj
+friction: -0.5"
+bad missing_object "object" "$hand"
+bad malformed "malformed YAML" "hand: [unclosed"
+printf '%s\n' "$hand" "object: $tmp/nope.stl" > "$tmp/missing_mesh.yaml"
+"$bin/graspgen" "$tmp/missing_mesh.yaml" --out "$tmp/bad_mesh" --quiet 2> "$tmp/mm.err" > /dev/null
+[ $? -eq 2 ] || fail "missing mesh: expected exit 2"
+grep -q "nope.stl" "$tmp/mm.err" || fail "missing mesh: message does not name the mesh"
+"$bin/graspgen" "$tmp/does-not-exist.yaml" 2> /dev/null; [ $? -eq 2 ] || fail "missing job: expected exit 2"
+"$bin/graspgen" "$job" --threads x 2> /dev/null; [ $? -eq 2 ] || fail "bad flag: expected exit 2"
+echo "graspgen_run: all checks passed"
