@@ -80,7 +80,7 @@ TEST(FingerIK, UnreachableTargetsAreReported) {
     HandData d = makeHandData(*H);
     Rng rng(5);
     for (int f = 0; f < static_cast<int>(H->fingers.size()); ++f)
-      for (int i = 0; i < 200; ++i) {
+      for (int i = 0; i < 40; ++i) {  // each costs every numeric restart: keep the count small
         // 0.5 m from the finger base: every finger here is shorter than 0.2 m
         const Vec3 target = fingertipCentre(*H, d, f) + 0.5 * rng.unitVector();
         VecX q = H->q_rest;
