@@ -182,11 +182,11 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
     }
     fingerForwardKinematics(hand_, data_, q_, finger);
   }
-  bool passes;
   {
     StageTimer timer(st.t_filters);
-    passes = filterVerdict(finger, contact) == nullptr;
+    contact.verdict = filterVerdict(finger, contact);
   }
+  const bool passes = contact.verdict == nullptr;
   if (!passes && !want_fallback) {
     q_ = q_saved_;  // poses are refreshed by whoever uses this finger next
     return Candidate::Rejected;
@@ -214,13 +214,14 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
     stamp_ = 1;
   }
   bool have_fallback = false;
+  accepted_ = false;
   auto tryOrdered = [&]() {
     std::sort(ordered_.begin(), ordered_.end());
     for (const auto& [d2, s] : ordered_) {
       visited_[s] = stamp_;
       ++st.candidates;
       const Candidate c = tryContact(finger, s, !have_fallback, st);
-      if (c == Candidate::Accepted) return true;
+      if (c == Candidate::Accepted) return accepted_ = true;
       have_fallback |= c == Candidate::Filtered;
     }
     return false;
@@ -231,6 +232,8 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
     if (!have_fallback) return false;
     q_ = fallback_q_;
     contacts_[finger] = fallback_contact_;
+    ++(std::string(fallback_contact_.verdict) == "filtered:force_ellipsoid" ? st.filtered_force_ellipsoid
+                                                                              : st.filtered_sharp_edge);
     fingerForwardKinematics(hand_, data_, q_, finger);
     poseFinger(hand_, data_, X_OP_, finger, collision_);
     return true;
@@ -292,10 +295,12 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
     }
   }
   locked_.assign(hand_.nq(), false);
+  int good = 0;  // fingers placed on a contact that passes the filters
   for (int fi = 0; fi < nf; ++fi) {
     const Finger& F = hand_.fingers[fi];
     if (placeFinger(fi, st)) {
       ++st.fingers_placed;
+      good += accepted_;
     } else {
       // no contact: the finger stays stretched, and must then be free of collision itself
       ++st.fingers_at_rest;
@@ -304,16 +309,17 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
       if (fingerCollides(fi, st)) { ++st.rest_finger_collisions; return false; }
     }
     for (int j : F.joints) locked_[j] = true;
+    // the contacts that will survive the filters cannot reach min_contacts any more: the frame is
+    // lost whatever the remaining fingers do, so stop here (same list, much less work)
+    if (good + (nf - fi - 1) < options_.min_contacts) { ++st.too_few_contacts; return false; }
   }
 
-  // 3.6.1 filters on the final configuration
-  forwardKinematics(hand_, data_, q_);
+  // the contacts that passed the filters (3.6.1)
   g = Grasp();
   g.frame_index = f;
   g.X_OP = X_OP_;
   std::vector<ContactPoint> contacts;
   {
-    StageTimer timer(st.t_filters);
     for (int fi = 0; fi < nf; ++fi) {
       const Finger& F = hand_.fingers[fi];
       FingerContact fc;
@@ -325,10 +331,8 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
         fc.n_O = sm.n;
         fc.triangle = sm.triangle;
         fc.curvature_score = sm.curvature_score;
-        const char* verdict = filterVerdict(fi, sm);
-        if (verdict) {
-          fc.status = verdict;
-          ++(fc.status == "filtered:force_ellipsoid" ? st.filtered_force_ellipsoid : st.filtered_sharp_edge);
+        if (sm.verdict) {
+          fc.status = sm.verdict;
         } else {
           fc.status = "contact";
           fc.in_contact = true;

@@ -39,6 +39,7 @@ class FramePlanner {
     Vec3 p = Vec3::Zero(), n = Vec3::Zero();  // point and outward normal, object frame
     int triangle = -1;                        // -1: no contact
     double curvature_score = 0, sharp_edge_distance = 0;
+    const char* verdict = nullptr;            // the filter that drops it, nullptr if none
   };
   // nullptr when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
   const char* filterVerdict(int finger, const SurfaceContact& contact) const;
@@ -70,6 +71,7 @@ class FramePlanner {
   std::vector<SurfaceContact> contacts_;  // [fingers] chosen contact (triangle -1: none)
   SurfaceContact fallback_contact_;       // first collision-free filtered candidate of a search
   VecX fallback_q_;
+  bool accepted_ = false;                 // the last placeFinger found a contact passing the filters
   std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)
 };
 
