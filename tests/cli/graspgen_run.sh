@@ -20,6 +20,12 @@ grep -q '"threads": 2' "$tmp/t2/cylinder_sah.summary.json" || fail "summary does
 grep -q "top grasps" "$tmp/stdout1" || fail "stdout does not list the top grasps"
 ls "$tmp/t1" | grep -q '\.tmp\.' && fail "a temporary file was left behind"
 
+# every written grasp passes the re-check; a tampered list does not
+"$bin/graspgen" verify "$tmp/t1/cylinder_sah.yaml" > "$tmp/verify.out" || fail "verify of a fresh list: $(cat "$tmp/verify.out")"
+grep -q "grasps pass" "$tmp/verify.out" || fail "verify prints no count"
+sed -E '0,/palm_position: \[/s//palm_position: [0.5, /' "$tmp/t1/cylinder_sah.yaml" | sed -E '0,/palm_position: \[0.5, [^,]*,/s//palm_position: [0.5,/' > "$tmp/tampered.yaml"
+"$bin/graspgen" verify "$tmp/tampered.yaml" > /dev/null; [ $? -eq 3 ] || fail "verify of a tampered list: expected exit 3"
+
 # --seed reaches the header; the same seed twice gives the same bytes
 "$bin/graspgen" "$job" --seed 11 --out "$tmp/s11" --quiet > /dev/null || fail "run with --seed"
 grep -q "seed: 11" "$tmp/s11/cylinder_sah.yaml" || fail "--seed not in the list header"

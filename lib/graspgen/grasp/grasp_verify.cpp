@@ -6,7 +6,7 @@
 #include <map>
 
 #include "graspgen/collision/hand_collision.hpp"
-#include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/grasp/force_closure.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
@@ -81,7 +81,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
   wo.mu = o.friction;
   wo.cone_edges = o.cone_edges;
   wo.torque_origin = object.bounds.centre();
-  if (!contacts.empty() && !evaluateGrasp(contacts, wo).force_closure) fail("not force closure");
+  if (!contacts.empty() && !forceClosure(contacts, wo).force_closure) fail("not force closure");
   return c;
 }
 

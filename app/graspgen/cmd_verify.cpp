@@ -1,0 +1,61 @@
+// graspgen verify LIST.yaml: re-checks every grasp of a written list from its stored numbers
+// (joints by name, FK, contacts on the surface, no collision or buried link, force closure).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "common/command.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/grasp/grasp_verify.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/mesh/mesh_validation.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace {
+
+struct VerifyArgs {
+  std::string list;
+  bool quiet = false;
+};
+
+std::string parameter(const graspgen::GraspList& l, const std::string& key, const std::string& fallback) {
+  for (const auto& [k, v] : l.header.parameters)
+    if (k == key) return v;
+  return fallback;
+}
+
+int run(const VerifyArgs& a) {
+  const graspgen::GraspList list = graspgen::readGraspList(a.list);
+  const auto hand = graspgen::loadHand(list.header.hand_yaml);
+  if (!list.header.hand_digest.empty() && hand->digest != list.header.hand_digest)
+    throw graspgen::Error(a.list, "header.hand.digest",
+                          "the list was made for other hand files than " + list.header.hand_yaml + " holds now",
+                          "regenerate the list with graspgen");
+  graspgen::LoadedMesh mesh = graspgen::loadMesh(list.header.object_mesh, {list.header.object_scale, 0.0});
+  graspgen::MeshReport report = graspgen::validateAndRepair(mesh.mesh, list.header.object_mesh);
+  const auto object = graspgen::buildObjectModel(std::move(mesh.mesh), std::move(report), {});
+  graspgen::VerifyOptions o;
+  o.friction = std::stod(parameter(list, "friction", "0.5"));
+  o.cone_edges = std::stoi(parameter(list, "cone_edges", "8"));
+  o.min_contacts = std::stoi(parameter(list, "min_contacts", "3"));
+  int bad = 0;
+  for (const auto& g : list.grasps) {
+    const graspgen::GraspCheck c = graspgen::verifyGrasp(*object, *hand, g, o);
+    if (c.ok) continue;
+    ++bad;
+    if (!a.quiet)
+      for (const auto& p : c.problems) std::cout << "grasp " << g.rank << " (frame " << g.frame_index << "): " << p << "\n";
+  }
+  std::cout << a.list << ": " << list.grasps.size() - bad << " of " << list.grasps.size() << " grasps pass\n";
+  return bad ? 3 : 0;
+}
+
+graspgen::app::Register reg({"verify", "re-check every grasp of a list (exit 3 if any fails)", [](CLI::App& app) {
+  auto a = std::make_shared<VerifyArgs>();
+  app.add_option("list", a->list, "grasp list (YAML written by graspgen)")->required();
+  app.add_flag("--quiet", a->quiet, "only the final count");
+  return [a] { return run(*a); };
+}});
+
+}  // namespace
