@@ -90,3 +90,55 @@ TEST(LoadHand, UrdfErrorsNameFileAndElement) {
   // a joint naming a link that does not exist
   expectError(variant("no_link", "", "", "<child link=\"ring_distal\"/>", "<child link=\"ring_tip\"/>"), {"sah.urdf", "ring_tip"});
 }
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include "graspgen/hand/finger_ik.hpp"
+#include "graspgen/hand/kinematics.hpp"
+#include "graspgen/mesh/mesh_io.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+TEST(LoadHand, MeshCollisionGeometryWithScale) {
+  // the palm box replaced by a mesh file of a unit cube scaled to the same sides, found via
+  // package:// relative to the URDF; the mesh content enters the digest
+  const std::string box = "<geometry><box size=\"0.03 0.11 0.107\"/></geometry>";
+  const std::string mesh = "<geometry><mesh filename=\"package://sah/meshes/cube.obj\" scale=\"0.03 0.11 0.107\"/></geometry>";
+  const std::string yaml = variant("mesh", "", "", box, mesh);
+  const fs::path dir = fs::path(yaml).parent_path();
+  fs::create_directories(dir / "meshes");
+  saveMesh((dir / "meshes/cube.obj").string(), makeBox(Vec3(1, 1, 1)));
+  const auto H = loadHand(yaml);
+  const LinkShape& s = H->links[0].shapes.at(0);
+  const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(s.geometry.get());
+  ASSERT_NE(bvh, nullptr);
+  EXPECT_EQ(bvh->num_tris, 12);
+  const Aabb b = s.mesh.bounds();
+  EXPECT_LT((b.size() - Vec3(0.03, 0.11, 0.107)).norm(), 1e-9);
+  // a changed mesh file changes the digest
+  const std::string d1 = H->digest;
+  saveMesh((dir / "meshes/cube.obj").string(), makeBox(Vec3(1, 1, 0.9)));
+  EXPECT_NE(loadHand(yaml)->digest, d1);
+  // a missing mesh names the link
+  fs::remove(dir / "meshes/cube.obj");
+  expectError(yaml, {"sah.urdf", "link 'palm'", "cube.obj", "not found"});
+}
+
+TEST(LoadHand, FingerJointSubset) {
+  // planning the fore finger without its abduction: 2 joints, the numeric solver, abduction kept
+  const auto H = loadHand(variant("subset", "    abduction_joint: fore_abduction", "    joints: [fore_proximal, fore_middle]"));
+  const Finger& F = H->fingers[1];
+  ASSERT_EQ(F.joints.size(), 2u);
+  EXPECT_FALSE(F.ik.closed_form);
+  HandData d = makeHandData(*H);
+  VecX qt = H->q_rest;
+  qt[F.joints[0]] = 0.5;
+  qt[F.joints[1]] = 0.8;
+  fingerForwardKinematics(*H, d, qt, 1);
+  const Vec3 target = fingertipCentre(*H, d, 1);
+  VecX q = H->q_rest;
+  EXPECT_TRUE(solveFingerIK(*H, d, 1, target, q).reached);
+  EXPECT_LT((q - qt).cwiseAbs().maxCoeff(), 1e-5);  // only proximal and middle moved, back to where they were (unique: middle > 0)
+  expectError(variant("subset_bad", "    abduction_joint: fore_abduction", "    joints: [fore_proximal, ring_middle]"),
+              {"hand.yaml", "joints", "ring_middle", "does not move finger 'fore'"});
+}
