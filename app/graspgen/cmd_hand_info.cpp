@@ -59,7 +59,9 @@ int handInfo(const HandInfoArgs& a) {
     std::printf("  %-10s tip %s offset (%.4f %.4f %.4f) radius %.4f; joints:", F.name.c_str(), H->links[static_cast<size_t>(F.tip_link)].name.c_str(),
                 F.tip_offset.x(), F.tip_offset.y(), F.tip_offset.z(), F.tip_radius);
     for (int q : F.joints) std::printf(" %s%s", H->q_names[static_cast<size_t>(q)].c_str(), q == F.abduction ? "(abduction)" : "");
-    std::printf("\n             IK: %s\n", F.ik.closed_form ? "closed form (azimuth + planar 1-D)" : ("numeric: " + F.ik.reason).c_str());
+    const std::string cf = std::string("closed form (") + (F.ik.azimuth_joint >= 0 ? "azimuth, then " : "") +
+                           (F.ik.q_c >= 0 ? "planar 2 variables as a 1-D root search)" : "planar 1 variable: nearest point of a curve)");
+    std::printf("\n             IK: %s\n", F.ik.closed_form ? cf.c_str() : ("numeric: " + F.ik.reason).c_str());
   }
   std::printf("\nfinger IK on %d FK targets each (from rest, tolerance 1e-4 m):\n", a.ik_targets);
   for (size_t f = 0; f < H->fingers.size(); ++f) {

@@ -127,3 +127,24 @@ TEST(HandCollision, PoseFingerAndMesh) {
     if ((v - tip_W).norm() < H->fingers[f].tip_radius + 1e-9) farthest = std::max(farthest, (v - tip_W).norm());
   EXPECT_NEAR(farthest, H->fingers[f].tip_radius, 1e-9);  // icosphere vertices lie on the sphere
 }
+
+TEST(HandCollision, TipLinkStaysBehindTheFingertipSphere) {
+  // when the fingertip sphere touches a plane with its front half (normal n with n.a >= 0, a the
+  // direction from the tip link's joint to the fingertip centre), no other part of the tip link
+  // crosses that plane: every vertex v has n.(v - c) <= r
+  for (const std::string& path : {kSah, kBarrett, kAllegro}) {
+    const auto H = loadHand(path);
+    HandData d = makeHandData(*H);
+    Rng rng(13);
+    for (const Finger& F : H->fingers) {
+      const Pose& X = d.X_PL[static_cast<size_t>(F.tip_link)];
+      const Vec3 c = X * F.tip_offset, a = (c - X.translation()).normalized();
+      for (int k = 0; k < 300; ++k) {
+        Vec3 n = rng.unitVector();
+        if (n.dot(a) < 0) n = n - 2 * n.dot(a) * a;  // mirror into the front half
+        for (const LinkShape& s : H->links[static_cast<size_t>(F.tip_link)].shapes)
+          for (const Vec3& v : s.mesh.vertices) EXPECT_LE(n.dot(X * s.X_LS * v - c), F.tip_radius + 1e-12) << H->name << " " << F.name;
+      }
+    }
+  }
+}
