@@ -8,8 +8,6 @@
 #include "graspgen/grasp/grasp_verify.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/io/grasp_list.hpp"
-#include "graspgen/mesh/mesh_io.hpp"
-#include "graspgen/mesh/mesh_validation.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
 namespace {
@@ -32,9 +30,7 @@ int run(const VerifyArgs& a) {
     throw graspgen::Error(a.list, "header.hand.digest",
                           "the list was made for other hand files than " + list.header.hand_yaml + " holds now",
                           "regenerate the list with graspgen");
-  graspgen::LoadedMesh mesh = graspgen::loadMesh(list.header.object_mesh, {list.header.object_scale, 0.0});
-  graspgen::MeshReport report = graspgen::validateAndRepair(mesh.mesh, list.header.object_mesh);
-  const auto object = graspgen::buildObjectModel(std::move(mesh.mesh), std::move(report), {});
+  const auto object = graspgen::loadObjectModel(list.header.object_mesh, {list.header.object_scale, 0.0}, {});
   graspgen::VerifyOptions o;
   o.friction = std::stod(parameter(list, "friction", "0.5"));
   o.cone_edges = std::stoi(parameter(list, "cone_edges", "8"));

@@ -14,10 +14,7 @@
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/ply_writer.hpp"
-#include "graspgen/mesh/mesh_io.hpp"
-#include "graspgen/mesh/mesh_validation.hpp"
 #include "graspgen/mesh/object_model.hpp"
-#include "graspgen/mesh/object_spec.hpp"
 #include "graspgen/mesh/primitives.hpp"
 
 namespace graspgen {
@@ -36,19 +33,10 @@ JobModels loadJobModels(const Job& job) {
   m.seconds_hand = since(t0);
 
   t0 = Clock::now();
+  // the job's scale or target size, else the descriptor's
   MeshLoadOptions load;
-  if (isObjectSpecPath(job.object)) {
-    const ObjectSpec spec = readObjectSpec(job.object);
-    m.object_mesh = spec.mesh_path;
-    load = spec.load;
-  } else {
-    m.object_mesh = job.object;
-  }
   if (job.object_scale > 0) load = MeshLoadOptions{job.object_scale, 0.0};
   if (job.object_target_size > 0) load = MeshLoadOptions{1.0, job.object_target_size};
-  LoadedMesh loaded = loadMesh(m.object_mesh, load);
-  m.object_scale = loaded.applied_scale;
-  MeshReport report = validateAndRepair(loaded.mesh, m.object_mesh);
   double min_tip = std::numeric_limits<double>::infinity();
   for (const Finger& f : m.hand->fingers) min_tip = std::min(min_tip, f.tip_radius);
   // the paper derives the sampling step from the fingertip radius; half of it by default
@@ -59,7 +47,9 @@ JobModels loadJobModels(const Job& job) {
   oo.sample_step = m.sample_step;
   oo.sharp_edge_angle = job.sharp_edge_angle;
   oo.seed = job.seed;
-  m.object = buildObjectModel(std::move(loaded.mesh), std::move(report), oo);
+  m.object = loadObjectModel(job.object, load, oo);
+  m.object_mesh = m.object->source;
+  m.object_scale = m.object->applied_scale;
   m.seconds_object = since(t0);
 
   t0 = Clock::now();
