@@ -58,8 +58,8 @@ check "2 threads exit 0" test $? -eq 0
 check "1 and 2 threads: same YAML" cmp -s "$tmp/one/mug_ur5_sah.yaml" "$tmp/two/mug_ur5_sah.yaml"
 check "1 and 2 threads: same CSV" cmp -s "$tmp/one/mug_ur5_sah.csv" "$tmp/two/mug_ur5_sah.csv"
 
-# 4. nothing reachable (the object 20 m away from the ring's robot is caught before the search;
-#    here the ring is fine but only 1 base pose is tried, facing away): exit 0 and an explanation
+# 4. a single base pose with a random yaw (often facing away): exit 0 either way, and the
+#    summary is written (with the reasons when nothing was found)
 sed "s#^base_samples: .*#base_samples: 1#; s#^  yaw: .*#  yaw: random#; s#^  yaw_jitter_deg: .*##" "$tmp/select.yaml" >"$tmp/one_base.yaml"
 "$sel" "$tmp/one_base.yaml" --seed 5 --out "$tmp/one_base" >"$tmp/ob.out" 2>"$tmp/ob.err"
 check "one random base: exit 0" test $? -eq 0
