@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
-# build.sh [release|sanitize]: configures and builds into build/ or build-sanitize/.
+# build.sh [release|sanitize] [TARGET...]: configures and builds (everything, or the targets)
+# into build/ or build-sanitize/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-release}
 case "$kind" in
   release) dir=build; flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  sanitize) dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPGEN_SANITIZE=ON -DGRASPGEN_BENCH=OFF) ;;
+  # -O1 -g1: line numbers in sanitizer reports at half the compile time of -O2 -g
+  sanitize) dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g1" -DGRASPGEN_SANITIZE=ON -DGRASPGEN_BENCH=OFF) ;;
   *) echo "usage: build.sh [release|sanitize]" >&2; exit 2 ;;
 esac
 cmake -S . -B "$dir" "${flags[@]}" >/dev/null
-cmake --build "$dir" -j "$(nproc)"
+shift || true
+if [ $# -gt 0 ]; then
+  cmake --build "$dir" -j "$(nproc)" --target "$@"
+else
+  cmake --build "$dir" -j "$(nproc)"
+fi

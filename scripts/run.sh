@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh release
+bash scripts/build.sh release graspgen graspselect
 build/bin/graspgen config/default.yaml
 if [ -f config/mug_select.yaml ] && [ -x build/bin/graspselect ]; then
   build/bin/graspselect config/mug_select.yaml
