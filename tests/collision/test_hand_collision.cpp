@@ -89,8 +89,11 @@ TEST(HandCollision, SahFingerNeverHitsItself) {
     forwardKinematics(*H, d, q);
     poseHand(*H, d, Pose::Identity(), cd);
     for (const Finger& F : H->fingers)
-      for (int a : F.links)
+      for (int a : F.links) {
         for (int b : F.links) EXPECT_FALSE(linksCollide(*H, cd, a, b)) << F.name << " " << a << " " << b;
+        // the long fingers flex in front of the palm without touching it (the thumb may: it opposes)
+        if (F.name != "thumb") { EXPECT_FALSE(linksCollide(*H, cd, a, H->palm_link)) << F.name << " " << a << " vs palm"; }
+      }
   }
 }
 
