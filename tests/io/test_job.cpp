@@ -64,6 +64,8 @@ TEST(Job, WrongTypeAndRangeAreRefused) {
   EXPECT_NE(errorOf("hand: h\nobject: o\noutput: {formats: [pdf]}\n").find("unknown format"), std::string::npos);
   EXPECT_NE(errorOf("hand: h\nobject: o\noutput: {colour: red}\n").find("output.colour"), std::string::npos);
   EXPECT_NE(errorOf("hand: [h\n").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(errorOf("hand: h\nobject: o\nseed: 1\nseed: 2\n").find("line 4, key 'seed': key given twice"), std::string::npos);
+  EXPECT_NE(errorOf("hand: h\nobject: o\noutput:\n  dir: a\n  dir: b\n").find("output.dir"), std::string::npos);
   EXPECT_NE(errorOf("hand: h\nobject: o\nobject_scale: 2\nobject_target_size: 0.1\n").find("both"), std::string::npos);
 }
 

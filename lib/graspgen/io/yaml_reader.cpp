@@ -22,7 +22,19 @@ YamlMap YamlMap::load(const std::string& path) {
 }
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string context)
-    : node_(std::move(node)), file_(std::move(file)), context_(std::move(context)) {}
+    : node_(std::move(node)), file_(std::move(file)), context_(std::move(context)) {
+  // yaml-cpp keeps both entries of a repeated key and lookups see only the first: refuse it
+  if (!node_.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) {
+      const std::string full = context_.empty() ? k : context_ + "." + k;
+      throw Error(file_, "line " + std::to_string(kv.first.Mark().line + 1) + ", key '" + full + "'",
+                  "key given twice", "keep one of them");
+    }
+  }
+}
 
 bool YamlMap::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
 
