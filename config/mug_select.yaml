@@ -23,4 +23,4 @@ solutions_per_base: 1                   # at most this many from one base pose
 threads: 0                              # 0 = every core; the result does not depend on it
 output:
   dir: ../out/select
-  name: mug_ur5_sah                     # NAME.yaml, NAME.csv, NAME_summary.json, NAME_scene.ply
+  name: mug_ur5_sah                     # NAME.yaml, NAME.csv, NAME.summary.json, NAME.scene.ply

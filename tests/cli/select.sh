@@ -41,12 +41,12 @@ sed "s#^grasps: .*#grasps: $list#; s#^robot: .*#robot: $src/config/robots/ur5_sa
   "$src/config/mug_select.yaml" >"$tmp/select.yaml"
 "$sel" "$tmp/select.yaml" --threads 1 --out "$tmp/one" >"$tmp/one.out" 2>"$tmp/one.err"
 check "graspselect exit 0" test $? -eq 0
-for f in mug_ur5_sah.yaml mug_ur5_sah.csv mug_ur5_sah_summary.json; do
+for f in mug_ur5_sah.yaml mug_ur5_sah.csv mug_ur5_sah.summary.json; do
   check "wrote $f" test -f "$tmp/one/$f"
 done
 if [ "${n_grasps:-0}" -gt 0 ]; then
-  check "found a solution" contains "$tmp/one/mug_ur5_sah_summary.json" "solution(s) found"
-  check "wrote the scene PLY" test -f "$tmp/one/mug_ur5_sah_scene.ply"
+  check "found a solution" contains "$tmp/one/mug_ur5_sah.summary.json" "solution(s) found"
+  check "wrote the scene PLY" test -f "$tmp/one/mug_ur5_sah.scene.ply"
   check "solutions name the arm joints" contains "$tmp/one/mug_ur5_sah.csv" "shoulder_pan_joint"
 else
   check "empty list explained" contains "$tmp/one.err" "no solution"
@@ -63,7 +63,7 @@ check "1 and 2 threads: same CSV" cmp -s "$tmp/one/mug_ur5_sah.csv" "$tmp/two/mu
 sed "s#^base_samples: .*#base_samples: 1#; s#^  yaw: .*#  yaw: random#; s#^  yaw_jitter_deg: .*##" "$tmp/select.yaml" >"$tmp/one_base.yaml"
 "$sel" "$tmp/one_base.yaml" --seed 5 --out "$tmp/one_base" >"$tmp/ob.out" 2>"$tmp/ob.err"
 check "one random base: exit 0" test $? -eq 0
-check "one random base: summary written" test -f "$tmp/one_base/mug_ur5_sah_summary.json"
+check "one random base: summary written" test -f "$tmp/one_base/mug_ur5_sah.summary.json"
 
 # 5. bad input: exit 2 and a message naming the problem
 "$sel" "$tmp/nothing.yaml" >"$tmp/b1.out" 2>"$tmp/b1.err"

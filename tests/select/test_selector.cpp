@@ -344,11 +344,11 @@ TEST(SelectRun, WritesOutputsAndDetectsBadInput) {
   ov.out_dir = out.string();
   const SelectRunReport r = runSelection(sel, ov);
   ASSERT_EQ(r.result.solutions.size(), 3u) << r.message;
-  for (const char* f : {"sel.yaml", "sel.csv", "sel_summary.json", "sel_scene.ply"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"sel.yaml", "sel.csv", "sel.summary.json", "sel.scene.ply"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   const std::string csv = readFile(out / "sel.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   EXPECT_NE(csv.find("shoulder_pan_joint"), std::string::npos);
-  EXPECT_NE(readFile(out / "sel_summary.json").find("collisions_by_obstacle"), std::string::npos);
+  EXPECT_NE(readFile(out / "sel.summary.json").find("collisions_by_obstacle"), std::string::npos);
 
   auto errorOf = [](auto f) -> std::string {
     try {
@@ -402,9 +402,9 @@ TEST(SelectRun, NoSolutionIsReportedNotThrown) {
   const SelectRunReport r = runSelection(sel, ov);
   EXPECT_TRUE(r.result.solutions.empty());
   EXPECT_NE(r.message.find("hand collides"), std::string::npos) << r.message;
-  EXPECT_TRUE(fs::exists(out / "sel_summary.json"));
-  EXPECT_FALSE(fs::exists(out / "sel_scene.ply"));
-  EXPECT_NE(readFile(out / "sel_summary.json").find("no solution"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "sel.summary.json"));
+  EXPECT_FALSE(fs::exists(out / "sel.scene.ply"));
+  EXPECT_NE(readFile(out / "sel.summary.json").find("no solution"), std::string::npos);
 }
 
 // FCL meshes are hollow: a small sphere wholly inside a mesh ball reports no FCL contact, the

@@ -30,7 +30,7 @@ struct SelectJob {
   int solutions_per_base = 1;       // at most this many from one base pose
   int threads = 0;                  // 0 = every core
   std::string out_dir;              // resolved
-  std::string out_name = "selection";  // NAME.yaml, NAME.csv, NAME_summary.json, NAME_scene.ply
+  std::string out_name = "selection";  // NAME.yaml, NAME.csv, NAME.summary.json, NAME.scene.ply
 };
 
 // reads and validates a selection file (paths relative to it); throws Error naming key and line

@@ -121,11 +121,11 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   const auto out = [&](const std::string& suffix) { return (dir / (job.out_name + suffix)).string(); };
   writeFileAtomic(out(".yaml"), solutionsYaml(rep.result, info));
   writeFileAtomic(out(".csv"), solutionsCsv(rep.result));
-  writeFileAtomic(out("_summary.json"), summaryJson(rep.result, info));
-  rep.outputs = {out(".yaml"), out(".csv"), out("_summary.json")};
+  writeFileAtomic(out(".summary.json"), summaryJson(rep.result, info));
+  rep.outputs = {out(".yaml"), out(".csv"), out(".summary.json")};
   if (!rep.result.solutions.empty()) {
-    writePly(out("_scene.ply"), sceneMesh(*robot, scene, object.mesh, job.X_WO, rep.result.solutions.front()));
-    rep.outputs.push_back(out("_scene.ply"));
+    writePly(out(".scene.ply"), sceneMesh(*robot, scene, object.mesh, job.X_WO, rep.result.solutions.front()));
+    rep.outputs.push_back(out(".scene.ply"));
   }
   return rep;
 }
