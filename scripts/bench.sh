@@ -11,3 +11,16 @@ echo "== graspgen, bunny"; build/bin/bench_graspgen config/bench_bunny.yaml
 for b in bench_object_model bench_finger_ik bench_workspace bench_force_closure bench_arm_ik; do
   if [ -x build/bin/$b ]; then echo "== $b"; build/bin/$b; fi
 done
+# yield sensitivity on the horse to the sharp-edge filter (the paper's 26 mm removes most
+# contacts on this low-poly mesh) and to the original LAAS code's 70 deg force-ellipsoid angle
+echo "== horse yield sensitivity (1 thread)"
+tmp=$(mktemp -d)
+for v in "sharp_edge_distance: 0.013" "sharp_edge_distance: 0.0065" "sharp_edge_distance: 0.0" \
+         "sharp_edge_distance: 0.013|force_ellipsoid_angle_deg: 70"; do
+  sed -e "s|\.\./|$PWD/|" -e '/^force_ellipsoid_angle_deg/d' config/bench_horse.yaml > "$tmp/job.yaml"
+  case "$v" in *force_ellipsoid*) ;; *) echo "force_ellipsoid_angle_deg: 60" >> "$tmp/job.yaml" ;; esac
+  echo "$v" | tr '|' '\n' >> "$tmp/job.yaml"
+  build/bin/graspgen "$tmp/job.yaml" --out "$tmp/out" --threads 1 --quiet > /dev/null
+  echo "  $v: $(grep -o '"force_closure": [0-9]*' "$tmp/out/horse_sah.summary.json")"
+done
+rm -rf "$tmp"
