@@ -7,18 +7,12 @@
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/core/rng.hpp"
 
+#include "../hand/hand_test_util.hpp"
+
 using namespace graspgen;
+using namespace graspgen::test;
 
 namespace {
-const std::string kSah = std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml";
-const std::string kBarrett = std::string(GRASPGEN_SOURCE_DIR) + "/hands/barrett/hand.yaml";
-const std::string kAllegro = std::string(GRASPGEN_SOURCE_DIR) + "/hands/allegro/hand.yaml";
-
-VecX randomQ(const HandModel& H, Rng& rng) {
-  VecX q(H.nq());
-  for (int i = 0; i < H.nq(); ++i) q[i] = rng.uniform(H.q_lower[i], H.q_upper[i]);
-  return q;
-}
 Pose randomPose(Rng& rng) {
   Pose X = Pose::Identity();
   X.linear() = rng.rotation().toRotationMatrix();
