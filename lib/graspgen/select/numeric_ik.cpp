@@ -42,6 +42,16 @@ void numericIk(const ArmModel& model, NumericIkData& data, const Pose& X_BF, con
                Rng& rng, const NumericIkRequest& request, NumericIkResult& result) {
   result = NumericIkResult{};
   double best = std::numeric_limits<double>::infinity();
+  // within tolerance at data.q: the result is filled
+  auto converged = [&]() {
+    const double ep = data.e.head<3>().norm(), er = data.e.tail<3>().norm();
+    if (ep > request.position_tolerance || er > request.rotation_tolerance) return false;
+    result.success = true;
+    result.q = data.q;
+    result.position_error = ep;
+    result.rotation_error = er;
+    return true;
+  };
   for (int start = 0; start < request.max_starts; ++start) {
     ++result.starts;
     if (start == 0) {
@@ -55,14 +65,7 @@ void numericIk(const ArmModel& model, NumericIkData& data, const Pose& X_BF, con
     double err = data.e.squaredNorm();
     double lambda = request.initial_damping;
     for (int it = 0; it < request.max_iterations; ++it) {
-      const double ep = data.e.head<3>().norm(), er = data.e.tail<3>().norm();
-      if (ep <= request.position_tolerance && er <= request.rotation_tolerance) {
-        result.success = true;
-        result.q = data.q;
-        result.position_error = ep;
-        result.rotation_error = er;
-        return;
-      }
+      if (converged()) return;
       ++result.iterations;
       flangeJacobian(model, data.arm);
       const MatX& J = data.arm.J;
@@ -90,15 +93,8 @@ void numericIk(const ArmModel& model, NumericIkData& data, const Pose& X_BF, con
       }
       if (!improved) break;  // stalled (local minimum or limits): restart
     }
-    // converged on the last iteration?
+    if (converged()) return;  // on the last iteration
     const double ep = data.e.head<3>().norm(), er = data.e.tail<3>().norm();
-    if (ep <= request.position_tolerance && er <= request.rotation_tolerance) {
-      result.success = true;
-      result.q = data.q;
-      result.position_error = ep;
-      result.rotation_error = er;
-      return;
-    }
     if (err < best) {
       best = err;
       result.position_error = ep;
