@@ -18,10 +18,14 @@ int main(int argc, char** argv) {
     for (const auto& c : commands())
       if (c.name == argv[1]) { name = c.name; first = 2; }
   }
+  if (argc > 1 && std::strcmp(argv[1], "--version") == 0) {
+    std::cout << "graspgen " << GRASPGEN_VERSION << "\n";
+    return 0;
+  }
   if (argc < 2 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "--help") == 0) {
     std::cout << "graspgen " << GRASPGEN_VERSION << ": dense grasp lists for multi-fingered hands\n\n"
               << "usage: graspgen JOB.yaml [--threads N] [--seed S] [--out DIR] [--quiet]\n"
-              << "       graspgen COMMAND --help\n\ncommands:\n";
+              << "       graspgen COMMAND --help\n       graspgen --version\n\ncommands:\n";
     for (const auto& c : commands()) std::cout << "  " << c.name << "\t" << c.help << "\n";
     return argc < 2 ? 2 : 0;
   }
