@@ -34,6 +34,13 @@ grep -q "seed: 11" "$tmp/s11/cylinder_sah.yaml" || fail "--seed not in the list 
 "$bin/graspgen" run "$job" --out "$tmp/run" --quiet > /dev/null || fail "graspgen run JOB"
 cmp -s "$tmp/t1/cylinder_sah.csv" "$tmp/run/cylinder_sah.csv" || fail "graspgen run differs from graspgen JOB"
 
+# zero grasps is no error: exit 0, and stderr says which stage removed the frames
+printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/box.yaml" "object_target_size: 0.6" \
+  "positions: 8" "orientations: 8" > "$tmp/big_box.yaml"
+"$bin/graspgen" "$tmp/big_box.yaml" --out "$tmp/big" > /dev/null 2> "$tmp/big.err" || fail "zero-grasp run: non-zero exit"
+grep -q "no grasp found: .*removed the most frames" "$tmp/big.err" || fail "zero-grasp run: no stage named: $(cat "$tmp/big.err")"
+grep -q '"written": 0' "$tmp/big/big_box.summary.json" || fail "zero-grasp run: summary does not say 0 written"
+
 # bad input: exit 2, the message names the file and the place, nothing is written
 bad() {  # name, expected text, job text
   printf '%s\n' "$3" > "$tmp/$1.yaml"
