@@ -45,11 +45,14 @@ int run(const RunArgs& a) {
   if (!a.out.empty()) job.out_dir = std::filesystem::absolute(a.out).lexically_normal().string();
   const bool show_progress = !a.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
-  std::uint64_t total = std::uint64_t(job.positions) * std::uint64_t(job.orientations);
-  std::function<void(std::uint64_t, std::uint64_t)> progress = [&](std::uint64_t done, std::uint64_t found) {
+  double last = -1.0;
+  std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress = [&](std::uint64_t done, std::uint64_t total,
+                                                                                std::uint64_t found) {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (el - last < 0.1 && done < total) return;  // about ten updates a second
+    last = el;
     const double rate = done / std::max(el, 1e-9);
-    std::fprintf(stderr, "\r  frames %llu/~%llu  grasps %llu  %.0f frames/s  ETA %.0f s   ",
+    std::fprintf(stderr, "\r  frames %llu/%llu  grasps %llu  %.0f frames/s  ETA %.0f s   ",
                  (unsigned long long)done, (unsigned long long)total, (unsigned long long)found, rate,
                  done < total ? (total - done) / std::max(rate, 1e-9) : 0.0);
   };

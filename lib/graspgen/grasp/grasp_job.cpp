@@ -98,7 +98,7 @@ GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Gra
   return list;
 }
 
-JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress) {
   const auto t_start = Clock::now();
   JobReport r;
   r.models = loadJobModels(job);

@@ -46,7 +46,7 @@ struct JobReport {
 };
 
 // runs the job and writes its outputs into job.out_dir
-JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
+JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {});
 
 // the JSON run summary (counts per stage, seconds per stage, threads)
 std::string runSummaryJson(const Job& job, const JobReport& report);

@@ -88,7 +88,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         const std::uint64_t d = done.fetch_add(end - begin) + (end - begin);
         if (options.progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
-          options.progress(d, found.load());
+          options.progress(d, n, found.load());
         }
       }
     } catch (...) {

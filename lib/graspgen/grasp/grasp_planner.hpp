@@ -29,8 +29,8 @@ struct PlannerOptions {
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
   double touch_radius = 0.0;        // IK misses up to this may still touch nearby (fingers with < 3 free joints)
   int threads = 1;
-  // called now and then from a worker thread (serialised): frames done, grasps found so far
-  std::function<void(std::uint64_t, std::uint64_t)> progress;
+  // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
+  std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
 };
 
 // what each stage removed; all counts are sums over frames (identical for any thread count)
