@@ -289,9 +289,13 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
   poseHand(hand_, data_, X_OP_, collision_);
   {
     StageTimer timer(st.t_collision);
-    if (linkCollides(collision_, hand_.palm_link, *object_co_) || linkBuried(hand_.palm_link)) {
-      ++st.palm_collisions;
-      return false;
+    // the palm and every link no finger moves (e.g. the SAH thumb's opposition link)
+    for (size_t l = 0; l < hand_.links.size(); ++l) {
+      if (link_finger_order_[l] >= 0) continue;
+      if (linkCollides(collision_, int(l), *object_co_) || linkBuried(int(l))) {
+        ++st.palm_collisions;
+        return false;
+      }
     }
   }
   locked_.assign(hand_.nq(), false);

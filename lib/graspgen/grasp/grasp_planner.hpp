@@ -37,7 +37,7 @@ struct PlannerOptions {
 struct PlannerStats {
   std::uint64_t frames = 0;
   std::uint64_t rejected_early = 0;       // thumb workspace spheres touch no surface point (3.2)
-  std::uint64_t palm_collisions = 0;      // palm (or a link at rest) in collision at the start
+  std::uint64_t palm_collisions = 0;      // palm, or a link no finger moves, in collision or buried
   std::uint64_t candidates = 0;           // surface points tried as a fingertip contact
   std::uint64_t ik_failures = 0;
   std::uint64_t finger_object_collisions = 0;
