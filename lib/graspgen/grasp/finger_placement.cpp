@@ -97,11 +97,12 @@ bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   }
   for (int l : F.links)
     if (linkBuried(l)) { ++st.buried_links; return true; }
-  // against the palm and the fingers already placed or left at rest (paper: fingers 1..i)
+  // against the palm, the fingers already placed or left at rest (paper: fingers 1..i), and its
+  // own non-adjacent links
   for (int l : F.links)
     for (size_t m = 0; m < hand_.links.size(); ++m) {
       const int owner = link_finger_order_[m];
-      if (owner >= finger) continue;
+      if (owner > finger || (owner == finger && int(m) <= l)) continue;
       if (linksCollide(hand_, collision_, l, int(m))) { ++st.finger_finger_collisions; return true; }
     }
   return false;
