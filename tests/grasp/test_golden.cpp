@@ -60,4 +60,4 @@ TEST_P(Golden, ReproducesTheGoldenList) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Jobs, Golden, ::testing::Values("mug_sah", "cylinder_sah", "box_sah"));
+INSTANTIATE_TEST_SUITE_P(Jobs, Golden, ::testing::Values("mug_sah", "cylinder_sah", "box_sah", "mug_allegro"));

@@ -1,0 +1,13 @@
+# Golden job: Allegro hand on the shipped mug (numeric finger IK, 4 fingers, no coupling), small enough for CI. Its list is tests/golden/mug_allegro.csv;
+# scripts/update-goldens.sh regenerates it on purpose.
+hand: ../../../hands/allegro/hand.yaml
+object: ../../../objects/mug.yaml
+positions: 12
+orientations: 72
+seed: 3
+threads: 2
+output:
+  dir: ../../../out/golden
+  name: mug_allegro
+  formats: [csv, yaml]
+  scenes: 0
