@@ -1,5 +1,7 @@
 #include "graspgen/hand/urdf_reader.hpp"
 
+#include "graspgen/mesh/object_model.hpp"
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -204,13 +206,7 @@ LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const st
       for (Vec3& v : s.mesh.vertices) v = v.cwiseProduct(scale);
       if (scale.prod() < 0)  // a mirroring scale flips the triangle orientation
         for (auto& t : s.mesh.triangles) std::swap(t[1], t[2]);
-      auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      std::vector<fcl::Triangle> tris;
-      for (const auto& t : s.mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
-      bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(s.mesh.vertices.size()));
-      bvh->addSubModel(s.mesh.vertices, tris);
-      bvh->endModel();
-      s.geometry = bvh;
+      s.geometry = makeCollisionMesh(s.mesh);
       break;
     }
   }

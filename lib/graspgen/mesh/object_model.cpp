@@ -20,18 +20,6 @@ void checkOptions(const ObjectModelOptions& o) {
     throw Error("", "buried_probe", "expected a fraction of the step in (0, 1), got " + std::to_string(o.buried_probe), "use 0.01");
 }
 
-std::shared_ptr<const CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
-  auto bvh = std::make_shared<CollisionMesh>();
-  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> tris;
-  tris.reserve(mesh.triangles.size());
-  for (const auto& f : mesh.triangles) tris.emplace_back(f[0], f[1], f[2]);
-  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
-  bvh->addSubModel(points, tris);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
-}
 
 std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
   checkOptions(opt);
@@ -72,6 +60,19 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
 }
 
 }  // namespace
+
+std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
+  auto bvh = std::make_shared<CollisionMesh>();
+  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& f : mesh.triangles) tris.emplace_back(f[0], f[1], f[2]);
+  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, tris);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
 
 std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
   return build(std::move(mesh), std::move(report), opt);

@@ -37,6 +37,9 @@ struct ObjectModelOptions {
 
 using CollisionMesh = fcl::BVHModel<fcl::OBBRSSd>;
 
+// the FCL triangle BVH of a mesh (its frame)
+std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh);
+
 struct ObjectModel {
   std::string source;                  // the file it came from (may be empty)
   TriangleMesh mesh;                   // validated and repaired, object frame

@@ -1,5 +1,6 @@
 #include "graspgen/select/shape_geometry.hpp"
 
+#include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
 
 namespace graspgen {
@@ -17,16 +18,7 @@ ShapeGeometry sphereShape(double radius) {
 }
 
 ShapeGeometry meshShape(const TriangleMesh& mesh) {
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
-  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
-  bvh->addSubModel(vertices, triangles);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return {bvh, mesh};
+  return {makeCollisionMesh(mesh), mesh};
 }
 
 bool objectsCollide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
