@@ -24,7 +24,9 @@ Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const double den = d00 * d11 - d01 * d01;
   if (den <= 0) return Vec3(1, 0, 0);
   const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
-  return Vec3(1 - v - w, v, w).cwiseMax(0.0) / std::max(1e-300, (Vec3(1 - v - w, v, w).cwiseMax(0.0)).sum());
+  // clamp rounding just outside the triangle, then renormalise (the sum stays >= 1 after clamping)
+  const Vec3 weights = Vec3(1 - v - w, v, w).cwiseMax(0.0);
+  return weights / weights.sum();
 }
 
 // adds the seconds since construction to a stage's counter
