@@ -6,14 +6,7 @@
 set -u
 bin="$1/graspgen"
 src="$2"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
-}
-contains() { grep -qF -- "$2" "$1"; }
+source "$(dirname "$0")/common/check.sh"
 
 # 1. a shipped descriptor: the box has 12 sharp edges and is closed
 "$bin" inspect "$src/objects/box.yaml" >"$tmp/box.out" 2>"$tmp/box.err"

@@ -8,14 +8,7 @@ set -u
 gen="$1/graspgen"
 sel="$1/graspselect"
 src=$(cd "$2" && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fail=1; fi
-}
-contains() { grep -qF -- "$2" "$1"; }
+source "$(dirname "$0")/common/check.sh"
 
 # 1. a small graspgen job on the shipped mug
 cat >"$tmp/job.yaml" <<JOB
