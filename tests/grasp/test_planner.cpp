@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "graspgen/grasp/finger_placement.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
@@ -21,9 +22,9 @@ struct Models {
   std::shared_ptr<const HandWorkspace> workspace;
 };
 
-Models models(const TriangleMesh& mesh) {
+Models models(const TriangleMesh& mesh, const std::string& hand = "sah") {
   Models m;
-  m.hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml");
+  m.hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/" + hand + "/hand.yaml");
   TriangleMesh copy = mesh;
   MeshReport report = validateAndRepair(copy, "test mesh");
   ObjectModelOptions oo;
@@ -92,4 +93,40 @@ TEST(Planner, HierarchyOffFindsGraspsToo) {
   EXPECT_EQ(r.stats.rejected_early, 0u);
   EXPECT_GT(r.stats.candidates, 0u);
   for (const Grasp& g : r.grasps) EXPECT_TRUE(verifyGrasp(*m.object, *m.hand, g, {}).ok);
+}
+
+TEST(Planner, BarrettFingersCloseAroundARodAcrossTheirClosingPlane) {
+  // Barrett fingers have one free joint (two for finger 1 with the spread): they close until
+  // the fingertip touches. A 16 mm rod along the palm's x axis, 19 cm above the wrist (between
+  // the fingertips, which come round it from the sides), lies across every finger's closing
+  // plane: finger 3 on one side, fingers 1 and 2 on the other.
+  const Models m = models(makeCylinder(0.008, 0.2, 48), "barrett");
+  PlannerOptions o = options(1);
+  o.sample_cover = 0.0065;
+  FramePlanner planner(*m.object, *m.hand, *m.workspace, o);
+  Mat3 R_OP;
+  R_OP.col(0) = Vec3::UnitZ();  // palm x along the rod
+  R_OP.col(1) = Vec3::UnitX();
+  R_OP.col(2) = Vec3::UnitY();
+  Pose X_OP = Pose::Identity();
+  X_OP.linear() = R_OP;
+  X_OP.translation() = -(R_OP * Vec3(0, 0, 0.19));
+  Grasp g;
+  PlannerStats st;
+  ASSERT_TRUE(planner.plan(0, X_OP, g, st)) << "placed " << st.fingers_placed << ", at rest " << st.fingers_at_rest << ", sweeps " << st.closing_sweeps << ", collisions " << st.finger_object_collisions << "/" << st.finger_finger_collisions << ", palm " << st.palm_collisions << ", rest " << st.rest_finger_collisions << ", filtered " << st.filtered_force_ellipsoid << "/" << st.filtered_sharp_edge << ", not fc " << st.not_force_closure << ", few " << st.too_few_contacts;
+  EXPECT_EQ(g.contact_count, 3);
+  EXPECT_EQ(st.closing_sweeps, 3u) << "each finger closes once (the rest spread already touches)";
+  EXPECT_EQ(st.ik_failures, 0u);
+  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, {});
+  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+  for (const FingerContact& fc : g.fingers) {
+    ASSERT_TRUE(fc.in_contact) << fc.finger << ": " << fc.status;
+    // on the rod's surface, normal radial
+    const Eigen::Vector2d radial(fc.p_O.x(), fc.p_O.y());
+    EXPECT_NEAR(radial.norm(), 0.008, 5e-4) << fc.finger;
+    EXPECT_GT(Eigen::Vector2d(fc.n_O.x(), fc.n_O.y()).dot(radial.normalized()), 0.95) << fc.finger;
+  }
+  // finger 3 alone on the -x side of the rod (palm -y), fingers 1 and 2 on the other
+  EXPECT_LT(g.fingers[0].p_O.x() * g.fingers[1].p_O.x(), 0.0);
+  EXPECT_GT(g.fingers[1].p_O.x() * g.fingers[2].p_O.x(), 0.0);
 }

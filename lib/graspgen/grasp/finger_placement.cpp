@@ -125,45 +125,6 @@ void FramePlanner::restoreFinger(int finger) {
   poseFinger(hand_, data_, X_OP_, finger, collision_);
 }
 
-bool FramePlanner::touchSurface(int finger, SurfaceContact& c) {
-  // Gauss-Newton on g(q) = distance(tip centre, surface) - r over the finger's free joints: the
-  // nearest configuration whose fingertip sphere touches the surface
-  const Finger& F = hand_.fingers[finger];
-  const Mat3 R_OP = X_OP_.linear();
-  for (int it = 0; it < 12; ++it) {
-    const Vec3 tip_O = X_OP_ * fingertipCentre(hand_, data_, finger);
-    Vec3 closest;
-    int tri = -1;
-    const double d = object_.surface.surfaceDistance(tip_O, &closest, &tri);
-    if (d < 1e-9 || tri < 0) return false;
-    const Vec3 u = (tip_O - closest) / d;  // gradient of the distance at the tip centre
-    const double g = d - F.tip_radius;
-    if (std::abs(g) <= 0.25 * options_.contact_tolerance) {
-      c.p = closest;
-      c.n = u;
-      c.triangle = tri;
-      const auto& t = object_.mesh.triangles[tri];
-      const Vec3 bary = barycentric(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
-      c.curvature_score = object_.curvatureScore(tri, bary);
-      c.sharp_edge_distance = object_.sharp_edges.distance(closest);
-      return true;
-    }
-    const Eigen::Matrix3Xd J = R_OP * fingertipJacobian(hand_, data_, finger);
-    Eigen::VectorXd grad = J.transpose() * u;
-    for (size_t k = 0; k < F.joints.size(); ++k)
-      if (locked_[F.joints[k]]) grad[k] = 0;
-    const double n2 = grad.squaredNorm();
-    if (n2 < 1e-12) return false;
-    const Eigen::VectorXd dq = -g / n2 * grad;
-    for (size_t k = 0; k < F.joints.size(); ++k) {
-      const int j = F.joints[k];
-      q_[j] = std::clamp(q_[j] + dq[k], hand_.q_lower[j], hand_.q_upper[j]);
-    }
-    fingerForwardKinematics(hand_, data_, q_, finger);
-  }
-  return false;
-}
-
 FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fallback, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
   const SurfaceSample& sample = object_.samples[s];
@@ -175,10 +136,7 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
     FingerIKRequest req;
     req.locked = &locked_;
     const FingerIKResult ik = solveFingerIK(hand_, data_, finger, target_P, q_, req);
-    // a finger with fewer free joints than 3 reaches a surface or a curve, almost never the
-    // sample itself: when it passes within one sampling step, it touches the surface nearby
-    const bool near = !ik.reached && ik.error <= options_.touch_radius;
-    if (!ik.reached && !(near && touchSurface(finger, contact))) {
+    if (!ik.reached) {
       ++st.ik_failures;
       q_ = q_saved_;
       return Candidate::Rejected;
@@ -209,15 +167,172 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
   return Candidate::Filtered;
 }
 
+bool FramePlanner::takeFallback(int finger, bool have_fallback, PlannerStats& st) {
+  // no candidate survives the filters: the first reachable, collision-free one is taken, as in the
+  // paper (its finger configuration is kept, the contact is then filtered out)
+  if (!have_fallback) return false;
+  q_ = fallback_q_;
+  contacts_[finger] = fallback_contact_;
+  ++(std::string(fallback_contact_.verdict) == "filtered:force_ellipsoid" ? st.filtered_force_ellipsoid
+                                                                            : st.filtered_sharp_edge);
+  fingerForwardKinematics(hand_, data_, q_, finger);
+  poseFinger(hand_, data_, X_OP_, finger, collision_);
+  return true;
+}
+
+double FramePlanner::tipGap(int finger, Vec3& closest, int& triangle) const {
+  const Finger& F = hand_.fingers[finger];
+  const Vec3 tip_O = X_OP_ * fingertipCentre(hand_, data_, finger);
+  triangle = -1;
+  // every surface point lies within about one step of a sample: no sample that near, no touch
+  // (and, the sweep moving the tip less than its radius a step, it cannot have sunk deep unseen)
+  const double reach = F.tip_radius + 1.5 * options_.sample_cover;
+  if (!object_.tree.anyInSphere(tip_O, reach)) return reach - F.tip_radius;
+  const double d = object_.surface.surfaceDistance(tip_O, &closest, &triangle);
+  return object_.surface.inside(tip_O) ? -d - F.tip_radius : d - F.tip_radius;
+}
+
+FramePlanner::SurfaceContact FramePlanner::touchingContact(int finger, const Vec3& closest, int tri) const {
+  const Vec3 tip_O = X_OP_ * fingertipCentre(hand_, data_, finger);
+  SurfaceContact c;
+  c.p = closest;
+  // the sphere touches where the surface is nearest its centre: the normal points back at it
+  c.n = (tip_O - closest).normalized();
+  c.triangle = tri;
+  const auto& t = object_.mesh.triangles[tri];
+  const Vec3 bary = barycentric(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
+  c.curvature_score = object_.curvatureScore(tri, bary);
+  c.sharp_edge_distance = object_.sharp_edges.distance(closest);
+  return c;
+}
+
+FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<int>& closing, bool want_fallback,
+                                                  PlannerStats& st) {
+  const Finger& F = hand_.fingers[finger];
+  ++st.closing_sweeps;
+  const VecX q0 = q_;
+  VecX q1 = q0;
+  for (int j : closing)
+    q1[j] = std::abs(hand_.q_upper[j] - q0[j]) >= std::abs(q0[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
+  auto at = [&](double t) {
+    for (int j : closing) q_[j] = q0[j] + t * (q1[j] - q0[j]);
+    fingerForwardKinematics(hand_, data_, q_, finger);
+  };
+  auto give_up = [&]() {
+    q_ = q0;
+    fingerForwardKinematics(hand_, data_, q_, finger);
+    return Candidate::Rejected;
+  };
+  // steps small enough that the fingertip centre moves less than its radius: the sphere cannot
+  // jump over a wall (revolute joints move it by at most |dq| times the finger's reach)
+  at(0.0);
+  const Vec3 tip0 = fingertipCentre(hand_, data_, finger);
+  const double reach = (tip0 - data_.X_PL[F.links.front()].translation()).norm() + F.tip_radius;
+  double travel = 0;
+  for (int j : closing) {
+    bool prismatic = false;  // a prismatic joint moves the tip by |dq| itself
+    for (const HandJoint& J : hand_.joints) prismatic |= J.actuated == j && J.type == JointType::Prismatic;
+    travel += std::abs(q1[j] - q0[j]) * (prismatic ? 1.0 : reach);
+  }
+  const int n = std::clamp(int(std::ceil(travel / F.tip_radius)), 1, 1000);
+  Vec3 closest;
+  int tri = -1;
+  double lo = 0, g = 0;
+  {
+    StageTimer timer(st.t_search);
+    if (tipGap(finger, closest, tri) < -options_.contact_tolerance) return give_up();  // starts sunk
+    int k = 1;
+    for (; k <= n; ++k) {
+      at(double(k) / n);
+      g = tipGap(finger, closest, tri);
+      if (g <= 0.25 * options_.contact_tolerance) break;
+      lo = double(k) / n;
+    }
+    if (k > n) return give_up();  // closes without touching
+    // bisect between the last free step and the first touching one to the touching configuration
+    double hi = double(k) / n;
+    for (int it = 0; it < 40 && std::abs(g) > 0.25 * options_.contact_tolerance; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      at(mid);
+      g = tipGap(finger, closest, tri);
+      (g > 0 ? lo : hi) = mid;
+    }
+    if (std::abs(g) > 0.25 * options_.contact_tolerance || tri < 0) return give_up();
+  }
+  SurfaceContact contact = touchingContact(finger, closest, tri);
+  {
+    StageTimer timer(st.t_filters);
+    contact.verdict = filterVerdict(finger, contact);
+  }
+  const bool passes = contact.verdict == nullptr;
+  if (!passes && !want_fallback) return give_up();
+  // another link (or the rest of the tip link) in the way before the fingertip touched: the finger
+  // would have stopped there without a fingertip contact
+  poseFinger(hand_, data_, X_OP_, finger, collision_);
+  if (fingerCollides(finger, st)) {
+    give_up();
+    poseFinger(hand_, data_, X_OP_, finger, collision_);
+    return Candidate::Rejected;
+  }
+  if (passes) {
+    contacts_[finger] = contact;
+    return Candidate::Accepted;
+  }
+  fallback_q_ = q_;
+  fallback_contact_ = contact;
+  give_up();
+  poseFinger(hand_, data_, X_OP_, finger, collision_);
+  return Candidate::Filtered;
+}
+
+bool FramePlanner::closeFinger(int finger, PlannerStats& st) {
+  const Finger& F = hand_.fingers[finger];
+  std::vector<int> closing;
+  for (int j : F.joints)
+    if (!locked_[j] && j != F.abduction) closing.push_back(j);
+  if (closing.empty()) return false;
+  // the hierarchy still prunes: no surface point within the finger's workspace, nothing to touch
+  if (options_.use_hierarchy) {
+    StageTimer timer(st.t_search);
+    bool any = false;
+    for (const WorkspaceSphere& s : workspace_.fingers[finger].spheres)
+      if (object_.tree.anyInSphere(X_OP_ * s.centre_P, s.radius + F.tip_radius)) { any = true; break; }
+    if (!any) return false;
+  }
+  std::vector<double> spreads{q_[std::max(F.abduction, 0)]};
+  if (F.abduction >= 0 && !locked_[F.abduction]) {
+    const double lo = hand_.q_lower[F.abduction], hi = hand_.q_upper[F.abduction];
+    constexpr int kSpreads = 4;  // interior values, evenly spaced, after the rest value
+    for (int i = 1; i <= kSpreads; ++i) spreads.push_back(lo + (hi - lo) * i / (kSpreads + 1));
+  }
+  const VecX q_start = q_;
+  bool have_fallback = false;
+  for (double spread : spreads) {
+    q_ = q_start;
+    if (F.abduction >= 0) q_[F.abduction] = spread;
+    ++st.candidates;
+    const Candidate c = sweepClosed(finger, closing, !have_fallback, st);
+    if (c == Candidate::Accepted) return accepted_ = true;
+    have_fallback |= c == Candidate::Filtered;
+  }
+  q_ = q_start;
+  fingerForwardKinematics(hand_, data_, q_, finger);
+  poseFinger(hand_, data_, X_OP_, finger, collision_);
+  return takeFallback(finger, have_fallback, st);
+}
+
 bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
   contacts_[finger].triangle = -1;
+  accepted_ = false;
   const Finger& F = hand_.fingers[finger];
+  int free_joints = 0;
+  for (int j : F.joints) free_joints += !locked_[j];
+  if (free_joints < 3) return closeFinger(finger, st);
   if (++stamp_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
     std::fill(visited_.begin(), visited_.end(), 0);
     stamp_ = 1;
   }
   bool have_fallback = false;
-  accepted_ = false;
   auto tryOrdered = [&]() {
     std::sort(ordered_.begin(), ordered_.end());
     for (const auto& [d2, s] : ordered_) {
@@ -229,18 +344,6 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
     }
     return false;
   };
-  // no candidate survives the filters: the first reachable, collision-free one is taken, as in the
-  // paper (its finger configuration is kept, the contact is then filtered out)
-  auto fallback = [&]() {
-    if (!have_fallback) return false;
-    q_ = fallback_q_;
-    contacts_[finger] = fallback_contact_;
-    ++(std::string(fallback_contact_.verdict) == "filtered:force_ellipsoid" ? st.filtered_force_ellipsoid
-                                                                              : st.filtered_sharp_edge);
-    fingerForwardKinematics(hand_, data_, q_, finger);
-    poseFinger(hand_, data_, X_OP_, finger, collision_);
-    return true;
-  };
   if (!options_.use_hierarchy) {
     // the baseline without the hierarchy: every surface point, nearest the first sphere first
     const Vec3 c_O = X_OP_ * workspace_.fingers[finger].spheres.front().centre_P;
@@ -249,7 +352,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       const auto& sm = object_.samples[s];
       ordered_.emplace_back((sm.p + F.tip_radius * sm.n - c_O).squaredNorm(), int(s));
     }
-    return tryOrdered() || fallback();
+    return tryOrdered() || takeFallback(finger, have_fallback, st);
   }
   for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres) {
     const Vec3 c_O = X_OP_ * sphere.centre_P;
@@ -270,7 +373,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
     }
     if (tryOrdered()) return true;
   }
-  return fallback();
+  return takeFallback(finger, have_fallback, st);
 }
 
 bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& st) {

@@ -34,7 +34,7 @@ class FramePlanner {
   // IK, filters and collision for a fingertip contact at sample s; q_ changes only when Accepted
   // (a collision-free Filtered candidate is kept in fallback_q_ when want_fallback)
   Candidate tryContact(int finger, int s, bool want_fallback, PlannerStats& stats);
-  // a fingertip contact: a surface sample, or where a finger with too few joints touches near one
+  // a fingertip contact: a surface sample, or where a closing finger touched the surface
   struct SurfaceContact {
     Vec3 p = Vec3::Zero(), n = Vec3::Zero();  // point and outward normal, object frame
     int triangle = -1;                        // -1: no contact
@@ -43,9 +43,24 @@ class FramePlanner {
   };
   // nullptr when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
   const char* filterVerdict(int finger, const SurfaceContact& contact) const;
-  // moves the finger's free joints from the current q_ until its fingertip sphere touches the
-  // surface; fills c from the touching point (FK left at the result)
-  bool touchSurface(int finger, SurfaceContact& c);
+  // A finger with fewer than 3 free joints reaches a curve or a surface, almost never a given
+  // point, so Alg. 2's point IK does not apply: it closes instead (GraspIt!'s auto-grasp), its
+  // abduction, when free, tried at its rest value then across its range. Same choice rule as
+  // placeFinger: the first contact passing the filters, else the first collision-free one.
+  bool closeFinger(int finger, PlannerStats& stats);
+  // from the current q_, the finger's closing joints move linearly to their far limits; the
+  // fingertip stops where its sphere first touches the surface; then filters and collision as in
+  // tryContact. q_ changes only when Accepted. Rejected: it closes without touching, or another
+  // link is in the way.
+  Candidate sweepClosed(int finger, const std::vector<int>& closing, bool want_fallback, PlannerStats& stats);
+  // signed gap between the fingertip sphere and the surface at the current FK: < 0 when it sinks;
+  // fills the closest surface point and its triangle when the sphere is near the surface
+  double tipGap(int finger, Vec3& closest, int& triangle) const;
+  // the contact of a fingertip touching the surface at closest (triangle tri)
+  SurfaceContact touchingContact(int finger, const Vec3& closest, int tri) const;
+  // the first collision-free filtered candidate becomes the finger's contact (the filters drop it
+  // from the grasp, the finger keeps its configuration); false when there is none
+  bool takeFallback(int finger, bool have_fallback, PlannerStats& stats);
   // back to q_saved_ for the finger, with its FK and collision poses
   void restoreFinger(int finger);
   // the finger's links (posed) against the object, the fingers before it and the palm

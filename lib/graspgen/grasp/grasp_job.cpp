@@ -77,7 +77,7 @@ PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
   o.min_contacts = job.min_contacts;
   o.use_hierarchy = job.use_hierarchy;
   o.threads = job.threads;
-  o.touch_radius = models.sample_step;
+  o.sample_cover = models.sample_step;
   return o;
 }
 

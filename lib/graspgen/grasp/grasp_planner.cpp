@@ -19,7 +19,7 @@ void PlannerStats::add(const PlannerStats& o) {
   frames += o.frames; rejected_early += o.rejected_early; palm_collisions += o.palm_collisions;
   candidates += o.candidates; ik_failures += o.ik_failures;
   finger_object_collisions += o.finger_object_collisions; finger_finger_collisions += o.finger_finger_collisions;
-  buried_links += o.buried_links; fingers_placed += o.fingers_placed; fingers_at_rest += o.fingers_at_rest;
+  buried_links += o.buried_links; fingers_placed += o.fingers_placed; closing_sweeps += o.closing_sweeps; fingers_at_rest += o.fingers_at_rest;
   rest_finger_collisions += o.rest_finger_collisions; filtered_force_ellipsoid += o.filtered_force_ellipsoid;
   filtered_sharp_edge += o.filtered_sharp_edge; too_few_contacts += o.too_few_contacts;
   with_min_contacts += o.with_min_contacts; not_force_closure += o.not_force_closure; force_closure += o.force_closure;
@@ -41,6 +41,7 @@ std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats
           {"finger_finger_collisions", s.finger_finger_collisions},
           {"buried_links", s.buried_links},
           {"fingers_placed", s.fingers_placed},
+          {"closing_sweeps", s.closing_sweeps},
           {"fingers_at_rest", s.fingers_at_rest},
           {"rest_finger_collisions", s.rest_finger_collisions},
           {"filtered_force_ellipsoid", s.filtered_force_ellipsoid},

@@ -27,7 +27,7 @@ struct PlannerOptions {
   int min_contacts = 3;
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
-  double touch_radius = 0.0;        // IK misses up to this may still touch nearby (fingers with < 3 free joints)
+  double sample_cover = 0.0065;     // no surface point is farther than about this from a sample (the step)
   int threads = 1;
   // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
@@ -44,6 +44,7 @@ struct PlannerStats {
   std::uint64_t finger_finger_collisions = 0;
   std::uint64_t buried_links = 0;         // a link inside the object (FCL meshes are hollow)
   std::uint64_t fingers_placed = 0;       // fingers that reached a contact
+  std::uint64_t closing_sweeps = 0;       // closing motions of fingers with < 3 free joints
   std::uint64_t fingers_at_rest = 0;      // fingers with no contact, left stretched
   std::uint64_t rest_finger_collisions = 0;  // frames dropped because a resting finger collides
   std::uint64_t filtered_force_ellipsoid = 0;
