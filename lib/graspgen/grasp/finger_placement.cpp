@@ -143,6 +143,11 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
     }
     fingerForwardKinematics(hand_, data_, q_, finger);
   }
+  return judgeCandidate(finger, contact, want_fallback, st);
+}
+
+FramePlanner::Candidate FramePlanner::judgeCandidate(int finger, SurfaceContact contact, bool want_fallback,
+                                                     PlannerStats& st) {
   {
     StageTimer timer(st.t_filters);
     contact.verdict = filterVerdict(finger, contact);
@@ -210,7 +215,8 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
                                                   PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
   ++st.closing_sweeps;
-  const VecX q0 = q_;
+  q_saved_ = q_;
+  const VecX& q0 = q_saved_;
   VecX q1 = q0;
   for (int j : closing)
     q1[j] = std::abs(hand_.q_upper[j] - q0[j]) >= std::abs(q0[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
@@ -219,8 +225,7 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
     fingerForwardKinematics(hand_, data_, q_, finger);
   };
   auto give_up = [&]() {
-    q_ = q0;
-    fingerForwardKinematics(hand_, data_, q_, finger);
+    q_ = q_saved_;  // poses are refreshed by whoever uses this finger next
     return Candidate::Rejected;
   };
   // steps small enough that the fingertip centre moves less than its radius: the sphere cannot
@@ -259,30 +264,9 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
     }
     if (std::abs(g) > 0.25 * options_.contact_tolerance || tri < 0) return give_up();
   }
-  SurfaceContact contact = touchingContact(finger, closest, tri);
-  {
-    StageTimer timer(st.t_filters);
-    contact.verdict = filterVerdict(finger, contact);
-  }
-  const bool passes = contact.verdict == nullptr;
-  if (!passes && !want_fallback) return give_up();
-  // another link (or the rest of the tip link) in the way before the fingertip touched: the finger
-  // would have stopped there without a fingertip contact
-  poseFinger(hand_, data_, X_OP_, finger, collision_);
-  if (fingerCollides(finger, st)) {
-    give_up();
-    poseFinger(hand_, data_, X_OP_, finger, collision_);
-    return Candidate::Rejected;
-  }
-  if (passes) {
-    contacts_[finger] = contact;
-    return Candidate::Accepted;
-  }
-  fallback_q_ = q_;
-  fallback_contact_ = contact;
-  give_up();
-  poseFinger(hand_, data_, X_OP_, finger, collision_);
-  return Candidate::Filtered;
+  // another link (or the rest of the tip link) in the way before the fingertip touched: the
+  // collision check rejects it, the finger would have stopped there without a fingertip contact
+  return judgeCandidate(finger, touchingContact(finger, closest, tri), want_fallback, st);
 }
 
 bool FramePlanner::closeFinger(int finger, PlannerStats& st) {

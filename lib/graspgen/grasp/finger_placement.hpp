@@ -41,6 +41,10 @@ class FramePlanner {
     double curvature_score = 0, sharp_edge_distance = 0;
     const char* verdict = nullptr;            // the filter that drops it, nullptr if none
   };
+  // the filters, then collision, for the finger at a candidate configuration (q_, FK done; q_saved_
+  // the one before it): Accepted keeps q_; otherwise q_ returns to q_saved_ (a Filtered
+  // collision-free candidate is kept in fallback_q_ when want_fallback)
+  Candidate judgeCandidate(int finger, SurfaceContact contact, bool want_fallback, PlannerStats& stats);
   // nullptr when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
   const char* filterVerdict(int finger, const SurfaceContact& contact) const;
   // A finger with fewer than 3 free joints reaches a curve or a surface, almost never a given
@@ -50,8 +54,7 @@ class FramePlanner {
   bool closeFinger(int finger, PlannerStats& stats);
   // from the current q_, the finger's closing joints move linearly to their far limits; the
   // fingertip stops where its sphere first touches the surface; then filters and collision as in
-  // tryContact. q_ changes only when Accepted. Rejected: it closes without touching, or another
-  // link is in the way.
+  // tryContact (judgeCandidate). Rejected: it closes without touching, or another link is in the way.
   Candidate sweepClosed(int finger, const std::vector<int>& closing, bool want_fallback, PlannerStats& stats);
   // signed gap between the fingertip sphere and the surface at the current FK: < 0 when it sinks;
   // fills the closest surface point and its triangle when the sphere is near the surface
