@@ -43,7 +43,10 @@ int main(int argc, char** argv) {
                 << S.candidates << " (" << S.unreachable << " unreachable), IK branches " << S.ik_branches
                 << " (" << S.joint_limits << " outside limits), configurations checked " << S.configurations
                 << ", collision-free " << S.valid << "\n";
-      std::fprintf(stderr, "  %.3f s total, first solution after %.3f s\n", S.seconds_total, S.seconds_to_first);
+      if (S.seconds_to_first >= 0)
+        std::fprintf(stderr, "  %.3f s total, first solution after %.3f s\n", S.seconds_total, S.seconds_to_first);
+      else
+        std::fprintf(stderr, "  %.3f s total, no solution\n", S.seconds_total);
       for (const auto& f : r.outputs) std::cerr << "  wrote " << f << "\n";
     }
     if (r.result.solutions.empty())

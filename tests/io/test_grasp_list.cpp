@@ -79,6 +79,19 @@ TEST(GraspList, YamlRoundTripIsExact) {
   }
 }
 
+TEST(GraspList, AnEmptyListReadsBackEmpty) {
+  // a run that finds nothing still writes a list that graspselect and verify can read
+  GraspList a = sampleList();
+  a.grasps.clear();
+  const std::string yaml = graspListYaml(a);
+  EXPECT_NE(yaml.find("\ngrasps: []\n"), std::string::npos);
+  const fs::path p = fs::temp_directory_path() / "graspgen_list_empty.yaml";
+  writeFileAtomic(p, yaml);
+  const GraspList b = readGraspList(p.string());
+  EXPECT_TRUE(b.grasps.empty());
+  EXPECT_EQ(b.header.hand_name, "sah");
+}
+
 TEST(GraspList, CsvHasOneRowPerGraspAndNamedColumns) {
   const std::string csv = graspListCsv(sampleList());
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);

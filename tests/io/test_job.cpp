@@ -42,6 +42,11 @@ TEST(Job, ReadsValuesAndResolvesPathsAgainstTheJobFile) {
   EXPECT_EQ(j.positions, 10);
   EXPECT_DOUBLE_EQ(j.friction, 0.3);
   EXPECT_NEAR(j.force_ellipsoid_angle, 70 * M_PI / 180, 1e-12);
+  // the header records degrees as written, not with the radian round trip's last-bit noise
+  bool recorded = false;
+  for (const auto& [k, v] : j.parameters)
+    if (k == "force_ellipsoid_angle_deg") recorded = v == "70";
+  EXPECT_TRUE(recorded);
   EXPECT_EQ(j.seed, 7u);
   EXPECT_EQ(j.out_dir, (dir / "out").string());
   EXPECT_EQ(j.name, "run1");

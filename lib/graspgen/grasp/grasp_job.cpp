@@ -13,6 +13,7 @@
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
+#include "graspgen/io/number_format.hpp"
 #include "graspgen/io/ply_writer.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
@@ -94,6 +95,11 @@ GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Gra
   h.object_scale = models.object_scale;
   h.seed = job.seed;
   h.parameters = job.parameters;
+  // the values used, where the job left them to their defaults (0 step, negative distance)
+  for (auto& [k, v] : h.parameters) {
+    if (k == "sample_step") v = formatDouble(models.sample_step);
+    if (k == "sharp_edge_distance") v = formatDouble(models.sharp_edge_distance);
+  }
   list.grasps = std::move(grasps);
   return list;
 }

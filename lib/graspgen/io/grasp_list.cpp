@@ -56,7 +56,7 @@ std::string graspListYaml(const GraspList& list) {
   s << "  seed: " << h.seed << "\n";
   s << "  parameters:\n";
   for (const auto& [k, v] : h.parameters) s << "    " << k << ": " << quote(v) << "\n";
-  s << "grasps:\n";
+  s << (list.grasps.empty() ? "grasps: []\n" : "grasps:\n");  // an empty list stays a list
   for (const Grasp& g : list.grasps) {
     const Quat q(g.X_OP.rotation());
     const Vec3 t = g.X_OP.translation();
@@ -143,7 +143,7 @@ GraspList readGraspList(const std::string& path) {
     if (h["parameters"])
       for (const auto& kv : h["parameters"]) H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
     const YAML::Node gs = root["grasps"];
-    if (gs && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
+    if (gs && !gs.IsNull() && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
     for (const YAML::Node& gn : gs) {
       Grasp g;
       g.rank = gn["rank"].as<int>();

@@ -1,5 +1,6 @@
 #include "graspgen/io/job.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -80,13 +81,15 @@ Job readJob(const std::string& path) {
 
   // the parameters that shape the list, as the header records them
   auto P = [&](const std::string& k, const std::string& v) { j.parameters.emplace_back(k, v); };
+  // degrees back from radians, without the last-bit noise (60, not 59.99999999999999)
+  auto degrees = [](double rad) { return formatDouble(std::round(rad * 180 / M_PI * 1e9) / 1e9); };
   P("positions", std::to_string(j.positions));
   P("orientations", std::to_string(j.orientations));
   P("k_max", std::to_string(j.k_max));
   P("r_min", formatDouble(j.r_min));
   P("sample_step", formatDouble(j.sample_step));
-  P("force_ellipsoid_angle_deg", formatDouble(j.force_ellipsoid_angle * 180 / M_PI));
-  P("sharp_edge_angle_deg", formatDouble(j.sharp_edge_angle * 180 / M_PI));
+  P("force_ellipsoid_angle_deg", degrees(j.force_ellipsoid_angle));
+  P("sharp_edge_angle_deg", degrees(j.sharp_edge_angle));
   P("sharp_edge_distance", formatDouble(j.sharp_edge_distance));
   P("use_hierarchy", j.use_hierarchy ? "true" : "false");
   P("friction", formatDouble(j.friction));
