@@ -87,11 +87,13 @@ TEST(Planner, HierarchyOffFindsGraspsToo) {
   const Models m = models(makeCylinder(0.03, 0.12, 48));
   PlannerOptions o = options(1);
   o.positions = 2;
-  o.orientations = 16;
+  o.orientations = 4;
   o.use_hierarchy = false;
   const PlannerResult r = planGrasps(*m.object, *m.hand, *m.workspace, o);
   EXPECT_EQ(r.stats.rejected_early, 0u);
   EXPECT_GT(r.stats.candidates, 0u);
+  // 8 frames, 4 of them grasps in the release build (kept small: IK on every point is slow under ASan)
+  EXPECT_GT(r.grasps.size(), 0u);
   for (const Grasp& g : r.grasps) EXPECT_TRUE(verifyGrasp(*m.object, *m.hand, g, {}).ok);
 }
 
