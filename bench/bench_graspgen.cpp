@@ -33,7 +33,7 @@ void print(const char* label, const PlannerResult& r) {
   std::printf("%-24s stage split (thread-s): rejection %.3f  search %.3f  ik %.3f  collision %.3f  filters %.3f  "
               "stability %.3f  other %.3f\n", "", s.t_rejection, s.t_search, s.t_ik, s.t_collision, s.t_filters,
               s.t_stability, std::max(0.0, r.seconds * r.threads - ts));
-  std::printf("%-24s counts: rejected early %llu, palm %llu, IK calls %llu (failed %llu), collisions %llu, buried %llu, "
+  std::printf("%-24s counts: rejected early %llu, palm %llu, candidates %llu (IK failed %llu), collisions %llu, buried %llu, "
               ">=min contacts %llu, force closure %llu\n", "", (unsigned long long)s.rejected_early,
               (unsigned long long)s.palm_collisions, (unsigned long long)s.candidates, (unsigned long long)s.ik_failures,
               (unsigned long long)(s.finger_object_collisions + s.finger_finger_collisions),

@@ -56,6 +56,16 @@ int run(const RunArgs& a) {
                  (unsigned long long)done, (unsigned long long)total, (unsigned long long)found, rate,
                  done < total ? (total - done) / std::max(rate, 1e-9) : 0.0);
   };
+  // per finger, of the frames that reached it: contact / filtered only / at rest
+  auto fingerLine = [](const graspgen::JobReport& rep) {
+    std::string line = "  fingers (contact/filtered/rest of frames reaching them):";
+    const auto& fs = rep.result.stats.fingers;
+    for (size_t f = 0; f < fs.size() && f < rep.models.hand->fingers.size(); ++f)
+      line += " " + rep.models.hand->fingers[f].name + " " + std::to_string(fs[f].contact) + "/" +
+              std::to_string(fs[f].filtered) + "/" + std::to_string(fs[f].at_rest) + " of " +
+              std::to_string(fs[f].searched);
+    return line + "\n";
+  };
   if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.seed << ")\n";
   const graspgen::JobReport r = graspgen::runJob(job, show_progress ? progress : nullptr);
   if (show_progress) std::cerr << "\r" << std::string(78, ' ') << "\r";
@@ -67,11 +77,12 @@ int run(const RunArgs& a) {
               << " -> palm free " << s.frames - s.rejected_early - s.palm_collisions << " -> >= min contacts "
               << s.with_min_contacts << " -> force closure " << s.force_closure << " -> written "
               << r.list.grasps.size() << "\n"
-              << "  IK calls " << s.candidates << " (failed " << s.ik_failures << "), finger collisions "
+              << "  candidates " << s.candidates << " (IK failed " << s.ik_failures << ", closing sweeps "
+              << s.closing_sweeps << "), finger collisions "
               << s.finger_object_collisions + s.finger_finger_collisions << ", buried " << s.buried_links
               << ", filtered: force ellipsoid " << s.filtered_force_ellipsoid << ", sharp edge "
               << s.filtered_sharp_edge << "\n"
-              << "  " << r.result.threads << " thread(s), planning " << r.result.seconds << " s, total "
+              << fingerLine(r) << "  " << r.result.threads << " thread(s), planning " << r.result.seconds << " s, total "
               << r.seconds_total << " s\n";
     if (r.list.grasps.empty()) std::cerr << "graspgen: no grasp found: " << emptyRunReason(s) << "\n";
   }

@@ -63,6 +63,22 @@ TEST(Planner, CylinderGraspsAreValidAndIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(s.frames, s.rejected_early + s.palm_collisions + s.rest_finger_collisions + s.too_few_contacts +
                           s.not_force_closure + s.force_closure);
   EXPECT_EQ(s.force_closure, r1.grasps.size());
+  // per finger: every frame that reached a finger ends in exactly one outcome; the thumb sees
+  // every palm-free frame; later fingers see no more frames than earlier ones
+  ASSERT_EQ(s.fingers.size(), m.hand->fingers.size());
+  EXPECT_EQ(s.fingers[0].searched, s.frames - s.rejected_early - s.palm_collisions);
+  std::uint64_t placed = 0;
+  for (size_t f = 0; f < s.fingers.size(); ++f) {
+    const FingerStats& fs = s.fingers[f];
+    EXPECT_EQ(fs.searched, fs.contact + fs.filtered + fs.at_rest) << m.hand->fingers[f].name;
+    if (f > 0) {
+      EXPECT_LE(fs.searched, s.fingers[f - 1].searched);
+    }
+    EXPECT_EQ(fs.searched, r2.stats.fingers[f].searched);
+    EXPECT_EQ(fs.contact, r2.stats.fingers[f].contact);
+    placed += fs.contact + fs.filtered;
+  }
+  EXPECT_EQ(placed, s.fingers_placed);
   VerifyOptions vo;
   for (const Grasp& g : r1.grasps) {
     const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);

@@ -390,12 +390,17 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
   }
   locked_.assign(hand_.nq(), false);
   int good = 0;  // fingers placed on a contact that passes the filters
+  if (st.fingers.size() < size_t(nf)) st.fingers.resize(nf);
   for (int fi = 0; fi < nf; ++fi) {
     const Finger& F = hand_.fingers[fi];
+    FingerStats& fs = st.fingers[fi];
+    ++fs.searched;
     if (placeFinger(fi, st)) {
       ++st.fingers_placed;
       good += accepted_;
+      ++(accepted_ ? fs.contact : fs.filtered);
     } else {
+      ++fs.at_rest;
       // no contact: the finger stays stretched, and must then be free of collision itself
       ++st.fingers_at_rest;
       fingerForwardKinematics(hand_, data_, q_, fi);  // the IK may have left scratch poses

@@ -169,6 +169,15 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
     spheres.push_back({{"finger", r.models.hand->fingers[f].name},
                        {"spheres", r.models.workspace->fingers[f].spheres.size()}});
   j["workspace_spheres"] = spheres;
+  // per finger, over the frames that reached it: contact (passing the filters), filtered, at rest
+  std::vector<nlohmann::ordered_json> fingers;
+  const auto& fst = r.result.stats.fingers;
+  for (size_t f = 0; f < r.models.hand->fingers.size(); ++f) {
+    const FingerStats s = f < fst.size() ? fst[f] : FingerStats{};
+    fingers.push_back({{"finger", r.models.hand->fingers[f].name}, {"searched", s.searched},
+                       {"contact", s.contact}, {"filtered", s.filtered}, {"at_rest", s.at_rest}});
+  }
+  j["fingers"] = fingers;
   const PlannerStats& s = r.result.stats;
   j["seconds"] = {{"load_hand", r.models.seconds_hand},
                   {"object_model", r.models.seconds_object},

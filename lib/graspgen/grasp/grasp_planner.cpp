@@ -27,6 +27,13 @@ void PlannerStats::add(const PlannerStats& o) {
     placed_histogram[i] += o.placed_histogram[i];
     contact_histogram[i] += o.contact_histogram[i];
   }
+  if (fingers.size() < o.fingers.size()) fingers.resize(o.fingers.size());
+  for (size_t f = 0; f < o.fingers.size(); ++f) {
+    fingers[f].searched += o.fingers[f].searched;
+    fingers[f].contact += o.fingers[f].contact;
+    fingers[f].filtered += o.fingers[f].filtered;
+    fingers[f].at_rest += o.fingers[f].at_rest;
+  }
   t_rejection += o.t_rejection; t_search += o.t_search; t_ik += o.t_ik; t_collision += o.t_collision;
   t_filters += o.t_filters; t_stability += o.t_stability;
 }

@@ -33,6 +33,14 @@ struct PlannerOptions {
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
 };
 
+// how one finger fared over the frames that reached it (Alg. 2 runs finger by finger)
+struct FingerStats {
+  std::uint64_t searched = 0;   // frames where the finger looked for a contact
+  std::uint64_t contact = 0;    // ... and got one that passes the filters
+  std::uint64_t filtered = 0;   // ... got only contacts the filters drop (the finger keeps them)
+  std::uint64_t at_rest = 0;    // ... got none and stayed at rest
+};
+
 // what each stage removed; all counts are sums over frames (identical for any thread count)
 struct PlannerStats {
   std::uint64_t frames = 0;
@@ -55,6 +63,7 @@ struct PlannerStats {
   std::uint64_t force_closure = 0;        // grasps kept
   // frames reaching the filters, by number of fingers placed / contacts left after the filters
   std::array<std::uint64_t, 6> placed_histogram{}, contact_histogram{};  // index min(n, 5)
+  std::vector<FingerStats> fingers;  // [fingers], planning order
   // thread-seconds spent per stage (summed over threads)
   double t_rejection = 0, t_search = 0, t_ik = 0, t_collision = 0, t_filters = 0, t_stability = 0;
   void add(const PlannerStats& o);
