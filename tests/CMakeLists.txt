@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
-# every test executable, without the benchmarks (scripts/test.sh builds this and the apps)
+# every test executable, without the apps and benchmarks (the sanitizer build of scripts/test.sh)
 add_custom_target(graspgen_tests)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/contact_filters.hpp"
@@ -56,6 +57,9 @@ FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, con
       link_finger_order_(hand.links.size(), -1) {
   for (size_t f = 0; f < hand.fingers.size(); ++f)
     for (int l : hand.fingers[f].links) link_finger_order_[l] = int(f);
+  prismatic_q_.assign(hand.nq(), false);
+  for (const HandJoint& J : hand.joints)
+    if (J.actuated >= 0 && J.type == JointType::Prismatic) prismatic_q_[J.actuated] = true;
   // torques are divided by the largest distance from the torque origin to the surface, so that
   // forces and torques weigh alike in the wrench space (Ferrari-Canny)
   const Vec3 c = object.bounds.centre();
@@ -178,11 +182,18 @@ bool FramePlanner::takeFallback(int finger, bool have_fallback, PlannerStats& st
   if (!have_fallback) return false;
   q_ = fallback_q_;
   contacts_[finger] = fallback_contact_;
-  ++(std::string(fallback_contact_.verdict) == "filtered:force_ellipsoid" ? st.filtered_force_ellipsoid
-                                                                            : st.filtered_sharp_edge);
+  ++(std::strcmp(fallback_contact_.verdict, "filtered:force_ellipsoid") == 0 ? st.filtered_force_ellipsoid
+                                                                                : st.filtered_sharp_edge);
   fingerForwardKinematics(hand_, data_, q_, finger);
   poseFinger(hand_, data_, X_OP_, finger, collision_);
   return true;
+}
+
+bool FramePlanner::workspaceHoldsSample(int finger) const {
+  const double r = hand_.fingers[finger].tip_radius;
+  for (const WorkspaceSphere& s : workspace_.fingers[finger].spheres)
+    if (object_.tree.anyInSphere(X_OP_ * s.centre_P, s.radius + r)) return true;
+  return false;
 }
 
 double FramePlanner::tipGap(int finger, Vec3& closest, int& triangle) const {
@@ -191,7 +202,7 @@ double FramePlanner::tipGap(int finger, Vec3& closest, int& triangle) const {
   triangle = -1;
   // every surface point lies within about one step of a sample: no sample that near, no touch
   // (and, the sweep moving the tip less than its radius a step, it cannot have sunk deep unseen)
-  const double reach = F.tip_radius + 1.5 * options_.sample_cover;
+  const double reach = F.tip_radius + 1.5 * object_.options.sample_step;
   if (!object_.tree.anyInSphere(tip_O, reach)) return reach - F.tip_radius;
   const double d = object_.surface.surfaceDistance(tip_O, &closest, &triangle);
   return object_.surface.inside(tip_O) ? -d - F.tip_radius : d - F.tip_radius;
@@ -217,7 +228,8 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
   ++st.closing_sweeps;
   q_saved_ = q_;
   const VecX& q0 = q_saved_;
-  VecX q1 = q0;
+  VecX& q1 = q_close_;
+  q1 = q0;
   for (int j : closing)
     q1[j] = std::abs(hand_.q_upper[j] - q0[j]) >= std::abs(q0[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
   auto at = [&](double t) {
@@ -234,11 +246,8 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
   const Vec3 tip0 = fingertipCentre(hand_, data_, finger);
   const double reach = (tip0 - data_.X_PL[F.links.front()].translation()).norm() + F.tip_radius;
   double travel = 0;
-  for (int j : closing) {
-    bool prismatic = false;  // a prismatic joint moves the tip by |dq| itself
-    for (const HandJoint& J : hand_.joints) prismatic |= J.actuated == j && J.type == JointType::Prismatic;
-    travel += std::abs(q1[j] - q0[j]) * (prismatic ? 1.0 : reach);
-  }
+  for (int j : closing)  // a prismatic joint moves the tip by |dq| itself
+    travel += std::abs(q1[j] - q0[j]) * (prismatic_q_[j] ? 1.0 : reach);
   const int n = std::clamp(int(std::ceil(travel / F.tip_radius)), 1, 1000);
   Vec3 closest;
   int tri = -1;
@@ -271,35 +280,31 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
 
 bool FramePlanner::closeFinger(int finger, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
-  std::vector<int> closing;
+  closing_.clear();
   for (int j : F.joints)
-    if (!locked_[j] && j != F.abduction) closing.push_back(j);
-  if (closing.empty()) return false;
+    if (!locked_[j] && j != F.abduction) closing_.push_back(j);
+  if (closing_.empty()) return false;
   // the hierarchy still prunes: no surface point within the finger's workspace, nothing to touch
   if (options_.use_hierarchy) {
     StageTimer timer(st.t_search);
-    bool any = false;
-    for (const WorkspaceSphere& s : workspace_.fingers[finger].spheres)
-      if (object_.tree.anyInSphere(X_OP_ * s.centre_P, s.radius + F.tip_radius)) { any = true; break; }
-    if (!any) return false;
+    if (!workspaceHoldsSample(finger)) return false;
   }
-  std::vector<double> spreads{q_[std::max(F.abduction, 0)]};
-  if (F.abduction >= 0 && !locked_[F.abduction]) {
-    const double lo = hand_.q_lower[F.abduction], hi = hand_.q_upper[F.abduction];
-    constexpr int kSpreads = 4;  // interior values, evenly spaced, after the rest value
-    for (int i = 1; i <= kSpreads; ++i) spreads.push_back(lo + (hi - lo) * i / (kSpreads + 1));
-  }
-  const VecX q_start = q_;
+  // a free abduction: its current (rest) value, then kSpreads interior values evenly spaced
+  constexpr int kSpreads = 4;
+  const bool spread_free = F.abduction >= 0 && !locked_[F.abduction];
+  const double a0 = spread_free ? q_[F.abduction] : 0.0;
+  const double lo = spread_free ? hand_.q_lower[F.abduction] : 0.0, hi = spread_free ? hand_.q_upper[F.abduction] : 0.0;
+  q_start_ = q_;
   bool have_fallback = false;
-  for (double spread : spreads) {
-    q_ = q_start;
-    if (F.abduction >= 0) q_[F.abduction] = spread;
+  for (int i = 0; i <= (spread_free ? kSpreads : 0); ++i) {
+    q_ = q_start_;
+    if (spread_free) q_[F.abduction] = i == 0 ? a0 : lo + (hi - lo) * i / (kSpreads + 1);
     ++st.candidates;
-    const Candidate c = sweepClosed(finger, closing, !have_fallback, st);
+    const Candidate c = sweepClosed(finger, closing_, !have_fallback, st);
     if (c == Candidate::Accepted) return accepted_ = true;
     have_fallback |= c == Candidate::Filtered;
   }
-  q_ = q_start;
+  q_ = q_start_;
   fingerForwardKinematics(hand_, data_, q_, finger);
   poseFinger(hand_, data_, X_OP_, finger, collision_);
   return takeFallback(finger, have_fallback, st);
@@ -368,11 +373,7 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
   // 3.2: no thumb, no stable grasp; drop the frame before any IK when the thumb reaches nothing
   if (options_.use_hierarchy) {
     StageTimer timer(st.t_rejection);
-    const double r = hand_.fingers[0].tip_radius;
-    bool reachable = false;
-    for (const WorkspaceSphere& s : workspace_.fingers[0].spheres)
-      if (object_.tree.anyInSphere(X_OP_ * s.centre_P, s.radius + r)) { reachable = true; break; }
-    if (!reachable) { ++st.rejected_early; return false; }
+    if (!workspaceHoldsSample(0)) { ++st.rejected_early; return false; }
   }
   q_ = hand_.q_rest;
   forwardKinematics(hand_, data_, q_);

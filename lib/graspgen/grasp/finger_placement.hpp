@@ -56,6 +56,9 @@ class FramePlanner {
   // fingertip stops where its sphere first touches the surface; then filters and collision as in
   // tryContact (judgeCandidate). Rejected: it closes without touching, or another link is in the way.
   Candidate sweepClosed(int finger, const std::vector<int>& closing, bool want_fallback, PlannerStats& stats);
+  // some surface sample lies in one of the finger's workspace spheres (inflated by the fingertip
+  // radius): the hierarchy's test that the finger can touch anything from this frame (3.2)
+  bool workspaceHoldsSample(int finger) const;
   // signed gap between the fingertip sphere and the surface at the current FK: < 0 when it sinks;
   // fills the closest surface point and its triangle when the sphere is near the surface
   double tipGap(int finger, Vec3& closest, int& triangle) const;
@@ -90,6 +93,9 @@ class FramePlanner {
   SurfaceContact fallback_contact_;       // first collision-free filtered candidate of a search
   VecX fallback_q_;
   bool accepted_ = false;                 // the last placeFinger found a contact passing the filters
+  std::vector<bool> prismatic_q_;        // [nq] actuated joint is prismatic (moves the tip by |dq|)
+  std::vector<int> closing_;             // closeFinger scratch: the joints that close
+  VecX q_start_, q_close_;               // closeFinger / sweepClosed scratch: start, far limits
   std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)
 };
 

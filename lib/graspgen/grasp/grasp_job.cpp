@@ -78,7 +78,6 @@ PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
   o.min_contacts = job.min_contacts;
   o.use_hierarchy = job.use_hierarchy;
   o.threads = job.threads;
-  o.sample_cover = models.sample_step;
   return o;
 }
 

@@ -27,7 +27,6 @@ struct PlannerOptions {
   int min_contacts = 3;
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
-  double sample_cover = 0.0065;     // no surface point is farther than about this from a sample (the step)
   int threads = 1;
   // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
