@@ -2,6 +2,7 @@
 # Used by scripts/bench.sh for the per-stage split and peak memory on a denser mesh.
 hand: ../hands/sah/hand.yaml
 object: ../objects/bunny.yaml
+frames: grid
 positions: 70
 orientations: 72
 k_max: 40

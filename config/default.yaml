@@ -4,17 +4,26 @@
 hand: ../hands/sah/hand.yaml
 object: ../objects/mug.yaml
 
-# grasp frames (paper 3.1): positions on a grid in the object's bounding box x orientations of
-# the incremental SO(3) grid (72 = its first resolution)
-positions: 64
-orientations: 72
+# grasp frames: from the surface (a chord across the object from each of 640 surface points, the
+# hand's thumb-to-fingers axis along it, 8 rolls about it); 'frames: grid' is the paper's 3.1
+# (positions in the bounding box x orientations of the incremental SO(3) grid)
+frames: surface
+surface_points: 640
+rolls: 8
+standoffs: [0.0]
+
+# fingertip contacts through the workspace spheres (the paper); 'links' closes every finger until
+# its links touch (power grasps)
+contacts: fingertips
 
 # finger workspace spheres (paper 3.4, Algorithm 1)
 k_max: 40
 r_min: 0.004
 
-# contact filters (paper 3.6.1); sharp_edge_distance defaults to the fingertip width
-force_ellipsoid_angle_deg: 60
+# contact filters (paper 3.6.1); sharp_edge_distance defaults to the contact patch radius of the
+# fingertip (3.6 mm for the SAH), measured on the contact's own surface patch; 70 deg is the
+# authors' own code's threshold (the paper's text: 60)
+force_ellipsoid_angle_deg: 70
 sharp_edge_angle_deg: 80
 
 # stability (paper 3.6.2): point contacts with friction

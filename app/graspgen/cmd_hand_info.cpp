@@ -9,6 +9,7 @@
 
 #include "common/command.hpp"
 #include "graspgen/hand/finger_ik.hpp"
+#include "graspgen/grasp/frame_sampler.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/io/ply_writer.hpp"
 #include "graspgen/mesh/primitives.hpp"
@@ -90,6 +91,17 @@ int handInfo(const HandInfoArgs& a) {
   }
   std::printf("grasp centre (palm frame): %.5f %.5f %.5f, depth %.5f m\n", ws->grasp_centre_P.x(), ws->grasp_centre_P.y(), ws->grasp_centre_P.z(),
               ws->grasp_centre_depth);
+  {
+    // the axis the surface frame sampler opposes across the object
+    const HandGraspAxis a = handGraspAxis(*H, *ws);
+    std::printf("grasp axis (palm frame): thumb centre %.4f %.4f %.4f, fingers centre %.4f %.4f %.4f\n", a.thumb_P.x(),
+                a.thumb_P.y(), a.thumb_P.z(), a.fingers_P.x(), a.fingers_P.y(), a.fingers_P.z());
+    std::printf("  thumb pushes %.4f %.4f %.4f, fingers push %.4f %.4f %.4f\n", a.thumb_push_P.x(), a.thumb_push_P.y(),
+                a.thumb_push_P.z(), a.fingers_push_P.x(), a.fingers_push_P.y(), a.fingers_push_P.z());
+    std::printf("  centre %.4f %.4f %.4f\n", a.centre_P.x(), a.centre_P.y(), a.centre_P.z());
+    std::printf("  axis %.4f %.4f %.4f, approach %.4f %.4f %.4f, opening %.4f m (at most %.4f m)\n", a.axis_P.x(),
+                a.axis_P.y(), a.axis_P.z(), a.approach_P.x(), a.approach_P.y(), a.approach_P.z(), a.opening, a.max_opening);
+  }
   if (!a.spheres_ply.empty()) {
     PlyMesh all;
     for (size_t f = 0; f < ws->fingers.size(); ++f)

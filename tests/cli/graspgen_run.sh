@@ -36,7 +36,7 @@ cmp -s "$tmp/t1/cylinder_sah.csv" "$tmp/run/cylinder_sah.csv" || fail "graspgen 
 
 # zero grasps is no error: exit 0, and stderr says which stage removed the frames
 printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/box.yaml" "object_target_size: 0.6" \
-  "positions: 8" "orientations: 8" > "$tmp/big_box.yaml"
+  "frames: grid" "positions: 8" "orientations: 8" > "$tmp/big_box.yaml"
 "$bin/graspgen" "$tmp/big_box.yaml" --out "$tmp/big" > /dev/null 2> "$tmp/big.err" || fail "zero-grasp run: non-zero exit"
 grep -q "no grasp found: .*removed the most frames" "$tmp/big.err" || fail "zero-grasp run: no stage named: $(cat "$tmp/big.err")"
 grep -q '"written": 0' "$tmp/big/big_box.summary.json" || fail "zero-grasp run: summary does not say 0 written"
@@ -61,6 +61,7 @@ $obj
 frictoin: 0.5"
 bad wrong_type "expected a whole number" "$hand
 $obj
+frames: grid
 positions: lots"
 bad out_of_range "line 3" "$hand
 $obj

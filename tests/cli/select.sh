@@ -14,6 +14,7 @@ source "$(dirname "$0")/common/check.sh"
 cat >"$tmp/job.yaml" <<JOB
 hand: $src/hands/sah/hand.yaml
 object: $src/objects/mug.yaml
+frames: grid
 positions: 27
 orientations: 72
 seed: 1

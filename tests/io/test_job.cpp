@@ -32,7 +32,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(Job, ReadsValuesAndResolvesPathsAgainstTheJobFile) {
   const std::string p = writeJob("ok.yaml",
-                                 "hand: ../hands/sah/hand.yaml\nobject: mug.yaml\npositions: 10\norientations: 72\n"
+                                 "hand: ../hands/sah/hand.yaml\nobject: mug.yaml\nframes: grid\npositions: 10\norientations: 72\n"
                                  "friction: 0.3\nforce_ellipsoid_angle_deg: 70\nseed: 7\nthreads: 2\n"
                                  "output: {dir: out, name: run1, formats: [csv]}\n");
   const Job j = readJob(p);
@@ -62,7 +62,7 @@ TEST(Job, UnknownKeyNamesKeyAndLine) {
 }
 
 TEST(Job, WrongTypeAndRangeAreRefused) {
-  EXPECT_NE(errorOf("hand: h\nobject: o\npositions: many\n").find("expected a whole number"), std::string::npos);
+  EXPECT_NE(errorOf("hand: h\nobject: o\nframes: grid\npositions: many\n").find("expected a whole number"), std::string::npos);
   EXPECT_NE(errorOf("hand: h\nobject: o\nfriction: -1\n").find("line 3"), std::string::npos);
   EXPECT_NE(errorOf("hand: h\nobject: o\nthreads: [1]\n").find("expected"), std::string::npos);
   EXPECT_NE(errorOf("object: o\n").find("missing key 'hand'"), std::string::npos);

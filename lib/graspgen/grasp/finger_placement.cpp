@@ -1,15 +1,19 @@
 #include "graspgen/grasp/finger_placement.hpp"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 
+#include "graspgen/collision/shape_core.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/contact_filters.hpp"
 #include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/grasp/stage_timer.hpp"
 #include "graspgen/hand/finger_ik.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -18,8 +22,10 @@
 namespace graspgen {
 namespace {
 
+}  // namespace
+
 // barycentric coordinates of p (on the triangle's plane) in triangle (a, b, c)
-Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+Vec3 barycentricWeights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 v0 = b - a, v1 = c - a, v2 = p - a;
   const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
   const double den = d00 * d11 - d01 * d01;
@@ -30,16 +36,21 @@ Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   return weights / weights.sum();
 }
 
-// adds the seconds since construction to a stage's counter
-class StageTimer {
- public:
-  explicit StageTimer(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
-  ~StageTimer() { acc_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+namespace {
 
- private:
-  double& acc_;
-  std::chrono::steady_clock::time_point t0_;
-};
+// clips [a, b] to the part outside the ball (c, r); false when nothing of it is outside. A segment
+// crossing the ball keeps its longer outside part (core segments end in the ball, not through it)
+bool clipOutsideBall(Vec3& a, Vec3& b, const Vec3& c, double r) {
+  const bool a_in = (a - c).norm() < r, b_in = (b - c).norm() < r;
+  if (!a_in && !b_in) return true;
+  if (a_in && b_in) return false;
+  if (a_in) std::swap(a, b);  // now a outside, b inside: move b to the ball's boundary
+  const Vec3 d = b - a;
+  const double A = d.squaredNorm(), B = 2 * d.dot(a - c), C = (a - c).squaredNorm() - r * r;
+  const double t = (-B - std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A);  // first entry
+  b = a + std::clamp(t, 0.0, 1.0) * d;
+  return true;
+}
 
 }  // namespace
 
@@ -57,6 +68,25 @@ FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, con
       link_finger_order_(hand.links.size(), -1) {
   for (size_t f = 0; f < hand.fingers.size(); ++f)
     for (int l : hand.fingers[f].links) link_finger_order_[l] = int(f);
+  cores_.resize(hand.links.size());
+  for (size_t l = 0; l < hand.links.size(); ++l)
+    for (const LinkShape& shape : hand.links[l].shapes) {
+      const ShapeCore c = shapeCore(shape);
+      if (c.valid) cores_[l].emplace_back(shape.X_LS * c.a_S, shape.X_LS * c.b_S);
+    }
+  // the fingertip sphere among each tip link's shapes (its centre and radius are the finger's)
+  tip_sphere_shape_.assign(hand.fingers.size(), -1);
+  for (size_t f = 0; f < hand.fingers.size(); ++f) {
+    const Finger& F = hand.fingers[f];
+    const auto& shapes = hand.links[F.tip_link].shapes;
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      const auto* g = shapes[i].geometry.get();
+      if (!g || g->getNodeType() != fcl::GEOM_SPHERE) continue;
+      const double r = static_cast<const fcl::Sphered*>(g)->radius;
+      if (std::abs(r - F.tip_radius) < 1e-9 && (shapes[i].X_LS.translation() - F.tip_offset).norm() < 1e-9)
+        tip_sphere_shape_[f] = int(i);
+    }
+  }
   prismatic_q_.assign(hand.nq(), false);
   for (const HandJoint& J : hand.joints)
     if (J.actuated >= 0 && J.type == JointType::Prismatic) prismatic_q_[J.actuated] = true;
@@ -83,9 +113,25 @@ bool FramePlanner::tipLinkCollides(int finger) {
   // the fingertip sphere must touch, not sink: exact distance to the mesh, and outside it
   if (object_.surface.surfaceDistance(tip_O) < F.tip_radius - options_.contact_tolerance) return true;
   if (object_.surface.inside(tip_O)) return true;
-  // other geometry of the tip link: FCL contacts inside the fingertip sphere are the contact itself
+  // other geometry of the tip link: its core segments outside the fingertip ball must not cross the
+  // surface (a cheap certain collision), then FCL, whose contacts inside the ball are the contact
+  const double ball = F.tip_radius + options_.contact_tolerance;
+  const Pose X_OL = X_OP_ * data_.X_PL[F.tip_link];
+  for (const auto& [a_L, b_L] : cores_[F.tip_link]) {
+    Vec3 a = X_OL * a_L, b = X_OL * b_L;
+    if (clipOutsideBall(a, b, tip_O, ball) && object_.surface.segmentCrosses(a, b)) return true;
+  }
   fcl::CollisionRequestd req(16, true);
-  for (const auto& co : collision_.objects[F.tip_link]) {
+  const auto& objects = collision_.objects[F.tip_link];
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (int(i) == tip_sphere_shape_[finger]) continue;  // the exact distance test above covers it
+    const auto& co = objects[i];
+    if (!co->getAABB().overlap(object_co_->getAABB())) continue;
+    {
+      fcl::CollisionResultd hit;  // boolean first: most tip shapes touch nothing
+      fcl::collide(co.get(), object_co_.get(), fcl::CollisionRequestd(), hit);
+      if (!hit.isCollision()) continue;
+    }
     fcl::CollisionResultd res;
     fcl::collide(co.get(), object_co_.get(), req, res);
     for (size_t i = 0; i < res.numContacts(); ++i)
@@ -94,9 +140,20 @@ bool FramePlanner::tipLinkCollides(int finger) {
   return false;
 }
 
+bool FramePlanner::coreCrossesSurface(int link) const {
+  for (const auto& [a_L, b_L] : cores_[link]) {
+    const Pose X_OL = X_OP_ * data_.X_PL[link];
+    if (object_.surface.segmentCrosses(X_OL * a_L, X_OL * b_L)) return true;
+  }
+  return false;
+}
+
 bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   StageTimer timer(st.t_collision);
   const Finger& F = hand_.fingers[finger];
+  // a ray test per link first: a link whose core segment crosses the surface collides for sure
+  for (int l : F.links)
+    if (l != F.tip_link && coreCrossesSurface(l)) { ++st.finger_object_collisions; return true; }
   for (int l : F.links) {
     const bool hit = l == F.tip_link ? tipLinkCollides(finger) : linkCollides(collision_, l, *object_co_);
     if (hit) { ++st.finger_object_collisions; return true; }
@@ -216,9 +273,9 @@ FramePlanner::SurfaceContact FramePlanner::touchingContact(int finger, const Vec
   c.n = (tip_O - closest).normalized();
   c.triangle = tri;
   const auto& t = object_.mesh.triangles[tri];
-  const Vec3 bary = barycentric(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
+  const Vec3 bary = barycentricWeights(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
   c.curvature_score = object_.curvatureScore(tri, bary);
-  c.sharp_edge_distance = object_.sharp_edges.distance(closest);
+  c.sharp_edge_distance = object_.sharp_edges.patchDistance(closest, tri, options_.sharp_edge_distance);
   return c;
 }
 
@@ -310,6 +367,13 @@ bool FramePlanner::closeFinger(int finger, PlannerStats& st) {
   return takeFallback(finger, have_fallback, st);
 }
 
+bool FramePlanner::opposesThumb(int finger, const Vec3& n_O) const {
+  // a finger pushing the same way as the thumb can only add to a grasp that other fingers hold;
+  // contact sets whose forces do not oppose through the object almost never reach force closure
+  if (finger == 0 || !options_.require_opposition || contacts_[0].triangle < 0 || contacts_[0].verdict) return true;
+  return n_O.dot(contacts_[0].n) <= 0.0;
+}
+
 bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
   contacts_[finger].triangle = -1;
   accepted_ = false;
@@ -356,6 +420,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       for (int s : query_) {
         if (visited_[s] == stamp_) continue;
         const auto& sm = object_.samples[s];
+        if (!opposesThumb(finger, sm.n)) continue;
         const double d2 = (sm.p + F.tip_radius * sm.n - c_O).squaredNorm();
         if (d2 <= r2) ordered_.emplace_back(d2, s);
       }
@@ -365,19 +430,33 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
   return takeFallback(finger, have_fallback, st);
 }
 
+GraspQuality FramePlanner::stability(const std::vector<ContactPoint>& contacts, PlannerStats& st) const {
+  StageTimer timer(st.t_stability);
+  WrenchOptions wo;
+  wo.mu = options_.friction;
+  wo.cone_edges = options_.cone_edges;
+  wo.torque_origin = object_.bounds.centre();
+  wo.lambda = torque_scale_;
+  return evaluateGrasp(contacts, wo);
+}
+
 bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& st) {
   ++st.frames;
   X_OP_ = X_OP;
   X_PO_ = X_OP.inverse();
   const int nf = int(hand_.fingers.size());
   // 3.2: no thumb, no stable grasp; drop the frame before any IK when the thumb reaches nothing
-  if (options_.use_hierarchy) {
+  if (options_.use_hierarchy && options_.contacts == ContactKind::Fingertips) {
     StageTimer timer(st.t_rejection);
     if (!workspaceHoldsSample(0)) { ++st.rejected_early; return false; }
   }
   q_ = hand_.q_rest;
   forwardKinematics(hand_, data_, q_);
   poseHand(hand_, data_, X_OP_, collision_);
+  if (options_.contacts == ContactKind::Links) {
+    locked_.assign(hand_.nq(), false);
+    return planLinks(f, g, st);
+  }
   {
     StageTimer timer(st.t_collision);
     // the palm and every link no finger moves (e.g. the SAH thumb's opposition link)
@@ -412,6 +491,8 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
     // the contacts that will survive the filters cannot reach min_contacts any more: the frame is
     // lost whatever the remaining fingers do, so stop here (same list, much less work)
     if (good + (nf - fi - 1) < options_.min_contacts) { ++st.too_few_contacts; return false; }
+    // 3.5: "we start from the thumb as no stable grasp can be obtained without it"
+    if (fi == 0 && !accepted_ && options_.require_thumb) { ++st.too_few_contacts; return false; }
   }
 
   // the contacts that passed the filters (3.6.1)
@@ -449,16 +530,7 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
   if (int(contacts.size()) < options_.min_contacts) { ++st.too_few_contacts; return false; }
   ++st.with_min_contacts;
   // 3.6.2 stability: force closure with point contacts with friction
-  GraspQuality quality;
-  {
-    StageTimer timer(st.t_stability);
-    WrenchOptions wo;
-    wo.mu = options_.friction;
-    wo.cone_edges = options_.cone_edges;
-    wo.torque_origin = object_.bounds.centre();
-    wo.lambda = torque_scale_;
-    quality = evaluateGrasp(contacts, wo);
-  }
+  const GraspQuality quality = stability(contacts, st);
   if (!quality.force_closure) { ++st.not_force_closure; return false; }
   ++st.force_closure;
   g.contact_count = int(contacts.size());

@@ -6,6 +6,8 @@
 
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
+#include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/grasp/grasp_wrench.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/surface_sampling.hpp"
 
@@ -14,6 +16,9 @@ template <typename S> class CollisionObject;
 }
 
 namespace graspgen {
+
+// barycentric coordinates of p (on the triangle's plane) in triangle (a, b, c), clamped inside
+Vec3 barycentricWeights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
 class FramePlanner {
  public:
@@ -25,6 +30,42 @@ class FramePlanner {
 
  private:
   enum class Candidate { Rejected, Filtered, Accepted };
+  // force closure and epsilon of the contacts (3.6.2)
+  GraspQuality stability(const std::vector<ContactPoint>& contacts, PlannerStats& st) const;
+
+  // --- contacts: links (link_contacts.cpp): power grasps ---
+  // every finger closes from the pre-shape (rest) until its links touch; then force closure over
+  // all contacts. Called by plan() once the palm is known to be free.
+  bool planLinks(std::uint64_t f, Grasp& g, PlannerStats& st);
+  struct LinkTouch {
+    int finger = -1, link = -1;
+    Vec3 p = Vec3::Zero(), n = Vec3::Zero();  // object frame, outward normal
+    int triangle = -1;
+    double curvature_score = 0;
+    bool passes = true;                       // false: near a sharp edge (3.6.1), not counted
+  };
+  // closes finger from q_ (its joints in `closing` move together to their far limits); a joint
+  // stops when a link it moves touches the object; q_ ends at the last free configuration
+  void closeFingerLinks(int finger, PlannerStats& st);
+  // a link moved by the joints in `moving` touches or overlaps the object; the first one (base to
+  // tip) in touched when given
+  bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched);
+  // a link of the finger collides with the palm, another finger or its own non-adjacent links
+  bool fingerHitsHand(int finger);
+  // the contact of link at the current configuration (nearest points of link and object)
+  bool linkContact(int finger, int link, LinkTouch& out) const;
+  // the list entry of a link contact (finger: the finger's name, or "palm")
+  FingerContact linkFingerContact(const LinkTouch& t, const std::string& finger) const;
+  // the whole hand at its current configuration touches the object (core, FCL and inside tests)
+  bool handHitsObject();
+  // moves the palm back along its approach until the pre-shape is free of the object (GraspIt!'s
+  // approach, from the other side): the palm ends close to the object; false when it never frees
+  bool retreatUntilFree(PlannerStats& st);
+  Vec3 approach_P_ = Vec3::UnitZ();            // palm approach direction (HandGraspAxis)
+  double retreat_max_ = 0.2;                   // how far the palm may move back (m)
+  std::vector<LinkTouch> touches_;             // this frame's link contacts, in finger order
+  std::vector<std::vector<bool>> moves_link_;
+  std::vector<std::vector<bool>> rest_overlap_;  // [links][links] the pair overlaps at rest  // [nq][links] actuated joint moves the link
   // Alg. 2 for one finger. Candidates in the paper's order: largest workspace sphere first, and
   // in a sphere the fingertip centre nearest the sphere's centre first (farthest from the joint
   // limits). The first one the finger reaches without collision AND that passes the contact
@@ -59,6 +100,9 @@ class FramePlanner {
   // some surface sample lies in one of the finger's workspace spheres (inflated by the fingertip
   // radius): the hierarchy's test that the finger can touch anything from this frame (3.2)
   bool workspaceHoldsSample(int finger) const;
+  // a candidate normal for a finger after the thumb faces away from the thumb's contact
+  // (n . n_thumb <= 0), when the thumb holds one and PlannerOptions::require_opposition
+  bool opposesThumb(int finger, const Vec3& n_O) const;
   // signed gap between the fingertip sphere and the surface at the current FK: < 0 when it sinks;
   // fills the closest surface point and its triangle when the sphere is near the surface
   double tipGap(int finger, Vec3& closest, int& triangle) const;
@@ -72,6 +116,8 @@ class FramePlanner {
   // the finger's links (posed) against the object, the fingers before it and the palm
   bool fingerCollides(int finger, PlannerStats& stats);
   bool tipLinkCollides(int finger);
+  // a core segment of the link's shapes (shape_core.hpp) crosses the object surface
+  bool coreCrossesSurface(int link) const;
   bool linkBuried(int link) const;
 
   const ObjectModel& object_;
@@ -96,6 +142,8 @@ class FramePlanner {
   std::vector<bool> prismatic_q_;        // [nq] actuated joint is prismatic (moves the tip by |dq|)
   std::vector<int> closing_;             // closeFinger scratch: the joints that close
   VecX q_start_, q_close_;               // closeFinger / sweepClosed scratch: start, far limits
+  std::vector<std::vector<std::pair<Vec3, Vec3>>> cores_;  // [links] core segments, link frame
+  std::vector<int> tip_sphere_shape_;   // [fingers] shape index of the fingertip sphere in its tip link, -1 none
   std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)
 };
 

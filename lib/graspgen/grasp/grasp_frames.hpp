@@ -28,3 +28,28 @@ GraspFrameGrid makeGraspFrameGrid(const Aabb& box, std::uint64_t positions, std:
 Pose palmPose(const Pose& X_OG, const Vec3& c_P);
 
 }  // namespace graspgen
+
+#include "graspgen/grasp/frame_sampler.hpp"
+
+namespace graspgen {
+
+// the paper's grid (3.1) as a frame sampler: the grasp frame origin at the hand's grasp centre
+class GridFrameSampler : public GraspFrameSampler {
+ public:
+  GridFrameSampler(GraspFrameGrid grid, const Vec3& grasp_centre_P) : grid_(std::move(grid)), c_P_(grasp_centre_P) {}
+  std::uint64_t size() const override { return grid_.size(); }
+  Pose palmPose(std::uint64_t f) const override { return graspgen::palmPose(grid_.frame(f), c_P_); }
+  std::string kind() const override { return "grid"; }
+  std::vector<std::pair<std::string, double>> describe() const override {
+    return {{"positions", double(grid_.positions_O.size())},
+            {"orientations", double(grid_.orientations.size())},
+            {"position_step", grid_.step}};
+  }
+  const GraspFrameGrid& grid() const { return grid_; }
+
+ private:
+  GraspFrameGrid grid_;
+  Vec3 c_P_;
+};
+
+}  // namespace graspgen

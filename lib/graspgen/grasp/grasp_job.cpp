@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -42,10 +43,14 @@ JobModels loadJobModels(const Job& job) {
   for (const Finger& f : m.hand->fingers) min_tip = std::min(min_tip, f.tip_radius);
   // the paper derives the sampling step from the fingertip radius; half of it by default
   m.sample_step = job.sample_step > 0 ? job.sample_step : 0.5 * min_tip;
-  // the paper's sharp-edge distance: the width of the fingertips
-  m.sharp_edge_distance = job.sharp_edge_distance >= 0 ? job.sharp_edge_distance : 2.0 * min_tip;
+  // the sharp-edge distance: by default the radius of the patch a fingertip touches when pressed
+  // as deep as the contact tolerance allows (sqrt(2 r d - d^2), 3.6 mm for a 13 mm fingertip);
+  // the paper's fingertip width (26 mm) removes most contacts on low-poly meshes
+  const double sink = PlannerOptions{}.contact_tolerance;
+  m.sharp_edge_distance = job.sharp_edge_distance >= 0 ? job.sharp_edge_distance : std::sqrt(2 * min_tip * sink - sink * sink);
   ObjectModelOptions oo;
   oo.sample_step = m.sample_step;
+  oo.sharp_edge_reach = m.sharp_edge_distance;
   oo.sharp_edge_angle = job.sharp_edge_angle;
   oo.seed = job.seed;
   m.object = loadObjectModel(job.object, load, oo);
@@ -69,8 +74,14 @@ JobModels loadJobModels(const Job& job) {
 
 PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
   PlannerOptions o;
+  o.frames = job.frames == "grid" ? FrameKind::Grid : FrameKind::Surface;
   o.positions = std::uint64_t(job.positions);
   o.orientations = std::uint64_t(job.orientations);
+  o.surface.points = std::uint64_t(job.surface_points);
+  o.surface.rolls = job.rolls;
+  o.surface.standoffs = job.standoffs;
+  o.surface.seed = job.seed;
+  o.contacts = job.contacts == "links" ? ContactKind::Links : ContactKind::Fingertips;
   o.force_ellipsoid_angle = job.force_ellipsoid_angle;
   o.sharp_edge_distance = models.sharp_edge_distance;
   o.friction = job.friction;
@@ -151,9 +162,11 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   j["threads"] = r.result.threads;
   j["surface_samples"] = r.models.object->samples.size();
   j["sample_step"] = r.models.sample_step;
-  j["grid"] = {{"positions", r.result.frames.positions_O.size()},
-               {"orientations", r.result.frames.orientations.size()},
-               {"position_step", r.result.frames.step}};
+  nlohmann::ordered_json frames;
+  frames["sampler"] = r.result.frames->kind();
+  frames["frames"] = r.result.frames->size();
+  for (const auto& [k, v] : r.result.frames->describe()) frames[k] = v;
+  j["frames"] = frames;
   nlohmann::ordered_json counts;
   for (const auto& [k, v] : statCounts(r.result.stats)) counts[k] = v;
   counts["duplicates_removed"] = r.duplicates_removed;

@@ -59,13 +59,21 @@ std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats
           {"force_closure", s.force_closure}};
 }
 
+std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                                                          const PlannerOptions& options) {
+  if (options.frames == FrameKind::Grid)
+    return std::make_shared<GridFrameSampler>(makeGraspFrameGrid(object.bounds, options.positions, options.orientations),
+                                              workspace.grasp_centre_P);
+  return std::make_shared<SurfaceFrameSampler>(object, hand, workspace, options.surface);
+}
+
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                          const PlannerOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   ensure(workspace.fingers.size() == hand.fingers.size(), "workspace and hand disagree on fingers");
   PlannerResult result;
-  result.frames = makeGraspFrameGrid(object.bounds, options.positions, options.orientations);
-  const std::uint64_t n = result.frames.size();
+  result.frames = makeFrameSampler(object, hand, workspace, options);
+  const std::uint64_t n = result.frames->size();
   int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = int(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(1, n)));
   result.threads = threads;
@@ -88,7 +96,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         const std::uint64_t end = std::min(n, begin + kChunk);
         for (std::uint64_t f = begin; f < end; ++f) {
           Grasp g;
-          if (planner.plan(f, palmPose(result.frames.frame(f), workspace.grasp_centre_P), g, stats[t])) {
+          if (planner.plan(f, result.frames->palmPose(f), g, stats[t])) {
             per_thread[t].push_back(std::move(g));
             found.fetch_add(1);
           }

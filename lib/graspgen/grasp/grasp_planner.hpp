@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graspgen/grasp/grasp_frames.hpp"
+#include "graspgen/grasp/surface_frames.hpp"
 #include "graspgen/io/grasp_list.hpp"
 
 namespace graspgen {
@@ -18,13 +19,24 @@ struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
 
+enum class FrameKind { Grid, Surface };
+enum class ContactKind { Fingertips, Links };
+
 struct PlannerOptions {
-  std::uint64_t positions = 64, orientations = 72;
-  double force_ellipsoid_angle = 60.0 * M_PI / 180.0;  // contacts beyond it are filtered
-  double sharp_edge_distance = 0.026;                   // contacts closer to a sharp edge are filtered
+  FrameKind frames = FrameKind::Surface;
+  std::uint64_t positions = 64, orientations = 72;  // FrameKind::Grid
+  SurfaceFrameOptions surface;                       // FrameKind::Surface
+  ContactKind contacts = ContactKind::Fingertips;
+  double force_ellipsoid_angle = 70.0 * M_PI / 180.0;  // contacts beyond it are filtered
+  double sharp_edge_distance = 0.0036;                  // contacts closer to a sharp edge (on their patch) are filtered
   double friction = 0.5;
   int cone_edges = 8;
   int min_contacts = 3;
+  // fingers after the thumb only try surface points whose normal faces away from the thumb's
+  // contact (n . n_thumb <= 0): a cheap pre-test for forces that oppose through the object
+  bool require_opposition = true;
+  // a frame whose thumb (planning order 0) gets no contact passing the filters is dropped (3.5)
+  bool require_thumb = true;
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
   int threads = 1;
@@ -71,10 +83,14 @@ struct PlannerStats {
 struct PlannerResult {
   std::vector<Grasp> grasps;  // ranked best first
   PlannerStats stats;
-  GraspFrameGrid frames;
+  std::shared_ptr<const GraspFrameSampler> frames;
   double seconds = 0;         // wall clock of planGrasps
   int threads = 1;
 };
+
+// the frame sampler the options ask for
+std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                                                          const PlannerOptions& options);
 
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                          const PlannerOptions& options);

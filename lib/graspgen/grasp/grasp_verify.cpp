@@ -1,6 +1,8 @@
 #include "graspgen/grasp/grasp_verify.hpp"
 
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/collision_object.h>
 
 #include <map>
@@ -51,12 +53,33 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
     if (d < F.tip_radius - o.contact_tolerance) fail(F.name + ": fingertip sinks into the object");
     if (object.surface.inside(tip_O)) fail(F.name + ": fingertip centre inside the object");
     if (fc.status == "rest") continue;
+    if (!fc.link.empty()) continue;  // a link contact: checked with the others below
     if (std::abs((tip_O - fc.p_O).norm() - F.tip_radius) > o.contact_tolerance)
       fail(F.name + ": fingertip does not touch the recorded contact");
     if (object.surface.surfaceDistance(fc.p_O) > 1e-6) fail(F.name + ": contact point is not on the surface");
     if ((tip_O - fc.p_O).normalized().dot(fc.n_O) < 0.99) fail(F.name + ": fingertip is not on the normal's side");
     if (fc.in_contact) contacts.push_back({fc.p_O, fc.n_O});
   }
+  // link contacts (contacts: links): the named link's shapes reach the recorded point, which lies
+  // on the surface; a finger's entry in `fingers` may be one too
+  auto checkLinkContact = [&](const FingerContact& fc) {
+    if (fc.status == "rest" || fc.link.empty()) return;
+    const int l = hand.linkIndex(fc.link);
+    if (l < 0) { fail(fc.finger + ": unknown link " + fc.link); return; }
+    if (object.surface.surfaceDistance(fc.p_O) > 1e-6) fail(fc.link + ": contact point is not on the surface");
+    auto probe = std::make_shared<fcl::Sphered>(1e-9);
+    fcl::CollisionObjectd point(probe, fcl::Transform3d(Eigen::Translation3d(fc.p_O)));
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& co : hcd.objects[l]) {
+      fcl::DistanceResultd res;
+      fcl::distance(co.get(), &point, fcl::DistanceRequestd(), res);
+      d = std::min(d, res.min_distance);
+    }
+    if (d > o.contact_tolerance) fail(fc.link + ": link does not touch its recorded contact (" + std::to_string(d) + " m)");
+    if (fc.in_contact) contacts.push_back({fc.p_O, fc.n_O});
+  };
+  for (const FingerContact& fc : g.fingers) checkLinkContact(fc);
+  for (const FingerContact& fc : g.link_contacts) checkLinkContact(fc);
   // no link collides with the object (the fingertip spheres touching at their contacts aside)
   fcl::CollisionRequestd req(16, true);
   for (size_t l = 0; l < hand.links.size(); ++l) {

@@ -72,13 +72,19 @@ std::string graspListYaml(const GraspList& list) {
     for (size_t i = 0; i < g.joints.size(); ++i)
       s << (i ? ", " : "") << g.joints[i].first << ": " << num(g.joints[i].second);
     s << "}\n";
-    s << "    fingers:\n";
-    for (const FingerContact& f : g.fingers) {
+    auto contact = [&](const FingerContact& f) {
       s << "      - {finger: " << f.finger << ", status: " << f.status;
+      if (!f.link.empty()) s << ", link: " << f.link;
       if (f.status != "rest")
         s << ", position: " << flow(f.p_O) << ", normal: " << flow(f.n_O) << ", triangle: " << f.triangle
           << ", curvature_score: " << num(f.curvature_score);
       s << "}\n";
+    };
+    s << "    fingers:\n";
+    for (const FingerContact& f : g.fingers) contact(f);
+    if (!g.link_contacts.empty()) {
+      s << "    link_contacts:\n";
+      for (const FingerContact& f : g.link_contacts) contact(f);
     }
   }
   return s.str();
@@ -160,19 +166,23 @@ GraspList readGraspList(const std::string& path) {
       g.curvature_quality = gn["curvature_quality"].as<double>();
       g.epsilon = gn["epsilon"].as<double>();
       for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
-      for (const YAML::Node& fn : gn["fingers"]) {
+      auto contact = [&](const YAML::Node& fn) {
         FingerContact f;
         f.finger = fn["finger"].as<std::string>();
         f.status = fn["status"].as<std::string>();
         f.in_contact = f.status == "contact";
+        if (fn["link"]) f.link = fn["link"].as<std::string>();
         if (f.status != "rest") {
           f.p_O = readVec3(fn, path, "position");
           f.n_O = readVec3(fn, path, "normal");
           f.triangle = fn["triangle"].as<int>();
           f.curvature_score = fn["curvature_score"].as<double>();
         }
-        g.fingers.push_back(f);
-      }
+        return f;
+      };
+      for (const YAML::Node& fn : gn["fingers"]) g.fingers.push_back(contact(fn));
+      if (gn["link_contacts"])
+        for (const YAML::Node& fn : gn["link_contacts"]) g.link_contacts.push_back(contact(fn));
       list.grasps.push_back(std::move(g));
     }
   } catch (const YAML::Exception& e) {

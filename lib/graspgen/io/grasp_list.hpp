@@ -19,6 +19,7 @@ struct FingerContact {
   Vec3 n_O = Vec3::Zero();        // outward surface normal at p_O, object frame
   int triangle = -1;              // mesh triangle of p_O
   double curvature_score = 0.0;   // c = 1 - normalised mean curvature (3.6.3)
+  std::string link;               // the hand link touching p_O; "" = the finger's fingertip sphere
 };
 
 struct Grasp {
@@ -30,6 +31,9 @@ struct Grasp {
   double epsilon = 0.0;             // Ferrari-Canny L1 quality (0: on the boundary of closure)
   std::vector<std::pair<std::string, double>> joints;  // every movable URDF joint, by name
   std::vector<FingerContact> fingers;                   // planning order, thumb first
+  // contacts: links only: the other links that touch (a finger's entry in `fingers` is its most
+  // distal contact); counted in contact_count when in_contact
+  std::vector<FingerContact> link_contacts;
 };
 
 struct GraspListHeader {

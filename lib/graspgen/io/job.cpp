@@ -43,8 +43,21 @@ Job readJob(const std::string& path) {
   j.object_target_size = m.number("object_target_size", 0.0, 0.0, 100.0);
   if (j.object_scale > 0 && j.object_target_size > 0)
     throw Error(path, m.where("object_target_size"), "both object_scale and object_target_size are given", "keep one of them");
+  j.frames = m.choice("frames", j.frames, {"surface", "grid"});
   j.positions = m.integer("positions", j.positions, 1, 100000000);
   j.orientations = m.integer("orientations", j.orientations, 1, 100000000);
+  j.surface_points = m.integer("surface_points", j.surface_points, 1, 100000000);
+  j.rolls = int(m.integer("rolls", j.rolls, 1, 3600));
+  j.standoffs = m.numberList("standoffs", j.standoffs, -0.5, 0.5);
+  for (const char* k : {"positions", "orientations"})
+    if (j.frames == "surface" && m.has(k))
+      throw Error(path, m.where(k), std::string("'") + k + "' sets the grid, but frames is 'surface'",
+                  "add 'frames: grid', or set surface_points and rolls instead");
+  for (const char* k : {"surface_points", "rolls", "standoffs"})
+    if (j.frames == "grid" && m.has(k))
+      throw Error(path, m.where(k), std::string("'") + k + "' sets surface frames, but frames is 'grid'",
+                  "remove it, or write 'frames: surface'");
+  j.contacts = m.choice("contacts", j.contacts, {"fingertips", "links"});
   j.k_max = int(m.integer("k_max", j.k_max, 1, 10000));
   j.r_min = m.number("r_min", j.r_min, 1e-5, 1.0);
   j.sample_step = m.number("sample_step", j.sample_step, 0.0, 1.0);
@@ -83,8 +96,18 @@ Job readJob(const std::string& path) {
   auto P = [&](const std::string& k, const std::string& v) { j.parameters.emplace_back(k, v); };
   // degrees back from radians, without the last-bit noise (60, not 59.99999999999999)
   auto degrees = [](double rad) { return formatDouble(std::round(rad * 180 / M_PI * 1e9) / 1e9); };
-  P("positions", std::to_string(j.positions));
-  P("orientations", std::to_string(j.orientations));
+  P("frames", j.frames);
+  if (j.frames == "grid") {
+    P("positions", std::to_string(j.positions));
+    P("orientations", std::to_string(j.orientations));
+  } else {
+    P("surface_points", std::to_string(j.surface_points));
+    P("rolls", std::to_string(j.rolls));
+    std::string so;
+    for (double v : j.standoffs) so += (so.empty() ? "[" : ", ") + formatDouble(v);
+    P("standoffs", so + "]");
+  }
+  P("contacts", j.contacts);
   P("k_max", std::to_string(j.k_max));
   P("r_min", formatDouble(j.r_min));
   P("sample_step", formatDouble(j.sample_step));

@@ -16,18 +16,26 @@ struct Job {
   std::string object;            // an object descriptor (.yaml) or a mesh file
   double object_scale = 0.0;     // > 0 overrides the descriptor's scale
   double object_target_size = 0.0;  // > 0 overrides: largest bounding-box side in metres
-  // grasp frames (3.1)
+  // grasp frames: "surface" (thumb-to-fingers axis across the object from surface points) or
+  // "grid" (paper 3.1: positions in the bounding box x orientations)
+  std::string frames = "surface";
   long long positions = 64;
   long long orientations = 72;
+  long long surface_points = 640;
+  int rolls = 8;
+  std::vector<double> standoffs{0.0};
+  // "fingertips" (paper: fingertip point contacts through the sphere hierarchy) or "links"
+  // (fingers close from their rest pose until their links touch: power grasps)
+  std::string contacts = "fingertips";
   // workspace spheres (3.4, Algorithm 1)
   int k_max = 40;
   double r_min = 0.004;
   // object surface model (3.3); 0 = half the smallest fingertip radius
   double sample_step = 0.0;
   // contacts and filters (3.5, 3.6.1)
-  double force_ellipsoid_angle = 60.0 * M_PI / 180.0;
+  double force_ellipsoid_angle = 70.0 * M_PI / 180.0;  // the authors' code (paper: 60)
   double sharp_edge_angle = 80.0 * M_PI / 180.0;
-  double sharp_edge_distance = -1.0;  // < 0: the fingertip width (2 x radius), as in the paper
+  double sharp_edge_distance = -1.0;  // < 0: the contact patch radius of the fingertip
   bool use_hierarchy = true;          // false: try finger IK on every surface point (benchmark)
   // stability (3.6.2)
   double friction = 0.5;

@@ -128,6 +128,36 @@ std::vector<std::string> YamlMap::textList(const std::string& key, const std::ve
   return out;
 }
 
+std::vector<double> YamlMap::numberList(const std::string& key, const std::vector<double>& fallback, double lo,
+                                       double hi) {
+  if (!has(key)) { used_.insert(key); return fallback; }
+  std::vector<double> out;
+  for (const std::string& t : textList(key, {})) {
+    double v;
+    try {
+      v = YAML::Node(t).as<double>();
+    } catch (const YAML::Exception&) {
+      throw Error(file_, where(key), "expected numbers, got '" + t + "'", "write e.g. [0.0, 0.02]");
+    }
+    if (!(v >= lo && v <= hi))
+      throw Error(file_, where(key), "expected numbers in [" + formatDouble(lo) + ", " + formatDouble(hi) + "], got " + t,
+                  "choose values in that range");
+    out.push_back(v);
+  }
+  if (out.empty()) throw Error(file_, where(key), "expected at least one number", "write e.g. [0.0]");
+  return out;
+}
+
+std::string YamlMap::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
+  const std::string v = text(key, fallback);
+  std::string all;
+  for (const auto& c : choices) {
+    if (c == v) return v;
+    all += (all.empty() ? "" : " | ") + c;
+  }
+  throw Error(file_, where(key), "unknown value '" + v + "'", "use one of: " + all);
+}
+
 YamlMap YamlMap::map(const std::string& key) {
   used_.insert(key);
   const std::string ctx = context_.empty() ? key : context_ + "." + key;

@@ -30,6 +30,10 @@ class YamlMap {
   std::string text(const std::string& key, const std::string& fallback);
   std::string requiredText(const std::string& key);
   std::vector<std::string> textList(const std::string& key, const std::vector<std::string>& fallback);
+  // numbers in [lo, hi]: a list [a, b] or a single number
+  std::vector<double> numberList(const std::string& key, const std::vector<double>& fallback, double lo, double hi);
+  // one of the choices (a text value)
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
   YamlMap map(const std::string& key);  // a nested map (empty map when absent)
 
   // throws for the first key present in the file that no accessor asked for

@@ -15,6 +15,8 @@ void checkOptions(const ObjectModelOptions& o) {
   if (!(o.sharp_edge_angle >= 0.0 && o.sharp_edge_angle <= 3.14159265358979323846))
     throw Error("", "sharp_edge_angle", "expected an angle in [0, pi] rad, got " + std::to_string(o.sharp_edge_angle),
                 "use e.g. 80 deg = 1.396 rad");
+  if (!(o.sharp_edge_reach >= 0.0 && o.sharp_edge_reach <= 1.0))
+    throw Error("", "sharp_edge_distance", "expected a distance in [0, 1] m, got " + std::to_string(o.sharp_edge_reach), "use e.g. 0.004");
   if (o.leaf_size < 1) throw Error("", "leaf_size", "expected >= 1, got " + std::to_string(o.leaf_size), "use 1");
   if (!(o.buried_probe > 0.0 && o.buried_probe < 1.0))
     throw Error("", "buried_probe", "expected a fraction of the step in (0, 1), got " + std::to_string(o.buried_probe), "use 0.01");
@@ -50,7 +52,7 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   for (SurfaceSample& s : samples) {
     s.curvature = interpolateCurvature(m->curvature, m->mesh, s.triangle, s.bary);
     s.curvature_score = 1.0 - s.curvature;
-    s.sharp_edge_distance = m->sharp_edges.distance(s.p);
+    s.sharp_edge_distance = m->sharp_edges.patchDistance(s.p, s.triangle, opt.sharp_edge_reach);
   }
   std::vector<Vec3> points(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) points[i] = samples[i].p;

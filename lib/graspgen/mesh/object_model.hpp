@@ -25,6 +25,9 @@ namespace graspgen {
 struct ObjectModelOptions {
   double sample_step = 0.0065;                              // h (m): half the SAH fingertip radius
   double sharp_edge_angle = 80.0 * 3.14159265358979323846 / 180.0;  // rad (paper 3.6.1)
+  // samples record the distance to sharp edges on their own surface patch up to this reach (m),
+  // +inf beyond (SharpEdges::patchDistance); the contact filter compares it with its threshold
+  double sharp_edge_reach = 0.026;
   std::uint64_t seed = 1;                                   // sampling order
   int leaf_size = 1;                                        // contact point tree leaves (paper: 1)
   // drop samples on surface parts buried inside the solid (where closed parts overlap, e.g. the

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/mesh/surface_query.hpp"
 
 namespace graspgen {
 
@@ -15,7 +16,13 @@ double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (a + s * ab - p).norm();
 }
 
-SharpEdges::SharpEdges(const TriangleMesh& mesh, const EdgeTopology& topo, double angle) {
+SharpEdges::SharpEdges(const TriangleMesh& mesh, const EdgeTopology& topo, double angle)
+    : vertices_(mesh.vertices),
+      triangles_(mesh.triangles),
+      face_edges_(topo.face_edges),
+      edge_face_begin_(topo.face_begin),
+      edge_faces_(topo.faces),
+      sharp_index_(topo.edges.size(), -1) {
   if (!(angle >= 0.0 && angle <= 3.14159265358979323846))
     throw Error("", "sharp_edge_angle", "expected an angle in [0, 180] deg, got " + std::to_string(angle) + " rad",
                 "pass the threshold in radians");
@@ -31,6 +38,7 @@ SharpEdges::SharpEdges(const TriangleMesh& mesh, const EdgeTopology& topo, doubl
       if (!(a > angle)) continue;
       kind = SharpEdgeKind::Dihedral;
     }
+    sharp_index_[e] = static_cast<int>(edges_.size());
     edges_.push_back(topo.edges[e]);
     angles_.push_back(a);
     kinds_.push_back(kind);
@@ -55,6 +63,35 @@ double SharpEdges::distance(const Vec3& p) const {
                  },
                  best);
   return std::sqrt(best);
+}
+
+double SharpEdges::patchDistance(const Vec3& p, int triangle, double radius) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (edges_.empty() || triangle < 0 || triangle >= static_cast<int>(triangles_.size())) return best;
+  // flood fill over faces within radius of p; patches are small (a contact's size), so a flat
+  // list of visited faces is enough, capped so a huge radius on a dense mesh stays bounded
+  constexpr std::size_t kMaxFaces = 4096;
+  std::vector<int> visited{triangle}, todo{triangle};
+  while (!todo.empty() && visited.size() < kMaxFaces) {
+    const int f = todo.back();
+    todo.pop_back();
+    for (int k = 0; k < 3; ++k) {
+      const int e = face_edges_[f][k];
+      if (sharp_index_[e] >= 0) {
+        const auto& seg = segments_[sharp_index_[e]];
+        best = std::min(best, pointSegmentDistance(p, seg[0], seg[1]));
+      }
+      for (int i = edge_face_begin_[e]; i < edge_face_begin_[e + 1]; ++i) {
+        const int g = edge_faces_[i];
+        if (std::find(visited.begin(), visited.end(), g) != visited.end()) continue;
+        const auto& t = triangles_[g];
+        if ((closestPointOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]) - p).norm() > radius) continue;
+        visited.push_back(g);
+        todo.push_back(g);
+      }
+    }
+  }
+  return best <= radius ? best : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace graspgen

@@ -27,6 +27,11 @@ class SharpEdges {
   int count(SharpEdgeKind k) const;
   // distance from p to the nearest sharp edge segment; +inf when there is none
   double distance(const Vec3& p) const;
+  // distance from p (on `triangle`) to the nearest sharp edge of the surface patch around it: the
+  // faces reached from `triangle` across edges while they stay within `radius` of p. An edge on
+  // the far side of a thin part, near in space but not on the contact's own surface, does not
+  // count. +inf when no sharp edge lies within radius on the patch.
+  double patchDistance(const Vec3& p, int triangle, double radius) const;
 
  private:
   std::vector<std::array<int, 2>> edges_;
@@ -34,6 +39,12 @@ class SharpEdges {
   std::vector<SharpEdgeKind> kinds_;
   std::vector<std::array<Vec3, 2>> segments_;
   AabbTree tree_;
+  // surface adjacency for patchDistance
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::vector<std::array<int, 3>> face_edges_;  // [nt] topology edge of each side
+  std::vector<int> edge_face_begin_, edge_faces_;  // faces around each topology edge
+  std::vector<int> sharp_index_;                // [ne] index into edges_, -1 when not sharp
 };
 
 // distance from p to the segment [a, b]

@@ -98,6 +98,51 @@ int SurfaceQuery::signedCrossings(const Vec3& p, const Vec3& d) const {
   return sum;
 }
 
+bool SurfaceQuery::segmentCrosses(const Vec3& a, const Vec3& b) const {
+  const Vec3 d = b - a;
+  const double l = d.norm();
+  double t;
+  int tri;
+  return l > 0 && firstHit(a, d / l, 0.0, t, tri, l);
+}
+
+bool SurfaceQuery::firstHit(const Vec3& p, const Vec3& d, double t_min, double& t_hit, int& triangle, double t_max) const {
+  const Vec3 inv(1.0 / d.x(), 1.0 / d.y(), 1.0 / d.z());
+  double best = t_max;
+  int best_tri = -1;
+  tree_.visit(
+      [&](const Aabb& box) {  // slab test, pruned by the nearest hit so far
+        double t0 = t_min, t1 = best;
+        for (int k = 0; k < 3; ++k) {
+          double a = (box.lo[k] - p[k]) * inv[k], b = (box.hi[k] - p[k]) * inv[k];
+          if (a > b) std::swap(a, b);
+          t0 = std::max(t0, a);
+          t1 = std::min(t1, b);
+        }
+        return t0 <= t1;
+      },
+      [&](int t) {  // Moeller-Trumbore, either face side
+        const auto& f = triangles_[t];
+        const Vec3& a = vertices_[f[0]];
+        const Vec3 e1 = vertices_[f[1]] - a, e2 = vertices_[f[2]] - a, q = d.cross(e2);
+        const double det = e1.dot(q);
+        if (det == 0.0) return false;
+        const Vec3 s = p - a;
+        const double u = s.dot(q) / det;
+        if (u < 0.0 || u > 1.0) return false;
+        const Vec3 r = s.cross(e1);
+        const double v = d.dot(r) / det;
+        if (v < 0.0 || u + v > 1.0) return false;
+        const double tt = e2.dot(r) / det;
+        if (tt > t_min && tt < best) { best = tt; best_tri = t; }
+        return false;
+      });
+  if (best_tri < 0) return false;
+  t_hit = best;
+  triangle = best_tri;
+  return true;
+}
+
 bool SurfaceQuery::inside(const Vec3& p) const {
   int in = 0, out = 0;
   for (const Vec3& d : rayDirections()) {

@@ -10,6 +10,7 @@
 // vote, not the answer. An open sheet (large boundary) has no inside: the answer there means
 // little. Both queries are const and allocation-free: safe from any thread.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "graspgen/mesh/aabb_tree.hpp"
@@ -31,6 +32,11 @@ class SurfaceQuery {
   double signedDistance(const Vec3& p) const;
   // sum of signed crossings of the ray p + t d, t > 0 (the winding number on a closed mesh)
   int signedCrossings(const Vec3& p, const Vec3& d) const;
+  // the nearest face hit by the ray p + t d with t > t_min (d unit): true with t and the triangle
+  bool firstHit(const Vec3& p, const Vec3& d, double t_min, double& t, int& triangle,
+                double t_max = std::numeric_limits<double>::infinity()) const;
+  // the segment [a, b] crosses the surface
+  bool segmentCrosses(const Vec3& a, const Vec3& b) const;
 
   static constexpr int kRays = 5;
   // the fixed vote directions (unit, irrational-looking components, spread over the sphere)

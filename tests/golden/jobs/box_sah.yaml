@@ -2,6 +2,7 @@
 # scripts/update-goldens.sh regenerates it on purpose.
 hand: ../../../hands/sah/hand.yaml
 object: ../../../objects/box.yaml
+frames: grid
 positions: 12
 orientations: 72
 seed: 3

@@ -2,6 +2,7 @@
 # scripts/update-goldens.sh regenerates it on purpose.
 hand: ../../../hands/allegro/hand.yaml
 object: ../../../objects/mug.yaml
+frames: grid
 positions: 12
 orientations: 72
 seed: 3

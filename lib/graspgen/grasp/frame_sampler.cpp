@@ -1,0 +1,114 @@
+#include "graspgen/grasp/frame_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/grasp/contact_filters.hpp"
+#include "graspgen/hand/finger_ik.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/kinematics.hpp"
+
+namespace graspgen {
+namespace {
+
+// volume-weighted centre of a sphere set (big spheres are the finger's comfortable region)
+Vec3 sphereSetCentre(const std::vector<WorkspaceSphere>& spheres) {
+  Vec3 c = Vec3::Zero();
+  double w = 0;
+  for (const WorkspaceSphere& s : spheres) {
+    const double v = s.radius * s.radius * s.radius;
+    c += v * s.centre_P;
+    w += v;
+  }
+  return w > 0 ? Vec3(c / w) : c;
+}
+
+// volume-weighted mean force-ellipsoid axis of a finger with its tip at its spheres' centres
+Vec3 meanPush(const HandModel& hand, HandData& data, int finger, const std::vector<WorkspaceSphere>& spheres) {
+  const Finger& F = hand.fingers[finger];
+  const auto col = std::find(F.joints.begin(), F.joints.end(), F.abduction) - F.joints.begin();
+  Vec3 sum = Vec3::Zero();
+  for (const WorkspaceSphere& s : spheres) {
+    VecX q = hand.q_rest;
+    solveFingerIK(hand, data, finger, s.centre_P, q, {});  // the nearest configuration will do
+    fingerForwardKinematics(hand, data, q, finger);
+    const Eigen::Matrix3Xd J = withoutColumn(fingertipJacobian(hand, data, finger), F.abduction >= 0 ? int(col) : -1);
+    sum += s.radius * s.radius * s.radius * forceEllipsoidAxis(J);
+  }
+  return sum.norm() > 0 ? Vec3(sum.normalized()) : sum;
+}
+
+// argmax_x min(depth_thumb(x), k-th largest depth_f(x) over the other fingers): where the thumb
+// and k other fingers reach deepest together (a grasp needs the thumb and min_contacts - 1
+// fingers, not every finger); best sphere centre, then a compass search as for the grasp centre
+Vec3 pinchCentre(const HandWorkspace& ws, int k) {
+  const int others = int(ws.fingers.size()) - 1;
+  k = std::clamp(k, 1, std::max(1, others));
+  std::vector<double> d(std::max(1, others));
+  auto phi = [&](const Vec3& x) {
+    for (int f = 0; f < others; ++f) d[f] = sphereSetDepth(ws.fingers[f + 1].spheres, x);
+    std::nth_element(d.begin(), d.begin() + (k - 1), d.end(), std::greater<double>());
+    return std::min(sphereSetDepth(ws.fingers[0].spheres, x), d[k - 1]);
+  };
+  Vec3 best = ws.grasp_centre_P;
+  double best_phi = phi(best);
+  for (const auto& f : ws.fingers)
+    for (const auto& s : f.spheres) {
+      const double p = phi(s.centre_P);
+      if (p > best_phi) { best_phi = p; best = s.centre_P; }
+    }
+  for (double step = 0.01; step > 1e-6; step *= 0.5) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (int j = 0; j < 6; ++j) {
+        Vec3 x = best;
+        x[j / 2] += (j % 2 ? -step : step);
+        const double p = phi(x);
+        if (p > best_phi + 1e-15) { best = x; best_phi = p; improved = true; }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+HandGraspAxis handGraspAxis(const HandModel& hand, const HandWorkspace& ws) {
+  ensure(ws.fingers.size() >= 2 && ws.fingers.size() == hand.fingers.size() && !ws.fingers[0].spheres.empty(),
+         "grasp axis needs a thumb and a finger");
+  HandGraspAxis a;
+  HandData data = makeHandData(hand);
+  forwardKinematics(hand, data, hand.q_rest);
+  a.thumb_P = sphereSetCentre(ws.fingers[0].spheres);
+  a.thumb_push_P = meanPush(hand, data, 0, ws.fingers[0].spheres);
+  int n = 0;
+  Vec3 push = Vec3::Zero();
+  for (size_t f = 1; f < ws.fingers.size(); ++f)
+    if (!ws.fingers[f].spheres.empty()) {
+      a.fingers_P += sphereSetCentre(ws.fingers[f].spheres);
+      push += meanPush(hand, data, int(f), ws.fingers[f].spheres);
+      ++n;
+    }
+  ensure(n > 0, "grasp axis needs a finger with workspace spheres");
+  a.fingers_P /= n;
+  a.fingers_push_P = push.normalized();
+  a.opening = (a.fingers_P - a.thumb_P).norm();
+  const Vec3 d = a.thumb_push_P - a.fingers_push_P;
+  ensure(d.norm() > 1e-6, "thumb and fingers push the same way: no grasp axis");
+  a.axis_P = d.normalized();
+  a.centre_P = pinchCentre(ws, 2);
+  // the approach: from the palm origin towards the grasp centre, across the axis (any normal to
+  // the axis when the centre lies on it)
+  Vec3 v = a.centre_P - a.centre_P.dot(a.axis_P) * a.axis_P;
+  if (v.norm() < 1e-6) v = a.axis_P.unitOrthogonal();
+  a.approach_P = v.normalized();
+  for (const WorkspaceSphere& t : ws.fingers[0].spheres)
+    for (size_t f = 1; f < ws.fingers.size(); ++f)
+      for (const WorkspaceSphere& s : ws.fingers[f].spheres)
+        a.max_opening = std::max(a.max_opening, (t.centre_P - s.centre_P).norm() + t.radius + s.radius);
+  return a;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,49 @@
+#pragma once
+// Grasp frame samplers (paper 3.1 and its successor): an indexed, seeded sequence of palm poses in
+// the object frame. Frame f is the same pose for any thread count and any shard, and any prefix
+// of the sequence is spread over its space (the grid by the incremental SO(3) order, the surface
+// sampler by farthest-point order of its surface points).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "graspgen/core/types.hpp"
+
+namespace graspgen {
+
+struct ObjectModel;
+struct HandModel;
+struct HandWorkspace;
+
+class GraspFrameSampler {
+ public:
+  virtual ~GraspFrameSampler() = default;
+  virtual std::uint64_t size() const = 0;
+  // X_OP: the palm pose of frame f in the object frame, f < size()
+  virtual Pose palmPose(std::uint64_t f) const = 0;
+  // "grid" or "surface"
+  virtual std::string kind() const = 0;
+  // the counts that define the sequence, for the run summary (name, value)
+  virtual std::vector<std::pair<std::string, double>> describe() const = 0;
+};
+
+// the hand's own grasp axis, read off its kinematics and workspace spheres (any hand): the
+// opposing finger (planning order 0, the thumb) against the others. Each finger pushes along its
+// force-ellipsoid axis (the direction the contact filter of 3.6.1 wants the inward normal in),
+// averaged over its workspace spheres' centres, weighted by sphere volume; the thumb and the other
+// fingers push against each other along the axis.
+struct HandGraspAxis {
+  Vec3 thumb_P = Vec3::Zero();     // volume-weighted centre of the thumb's sphere set, palm frame
+  Vec3 fingers_P = Vec3::Zero();   // mean of the other fingers' volume-weighted centres
+  Vec3 thumb_push_P = Vec3::UnitX(), fingers_push_P = -Vec3::UnitX();  // unit mean push directions
+  Vec3 axis_P = Vec3::UnitX();     // unit, thumb -> fingers: thumb_push - fingers_push, normalised
+  Vec3 centre_P = Vec3::Zero();    // where the thumb and two other fingers reach deepest together: the object's middle goes there
+  Vec3 approach_P = Vec3::UnitZ(); // unit, palm origin -> centre_P, orthogonal to axis_P
+  double opening = 0;              // |fingers_P - thumb_P|
+  double max_opening = 0;          // largest distance between a thumb and another finger sphere's far sides
+};
+HandGraspAxis handGraspAxis(const HandModel& hand, const HandWorkspace& workspace);
+
+}  // namespace graspgen

@@ -1,0 +1,53 @@
+#pragma once
+// Grasp frames generated from the object surface instead of a grid in its bounding box: the grid
+// puts the object where the fingers must cross it (most candidate collisions are proximal links
+// through the object). Here every frame opposes the hand's thumb to its fingers across the object:
+// a surface point p (thumb side), the ray from p into the object along -n to where it leaves
+// (the far side q), the hand's thumb-to-fingers axis along that ray with its grasp centre at the
+// midpoint of p and q, rolled about the ray, the palm moved back along its approach by a stand-off.
+//
+// Each surface sample gives one or two chords: to the first face its inward ray meets (the local
+// thickness: a wall, a handle, a leg) and, when farther, to the last (the whole width).
+// Frame f = (chord i, roll j, stand-off k) with f = (i * rolls + j) * standoffs + k. Chords are
+// in farthest-point order (distance over both ends) from a seeded start, so any prefix covers
+// the surface evenly; roll angles 2 pi (j + phase_i) / rolls with a golden-ratio
+// phase per point, so that neighbouring points do not repeat the same rolls.
+#include <cstdint>
+#include <vector>
+
+#include "graspgen/grasp/frame_sampler.hpp"
+
+namespace graspgen {
+
+struct SurfaceFrameOptions {
+  std::uint64_t points = 640;          // chords used (fewer if the object has fewer)
+  int rolls = 8;                       // rotations about the thumb-to-fingers axis
+  std::vector<double> standoffs{0.0};  // palm moved back along its approach (m)
+  std::uint64_t seed = 1;              // start of the farthest-point order
+};
+
+class SurfaceFrameSampler : public GraspFrameSampler {
+ public:
+  SurfaceFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                      const SurfaceFrameOptions& options);
+  std::uint64_t size() const override;
+  Pose palmPose(std::uint64_t f) const override;
+  std::string kind() const override { return "surface"; }
+  std::vector<std::pair<std::string, double>> describe() const override;
+
+  struct Chord {
+    Vec3 p, q;       // thumb-side surface point and where the inward ray leaves, object frame
+    Vec3 u;          // unit, p -> q (the inward normal at p)
+    double phase;    // roll phase in [0, 1)
+  };
+  const std::vector<Chord>& chords() const { return chords_; }
+  std::uint64_t candidateChords() const { return candidates_; }  // chords of all samples
+
+ private:
+  SurfaceFrameOptions options_;
+  HandGraspAxis axis_;
+  std::vector<Chord> chords_;   // [points] in farthest-point order
+  std::uint64_t candidates_ = 0;
+};
+
+}  // namespace graspgen
