@@ -5,6 +5,7 @@
     <collision><origin xyz="-0.0093 0.0 -0.0475" rpy="0.0 0.0 0.0"/><geometry><box size="0.0408 0.113 0.095"/></geometry></collision>
   </link>
   <link name="index_link_0">
+    <collision><origin xyz="0.0 0.0 0.0082" rpy="0.0 0.0 0.0"/><geometry><box size="0.0196 0.0275 0.0164"/></geometry></collision>
   </link>
   <link name="index_link_1">
     <collision><origin xyz="0.0 0.0 0.028999999999999998" rpy="0.0 0.0 0.0"/><geometry><cylinder radius="0.0095" length="0.05"/></geometry></collision>
@@ -41,6 +42,7 @@
     <limit lower="-0.227" upper="1.618" effort="1" velocity="1"/>
   </joint>
   <link name="middle_link_4">
+    <collision><origin xyz="0.0 0.0 0.0082" rpy="0.0 0.0 0.0"/><geometry><box size="0.0196 0.0275 0.0164"/></geometry></collision>
   </link>
   <link name="middle_link_5">
     <collision><origin xyz="0.0 0.0 0.028999999999999998" rpy="0.0 0.0 0.0"/><geometry><cylinder radius="0.0095" length="0.05"/></geometry></collision>
@@ -77,6 +79,7 @@
     <limit lower="-0.227" upper="1.618" effort="1" velocity="1"/>
   </joint>
   <link name="ring_link_8">
+    <collision><origin xyz="0.0 0.0 0.0082" rpy="0.0 0.0 0.0"/><geometry><box size="0.0196 0.0275 0.0164"/></geometry></collision>
   </link>
   <link name="ring_link_9">
     <collision><origin xyz="0.0 0.0 0.028999999999999998" rpy="0.0 0.0 0.0"/><geometry><cylinder radius="0.0095" length="0.05"/></geometry></collision>
@@ -113,6 +116,7 @@
     <limit lower="-0.227" upper="1.618" effort="1" velocity="1"/>
   </joint>
   <link name="thumb_link_12">
+    <collision><origin xyz="-0.0179 0.009 0.01595" rpy="0.0 0.0 0.0"/><geometry><box size="0.0358 0.034 0.0479"/></geometry></collision>
   </link>
   <link name="thumb_link_13">
   </link>

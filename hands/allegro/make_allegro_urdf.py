@@ -46,10 +46,24 @@ def joint(name, parent, child, xyz, rpy, axis, lim):
     w('  </joint>')
 
 
+def box(xyz, size):
+    return ('    <collision><origin xyz="%s" rpy="0.0 0.0 0.0"/><geometry><box size="%s"/></geometry></collision>'
+            % (fmt(xyz), fmt(size)))
+
+
+# base of each finger (link 0: the abduction module from the palm top to the first flexion axis)
+# and thumb link 12: boxes of the public Allegro description's sizes (link 12 raised to reach joint
+# 13, which sits 2.9 mm above that description's box). Thumb link 13 (joint 13 to the first thumb
+# flexion axis, 17.7 mm) keeps no geometry: joint 13 lies inside the palm box near the thumb's rest,
+# so that description's link 13 box (or any shape about joint 13) collides with the palm box in 60-70 %
+# of the thumb's range; the real palm has a pocket there that one box cannot model.
+KNUCKLE = box([0, 0, 0.0082], [0.0196, 0.0275, 0.0164])
+
+
 def chain(prefix, first, parent, base_xyz, base_rpy, first_axis, lengths, lims):
     """four joints first..first+3; lengths: offsets of joints 1..3 and of the tip"""
     names = ["%s_link_%d" % (prefix, first + k) for k in range(4)]
-    link(names[0])
+    link(names[0], KNUCKLE)
     link(names[1], cyl_z(0.004, lengths[1], R_LINK))
     link(names[2], cyl_z(0.0, lengths[2], R_LINK))
     link(names[3], cyl_z(0.0, lengths[3], R_LINK), sphere(lengths[3], R_TIP))
@@ -69,8 +83,8 @@ chain("middle", 4, "palm", [0, 0, 0.0007], [0, 0, 0], [0, 0, 1], L, FINGER_LIM)
 chain("ring", 8, "palm", [0, -0.0435, -0.001542], [d5, 0, 0], [0, 0, 1], L, FINGER_LIM)
 # thumb: joint 12 rotates the thumb base about -x of its frame, joint 13 about z, 14-15 flex about y
 names = ["thumb_link_%d" % k for k in range(12, 16)]
-link(names[0])
-link(names[1])  # the short thumb module link sits in the palm outline: no geometry of its own
+link(names[0], box([-0.0179, 0.009, 0.01595], [0.0358, 0.034, 0.0479]))
+link(names[1])  # no geometry (see above)
 link(names[2], cyl_z(0.0, 0.0514, R_LINK))
 link(names[3], cyl_z(0.0, 0.0423, R_LINK), sphere(0.0423, R_TIP))
 joint("joint_12", "palm", names[0], [-0.0182, 0.019333, -0.045987], [math.pi, -1.48353, 1.5708], [-1, 0, 0], THUMB_LIM[0])

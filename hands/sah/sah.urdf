@@ -4,7 +4,8 @@
      middle 0.0300, distal 0.0295 to the fingertip centre; fingertip sphere r = 0.013. -->
 <robot name="sah_right">
   <link name="palm">
-    <collision><origin xyz="-0.003 0 0.0885" rpy="0 0 0"/><geometry><box size="0.03 0.11 0.107"/></geometry></collision>
+    <collision><origin xyz="-0.003 0 0.09" rpy="0 0 0"/><geometry><box size="0.03 0.11 0.11"/></geometry></collision>
+    <collision><origin xyz="-0.01 0 0.14775" rpy="0 0 0"/><geometry><box size="0.016 0.11 0.0115"/></geometry></collision>
   </link>
   <link name="thumb_opposition_link">
     <collision><origin xyz="0 0.03 0.0775" rpy="0 0 0"/><geometry><box size="0.024 0.06 0.035"/></geometry></collision>
@@ -16,6 +17,8 @@
     <limit lower="0.0" upper="1.5707963267948966" effort="2" velocity="1"/>
   </joint>
   <link name="thumb_base">
+    <collision><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.013" length="0.022"/></geometry></collision>
+    <collision><origin xyz="-6.255280773665356e-05 -0.011767663248521385 -0.009301515404257703" rpy="-2.4727185389128836 0.002585962722166004 -0.003271602452177132"/><geometry><box size="0.022 0.03 0.016"/></geometry></collision>
   </link>
   <link name="thumb_proximal">
     <collision><origin xyz="0 0.0359 0" rpy="-1.5707963267948966 0 0"/><geometry><cylinder radius="0.011" length="0.0638"/></geometry></collision>
@@ -53,6 +56,7 @@
     <mimic joint="thumb_middle" multiplier="1" offset="0"/>
   </joint>
   <link name="fore_base">
+    <collision><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.013" length="0.022"/></geometry></collision>
   </link>
   <link name="fore_proximal">
     <collision><origin xyz="0 0.0359 0" rpy="-1.5707963267948966 0 0"/><geometry><cylinder radius="0.011" length="0.0638"/></geometry></collision>
@@ -90,6 +94,7 @@
     <mimic joint="fore_middle" multiplier="1" offset="0"/>
   </joint>
   <link name="middle_base">
+    <collision><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.013" length="0.022"/></geometry></collision>
   </link>
   <link name="middle_proximal">
     <collision><origin xyz="0 0.0359 0" rpy="-1.5707963267948966 0 0"/><geometry><cylinder radius="0.011" length="0.0638"/></geometry></collision>
@@ -127,6 +132,7 @@
     <mimic joint="middle_middle" multiplier="1" offset="0"/>
   </joint>
   <link name="ring_base">
+    <collision><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.013" length="0.022"/></geometry></collision>
   </link>
   <link name="ring_proximal">
     <collision><origin xyz="0 0.0359 0" rpy="-1.5707963267948966 0 0"/><geometry><cylinder radius="0.011" length="0.0638"/></geometry></collision>

@@ -102,8 +102,8 @@ TEST(LoadHand, UrdfErrorsNameFileAndElement) {
 TEST(LoadHand, MeshCollisionGeometryWithScale) {
   // the palm box replaced by a mesh file of a unit cube scaled to the same sides, found via
   // package:// relative to the URDF; the mesh content enters the digest
-  const std::string box = "<geometry><box size=\"0.03 0.11 0.107\"/></geometry>";
-  const std::string mesh = "<geometry><mesh filename=\"package://sah/meshes/cube.obj\" scale=\"0.03 0.11 0.107\"/></geometry>";
+  const std::string box = "<geometry><box size=\"0.03 0.11 0.11\"/></geometry>";
+  const std::string mesh = "<geometry><mesh filename=\"package://sah/meshes/cube.obj\" scale=\"0.03 0.11 0.11\"/></geometry>";
   const std::string yaml = variant("mesh", "", "", box, mesh);
   const fs::path dir = fs::path(yaml).parent_path();
   fs::create_directories(dir / "meshes");
@@ -114,7 +114,7 @@ TEST(LoadHand, MeshCollisionGeometryWithScale) {
   ASSERT_NE(bvh, nullptr);
   EXPECT_EQ(bvh->num_tris, 12);
   const Aabb b = s.mesh.bounds();
-  EXPECT_LT((b.size() - Vec3(0.03, 0.11, 0.107)).norm(), 1e-9);
+  EXPECT_LT((b.size() - Vec3(0.03, 0.11, 0.11)).norm(), 1e-9);
   // a changed mesh file changes the digest
   const std::string d1 = H->digest;
   saveMesh((dir / "meshes/cube.obj").string(), makeBox(Vec3(1, 1, 0.9)));
