@@ -26,6 +26,21 @@ grep -q "grasps pass" "$tmp/verify.out" || fail "verify prints no count"
 sed -E '0,/palm_position: \[/s//palm_position: [0.5, /' "$tmp/t1/cylinder_sah.yaml" | sed -E '0,/palm_position: \[0.5, [^,]*,/s//palm_position: [0.5,/' > "$tmp/tampered.yaml"
 "$bin/graspgen" verify "$tmp/tampered.yaml" > /dev/null; [ $? -eq 3 ] || fail "verify of a tampered list: expected exit 3"
 
+# the summary reports distinct grasps; `graspgen thin` keeps N spread grasps that still verify, and a
+# job with thin_to writes that many
+grep -q '"within_10mm_10deg"' "$tmp/t1/cylinder_sah.summary.json" || fail "summary has no distinct count at 10 mm"
+grep -q '"within_20mm_20deg"' "$tmp/t1/cylinder_sah.summary.json" || fail "summary has no distinct count at 20 mm"
+"$bin/graspgen" thin "$tmp/t1/cylinder_sah.yaml" 3 --out "$tmp/thin/c3.yaml" > "$tmp/thin.out" || fail "thin: $(cat "$tmp/thin.out")"
+[ "$(grep -c '^  - rank:' "$tmp/thin/c3.yaml")" -eq 3 ] || fail "thin: expected 3 grasps in $(cat "$tmp/thin.out")"
+[ -s "$tmp/thin/c3.csv" ] || fail "thin: no CSV beside the YAML"
+grep -q "thin_to: \"\?3" "$tmp/thin/c3.yaml" || fail "thin: header does not record thin_to"
+"$bin/graspgen" verify "$tmp/thin/c3.yaml" --quiet > /dev/null || fail "verify of a thinned list"
+"$bin/graspgen" thin "$tmp/t1/cylinder_sah.yaml" 3 --out "$tmp/t1/cylinder_sah.yaml" > /dev/null 2>&1; [ $? -eq 2 ] || fail "thin onto its input: expected exit 2"
+sed 's/^seed: 3/seed: 3\nthin_to: 3/' "$job" > "$tmp/thin_job.yaml"
+sed -i "s#\.\./\.\./\.\./#$src/#g" "$tmp/thin_job.yaml"
+"$bin/graspgen" "$tmp/thin_job.yaml" --out "$tmp/thinjob" --quiet > /dev/null || fail "run with thin_to"
+grep -q '"written": 3' "$tmp/thinjob/cylinder_sah.summary.json" || fail "thin_to: 3 grasps not written"
+
 # --seed reaches the header; the same seed twice gives the same bytes
 "$bin/graspgen" "$job" --seed 11 --out "$tmp/s11" --quiet > /dev/null || fail "run with --seed"
 grep -q "seed: 11" "$tmp/s11/cylinder_sah.yaml" || fail "--seed not in the list header"

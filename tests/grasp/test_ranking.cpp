@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "graspgen/grasp/ranking.hpp"
 
 using namespace graspgen;
@@ -67,14 +69,28 @@ TEST(Ranking, SortIsBestFirstAndIndependentOfInputOrderForSameCounts) {
   }
 }
 
-TEST(Ranking, DuplicatesWithinToleranceAreDropped) {
-  std::vector<Grasp> g = {grasp({0.5, 0.6, 0.7}, 0), grasp({0.5, 0.6, 0.7}, 1), grasp({0.5, 0.6, 0.7001}, 2)};
-  // contact positions encode (score, frame, 0): frames 0 and 1 differ by 1 m in y -> not duplicates
-  g[1].fingers = g[0].fingers;
-  g[2].fingers = g[0].fingers;
-  g[2].fingers[2].p_O.x() += 0.004;
+TEST(Ranking, DuplicatesArePalmPosesWithinToleranceAndAngle) {
+  // same contacts everywhere: only the palm pose decides
+  std::vector<Grasp> g = {grasp({0.5, 0.6, 0.8}, 0), grasp({0.5, 0.6, 0.7}, 1), grasp({0.5, 0.6, 0.6}, 2),
+                          grasp({0.5, 0.6, 0.5}, 3), grasp({0.5, 0.6, 0.4}, 4)};
+  for (Grasp& x : g) x.fingers = g[0].fingers;
+  auto rotZ = [](double deg) { return Eigen::AngleAxisd(deg * M_PI / 180, Vec3::UnitZ()).toRotationMatrix(); };
+  g[1].X_OP.translation() = Vec3(0.004, 0, 0);    // 4 mm, 0 deg from frame 0: duplicate
+  g[2].X_OP.linear() = rotZ(15);                  // 0 mm, 15 deg: not a duplicate at 10 deg
+  g[3].X_OP.translation() = Vec3(0.006, 0, 0);    // 6 mm: not a duplicate at 5 mm
+  g[4].X_OP.linear() = rotZ(8);                   // 0 mm, 8 deg: duplicate of frame 0
   rankGrasps(g);
-  removeDuplicateGrasps(g, 0.005);
-  ASSERT_EQ(g.size(), 1u);
-  EXPECT_EQ(g[0].rank, 1);
+  ASSERT_EQ(g[0].frame_index, 0u);
+  removeDuplicateGrasps(g, 0.005, 10 * M_PI / 180);
+  ASSERT_EQ(g.size(), 3u);
+  // list order kept, ranks re-numbered
+  EXPECT_EQ(g[0].frame_index, 0u);
+  EXPECT_EQ(g[1].frame_index, 2u);
+  EXPECT_EQ(g[2].frame_index, 3u);
+  for (size_t i = 0; i < g.size(); ++i) EXPECT_EQ(g[i].rank, int(i + 1));
+  // a zero angle tolerance keeps the rotated copies
+  std::vector<Grasp> h = {grasp({0.9}, 0), grasp({0.8}, 1)};
+  h[1].X_OP.linear() = rotZ(1);
+  removeDuplicateGrasps(h, 0.005, 0.0);
+  EXPECT_EQ(h.size(), 2u);
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/job.hpp"
@@ -82,4 +83,25 @@ TEST(Job, MissingFileIsBadInput) {
     EXPECT_EQ(e.kind(), ErrorKind::BadInput);
     EXPECT_EQ(e.file(), "/nonexistent/job.yaml");
   }
+}
+
+TEST(Job, DuplicateAngleAndThinningKeys) {
+  const Job d = readJob(writeJob("list_defaults.yaml", "hand: h.yaml\nobject: o.yaml\n"));
+  EXPECT_NEAR(d.duplicate_angle, 10 * M_PI / 180, 1e-12);
+  EXPECT_EQ(d.thin_to, 0);
+  EXPECT_EQ(d.thin_length, 0.0);
+  const Job j = readJob(writeJob("list_keys.yaml", "hand: h.yaml\nobject: o.yaml\nremove_duplicates: true\n"
+                                                   "duplicate_tolerance: 0.01\nduplicate_angle_deg: 15\n"
+                                                   "thin_to: 40\nthin_length: 0.12\n"));
+  EXPECT_DOUBLE_EQ(j.duplicate_tolerance, 0.01);
+  EXPECT_NEAR(j.duplicate_angle, 15 * M_PI / 180, 1e-12);
+  EXPECT_EQ(j.thin_to, 40);
+  EXPECT_DOUBLE_EQ(j.thin_length, 0.12);
+  std::map<std::string, std::string> header(j.parameters.begin(), j.parameters.end());
+  EXPECT_EQ(header["duplicate_angle_deg"], "15");
+  EXPECT_EQ(header["thin_to"], "40");
+  EXPECT_EQ(header["thin_length"], "0.12");
+  const std::string e = errorOf("hand: h.yaml\nobject: o.yaml\nthin_to: -3\n");
+  EXPECT_NE(e.find("thin_to"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 3"), std::string::npos) << e;
 }

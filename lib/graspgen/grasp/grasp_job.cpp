@@ -3,12 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/grasp/grasp_diversity.hpp"
 #include "graspgen/grasp/ranking.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -114,8 +116,13 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   std::vector<Grasp> grasps = r.result.grasps;
   if (job.remove_duplicates) {
     const size_t before = grasps.size();
-    removeDuplicateGrasps(grasps, job.duplicate_tolerance);
+    removeDuplicateGrasps(grasps, job.duplicate_tolerance, job.duplicate_angle);
     r.duplicates_removed = before - grasps.size();
+  }
+  if (job.thin_to > 0 && grasps.size() > size_t(job.thin_to)) {
+    const size_t before = grasps.size();
+    thinGrasps(grasps, size_t(job.thin_to), job.thin_length > 0 ? job.thin_length : palmReach(grasps));
+    r.thinned = before - grasps.size();
   }
   if (job.max_grasps > 0 && grasps.size() > size_t(job.max_grasps)) {
     r.capped = grasps.size() - size_t(job.max_grasps);
@@ -157,9 +164,14 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   nlohmann::ordered_json counts;
   for (const auto& [k, v] : statCounts(r.result.stats)) counts[k] = v;
   counts["duplicates_removed"] = r.duplicates_removed;
+  counts["thinned"] = r.thinned;
   counts["capped"] = r.capped;
   counts["written"] = r.list.grasps.size();
   j["counts"] = counts;
+  // greedy cover of the written list in rank order (grasp_diversity.hpp): two grasps are the same
+  // when their palm origins are within d and their palm orientations within the angle
+  j["distinct"] = {{"within_10mm_10deg", distinctGrasps(r.list.grasps, 0.010, 10 * M_PI / 180)},
+                   {"within_20mm_20deg", distinctGrasps(r.list.grasps, 0.020, 20 * M_PI / 180)}};
   // frames that reached the filters, by fingers placed and by contacts left (last bin: 5 or more)
   j["fingers_placed_histogram"] = r.result.stats.placed_histogram;
   j["contacts_histogram"] = r.result.stats.contact_histogram;

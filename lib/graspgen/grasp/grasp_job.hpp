@@ -40,7 +40,7 @@ struct JobReport {
   JobModels models;
   PlannerResult result;
   GraspList list;
-  std::uint64_t duplicates_removed = 0, capped = 0;
+  std::uint64_t duplicates_removed = 0, thinned = 0, capped = 0;
   std::vector<std::string> outputs;  // files written
   double seconds_write = 0, seconds_total = 0;
 };
@@ -48,7 +48,8 @@ struct JobReport {
 // runs the job and writes its outputs into job.out_dir
 JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {});
 
-// the JSON run summary (counts per stage, seconds per stage, threads)
+// the JSON run summary (counts per stage, distinct grasps at 10 mm / 10 deg and 20 mm / 20 deg,
+// seconds per stage, threads)
 std::string runSummaryJson(const Job& job, const JobReport& report);
 
 // one mesh with the object (grey), the hand posed at grasp g (blue) and the contacts (red)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "graspgen/grasp/grasp_diversity.hpp"
+
 namespace graspgen {
 namespace {
 
@@ -52,19 +54,11 @@ void rankGrasps(std::vector<Grasp>& grasps) {
   for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = static_cast<int>(i + 1);
 }
 
-void removeDuplicateGrasps(std::vector<Grasp>& grasps, double tol) {
+void removeDuplicateGrasps(std::vector<Grasp>& grasps, double tol, double angle) {
+  const std::vector<size_t> keep = palmPoseCover(grasps, tol, angle);
   std::vector<Grasp> kept;
-  for (Grasp& g : grasps) {
-    const bool dup = std::any_of(kept.begin(), kept.end(), [&](const Grasp& k) {
-      if (k.fingers.size() != g.fingers.size()) return false;
-      for (size_t f = 0; f < g.fingers.size(); ++f) {
-        if (k.fingers[f].in_contact != g.fingers[f].in_contact) return false;
-        if (g.fingers[f].in_contact && (k.fingers[f].p_O - g.fingers[f].p_O).norm() > tol) return false;
-      }
-      return true;
-    });
-    if (!dup) kept.push_back(std::move(g));
-  }
+  kept.reserve(keep.size());
+  for (size_t i : keep) kept.push_back(std::move(grasps[i]));
   grasps.swap(kept);
   for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = static_cast<int>(i + 1);
 }

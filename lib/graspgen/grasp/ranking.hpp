@@ -21,8 +21,9 @@ bool rankedBefore(const Grasp& a, const Grasp& b);
 // sort is well defined for any comparison and deterministic for a given input order.
 void rankGrasps(std::vector<Grasp>& grasps);
 
-// drops grasps whose fingers in contact are the same as a better grasp's and whose contact points
-// all lie within tol of it (list must be ranked); re-numbers ranks
-void removeDuplicateGrasps(std::vector<Grasp>& grasps, double tol);
+// drops every grasp whose palm pose is within tol (metres, palm origins) AND angle (radians,
+// palm orientations) of a better grasp that is kept (list must be ranked; a greedy cover in rank
+// order, grasp_diversity.hpp); keeps the order and re-numbers ranks
+void removeDuplicateGrasps(std::vector<Grasp>& grasps, double tol, double angle);
 
 }  // namespace graspgen

@@ -60,6 +60,9 @@ Job readJob(const std::string& path) {
   j.max_grasps = m.integer("max_grasps", j.max_grasps, 0, 1000000000);
   j.remove_duplicates = m.boolean("remove_duplicates", j.remove_duplicates);
   j.duplicate_tolerance = m.number("duplicate_tolerance", j.duplicate_tolerance, 0.0, 1.0);
+  j.duplicate_angle = degrees(m, "duplicate_angle_deg", j.duplicate_angle, 0.0, 180.0);
+  j.thin_to = m.integer("thin_to", j.thin_to, 0, 1000000000);
+  j.thin_length = m.number("thin_length", j.thin_length, 0.0, 10.0);
   j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));
   j.threads = int(m.integer("threads", 1, 0, 1024));
   YamlMap out = m.map("output");
@@ -98,6 +101,9 @@ Job readJob(const std::string& path) {
   P("max_grasps", std::to_string(j.max_grasps));
   P("remove_duplicates", j.remove_duplicates ? "true" : "false");
   P("duplicate_tolerance", formatDouble(j.duplicate_tolerance));
+  P("duplicate_angle_deg", degrees(j.duplicate_angle));
+  P("thin_to", std::to_string(j.thin_to));
+  P("thin_length", formatDouble(j.thin_length));
   return j;
 }
 

@@ -36,7 +36,10 @@ struct Job {
   // list
   long long max_grasps = 0;           // 0 = no cap
   bool remove_duplicates = false;
-  double duplicate_tolerance = 0.005;  // metres, per contact
+  double duplicate_tolerance = 0.005;  // metres, between palm origins
+  double duplicate_angle = 10.0 * M_PI / 180.0;  // radians, between palm orientations
+  long long thin_to = 0;               // > 0: thin the list to this many grasps (farthest-point sampling)
+  double thin_length = 0.0;            // metres per radian in the thinning pose distance; 0 = palmReach of the list
   // run
   std::uint64_t seed = 1;
   int threads = 1;
