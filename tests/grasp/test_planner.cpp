@@ -38,6 +38,7 @@ Models models(const TriangleMesh& mesh, const std::string& hand = "sah") {
 
 PlannerOptions options(int threads) {
   PlannerOptions o;
+  o.frames = FrameKind::Grid;  // the paper's frames: these tests count grid frames
   o.positions = 8;
   o.orientations = 72;
   o.threads = threads;
@@ -50,7 +51,7 @@ TEST(Planner, CylinderGraspsAreValidAndIdenticalForOneAndTwoThreads) {
   const Models m = models(makeCylinder(0.03, 0.12, 48));
   const PlannerResult r1 = planGrasps(*m.object, *m.hand, *m.workspace, options(1));
   const PlannerResult r2 = planGrasps(*m.object, *m.hand, *m.workspace, options(2));
-  EXPECT_EQ(r1.stats.frames, r1.frames.size());
+  EXPECT_EQ(r1.stats.frames, r1.frames->size());
   ASSERT_GT(r1.grasps.size(), 0u) << "a 6 cm cylinder must be graspable by the SAH hand";
   ASSERT_EQ(r1.grasps.size(), r2.grasps.size());
   GraspList a, b;
@@ -96,7 +97,7 @@ TEST(Planner, FramesDeepInsideABigBoxAreRejectedEarly) {
   const Models m = models(makeBox(Vec3(0.4, 0.4, 0.4)));
   const PlannerResult r = planGrasps(*m.object, *m.hand, *m.workspace, options(1));
   EXPECT_GT(r.stats.rejected_early, r.stats.frames / 2);
-  EXPECT_EQ(r.stats.frames, r.frames.size());
+  EXPECT_EQ(r.stats.frames, r.frames->size());
 }
 
 TEST(Planner, HierarchyOffFindsGraspsToo) {

@@ -53,7 +53,9 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
     double want = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 3; ++k)
       if (k != axis) want = std::min(want, h[k] - std::abs(s.p[k]));
-    EXPECT_NEAR(s.sharp_edge_distance, want, 1e-12);
+    // measured on the sample's own surface patch up to the reach; +inf beyond
+    if (want <= m->options.sharp_edge_reach) EXPECT_NEAR(s.sharp_edge_distance, want, 1e-12);
+    else EXPECT_EQ(s.sharp_edge_distance, std::numeric_limits<double>::infinity());
   }
   // all 8 vertices are alike (corners): one curvature value up to rounding, so curv = 0
   EXPECT_NEAR(m->curvature.abs_hi, m->curvature.abs_lo, 1e-9 * m->curvature.abs_hi);

@@ -1,6 +1,6 @@
 #include "graspgen/grasp/grasp_verify.hpp"
 
-#include <fcl/geometry/shape/sphere.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/collision_object.h>
@@ -67,7 +67,8 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
     const int l = hand.linkIndex(fc.link);
     if (l < 0) { fail(fc.finger + ": unknown link " + fc.link); return; }
     if (object.surface.surfaceDistance(fc.p_O) > 1e-6) fail(fc.link + ": contact point is not on the surface");
-    auto probe = std::make_shared<fcl::Sphered>(1e-9);
+    // a tiny box, not a sphere: FCL 0.7's special sphere-cylinder distance ignores the cylinder's rotation
+    auto probe = std::make_shared<fcl::Boxd>(1e-9, 1e-9, 1e-9);
     fcl::CollisionObjectd point(probe, fcl::Transform3d(Eigen::Translation3d(fc.p_O)));
     double d = std::numeric_limits<double>::infinity();
     for (const auto& co : hcd.objects[l]) {

@@ -53,25 +53,40 @@ bool FramePlanner::fingerHitsHand(int finger) {
   return false;
 }
 
-bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
-  // the link's shape nearest the object gives the contact; its object side is snapped onto the
-  // mesh (exact closest point and triangle), the normal is the triangle's outward normal
-  double best = std::numeric_limits<double>::infinity();
+bool FramePlanner::linkContact(int finger, int link, bool touching, LinkTouch& out) const {
+  // touching (the link overlaps the surface by the last bisection step): the mean of FCL's contact
+  // points; else the nearest points of link and object (FCL leaves them unset at zero distance).
+  // Either is snapped onto the mesh (exact closest point and triangle); the normal is the
+  // triangle's outward normal
   Vec3 p_link = Vec3::Zero();
-  for (const auto& co : collision_.objects[link]) {
-    fcl::DistanceRequestd req(true);
-    fcl::DistanceResultd res;
-    fcl::distance(co.get(), object_co_.get(), req, res);
-    if (res.min_distance < best) {
-      best = res.min_distance;
-      p_link = res.nearest_points[0];
+  bool found = false;
+  if (touching) {
+    fcl::CollisionRequestd req(8, true);
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (const auto& co : collision_.objects[link]) {
+      fcl::CollisionResultd res;
+      fcl::collide(co.get(), object_co_.get(), req, res);
+      for (size_t i = 0; i < res.numContacts(); ++i, ++n) sum += res.getContact(i).pos;
     }
+    if (n > 0) { p_link = sum / n; found = true; }
+  } else {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& co : collision_.objects[link]) {
+      fcl::DistanceRequestd req(true);
+      fcl::DistanceResultd res;
+      fcl::distance(co.get(), object_co_.get(), req, res);
+      if (res.min_distance > 0 && res.min_distance < best) {
+        best = res.min_distance;
+        p_link = res.nearest_points[1];  // the object's side (its frame is FCL's world frame)
+      }
+    }
+    found = best <= options_.contact_tolerance;
   }
-  if (!std::isfinite(best) || best > options_.contact_tolerance) return false;
+  if (!found) return false;
   Vec3 closest;
   int tri = -1;
-  object_.surface.surfaceDistance(p_link, &closest, &tri);
-  if (tri < 0) return false;
+  if (object_.surface.surfaceDistance(p_link, &closest, &tri) > options_.contact_tolerance || tri < 0) return false;
   out.finger = finger;
   out.link = link;
   out.p = closest;
@@ -162,13 +177,12 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
           (movingLinksHitObject(finger, moving, nullptr) ? hi : lo) = mid;
         }
         at(hi);
-        movingLinksHitObject(finger, moving, &touched);
+        LinkTouch c;
+        if (movingLinksHitObject(finger, moving, &touched) && linkContact(finger, touched, true, c)) touches_.push_back(c);
       }
       at(lo);  // the last free configuration
     }
     if (hit_hand || touched < 0) return;  // stopped by the hand itself: no contact there
-    LinkTouch c;
-    if (linkContact(finger, touched, c)) touches_.push_back(c);
     // the joints that move the touching link stop; those beyond it go on closing
     std::vector<int> rest;
     for (int j : moving)
@@ -213,7 +227,7 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
   // the palm (and every link no finger moves) touching after the retreat holds a contact too
   for (size_t l = 0; l < hand_.links.size(); ++l) {
     LinkTouch c;
-    if (link_finger_order_[l] < 0 && linkContact(-1, int(l), c)) touches_.push_back(c);
+    if (link_finger_order_[l] < 0 && linkContact(-1, int(l), false, c)) touches_.push_back(c);
   }
   for (int fi = 0; fi < nf; ++fi) {
     const size_t before = touches_.size();

@@ -2,9 +2,9 @@
 # scripts/update-goldens.sh regenerates it on purpose.
 hand: ../../../hands/allegro/hand.yaml
 object: ../../../objects/mug.yaml
-frames: grid
-positions: 12
-orientations: 72
+frames: surface
+surface_points: 60
+rolls: 8
 seed: 3
 threads: 2
 output:

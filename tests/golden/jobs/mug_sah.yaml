@@ -1,10 +1,10 @@
-# Golden job: SAH hand on the shipped mug, small enough for CI. Its list is tests/golden/mug_sah.csv;
-# scripts/update-goldens.sh regenerates it on purpose.
+# Golden job: SAH hand on the shipped mug (surface frames, fingertip contacts), small enough for CI.
+# Its list is tests/golden/mug_sah.csv; scripts/update-goldens.sh regenerates it on purpose.
 hand: ../../../hands/sah/hand.yaml
 object: ../../../objects/mug.yaml
-frames: grid
-positions: 12
-orientations: 72
+frames: surface
+surface_points: 80
+rolls: 8
 seed: 3
 threads: 2
 output:

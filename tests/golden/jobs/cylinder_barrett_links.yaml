@@ -1,0 +1,15 @@
+# Golden job: Barrett hand on the shipped cylinder (surface frames, link contacts), small enough for CI.
+# Its list is tests/golden/cylinder_barrett_links.csv; scripts/update-goldens.sh regenerates it on purpose.
+hand: ../../../hands/barrett/hand.yaml
+object: ../../../objects/cylinder.yaml
+frames: surface
+surface_points: 80
+rolls: 8
+contacts: links
+seed: 3
+threads: 2
+output:
+  dir: ../../../out/golden
+  name: cylinder_barrett_links
+  formats: [csv, yaml]
+  scenes: 0
