@@ -3,17 +3,18 @@
 #include <sstream>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/io/number_format.hpp"
 
 namespace graspgen {
 
 YamlMap YamlMap::load(const std::string& path) {
+  // a folder, FIFO or device is refused before it is opened; the size is bounded
+  const std::string text = readInputFile(path, "a YAML file", kMaxYamlBytes);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(path, {}, "cannot read the file (missing or unreadable)", "check the path");
-  } catch (const YAML::ParserException& e) {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
     throw Error(path, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
                 "fix the YAML syntax at that line");
   }

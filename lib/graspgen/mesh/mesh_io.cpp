@@ -24,6 +24,8 @@
 
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
+#include "graspgen/mesh/mesh_precheck.hpp"
 
 namespace graspgen {
 namespace {
@@ -103,26 +105,89 @@ int weldExactVertices(TriangleMesh& mesh) {
   return merged;
 }
 
+namespace {
+
+// the raw scene assimp parsed, before any post-processing step trusts it: every pointer there,
+// every index in range, counts within the limits, the node tree finite
+void checkScene(const aiScene& scene, const std::string& path) {
+  const auto refuse = [&](const std::string& where, const std::string& problem) {
+    throw Error(path, where, problem, "re-export the mesh (the file is damaged)");
+  };
+  if (scene.mNumMeshes && !scene.mMeshes) refuse("", "the file lists meshes but holds none");
+  std::uint64_t vertices = 0, faces = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    const std::string at = "mesh " + std::to_string(m);
+    if (!mesh) refuse(at, "missing mesh");
+    vertices += mesh->mNumVertices;
+    faces += mesh->mNumFaces;
+    if (vertices > kMaxMeshVertices || faces > kMaxMeshFaces)
+      throw Error(path, "", "expected at most " + std::to_string(kMaxMeshVertices) + " vertices and " +
+                                std::to_string(kMaxMeshFaces) + " faces, got more", "simplify the mesh (README, 'Input limits')");
+    if (mesh->mNumVertices && !mesh->mVertices) refuse(at, "vertices missing");
+    if (mesh->mNumFaces && !mesh->mFaces) refuse(at, "faces missing");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices || face.mNumIndices > kMaxFaceCorners)
+        refuse(at + ", face " + std::to_string(f), "expected 1 to " + std::to_string(kMaxFaceCorners) + " corners, got " +
+                                                       std::to_string(face.mNumIndices));
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          refuse(at + ", face " + std::to_string(f), "expected vertex indices in [0, " + std::to_string(mesh->mNumVertices) +
+                                                         "), got " + std::to_string(face.mIndices[k]));
+    }
+  }
+  // the node tree: bounded depth and size, mesh references in range, no node reached twice
+  std::vector<std::pair<const aiNode*, int>> stack{{scene.mRootNode, 0}};
+  std::uint64_t nodes = 0, instances = 0;
+  while (!stack.empty()) {
+    const auto [n, depth] = stack.back();
+    stack.pop_back();
+    if (!n) refuse("node tree", "missing node");
+    if (++nodes > 1'000'000 || depth > 1000) refuse("node tree", "expected at most 1e6 nodes and depth 1000");
+    if (n->mNumMeshes && !n->mMeshes) refuse("node tree", "node meshes missing");
+    for (unsigned k = 0; k < n->mNumMeshes; ++k) {
+      if (n->mMeshes[k] >= scene.mNumMeshes)
+        refuse("node '" + std::string(n->mName.C_Str()) + "'", "refers to mesh " + std::to_string(n->mMeshes[k]) + " of " +
+                                                                 std::to_string(scene.mNumMeshes));
+      instances += scene.mMeshes[n->mMeshes[k]]->mNumFaces;
+    }
+    // a mesh referenced by many nodes is copied as many times: bound the copies too
+    if (instances > kMaxMeshFaces)
+      throw Error(path, "node tree", "expected at most " + std::to_string(kMaxMeshFaces) + " faces once the nodes are instanced, got more",
+                  "simplify the mesh (README, 'Input limits')");
+    if (n->mNumChildren && !n->mChildren) refuse("node tree", "node children missing");
+    for (unsigned c = 0; c < n->mNumChildren; ++c) stack.push_back({n->mChildren[c], depth + 1});
+  }
+}
+
+}  // namespace
+
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw Error(path, "", "expected a mesh file, got no such file", "check the path (relative paths start from the working folder)");
-  if (fs::is_directory(path, ec)) throw Error(path, "", "expected a mesh file, got a folder", "give the path of a mesh file");
+  // a folder, FIFO or device is refused before it is opened, the size is bounded, and PLY and
+  // OFF files are parsed by us first (assimp trusts their counts and indices)
+  const std::string bytes = readInputFile(path, "a mesh file", kMaxMeshBytes);
   if (!(options.scale > 0.0) || !std::isfinite(options.scale))
     throw Error(path, "scale", "expected a positive finite scale, got " + std::to_string(options.scale), "use scale > 0");
   if (!(options.target_size >= 0.0) || !std::isfinite(options.target_size))
     throw Error(path, "target_size", "expected target_size >= 0, got " + std::to_string(options.target_size),
                 "use a positive size in metres (0 = use scale)");
+  precheckMeshFile(path, bytes);
 
   Assimp::Importer importer;
   // drop nothing assimp would otherwise keep apart (normals, uvs) from the weld
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS | aiComponent_COLORS |
                                                           aiComponent_TANGENTS_AND_BITANGENTS);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (!scene || !scene->mRootNode)
+  // parse only (with assimp's structure validation), check, then post-process
+  const aiScene* raw = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (!raw || !raw->mRootNode)
     throw Error(path, "", std::string("expected a mesh file assimp can read, got: ") + importer.GetErrorString(),
+                "convert it to STL, OBJ, PLY, OFF, 3DS, DAE or glTF");
+  checkScene(*raw, path);
+  const aiScene* scene =
+      importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (!scene || !scene->mRootNode)
+    throw Error(path, "", std::string("assimp could not triangulate the mesh: ") + importer.GetErrorString(),
                 "convert it to STL, OBJ, PLY, OFF, 3DS, DAE or glTF");
   TriangleMesh mesh;
   std::size_t skipped = 0;
@@ -143,6 +208,16 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   }
   if (out.applied_scale != 1.0)
     for (Vec3& v : mesh.vertices) v *= out.applied_scale;
+  // every consumer (object model, link and obstacle collision meshes) gets finite, sane metres
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!mesh.vertices[i].allFinite() || mesh.vertices[i].cwiseAbs().maxCoeff() > kMaxMeshCoordinate)
+      throw Error(path, "vertex " + std::to_string(i),
+                  mesh.vertices[i].allFinite()
+                      ? "expected coordinates within " + std::to_string(int(kMaxMeshCoordinate)) + " m of the origin after scaling, got a vertex at " +
+                            std::to_string(mesh.vertices[i].cwiseAbs().maxCoeff()) + " m"
+                      : std::string("expected finite coordinates, got NaN or infinity"),
+                  mesh.vertices[i].allFinite() ? "check the units: scale the mesh to metres (object_scale, <mesh scale>)"
+                                               : "re-export the mesh (the exporter wrote invalid numbers)");
   out.mesh = std::move(mesh);
   return out;
 }

@@ -1,0 +1,24 @@
+#pragma once
+// Checks of a mesh file before assimp reads it. assimp 5.2 trusts the counts and indices of PLY
+// and OFF files: a header claiming more faces than the body holds, an index out of range or
+// negative, a truncated header or one without end_header crash its post-processing, spin forever
+// or allocate what the header claims. precheckMeshFile parses the PLY header and walks the body
+// (ASCII or binary), and parses OFF files line by line, and refuses (Error, BadInput) what would
+// hurt; other formats are checked after assimp's own parse (loadMesh: ValidateDataStructure,
+// then our index and count checks, then post-processing).
+#include <cstdint>
+#include <string>
+
+namespace graspgen {
+
+// limits on one mesh file (README, "Input limits")
+constexpr std::uint64_t kMaxMeshVertices = 20'000'000;
+constexpr std::uint64_t kMaxMeshFaces = 20'000'000;
+constexpr std::uint64_t kMaxFaceCorners = 1024;   // corners of one polygon
+constexpr double kMaxMeshCoordinate = 1e4;        // |coordinate| after scaling, metres
+
+// bytes: the whole file; path names it in errors. PLY (by its 'ply' magic) and OFF (by the .off
+// extension or an OFF header) are checked; other formats pass unchanged.
+void precheckMeshFile(const std::string& path, const std::string& bytes);
+
+}  // namespace graspgen
