@@ -24,12 +24,18 @@ std::string lineOf(const YAML::Node& n) { return "line " + std::to_string(n.Mark
 
 double toNumber(const YAML::Node& n, const std::string& file, const std::string& where) {
   if (!n.IsScalar()) throw Error(file, where, "expected a number, got a list or map", "write a number");
+  double v;
   try {
-    return n.as<double>();
+    v = n.as<double>();
   } catch (const YAML::Exception&) {
     throw Error(file, where, "expected a number, got '" + n.Scalar() + "'", "write a number");
   }
+  if (!std::isfinite(v)) throw Error(file, where, "expected a finite number, got '" + n.Scalar() + "'", "write a number");
+  return v;
 }
+
+// a fingertip is this close to its tip link at most (sane magnitude, metres)
+constexpr double kMaxTipOffset = 0.5;
 
 // FNV-1a 64 over bytes, chained: a stable content hash for cache keys
 std::uint64_t fnv1a(const std::string& s, std::uint64_t h) {
@@ -160,10 +166,12 @@ std::shared_ptr<const HandModel> loadHand(const std::string& yaml_path) {
       if (rest == "%") margin_frac = v / 100.0;
       else if (rest.empty()) margin_abs = v;
       else throw std::invalid_argument("suffix");
-      if (!(v >= 0)) throw std::invalid_argument("negative");
+      if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("negative");
     } catch (const std::exception&) {
       throw Error(file, y.where("workspace_margin"), "expected a non-negative number of radians or a percentage like '5%', got '" + s + "'", "write e.g. 0.05 or 5%");
     }
+    if (margin_frac > 0.25)
+      throw Error(file, y.where("workspace_margin"), "expected a percentage of at most 25%, got '" + s + "'", "write e.g. 5%");
   }
   H->ws_lower = H->q_lower;
   H->ws_upper = H->q_upper;
@@ -195,11 +203,18 @@ std::shared_ptr<const HandModel> loadHand(const std::string& yaml_path) {
     if (off.size() != 3) throw Error(file, f.where("tip_offset"), "expected [x, y, z], got " + std::to_string(off.size()) + " values", "write [x, y, z] in metres");
     for (int k = 0; k < 3; ++k) {
       try {
-        F.tip_offset[k] = std::stod(off[static_cast<size_t>(k)]);
+        size_t used = 0;
+        F.tip_offset[k] = std::stod(off[static_cast<size_t>(k)], &used);
+        if (used != off[static_cast<size_t>(k)].size()) throw std::invalid_argument("trailing");
       } catch (const std::exception&) {
         throw Error(file, f.where("tip_offset"), "expected a number, got '" + off[static_cast<size_t>(k)] + "'", "write [x, y, z] in metres");
       }
     }
+    if (!F.tip_offset.allFinite() || F.tip_offset.norm() > kMaxTipOffset)
+      throw Error(file, f.where("tip_offset"), "expected a finite offset of at most 0.5 m, got a length of " + std::to_string(F.tip_offset.norm()) + " m",
+                  "write the fingertip centre in the tip-link frame, in metres");
+    for (const Finger& other : H->fingers)
+      if (other.name == F.name) throw Error(file, f.where("name"), "finger name '" + F.name + "' given twice", "give every finger its own name");
     F.tip_radius = f.requiredNumber("tip_radius", 1e-4, 1.0);
     // chain palm -> tip
     for (int l = F.tip_link; H->links[static_cast<size_t>(l)].parent_joint >= 0;) {

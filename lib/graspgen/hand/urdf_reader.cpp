@@ -15,6 +15,7 @@
 
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/mesh/mesh_io.hpp"
 #include "graspgen/mesh/primitives.hpp"
 
@@ -137,6 +138,20 @@ std::vector<Tag> scanTags(const std::string& xml, const std::string& path) {
               "check joint types, names, and that every link except one has a parent");
 }
 
+// sane magnitudes: a hand is well within this many metres of its palm, and any single joint
+// origin, shape size or prismatic limit beyond it is a typo or a unit error
+constexpr double kMaxLength = 10.0;
+constexpr double kMaxJointValue = 1e3;  // |limit| in rad or m, |mimic multiplier|, |mimic offset|
+
+void checkOrigin(const urdf::Pose& p, const std::string& urdf_path, const std::string& where) {
+  const double v[7] = {p.position.x, p.position.y, p.position.z, p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z};
+  for (double x : v)
+    if (!std::isfinite(x)) throw Error(urdf_path, where, "expected a finite <origin>, got NaN or infinity", "fix the xyz/rpy numbers");
+  if (Vec3(v[0], v[1], v[2]).norm() > kMaxLength)
+    throw Error(urdf_path, where, "expected an <origin> within " + std::to_string(int(kMaxLength)) + " m, got " +
+                                      std::to_string(Vec3(v[0], v[1], v[2]).norm()) + " m", "check the units (metres)");
+}
+
 Pose toPose(const urdf::Pose& p) {
   Pose X = Pose::Identity();
   X.translation() = Vec3(p.position.x, p.position.y, p.position.z);
@@ -172,27 +187,30 @@ std::string resolveMesh(const std::string& name, const fs::path& urdf_dir, const
 LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& urdf_path,
                     const std::string& where, std::vector<std::string>& mesh_files) {
   LinkShape s;
+  checkOrigin(c.origin, urdf_path, where);
   s.X_LS = toPose(c.origin);
   if (!c.geometry) throw Error(urdf_path, where, "collision element without geometry", "add a <geometry>");
   switch (c.geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(*c.geometry);
       const Vec3 size(b.dim.x, b.dim.y, b.dim.z);
-      if (!(size.minCoeff() > 0)) throw Error(urdf_path, where, "box sizes must be positive", "fix <box size>");
+      if (!(size.minCoeff() > 0) || !(size.maxCoeff() <= kMaxLength))
+        throw Error(urdf_path, where, "box sizes must be positive and at most 10 m", "fix <box size>");
       s.geometry = std::make_shared<fcl::Boxd>(size);  // FCL boxes take full side lengths
       s.mesh = makeBox(size);
       break;
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
-      if (!(cy.radius > 0 && cy.length > 0)) throw Error(urdf_path, where, "cylinder radius and length must be positive", "fix <cylinder>");
+      if (!(cy.radius > 0 && cy.length > 0 && cy.radius <= kMaxLength && cy.length <= kMaxLength)) throw Error(urdf_path, where, "cylinder radius and length must be positive and at most 10 m", "fix <cylinder>");
       s.geometry = std::make_shared<fcl::Cylinderd>(cy.radius, cy.length);  // along z, like URDF
       s.mesh = makeCylinder(cy.radius, cy.length, 24);
       break;
     }
     case urdf::Geometry::SPHERE: {
       const auto& sp = static_cast<const urdf::Sphere&>(*c.geometry);
-      if (!(sp.radius > 0)) throw Error(urdf_path, where, "sphere radius must be positive", "fix <sphere radius>");
+      if (!(sp.radius > 0 && sp.radius <= kMaxLength))
+        throw Error(urdf_path, where, "sphere radius must be positive and at most 10 m", "fix <sphere radius>");
       s.geometry = std::make_shared<fcl::Sphered>(sp.radius);
       s.mesh = makeIcosphere(sp.radius, 2);
       break;
@@ -203,23 +221,36 @@ LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const st
       mesh_files.push_back(file);
       s.mesh = loadMesh(file).mesh;
       const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
+      if (!scale.allFinite() || !(scale.cwiseAbs().minCoeff() > 0) || scale.cwiseAbs().maxCoeff() > 1e6)
+        throw Error(urdf_path, where, "expected a finite, non-zero <mesh scale>", "fix the scale (e.g. 0.001 for millimetres)");
       for (Vec3& v : s.mesh.vertices) v = v.cwiseProduct(scale);
       if (scale.prod() < 0)  // a mirroring scale flips the triangle orientation
         for (auto& t : s.mesh.triangles) std::swap(t[1], t[2]);
+      for (const Vec3& v : s.mesh.vertices)
+        if (v.cwiseAbs().maxCoeff() > kMaxLength)
+          throw Error(urdf_path, where, "expected a link mesh within 10 m of its link, got a vertex " + std::to_string(v.cwiseAbs().maxCoeff()) + " m away",
+                      "check the units: give <mesh scale> (e.g. 0.001 for millimetres)");
       s.geometry = makeCollisionMesh(s.mesh);
       break;
     }
   }
+  // bounding data once, at load: the model is shared read-only by the planner threads
+  s.geometry->computeLocalAABB();
   return s;
 }
 
 }  // namespace
 
+std::string resolveUrdfMesh(const std::string& name, const std::string& urdf_path, const std::string& where) {
+  return resolveMesh(name, fs::path(urdf_path).parent_path(), urdf_path, where);
+}
+
 UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link, const std::string& hand_yaml,
                       const std::string& where_root) {
-  if (!fs::is_regular_file(urdf_path))
+  std::error_code ec;
+  if (!fs::exists(urdf_path, ec))
     throw Error(hand_yaml, "key 'urdf'", "URDF file '" + urdf_path + "' does not exist", "give a path relative to the hand.yaml");
-  const std::string xml = readFile(urdf_path);
+  const std::string xml = readInputFile(urdf_path, "a URDF file", kMaxUrdfBytes);
   const size_t first = xml.find_first_not_of(" \t\r\n");
   if (first == std::string::npos || xml[first] != '<')
     throw Error(urdf_path, "line 1", "expected an XML file starting with '<'", "check that this is a URDF file");
@@ -234,8 +265,14 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
   std::vector<urdf::LinkConstSharedPtr> order{root};
   std::map<std::string, int> link_index;
   for (size_t i = 0; i < order.size(); ++i) {  // breadth first: parents before children
-    const auto& L = order[i];
-    link_index[L->name] = static_cast<int>(i);
+    const auto L = order[i];
+    // a joint whose child is an ancestor (urdfdom accepts a cycle away from its root) would
+    // make this walk endless
+    if (!link_index.emplace(L->name, static_cast<int>(i)).second)
+      throw Error(urdf_path, "link '" + L->name + "'", "reached twice below '" + root_link + "': the joints form a cycle (a child is its own ancestor)",
+                  "remove the joint that closes the cycle");
+    if (order.size() > kMaxUrdfLinks)
+      throw Error(urdf_path, "", "expected at most " + std::to_string(kMaxUrdfLinks) + " links below '" + root_link + "'", "split the model");
     HandLink hl;
     hl.name = L->name;
     int ci = 0;
@@ -249,6 +286,7 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
       HandJoint hj;
       hj.name = J->name;
       hj.parent_link = static_cast<int>(i);
+      checkOrigin(J->parent_to_joint_origin_transform, urdf_path, where);
       hj.X_parent_joint = toPose(J->parent_to_joint_origin_transform);
       Vec3 axis(J->axis.x, J->axis.y, J->axis.z);
       switch (J->type) {
@@ -260,7 +298,7 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
           throw Error(urdf_path, where, "unsupported joint type (floating/planar)", "use revolute, continuous, prismatic or fixed");
       }
       if (hj.movable()) {
-        if (!(axis.norm() > 1e-12)) throw Error(urdf_path, where, "joint axis is zero", "give a non-zero <axis xyz>");
+        if (!axis.allFinite() || !(axis.norm() > 1e-12)) throw Error(urdf_path, where, "joint axis is zero", "give a non-zero <axis xyz>");
         hj.axis = axis.normalized();
       }
       if (hj.type == JointType::Continuous) {
@@ -272,12 +310,16 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
         hj.upper = J->limits->upper;
         if (!(hj.lower <= hj.upper) || !std::isfinite(hj.lower) || !std::isfinite(hj.upper))
           throw Error(urdf_path, where, "expected limits lower <= upper, got " + std::to_string(hj.lower) + " > " + std::to_string(hj.upper), "fix <limit>");
+        if (std::max(std::abs(hj.lower), std::abs(hj.upper)) > kMaxJointValue)
+          throw Error(urdf_path, where, "expected limits within +-1000 (rad or m), got [" + std::to_string(hj.lower) + ", " + std::to_string(hj.upper) + "]", "fix <limit>");
       }
       std::string mimic;
       if (J->mimic) {
         mimic = J->mimic->joint_name;
         hj.mimic_multiplier = J->mimic->multiplier;
         hj.mimic_offset = J->mimic->offset;
+        if (!(std::abs(hj.mimic_multiplier) <= kMaxJointValue) || !(std::abs(hj.mimic_offset) <= kMaxJointValue))
+          throw Error(urdf_path, where, "expected a finite <mimic> multiplier and offset within +-1000", "fix <mimic>");
         if (!hj.movable()) throw Error(urdf_path, where, "a fixed joint cannot mimic", "remove <mimic>");
       }
       const auto child = model->getLink(J->child_link_name);

@@ -15,6 +15,14 @@ struct UrdfTree {
   std::vector<std::string> mesh_files;  // resolved paths of the collision meshes (for the digest)
 };
 
+// a <mesh filename> of a URDF (hands and arms alike): relative to the URDF, file://PATH, or
+// package://PKG/REST (looked up in the URDF's folder and its parents, as PKG/REST or REST);
+// throws Error(urdf_path, where) when no such regular file exists
+std::string resolveUrdfMesh(const std::string& name, const std::string& urdf_path, const std::string& where);
+
+// links below the root a URDF may have (README, 'Input limits')
+constexpr std::size_t kMaxUrdfLinks = 1000;
+
 // parses urdf_path and keeps the subtree below root_link; throws Error naming the file and the
 // element (hand_yaml/where_root name the hand.yaml key that chose root_link)
 UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link,

@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
+#include "graspgen/hand/urdf_reader.hpp"
 #include "graspgen/mesh/mesh_io.hpp"
 #include "graspgen/select/shape_geometry.hpp"
 
@@ -19,18 +21,6 @@ Pose toPose(const urdf::Pose& p) {
   X.linear() = Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized()
                    .toRotationMatrix();
   return X;
-}
-
-// resolves a URDF mesh file name against the URDF folder ("package://" has no meaning here)
-std::string meshPath(const std::string& urdf, const std::string& link, const std::string& name) {
-  std::string f = name;
-  if (f.rfind("file://", 0) == 0) f = f.substr(7);
-  if (f.rfind("package://", 0) == 0)
-    throw Error(urdf, "link '" + link + "' <mesh>", "expected a file path, got '" + name + "'",
-                "write the mesh path relative to the URDF file (no ROS package lookup here)");
-  std::filesystem::path p(f);
-  if (p.is_relative()) p = std::filesystem::path(urdf).parent_path() / p;
-  return p.string();
 }
 
 ArmShape makeShape(const std::string& urdf, const std::string& link, const urdf::Collision& c) {
@@ -61,8 +51,14 @@ ArmShape makeShape(const std::string& urdf, const std::string& link, const urdf:
     }
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
-      LoadedMesh loaded = loadMesh(meshPath(urdf, link, m.filename));
-      for (auto& v : loaded.mesh.vertices) v = v.cwiseProduct(Vec3(m.scale.x, m.scale.y, m.scale.z));
+      // the hands' resolver: package:// and file:// work for arms too
+      LoadedMesh loaded = loadMesh(resolveUrdfMesh(m.filename, urdf, "link '" + link + "' <mesh>"));
+      const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
+      if (!scale.allFinite() || !(scale.cwiseAbs().minCoeff() > 0))
+        throw Error(urdf, where, "expected a finite, non-zero <mesh scale>", "fix the scale (e.g. 0.001 for millimetres)");
+      for (auto& v : loaded.mesh.vertices) v = v.cwiseProduct(scale);
+      if (scale.prod() < 0)  // a mirroring scale flips the triangle orientation
+        for (auto& t : loaded.mesh.triangles) std::swap(t[1], t[2]);
       g = meshShape(loaded.mesh);
       break;
     }
@@ -96,9 +92,9 @@ bool ArmModel::withinLimits(const VecX& q, double tol) const {
 
 std::shared_ptr<const ArmModel> loadArm(const std::string& urdf_path, const std::string& base_link,
                                         const std::string& flange_link) {
-  if (!std::ifstream(urdf_path))
-    throw Error(urdf_path, "", "expected a readable URDF file, got none", "check the arm urdf path");
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_path);
+  // a folder, FIFO or device is refused before it is opened
+  const std::string xml = readInputFile(urdf_path, "an arm URDF file", kMaxUrdfBytes);
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf)
     throw Error(urdf_path, "", "expected a valid URDF, the urdfdom parser rejected it",
                 "check the XML: every revolute joint needs a <limit>, links and joints unique names");
@@ -114,6 +110,10 @@ std::shared_ptr<const ArmModel> loadArm(const std::string& urdf_path, const std:
   for (urdf::LinkConstSharedPtr l = urdf->getLink(flange_link); l; l = l->getParent()) {
     chain.push_back(l);
     if (l->name == base_link) break;
+    // a joint whose child is an ancestor makes the walk up endless
+    if (chain.size() > urdf->links_.size())
+      throw Error(urdf_path, "link '" + flange_link + "'", "the joints above it form a cycle (a child is its own ancestor)",
+                  "remove the joint that closes the cycle");
   }
   if (chain.back()->name != base_link)
     throw Error(urdf_path, "link '" + flange_link + "'",
