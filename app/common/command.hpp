@@ -21,6 +21,11 @@ struct Register {
   explicit Register(Command c) { commands().push_back(std::move(c)); }
 };
 
+// a command-line value that must be a whole number in [lo, hi], written in decimal digits only
+// (no sign, exponent or fraction: '-1', '1e20' and '3.5' are refused); throws graspgen::Error
+// naming the flag, so the app exits 2
+long long flagInteger(const std::string& flag, const std::string& value, long long lo, long long hi);
+
 // runs f and turns graspgen::Error into a message on stderr and exit code 2 (bad input) or 1
 int guarded(const std::function<int()>& f);
 

@@ -21,7 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 struct InspectArgs {
   std::string path, samples_ply;
   double scale = 0.0, target_size = 0.0, step = 0.0065, sharp_deg = 80.0;
-  long long seed = 1;
+  std::string seed = "1";
   int leaf_size = 1;
 };
 
@@ -42,7 +42,7 @@ int inspect(const InspectArgs& a) {
   ObjectModelOptions opt;
   opt.sample_step = a.step;
   opt.sharp_edge_angle = a.sharp_deg * kPi / 180.0;
-  opt.seed = static_cast<std::uint64_t>(a.seed);
+  opt.seed = static_cast<std::uint64_t>(app::flagInteger("--seed", a.seed, 0, 1LL << 62));
   opt.leaf_size = a.leaf_size;
   if (isObjectSpecPath(a.path)) {
     const ObjectSpec spec = readObjectSpec(a.path);
@@ -122,7 +122,7 @@ const graspgen::app::Register reg{{"inspect", "object surface model: validation,
                                      app.add_option("--step", a->step, "sampling step h (m), default 0.0065")->check(CLI::PositiveNumber);
                                      app.add_option("--sharp-angle", a->sharp_deg, "sharp-edge dihedral threshold (deg), default 80")
                                          ->check(CLI::Range(0.0, 180.0));
-                                     app.add_option("--seed", a->seed, "sampling seed, default 1")->check(CLI::NonNegativeNumber);
+                                     app.add_option("--seed", a->seed, "sampling seed, default 1");
                                      app.add_option("--leaf-size", a->leaf_size, "contact point tree leaf size, default 1")->check(CLI::PositiveNumber);
                                      app.add_option("--samples-ply", a->samples_ply, "write the samples (normals, curvature score, colour)");
                                      return [a] { return inspect(*a); };

@@ -9,18 +9,19 @@
 #include <iostream>
 
 #include "common/command.hpp"
+#include "graspgen/core/output_set.hpp"
 #include "graspgen/select/select_run.hpp"
 
 int main(int argc, char** argv) {
+  graspgen::installSignalCleanup();  // SIGINT/SIGTERM remove staged outputs and temporaries
   CLI::App app("graspselect " GRASPGEN_VERSION ": reachable, collision-free grasps for a mobile manipulator",
                "graspselect");
   std::string selection, out;
-  int threads = -1;
-  long long seed = -1;
+  std::string threads, seed;  // checked as whole numbers in range (graspgen::app::flagInteger)
   bool quiet = false;
   app.add_option("SELECT.yaml", selection, "selection file (see config/mug_select.yaml)")->required();
-  app.add_option("--threads", threads, "worker threads (0 = every core; default: the file's)")->check(CLI::Range(0, 1024));
-  app.add_option("--seed", seed, "base-sampling seed (default: the file's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", threads, "worker threads (0 = every core; default: the file's)");
+  app.add_option("--seed", seed, "base-sampling seed (default: the file's)");
   app.add_option("--out", out, "put every output into this folder");
   app.add_flag("--quiet", quiet, "print nothing but errors");
   try {
@@ -31,8 +32,8 @@ int main(int argc, char** argv) {
   }
   return graspgen::app::guarded([&] {
     graspgen::SelectOverrides ov;
-    if (threads >= 0) ov.threads = threads;
-    if (seed >= 0) ov.seed = std::uint64_t(seed);
+    if (!threads.empty()) ov.threads = int(graspgen::app::flagInteger("--threads", threads, 0, 1024));
+    if (!seed.empty()) ov.seed = std::uint64_t(graspgen::app::flagInteger("--seed", seed, 0, 1LL << 62));
     if (!out.empty()) ov.out_dir = std::filesystem::absolute(out).lexically_normal().string();
     const graspgen::SelectRunReport r = graspgen::runSelection(selection, ov);
     const auto& S = r.result.summary;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/yaml_reader.hpp"
 
@@ -33,6 +34,15 @@ double degrees(YamlMap& m, const std::string& key, double fallback_rad, double l
 
 }  // namespace
 
+void checkOutputName(const std::string& name, const std::string& file, const std::string& where) {
+  bool plain = !name.empty() && name.size() <= 200 && name != "." && name != ".." && isValidUtf8(name);
+  for (unsigned char c : name) plain = plain && c >= 0x20 && c != 0x7f && c != '/' && c != '\\';
+  if (!plain)
+    throw Error(file, where, "expected a plain file stem (valid UTF-8, at most 200 bytes, no '/', no control characters), got '" +
+                                 (isValidUtf8(name) ? name : std::string("<invalid UTF-8>")) + "'",
+                "write e.g. name: mug_sah");
+}
+
 Job readJob(const std::string& path) {
   YamlMap m = YamlMap::load(path);
   Job j;
@@ -40,11 +50,18 @@ Job readJob(const std::string& path) {
   j.hand_yaml = resolve(path, m.requiredText("hand"));
   j.object = resolve(path, m.requiredText("object"));
   j.object_scale = m.number("object_scale", 0.0, 0.0, 1e6);
+  if (m.has("object_scale") && !(j.object_scale > 0))  // 0 is not "the descriptor's scale"
+    throw Error(path, m.where("object_scale"), "expected a scale > 0, got " + formatDouble(j.object_scale), "write e.g. object_scale: 0.001, or leave the key out");
   j.object_target_size = m.number("object_target_size", 0.0, 0.0, 100.0);
   if (j.object_scale > 0 && j.object_target_size > 0)
     throw Error(path, m.where("object_target_size"), "both object_scale and object_target_size are given", "keep one of them");
-  j.positions = m.integer("positions", j.positions, 1, 100000000);
-  j.orientations = m.integer("orientations", j.orientations, 1, 100000000);
+  j.positions = m.integer("positions", j.positions, 1, kMaxPositions);
+  j.orientations = m.integer("orientations", j.orientations, 1, kMaxOrientations);
+  if (double(j.positions) * double(j.orientations) > double(kMaxFrames))
+    throw Error(path, m.where("orientations"), "expected positions x orientations of at most " + std::to_string(kMaxFrames) + " frames, got " +
+                                                   std::to_string(j.positions) + " x " + std::to_string(j.orientations) + " = " +
+                                                   formatDouble(double(j.positions) * double(j.orientations)),
+                "ask for fewer positions or orientations (README, 'Input limits')");
   j.k_max = int(m.integer("k_max", j.k_max, 1, 10000));
   j.r_min = m.number("r_min", j.r_min, 1e-5, 1.0);
   j.sample_step = m.number("sample_step", j.sample_step, 0.0, 1.0);
@@ -65,8 +82,7 @@ Job readJob(const std::string& path) {
   YamlMap out = m.map("output");
   j.out_dir = resolve(path, out.text("dir", "out"));
   j.name = out.text("name", fs::path(path).stem().string());
-  if (j.name.empty() || j.name.find('/') != std::string::npos)
-    throw Error(path, out.where("name"), "expected a plain file stem, got '" + j.name + "'", "write e.g. name: mug_sah");
+  checkOutputName(j.name, path, out.where("name"));
   const auto formats = out.textList("formats", {"csv", "yaml"});
   j.write_csv = j.write_yaml = false;
   for (const auto& f : formats) {

@@ -49,7 +49,17 @@ struct Job {
   std::vector<std::pair<std::string, std::string>> parameters;  // as written, for the list header
 };
 
+// budgets of a job (README, 'Input limits'): frames are planned one by one, but the position and
+// orientation grids are held in memory
+constexpr long long kMaxPositions = 10'000'000;
+constexpr long long kMaxOrientations = 1'000'000;
+constexpr long long kMaxFrames = 1'000'000'000;
+
 // reads and checks a job; throws Error naming the file, line and key
 Job readJob(const std::string& path);
+
+// throws Error(file, where) unless name is a plain file stem: valid UTF-8, no '/' or control
+// characters, not '.' or '..', at most 200 bytes
+void checkOutputName(const std::string& name, const std::string& file, const std::string& where);
 
 }  // namespace graspgen

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/io/job.hpp"
 #include "graspgen/io/yaml_reader.hpp"
 #include "graspgen/select/yaml_fields.hpp"
 
@@ -56,8 +57,7 @@ SelectJob readSelectJob(const std::string& path) {
     YamlMap o = top.map("output");
     job.out_dir = o.has("dir") ? readPath(o, "dir") : std::filesystem::path(path).parent_path().string();
     job.out_name = o.text("name", "selection");
-    if (job.out_name.empty() || job.out_name.find('/') != std::string::npos)
-      throw Error(path, o.where("name"), "expected a file name without '/', got '" + job.out_name + "'", "write a plain name");
+    checkOutputName(job.out_name, path, o.where("name"));
     o.rejectUnknown();
   }
   top.rejectUnknown();
