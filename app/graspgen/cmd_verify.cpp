@@ -15,6 +15,7 @@ namespace {
 struct VerifyArgs {
   std::string list;
   bool quiet = false;
+  bool unsealed = false;
 };
 
 std::string parameter(const graspgen::GraspList& l, const std::string& key, const std::string& fallback) {
@@ -24,7 +25,7 @@ std::string parameter(const graspgen::GraspList& l, const std::string& key, cons
 }
 
 int run(const VerifyArgs& a) {
-  const graspgen::GraspList list = graspgen::readGraspList(a.list);
+  const graspgen::GraspList list = graspgen::readGraspList(a.list, a.unsealed);
   const auto hand = graspgen::loadHand(list.header.hand_yaml);
   if (!list.header.hand_digest.empty() && hand->digest != list.header.hand_digest)
     throw graspgen::Error(a.list, "header.hand.digest",
@@ -51,6 +52,7 @@ graspgen::app::Register reg({"verify", "re-check every grasp of a list (exit 3 i
   auto a = std::make_shared<VerifyArgs>();
   app.add_option("list", a->list, "grasp list (YAML written by graspgen)")->required();
   app.add_flag("--quiet", a->quiet, "only the final count");
+  app.add_flag("--unsealed", a->unsealed, "re-check a list edited after graspgen wrote it (its digest no longer matches)");
   return [a] { return run(*a); };
 }});
 

@@ -24,7 +24,12 @@ ls "$tmp/t1" | grep -q '\.tmp\.' && fail "a temporary file was left behind"
 "$bin/graspgen" verify "$tmp/t1/cylinder_sah.yaml" > "$tmp/verify.out" || fail "verify of a fresh list: $(cat "$tmp/verify.out")"
 grep -q "grasps pass" "$tmp/verify.out" || fail "verify prints no count"
 sed -E '0,/palm_position: \[/s//palm_position: [0.5, /' "$tmp/t1/cylinder_sah.yaml" | sed -E '0,/palm_position: \[0.5, [^,]*,/s//palm_position: [0.5,/' > "$tmp/tampered.yaml"
-"$bin/graspgen" verify "$tmp/tampered.yaml" > /dev/null; [ $? -eq 3 ] || fail "verify of a tampered list: expected exit 3"
+"$bin/graspgen" verify "$tmp/tampered.yaml" > /dev/null 2> "$tmp/tampered.err"; [ $? -eq 2 ] || fail "verify of a tampered list: expected exit 2 (digest)"
+grep -q "does not match its digest" "$tmp/tampered.err" || fail "tampered list: no digest message"
+"$bin/graspgen" verify --unsealed "$tmp/tampered.yaml" > /dev/null; [ $? -eq 3 ] || fail "verify --unsealed of a tampered list: expected exit 3"
+# a list cut at a grasp boundary is not a shorter list
+sed '/^  - rank: 2$/,$d' "$tmp/t1/cylinder_sah.yaml" > "$tmp/cut.yaml"
+"$bin/graspgen" verify "$tmp/cut.yaml" > /dev/null 2> "$tmp/cut.err"; [ $? -eq 2 ] || fail "verify of a cut list: expected exit 2"
 
 # --seed reaches the header; the same seed twice gives the same bytes
 "$bin/graspgen" "$job" --seed 11 --out "$tmp/s11" --quiet > /dev/null || fail "run with --seed"

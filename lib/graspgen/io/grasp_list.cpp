@@ -2,9 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/io/number_format.hpp"
 
 namespace graspgen {
@@ -32,13 +35,34 @@ std::string quote(const std::string& s) {
   return out + "\"";
 }
 
+std::string lineOf(const YAML::Node& n) { return "line " + std::to_string(n.Mark().line + 1); }
+
+// a finite number (a list may not carry NaN or infinity anywhere)
+double finite(const YAML::Node& n, const std::string& file, const char* key) {
+  if (!n || !n.IsScalar()) throw Error(file, lineOf(n), std::string("expected '") + key + "' as a number", "regenerate the list with graspgen");
+  const double v = n.as<double>();
+  if (!std::isfinite(v)) throw Error(file, lineOf(n), std::string("expected a finite '") + key + "', got " + n.Scalar(), "regenerate the list with graspgen");
+  return v;
+}
+
 Vec3 readVec3(const YAML::Node& n, const std::string& file, const char* key) {
   const YAML::Node v = n[key];
   if (!v || !v.IsSequence() || v.size() != 3)
     throw Error(file, "line " + std::to_string(n.Mark().line + 1),
                 std::string("expected '") + key + "' as a list of 3 numbers", "regenerate the list with graspgen");
-  return {v[0].as<double>(), v[1].as<double>(), v[2].as<double>()};
+  return {finite(v[0], file, key), finite(v[1], file, key), finite(v[2], file, key)};
 }
+
+// FNV-1a 64 of the text: the list's last line carries it (and the grasp count), so a list cut
+// short (even at a grasp boundary) or edited is refused
+std::string digestOf(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) { h ^= c; h *= 0x100000001b3ULL; }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+constexpr const char* kCheckKey = "check: {grasps: ";
 
 }  // namespace
 
@@ -81,7 +105,8 @@ std::string graspListYaml(const GraspList& list) {
       s << "}\n";
     }
   }
-  return s.str();
+  const std::string body = s.str();
+  return body + kCheckKey + std::to_string(list.grasps.size()) + ", digest: \"" + digestOf(body) + "\"}\n";
 }
 
 std::string graspListCsv(const GraspList& list) {
@@ -113,12 +138,32 @@ std::string graspListCsv(const GraspList& list) {
   return s.str();
 }
 
-GraspList readGraspList(const std::string& path) {
+GraspList readGraspList(const std::string& path, bool unsealed) {
+  const std::string text = readInputFile(path, "a grasp list (YAML)", kMaxGraspListBytes);
+  // the last line: check: {grasps: N, digest: "<16 hex of every byte before the line>"}
+  const std::size_t at = text.rfind(std::string("\n") + kCheckKey);
+  if (text.rfind("format: \"graspgen-grasp-list/1\"", 0) == 0 || text.find("\nformat: \"graspgen-grasp-list/1\"") != std::string::npos)
+    throw Error(path, "format", "expected a grasp list of format 'graspgen-grasp-list/2', got an older list (no count or digest)",
+                "regenerate the list with this graspgen");
+  std::uint64_t count = 0;
+  bool sealed = false;
+  if (at == std::string::npos && !unsealed)
+    throw Error(path, "last line", "expected the closing 'check: {grasps: N, digest: ...}' line, got none: the list is cut short or not a graspgen list",
+                "regenerate the list with graspgen");
+  if (at != std::string::npos) {
+    const std::string tail = text.substr(at + 1);
+    const std::string digest = digestOf(text.substr(0, at + 1));
+    std::size_t k = std::string(kCheckKey).size();
+    std::size_t digits = 0;
+    while (k < tail.size() && tail[k] >= '0' && tail[k] <= '9' && digits < 12) count = count * 10 + std::uint64_t(tail[k++] - '0'), ++digits;
+    sealed = digits > 0 && tail.compare(k, std::string::npos, ", digest: \"" + digest + "\"}\n") == 0;
+    if (!sealed && !unsealed)
+      throw Error(path, "last line", "the list does not match its digest: it was edited or damaged after graspgen wrote it",
+                  "regenerate the list with graspgen (edit the job, not the list)");
+  }
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(path, {}, "cannot read the grasp list (missing or unreadable)", "check the path or run graspgen first");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(path, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
                 "regenerate the list with graspgen");
@@ -144,22 +189,33 @@ GraspList readGraspList(const std::string& path) {
       for (const auto& kv : h["parameters"]) H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
     const YAML::Node gs = root["grasps"];
     if (gs && !gs.IsNull() && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
+    const std::size_t n = gs && gs.IsSequence() ? gs.size() : 0;
+    if (sealed && n != count)
+      throw Error(path, "grasps", "expected " + std::to_string(count) + " grasps (the closing line), got " + std::to_string(n),
+                  "regenerate the list with graspgen");
     for (const YAML::Node& gn : gs) {
       Grasp g;
+      if (!gn.IsMap()) throw Error(path, lineOf(gn), "expected a grasp (a map)", "regenerate the list with graspgen");
       g.rank = gn["rank"].as<int>();
+      if (g.rank != int(list.grasps.size()) + 1)
+        throw Error(path, lineOf(gn), "expected rank " + std::to_string(list.grasps.size() + 1) + ", got " + std::to_string(g.rank),
+                    "regenerate the list with graspgen");
       g.frame_index = gn["frame"].as<std::uint64_t>();
       const Vec3 t = readVec3(gn, path, "palm_position");
       const YAML::Node qn = gn["palm_quaternion_wxyz"];
       if (!qn || qn.size() != 4) throw Error(path, "line " + std::to_string(gn.Mark().line + 1), "expected palm_quaternion_wxyz as 4 numbers", "regenerate the list");
-      Quat q(qn[0].as<double>(), qn[1].as<double>(), qn[2].as<double>(), qn[3].as<double>());
-      if (std::abs(q.norm() - 1.0) > 1e-6) throw Error(path, "line " + std::to_string(qn.Mark().line + 1), "palm quaternion is not unit", "regenerate the list");
+      Quat q(finite(qn[0], path, "palm_quaternion_wxyz"), finite(qn[1], path, "palm_quaternion_wxyz"),
+             finite(qn[2], path, "palm_quaternion_wxyz"), finite(qn[3], path, "palm_quaternion_wxyz"));
+      if (!(std::abs(q.norm() - 1.0) <= 1e-6)) throw Error(path, "line " + std::to_string(qn.Mark().line + 1), "palm quaternion is not unit", "regenerate the list");
       g.X_OP = Pose::Identity();
       g.X_OP.linear() = q.normalized().toRotationMatrix();
       g.X_OP.translation() = t;
       g.contact_count = gn["contact_count"].as<int>();
-      g.curvature_quality = gn["curvature_quality"].as<double>();
-      g.epsilon = gn["epsilon"].as<double>();
-      for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
+      g.curvature_quality = finite(gn["curvature_quality"], path, "curvature_quality");
+      g.epsilon = finite(gn["epsilon"], path, "epsilon");
+      if (g.contact_count < 0 || g.contact_count > 1000)
+        throw Error(path, lineOf(gn), "expected a contact count in [0, 1000]", "regenerate the list with graspgen");
+      for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), finite(kv.second, path, "joints"));
       for (const YAML::Node& fn : gn["fingers"]) {
         FingerContact f;
         f.finger = fn["finger"].as<std::string>();
@@ -169,7 +225,7 @@ GraspList readGraspList(const std::string& path) {
           f.p_O = readVec3(fn, path, "position");
           f.n_O = readVec3(fn, path, "normal");
           f.triangle = fn["triangle"].as<int>();
-          f.curvature_score = fn["curvature_score"].as<double>();
+          f.curvature_score = finite(fn["curvature_score"], path, "curvature_score");
         }
         g.fingers.push_back(f);
       }

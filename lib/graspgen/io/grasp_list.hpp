@@ -33,7 +33,7 @@ struct Grasp {
 };
 
 struct GraspListHeader {
-  std::string format = "graspgen-grasp-list/1";
+  std::string format = "graspgen-grasp-list/2";  // 2: closing line with count and digest
   std::string program_version;
   std::string job;            // job file path as given
   std::string hand_name;
@@ -55,7 +55,13 @@ struct GraspList {
 std::string graspListYaml(const GraspList& list);
 // CSV text of a list; joint columns in the order of the first grasp's joints
 std::string graspListCsv(const GraspList& list);
-// reads a YAML list written by graspListYaml; throws Error naming the file and line
-GraspList readGraspList(const std::string& path);
+// reads a YAML list written by graspListYaml; throws Error naming the file and line. A list
+// without its closing 'check: {grasps: N, digest: ...}' line, or whose bytes do not match the
+// digest, is refused: a list cut short at a grasp boundary would otherwise read as a shorter list,
+// and an edited one would pass values graspgen never checked (lists of format /1 have no digest:
+// they are refused with "regenerate")
+// unsealed = true (graspgen verify --unsealed only): a list whose closing line is missing or does
+// not match is read anyway, to re-check an edited list grasp by grasp
+GraspList readGraspList(const std::string& path, bool unsealed = false);
 
 }  // namespace graspgen

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -71,6 +72,11 @@ VecX handJoints(const HandModel& H, const Grasp& g, const std::string& path) {
       throw Error(path, where, "expected a value for hand joint '" + H.q_names[i] + "' of hand '" + H.name + "', got none",
                   "use a grasp list made for this hand");
     q[i] = it->second;
+    // a damaged or hand-made list must not carry a joint outside the hand's limits into a solution
+    if (!std::isfinite(q[i]) || q[i] < H.q_lower[i] - 1e-6 || q[i] > H.q_upper[i] + 1e-6)
+      throw Error(path, where, "joint '" + H.q_names[i] + "' is " + std::to_string(q[i]) + ", outside the limits [" +
+                                   std::to_string(H.q_lower[i]) + ", " + std::to_string(H.q_upper[i]) + "] of hand '" + H.name + "'",
+                  "regenerate the list with graspgen for this hand");
   }
   const auto names = H.movableJointNames();
   const VecX values = H.movableJointValues(q);
@@ -211,24 +217,45 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
   const int n_grasps = O.max_grasps > 0 ? std::min<int>(O.max_grasps, int(P.grasps->grasps.size()))
                                         : int(P.grasps->grasps.size());
   std::vector<PreparedGrasp> grasps(static_cast<std::size_t>(n_grasps));
-  for (int i = 0; i < n_grasps; ++i) {  // joint checks first, in order: the first bad grasp is named
+  // joint checks first, in order, of every grasp of the list (also those past max_grasps): the
+  // first bad grasp is named
+  for (int i = 0; i < int(P.grasps->grasps.size()); ++i) {
+    const VecX q = handJoints(*R.hand, P.grasps->grasps[std::size_t(i)], P.grasps_path);
+    if (i >= n_grasps) continue;
     grasps[i].index = i;
-    grasps[i].q_hand = handJoints(*R.hand, P.grasps->grasps[std::size_t(i)], P.grasps_path);
+    grasps[i].q_hand = q;
   }
+  // a worker's exception is kept and rethrown after the join (an exception escaping a thread
+  // would end the program); the other workers stop at their next item
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::atomic<bool> failed{false};
+  auto guard = [&](auto&& f) {
+    return [&, f](Worker& w) {
+      try {
+        f(w);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+      }
+    };
+  };
   {
     std::atomic<int> next{0};
-    auto prep = [&](Worker& w) {
-      for (int i = next++; i < n_grasps; i = next++) {
+    auto prep = guard([&](Worker& w) {
+      for (int i = next++; i < n_grasps && !failed; i = next++) {
         PreparedGrasp& g = grasps[std::size_t(i)];
         g.X_WP = P.X_WO * P.grasps->grasps[std::size_t(i)].X_OP;
         g.X_WF = g.X_WP * X_PF;
         g.hand = checkHandStatic(CM, w.collision, g.X_WP, g.q_hand, P.grasps->grasps[std::size_t(i)], g.X_WS);
       }
-    };
+    });
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(prep, std::ref(workers[std::size_t(t)]));
     prep(workers[0]);
     for (auto& th : pool) th.join();
+    if (failure) std::rethrow_exception(failure);
   }
 
   // bases: taken in increasing order; once the finished prefix holds enough solutions, no
@@ -240,10 +267,10 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
   std::mutex mutex;
   int prefix_end = 0;
   long prefix_solutions = 0;
-  auto work = [&](Worker& w) {
+  auto work = guard([&](Worker& w) {
     for (;;) {
       const int b = next++;
-      if (b >= N || b >= cutoff.load()) return;
+      if (b >= N || b >= cutoff.load() || failed) return;
       runBase(P, O, CM, grasps, w, b, outcomes[std::size_t(b)], t0);
       std::lock_guard<std::mutex> lock(mutex);
       done[std::size_t(b)] = 1;
@@ -253,12 +280,13 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
         if (prefix_solutions >= O.solutions) cutoff = prefix_end;
       }
     }
-  };
+  });
   {
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(workers[std::size_t(t)]));
     work(workers[0]);
     for (auto& th : pool) th.join();
+    if (failure) std::rethrow_exception(failure);
   }
 
   SelectResult result;
