@@ -274,7 +274,14 @@ std::shared_ptr<const HandWorkspace> buildHandWorkspace(const HandModel& M, cons
   }
   for (int f = 0; f < static_cast<int>(M.fingers.size()); ++f) H->fingers.push_back(buildFingerWorkspace(M, f, opt));
   graspCentre(*H);
-  if (!opt.cache_dir.empty()) saveWorkspaceCache(H->cache_file, key, *H);
+  // the cache is an optimisation: a folder we cannot write is a warning, not a failed job
+  if (!opt.cache_dir.empty()) {
+    try {
+      saveWorkspaceCache(H->cache_file, key, *H);
+    } catch (const Error& e) {
+      H->cache_warning = std::string("workspace cache not written: ") + e.what();
+    }
+  }
   return H;
 }
 

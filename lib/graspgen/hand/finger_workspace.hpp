@@ -48,6 +48,7 @@ struct HandWorkspace {
   double grasp_centre_depth = 0;  // min_f depth_f at grasp_centre_P (< 0: no common point)
   bool from_cache = false;        // loaded from the cache file
   std::string cache_file;         // "" when no cache
+  std::string cache_warning;      // why the cache could not be written ("" when it was, or no cache)
 };
 
 struct WorkspaceOptions {

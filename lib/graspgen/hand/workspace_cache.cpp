@@ -5,12 +5,16 @@
 #include <fstream>
 #include <sstream>
 
+#include <cmath>
+
 #include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 
 namespace graspgen {
 namespace {
-constexpr const char* kMagic = "graspgen-workspace 2";  // bump when Algorithm 1 or the figures change
+constexpr const char* kMagic = "graspgen-workspace 3";  // bump when Algorithm 1, the figures or the layout change
 
 std::string hexf(double v) {
   char buf[64];
@@ -41,9 +45,23 @@ std::string workspaceCacheKey(const HandModel& M, const WorkspaceOptions& o) {
   return std::string(h) + " " + s.str();
 }
 
+// the last line of a cache file: "digest <16 hex>" of every byte before it; a cut or edited file
+// (even one that still parses) is not used
+constexpr const char* kDigestLine = "digest ";
+
 bool loadWorkspaceCache(const std::string& path, const std::string& key, HandWorkspace& out) {
-  std::ifstream in(path);
-  if (!in) return false;
+  std::string text;
+  try {
+    text = readInputFile(path, "a workspace cache file", kMaxCacheBytes);  // no FIFO, no folder, bounded
+  } catch (const Error&) {
+    return false;
+  }
+  const size_t d = text.rfind(std::string("\n") + kDigestLine);
+  if (d == std::string::npos) return false;
+  char want[17];
+  std::snprintf(want, sizeof want, "%016llx", static_cast<unsigned long long>(fnv1a(text.substr(0, d + 1))));
+  if (text.compare(d + 1, std::string::npos, std::string(kDigestLine) + want + "\n") != 0) return false;
+  std::istringstream in(text.substr(0, d + 1));
   std::string line;
   if (!std::getline(in, line) || line != kMagic) return false;
   if (!std::getline(in, line) || line != "key " + key) return false;
@@ -64,9 +82,12 @@ bool loadWorkspaceCache(const std::string& path, const std::string& key, HandWor
         !readHex(in, f.soundness_median_error))
       return false;
     f.spheres.resize(ns);
-    for (auto& s : f.spheres)
+    for (auto& s : f.spheres) {
       if (!readHex(in, s.centre_P.x()) || !readHex(in, s.centre_P.y()) || !readHex(in, s.centre_P.z()) || !readHex(in, s.radius)) return false;
+      if (!s.centre_P.allFinite() || !(s.radius > 0 && s.radius < 10.0) || s.centre_P.norm() > 10.0) return false;
+    }
   }
+  if (!out.grasp_centre_P.allFinite() || !std::isfinite(out.grasp_centre_depth)) return false;
   return (in >> word) && word == "end";
 }
 
@@ -83,6 +104,9 @@ void saveWorkspaceCache(const std::string& path, const std::string& key, const H
       s << hexf(sp.centre_P.x()) << " " << hexf(sp.centre_P.y()) << " " << hexf(sp.centre_P.z()) << " " << hexf(sp.radius) << "\n";
   }
   s << "end\n";
+  char digest[17];
+  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(fnv1a(s.str())));
+  s << kDigestLine << digest << "\n";
   writeFileAtomic(path, s.str());
 }
 
