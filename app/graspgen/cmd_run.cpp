@@ -9,7 +9,9 @@
 #include <iostream>
 
 #include "common/command.hpp"
+#include "graspgen/core/error.hpp"
 #include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/io/job.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
@@ -18,11 +20,11 @@ namespace {
 
 struct RunArgs {
   std::string job;
-  int threads = -1;
-  long long seed = -1;
+  std::string threads, seed;  // as given: checked like the job's keys (whole numbers in range)
   std::string out;
   bool quiet = false;
 };
+
 
 // the stage that removed the most frames, for a run that found nothing
 std::string emptyRunReason(const graspgen::PlannerStats& s) {
@@ -40,8 +42,8 @@ std::string emptyRunReason(const graspgen::PlannerStats& s) {
 
 int run(const RunArgs& a) {
   graspgen::Job job = graspgen::readJob(a.job);
-  if (a.threads >= 0) job.threads = a.threads;
-  if (a.seed >= 0) job.seed = std::uint64_t(a.seed);
+  if (!a.threads.empty()) job.threads = int(graspgen::app::flagInteger("--threads", a.threads, 0, 1024));
+  if (!a.seed.empty()) job.seed = std::uint64_t(graspgen::app::flagInteger("--seed", a.seed, 0, 1LL << 62));
   if (!a.out.empty()) job.out_dir = std::filesystem::absolute(a.out).lexically_normal().string();
   const bool show_progress = !a.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -84,6 +86,7 @@ int run(const RunArgs& a) {
               << s.filtered_sharp_edge << "\n"
               << fingerLine(r) << "  " << r.result.threads << " thread(s), planning " << r.result.seconds << " s, total "
               << r.seconds_total << " s\n";
+    if (!r.models.workspace->cache_warning.empty()) std::cerr << "graspgen: warning: " << r.models.workspace->cache_warning << "\n";
     if (r.list.grasps.empty()) std::cerr << "graspgen: no grasp found: " << emptyRunReason(s) << "\n";
   }
   std::cout << "wrote:\n";

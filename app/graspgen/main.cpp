@@ -7,10 +7,12 @@
 #include <iostream>
 
 #include "common/command.hpp"
+#include "graspgen/core/output_set.hpp"
 
 using graspgen::app::commands;
 
 int main(int argc, char** argv) {
+  graspgen::installSignalCleanup();  // SIGINT/SIGTERM remove staged outputs and temporaries
   // "graspgen JOB.yaml" is short for "graspgen run JOB.yaml"
   std::string name = "run";
   int first = 1;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/output_set.hpp"
 
 namespace graspgen {
 
@@ -16,6 +17,11 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (ec) throw Error(path.string(), {}, "cannot create folder: " + ec.message(), "check the output path and permissions");
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  // SIGINT/SIGTERM remove it (installSignalCleanup); a failure removes it here
+  struct Registered {
+    int slot;
+    ~Registered() { unregisterTemporary(slot); }
+  } registered{registerTemporary(tmp.string())};
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw Error(path.string(), {}, "cannot open for writing", "check the output path and permissions");

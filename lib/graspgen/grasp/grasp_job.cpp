@@ -9,6 +9,7 @@
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/output_set.hpp"
 #include "graspgen/grasp/ranking.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -26,6 +27,15 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
+
+bool isJobOutputSuffix(const std::string& s) {
+  if (s == ".csv" || s == ".yaml" || s == ".summary.json") return true;
+  // .graspK.ply
+  if (s.size() < 11 || s.compare(0, 6, ".grasp") != 0 || s.compare(s.size() - 4, 4, ".ply") != 0) return false;
+  for (std::size_t i = 6; i < s.size() - 4; ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  return true;
+}
 
 JobModels loadJobModels(const Job& job) {
   JobModels m;
@@ -106,6 +116,9 @@ GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Gra
 JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress) {
   const auto t_start = Clock::now();
   JobReport r;
+  // the output folder is checked (and an interrupted commit of this name finished) before any
+  // heavy work; everything is staged beside it and replaces the previous set at the end
+  OutputSet outputs(job.out_dir, job.name, isJobOutputSuffix);
   r.models = loadJobModels(job);
   PlannerOptions po = plannerOptions(job, r.models);
   po.progress = progress;
@@ -124,19 +137,18 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   r.list = makeGraspList(job, r.models, std::move(grasps));
 
   const auto t_write = Clock::now();
-  const fs::path dir(job.out_dir);
-  auto out = [&](const std::string& suffix) { return (dir / (job.name + suffix)).string(); };
-  if (job.write_csv) { writeFileAtomic(out(".csv"), graspListCsv(r.list)); r.outputs.push_back(out(".csv")); }
-  if (job.write_yaml) { writeFileAtomic(out(".yaml"), graspListYaml(r.list)); r.outputs.push_back(out(".yaml")); }
+  if (job.write_csv) { writeFileAtomic(outputs.stage(".csv"), graspListCsv(r.list)); r.outputs.push_back(outputs.final(".csv")); }
+  if (job.write_yaml) { writeFileAtomic(outputs.stage(".yaml"), graspListYaml(r.list)); r.outputs.push_back(outputs.final(".yaml")); }
   for (int i = 0; i < job.scene_exports && i < int(r.list.grasps.size()); ++i) {
-    const std::string p = out(".grasp" + std::to_string(i + 1) + ".ply");
-    exportGraspScene(p, r.models, r.list.grasps[i]);
-    r.outputs.push_back(p);
+    const std::string suffix = ".grasp" + std::to_string(i + 1) + ".ply";
+    exportGraspScene(outputs.stage(suffix), r.models, r.list.grasps[i]);
+    r.outputs.push_back(outputs.final(suffix));
   }
   r.seconds_write = since(t_write);
   r.seconds_total = since(t_start);
-  r.outputs.push_back(out(".summary.json"));
-  writeFileAtomic(out(".summary.json"), runSummaryJson(job, r));
+  r.outputs.push_back(outputs.final(".summary.json"));
+  writeFileAtomic(outputs.stage(".summary.json"), runSummaryJson(job, r));
+  outputs.commit();
   return r;
 }
 

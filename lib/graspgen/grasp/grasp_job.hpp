@@ -45,7 +45,11 @@ struct JobReport {
   double seconds_write = 0, seconds_total = 0;
 };
 
-// runs the job and writes its outputs into job.out_dir
+// true for the suffixes of a job's outputs (NAME + suffix): .csv, .yaml, .summary.json, .graspK.ply
+bool isJobOutputSuffix(const std::string& suffix);
+
+// runs the job and writes its outputs into job.out_dir, as a set (core/output_set.hpp): the
+// folder is checked before planning; the previous run's files of the name are replaced at the end
 JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {});
 
 // the JSON run summary (counts per stage, seconds per stage, threads)

@@ -6,6 +6,7 @@
 
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/output_set.hpp"
 #include "graspgen/io/grasp_list.hpp"
 #include "graspgen/mesh/mesh_io.hpp"
 #include "graspgen/mesh/object_spec.hpp"
@@ -59,8 +60,12 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   if (ov.out_dir) job.out_dir = *ov.out_dir;
   if (job.threads <= 0) job.threads = int(std::max(1u, std::thread::hardware_concurrency()));
 
+  // the output folder is checked before any heavy work; the outputs replace the previous set
+  OutputSet outputs(job.out_dir, job.out_name, [](const std::string& s) {
+    return s == ".yaml" || s == ".csv" || s == ".summary.json" || s == ".scene.ply";
+  });
   const auto robot = loadRobot(job.robot);
-  if (!std::filesystem::exists(job.grasps))
+  if (!std::filesystem::exists(job.grasps) && !std::filesystem::is_symlink(job.grasps))
     throw Error(job.path, "key 'grasps'", "expected an existing grasp list, got '" + job.grasps + "'",
                 "run graspgen first or fix the path (relative to the selection file)");
   const GraspList list = readGraspList(job.grasps);
@@ -117,16 +122,12 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   info.hand_digest = H.digest;
   info.seed = job.seed;
   info.message = rep.message;
-  const std::filesystem::path dir(job.out_dir);
-  const auto out = [&](const std::string& suffix) { return (dir / (job.out_name + suffix)).string(); };
-  writeFileAtomic(out(".yaml"), solutionsYaml(rep.result, info));
-  writeFileAtomic(out(".csv"), solutionsCsv(rep.result));
-  writeFileAtomic(out(".summary.json"), summaryJson(rep.result, info));
-  rep.outputs = {out(".yaml"), out(".csv"), out(".summary.json")};
-  if (!rep.result.solutions.empty()) {
-    writePly(out(".scene.ply"), sceneMesh(*robot, scene, object.mesh, job.X_WO, rep.result.solutions.front()));
-    rep.outputs.push_back(out(".scene.ply"));
-  }
+  writeFileAtomic(outputs.stage(".yaml"), solutionsYaml(rep.result, info));
+  writeFileAtomic(outputs.stage(".csv"), solutionsCsv(rep.result));
+  writeFileAtomic(outputs.stage(".summary.json"), summaryJson(rep.result, info));
+  if (!rep.result.solutions.empty())
+    writePly(outputs.stage(".scene.ply"), sceneMesh(*robot, scene, object.mesh, job.X_WO, rep.result.solutions.front()));
+  rep.outputs = outputs.commit();
   return rep;
 }
 
