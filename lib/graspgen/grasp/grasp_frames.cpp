@@ -29,7 +29,17 @@ GraspFrameGrid makeGraspFrameGrid(const Aabb& box, std::uint64_t positions, std:
   GraspFrameGrid g;
   const Vec3 size = box.size().cwiseMax(1e-9);
   // scan steps from coarse to fine; keep the count closest to the asked one (first found on ties)
-  const double h0 = std::cbrt(size.prod() / double(positions));
+  double h0 = std::cbrt(size.prod() / double(positions));
+  // a flat or thin box: axes shorter than the step get one cell and the step comes from the
+  // others (else a flat mesh's near-zero side makes the step tiny and the count explode)
+  for (int pass = 0; pass < 2; ++pass) {
+    double prod = 1.0;
+    int dims = 0;
+    for (int k = 0; k < 3; ++k)
+      if (size[k] >= h0) { prod *= size[k]; ++dims; }
+    if (dims == 0 || dims == 3) break;
+    h0 = std::pow(prod / double(positions), 1.0 / dims);
+  }
   long long best_err = -1;
   for (int i = -200; i <= 200; ++i) {
     const double h = h0 * std::pow(1.01, i);

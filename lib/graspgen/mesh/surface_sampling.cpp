@@ -1,5 +1,6 @@
 #include "graspgen/mesh/surface_sampling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -11,7 +12,7 @@ namespace graspgen {
 namespace {
 
 // beyond this the candidate set would not fit comfortably in memory: the step is too small
-constexpr double kMaxCandidates = 5e7;
+constexpr double kMaxCandidates = 2e7;  // README, 'Input limits'
 
 struct Candidate {
   int triangle;
@@ -68,13 +69,25 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
   const double area = mesh.area();
   const double piece = 1.5 * step / kCandidateRatio;
   // a piece of longest edge L has area <= L^2 sqrt(3)/4, and at least half of that after bisection
-  // on well-shaped triangles: estimate before allocating
-  if (area / (0.2 * piece * piece) > kMaxCandidates)
-    throw Error("", "sample_step", "expected a step giving a manageable sample count, got step " + std::to_string(step) +
-                                       " m for a surface of " + std::to_string(area) + " m^2",
+  // on well-shaped triangles; a sliver (long and thin) is cut into about its length / L pieces
+  // whatever its area: estimate both before allocating, per triangle
+  double estimate = 0.0;
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    const auto& f = mesh.triangles[t];
+    const Vec3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
+    const double longest = std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
+    estimate += 0.5 * (b - a).cross(c - a).norm() / (0.2 * piece * piece) + 2.0 * longest / piece + 1.0;
+  }
+  if (!(estimate <= kMaxCandidates))
+    throw Error("", "sample_step", "expected a step giving at most " + std::to_string(static_cast<long long>(kMaxCandidates)) +
+                                       " sampling candidates, the step " + std::to_string(step) + " m on a surface of " +
+                                       std::to_string(area) + " m^2 needs about " + std::to_string(static_cast<long long>(std::min(estimate, 1e18))),
                 "use a larger step or check the mesh scale (units)");
   std::vector<Candidate> cand;
-  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) splitTriangle(mesh, t, piece, cand);
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    splitTriangle(mesh, t, piece, cand);
+    ensure(double(cand.size()) <= 4.0 * kMaxCandidates, "sampling candidates beyond the estimate");
+  }
 
   Rng rng(seed);
   for (std::size_t i = cand.size(); i > 1; --i) std::swap(cand[i - 1], cand[rng.below(i)]);
