@@ -79,9 +79,14 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   std::exception_ptr failure;
   std::mutex failure_mutex;
   constexpr std::uint64_t kChunk = 16;
+  // every thread's planner is built here, one after the other: FCL's CollisionObject constructor
+  // writes the shared geometry's bounding data (computeLocalAABB), so no thread may build one
+  // while another reads that geometry
+  std::vector<std::unique_ptr<FramePlanner>> planners;
+  for (int t = 0; t < threads; ++t) planners.push_back(std::make_unique<FramePlanner>(object, hand, workspace, options));
   auto work = [&](int t) {
     try {
-      FramePlanner planner(object, hand, workspace, options);
+      FramePlanner& planner = *planners[t];
       while (true) {
         const std::uint64_t begin = next.fetch_add(kChunk);
         if (begin >= n) break;

@@ -5,16 +5,24 @@
 
 namespace graspgen {
 
+// the bounding data of a geometry is computed here, once, while one thread owns it (a
+// CollisionObject built later recomputes the same values; they are built before threads start)
+template <typename G>
+std::shared_ptr<G> built(std::shared_ptr<G> g) {
+  g->computeLocalAABB();
+  return g;
+}
+
 ShapeGeometry boxShape(const Vec3& size) {
-  return {std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), makeBox(size)};
+  return {built(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z())), makeBox(size)};
 }
 
 ShapeGeometry cylinderShape(double radius, double length) {
-  return {std::make_shared<fcl::Cylinderd>(radius, length), makeCylinder(radius, length, 24)};
+  return {built(std::make_shared<fcl::Cylinderd>(radius, length)), makeCylinder(radius, length, 24)};
 }
 
 ShapeGeometry sphereShape(double radius) {
-  return {std::make_shared<fcl::Sphered>(radius), makeIcosphere(radius, 2)};
+  return {built(std::make_shared<fcl::Sphered>(radius)), makeIcosphere(radius, 2)};
 }
 
 ShapeGeometry meshShape(const TriangleMesh& mesh) {
