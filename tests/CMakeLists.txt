@@ -29,3 +29,5 @@ foreach(script ${CLI_TESTS})
   add_test(NAME cli_${name} COMMAND bash ${script} ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_${name} PROPERTIES LABELS cli)
 endforeach()
+# Fuzz harnesses: replayed on their corpus and regressions here; fuzzed by scripts/fuzz.sh.
+add_subdirectory(fuzz)

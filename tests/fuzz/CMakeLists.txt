@@ -1,0 +1,21 @@
+# Fuzz harnesses. Every build makes fuzz_replay_<name> (the harness with fuzz_replay.cpp's main)
+# and a test that runs the seed corpus and the crash regressions through it; a clang build with
+# GRASPGEN_FUZZ=ON (scripts/fuzz.sh) also makes fuzz_<name>, the libFuzzer binary.
+set(FUZZ_HARNESSES job:graspgen_io grasp_list:graspgen_io mesh:graspgen_mesh hand:graspgen_hand)
+foreach(entry ${FUZZ_HARNESSES})
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 lib)
+  if(GRASPGEN_FUZZ)
+    add_executable(fuzz_${name} fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE ${lib})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_replay_${name} fuzz_${name}.cpp fuzz_replay.cpp)
+    target_link_libraries(fuzz_replay_${name} PRIVATE ${lib})
+    add_dependencies(graspgen_tests fuzz_replay_${name})
+    add_test(NAME fuzz_replay_${name}
+             COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+  endif()
+endforeach()

@@ -1,0 +1,3 @@
+hand: h.yaml
+object: o.obj
+object_scale: 0

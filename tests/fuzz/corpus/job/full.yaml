@@ -1,0 +1,22 @@
+hand: ../hands/sah/hand.yaml
+object: ../objects/mug.yaml
+object_scale: 0.5
+positions: 64
+orientations: 72
+k_max: 40
+r_min: 0.004
+sample_step: 0.005
+force_ellipsoid_angle_deg: 60
+sharp_edge_angle_deg: 80
+sharp_edge_distance: 0.02
+friction: 0.5
+cone_edges: 8
+min_contacts: 3
+use_hierarchy: true
+max_grasps: 100
+remove_duplicates: true
+duplicate_tolerance: 0.005
+seed: 7
+threads: 2
+output: {dir: out, name: mug_sah, formats: [csv, yaml], scenes: 2}
+cache_dir: cache

@@ -1,0 +1,2 @@
+hand: hand.yaml
+object: mug.obj
