@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -12,23 +13,71 @@ namespace graspgen {
 namespace {
 
 // beyond this the candidate set would not fit comfortably in memory: the step is too small
-constexpr double kMaxCandidates = 2e7;  // README, 'Input limits'
+constexpr double kMaxCandidates = 2e7;
+// longest edge^2 / (2 area) beyond which a triangle is cut in strips rather than bisected (the
+// shipped objects' triangles stay below: the cylinder's side faces are at 35)
+constexpr double kSliverAspect = 64.0;  // README, 'Input limits'
 
 struct Candidate {
   int triangle;
   Vec3 bary;
 };
 
+// strips of a sliver: cells in (s, u) with P = a + s ((b - a) + u (c - b)), a the corner facing
+// the shortest edge; rows of s-length <= L/2 along the long sides, each row cut into cells of
+// width <= L/2 (the row's cross-section grows with s): every cell's diameter is <= L and the
+// count grows with length / L + area / L^2, whatever the aspect ratio. Appends the cell centres.
+void stripTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out) {
+  const auto& f = m.triangles[t];
+  const Vec3 p[3] = {m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]};
+  int ia = 0;  // corner facing the shortest edge
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double e = (p[(k + 2) % 3] - p[(k + 1) % 3]).norm();
+    if (e < shortest) { shortest = e; ia = k; }
+  }
+  const int ib = (ia + 1) % 3, ic = (ia + 2) % 3;
+  const double half = 0.5 * max_edge;
+  const double side = std::max((p[ib] - p[ia]).norm(), (p[ic] - p[ia]).norm());
+  const auto rows = static_cast<long long>(std::ceil(side / half));
+  for (long long i = 0; i < std::max(1LL, rows); ++i) {
+    const double s0 = double(i) / double(rows), s1 = double(i + 1) / double(rows);
+    const auto cells = std::max(1LL, static_cast<long long>(std::ceil(s1 * shortest / half)));
+    for (long long j = 0; j < cells; ++j) {
+      const double s = 0.5 * (s0 + s1), u = (double(j) + 0.5) / double(cells);
+      Vec3 w;
+      w[ia] = 1.0 - s;
+      w[ib] = s * (1.0 - u);
+      w[ic] = s * u;
+      out.push_back({t, w});
+    }
+  }
+}
+
 // longest-edge bisection of triangle t (corners given as barycentric points) down to pieces
-// whose longest edge is <= max_edge; appends the pieces' centroids
-void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out) {
+// whose longest edge is <= max_edge; appends the pieces' centroids. On a sliver bisection makes
+// about (length / max_edge)^1.6 pieces: beyond budget pieces the triangle is cut in strips
+// instead (stripTriangle), so the work stays linear in its size.
+void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out, double budget) {
+  const std::size_t first = out.size();
   const auto& f = m.triangles[t];
   const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
   auto pos = [&](const Vec3& w) { return Vec3(w[0] * a + w[1] * b + w[2] * c); };
   struct Piece { Vec3 w[3]; };
   std::vector<Piece> stack{{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}}};
   const double max2 = max_edge * max_edge;
+  // a sliver (longest edge^2 over twice the area above kSliverAspect) goes to strips at once
+  const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  if (longest2 > max2 && longest2 > kSliverAspect * (b - a).cross(c - a).norm()) {
+    stripTriangle(m, t, max_edge, out);
+    return;
+  }
   while (!stack.empty()) {
+    if (double(out.size() - first) > budget) {
+      out.resize(first);
+      stripTriangle(m, t, max_edge, out);
+      return;
+    }
     const Piece q = stack.back();
     stack.pop_back();
     const Vec3 p[3] = {pos(q.w[0]), pos(q.w[1]), pos(q.w[2])};
@@ -72,11 +121,14 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
   // on well-shaped triangles; a sliver (long and thin) is cut into about its length / L pieces
   // whatever its area: estimate both before allocating, per triangle
   double estimate = 0.0;
+  std::vector<double> per_triangle(mesh.triangles.size());
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
     const auto& f = mesh.triangles[t];
     const Vec3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
     const double longest = std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
-    estimate += 0.5 * (b - a).cross(c - a).norm() / (0.2 * piece * piece) + 2.0 * longest / piece + 1.0;
+    // strips: (2 longest / L + 1) rows of at most (2 shortest / L + 1) cells
+    per_triangle[t] = 0.5 * (b - a).cross(c - a).norm() / (0.2 * piece * piece) + 2.0 * longest / piece + 1.0;
+    estimate += per_triangle[t];
   }
   if (!(estimate <= kMaxCandidates))
     throw Error("", "sample_step", "expected a step giving at most " + std::to_string(static_cast<long long>(kMaxCandidates)) +
@@ -85,8 +137,8 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
                 "use a larger step or check the mesh scale (units)");
   std::vector<Candidate> cand;
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
-    splitTriangle(mesh, t, piece, cand);
-    ensure(double(cand.size()) <= 4.0 * kMaxCandidates, "sampling candidates beyond the estimate");
+    splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t]);
+    ensure(double(cand.size()) <= 8.0 * kMaxCandidates, "sampling candidates beyond the estimate");
   }
 
   Rng rng(seed);
