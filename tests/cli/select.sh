@@ -28,6 +28,9 @@ list="$tmp/gen/mug_sah.yaml"
 check "graspgen wrote the list" test -f "$list"
 n_grasps=$(grep -c "^  - rank:" "$list" 2>/dev/null || true)
 echo "     graspgen wrote ${n_grasps:-0} grasps"
+# the selection checks below need grasps: a planner change that finds none must fail here, not
+# skip them silently
+check "precondition: graspgen found grasps on the mug (${n_grasps:-0})" test "${n_grasps:-0}" -gt 0
 
 # 2. the shipped selection file, pointed at that list, with every output in --out
 sed "s#^grasps: .*#grasps: $list#; s#^robot: .*#robot: $src/config/robots/ur5_sah.yaml#; s#^scene: .*#scene: $src/config/scenes/mug_table.yaml#" \

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/rng.hpp"
@@ -49,7 +50,7 @@ TEST(Error, MessageNamesFileWhereAndFix) {
 
 TEST(AtomicFile, WritesAndLeavesNoTemporary) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "graspgen_atomic_test";
+  const fs::path dir = graspgen::test::scratchDir("atomic");
   fs::remove_all(dir);
   writeFileAtomic(dir / "a.txt", "hello");
   EXPECT_EQ(readFile(dir / "a.txt"), "hello");

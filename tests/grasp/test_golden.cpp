@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/grasp/grasp_job.hpp"
 
@@ -45,8 +46,8 @@ TEST_P(Golden, ReproducesTheGoldenList) {
   const std::string name = GetParam();
   const fs::path src(GRASPGEN_SOURCE_DIR);
   Job job = readJob((src / "tests/golden/jobs" / (name + ".yaml")).string());
-  job.out_dir = (fs::temp_directory_path() / ("graspgen_golden_" + name)).string();
-  job.cache_dir = (fs::temp_directory_path() / "graspgen_test_cache").string();
+  job.out_dir = graspgen::test::scratchDir("golden_" + name).string();
+  job.cache_dir = graspgen::test::scratchDir("cache").string();
   const JobReport r = runJob(job);
   const auto got = parseCsv(readFile(fs::path(job.out_dir) / (name + ".csv")));
   const auto want = parseCsv(readFile(src / "tests/golden" / (name + ".csv")));

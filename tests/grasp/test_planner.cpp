@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "../test_temp.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
@@ -31,7 +32,7 @@ Models models(const TriangleMesh& mesh, const std::string& hand = "sah") {
   oo.sample_step = 0.0065;
   m.object = buildObjectModel(std::move(copy), std::move(report), oo);
   WorkspaceOptions wo;
-  wo.cache_dir = (fs::temp_directory_path() / "graspgen_test_cache").string();
+  wo.cache_dir = graspgen::test::scratchDir("cache").string();
   m.workspace = buildHandWorkspace(*m.hand, wo);
   return m;
 }

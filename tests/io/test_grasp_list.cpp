@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/grasp_list.hpp"
@@ -62,7 +63,7 @@ TEST(NumberFormat, ShortestRoundTrip) {
 
 TEST(GraspList, YamlRoundTripIsExact) {
   const GraspList a = sampleList();
-  const fs::path p = fs::temp_directory_path() / "graspgen_list_test.yaml";
+  const fs::path p = graspgen::test::scratchDir("list") / "list.yaml";
   writeFileAtomic(p, graspListYaml(a));
   const GraspList b = readGraspList(p.string());
   ASSERT_EQ(b.grasps.size(), 2u);
@@ -85,7 +86,7 @@ TEST(GraspList, AnEmptyListReadsBackEmpty) {
   a.grasps.clear();
   const std::string yaml = graspListYaml(a);
   EXPECT_NE(yaml.find("\ngrasps: []\n"), std::string::npos);
-  const fs::path p = fs::temp_directory_path() / "graspgen_list_empty.yaml";
+  const fs::path p = graspgen::test::scratchDir("list") / "empty.yaml";
   writeFileAtomic(p, yaml);
   const GraspList b = readGraspList(p.string());
   EXPECT_TRUE(b.grasps.empty());
@@ -100,7 +101,7 @@ TEST(GraspList, CsvHasOneRowPerGraspAndNamedColumns) {
 
 TEST(GraspList, BadFilesAreRefused) {
   EXPECT_THROW(readGraspList("/nonexistent.yaml"), Error);
-  const fs::path p = fs::temp_directory_path() / "graspgen_list_bad.yaml";
+  const fs::path p = graspgen::test::scratchDir("list") / "bad.yaml";
   writeFileAtomic(p, "format: something-else\n");
   EXPECT_THROW(readGraspList(p.string()), Error);
   writeFileAtomic(p, "format: \"graspgen-grasp-list/1\"\nheader: {hand: {name: x}}\n");

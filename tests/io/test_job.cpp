@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/job.hpp"
 
@@ -12,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string writeJob(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "graspgen_job_test";
+  const fs::path dir = graspgen::test::scratchDir("job");
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

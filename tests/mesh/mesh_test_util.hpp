@@ -3,9 +3,11 @@
 // uniform barycentric coordinates), drawn with graspgen::Rng so every run sees the same points.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "graspgen/core/rng.hpp"
+#include "graspgen/mesh/object_spec.hpp"
 #include "graspgen/mesh/triangle_mesh.hpp"
 
 namespace graspgen::test {
@@ -88,7 +90,11 @@ inline std::vector<TriangleMesh> connectedPieces(const TriangleMesh& m) {
   return out;
 }
 
-inline const char* horsePath() { return "/usr/share/glmark2/models/horse.3ds"; }
-inline const char* bunnyPath() { return "/usr/share/glmark2/models/bunny.obj"; }
+// the glmark2 meshes where the shipped descriptors (objects/horse.yaml, bunny.yaml) say they are
+inline std::string descriptorMesh(const char* name) {
+  return readObjectSpec(std::string(GRASPGEN_SOURCE_DIR) + "/objects/" + name + ".yaml").mesh_path;
+}
+inline std::string horsePath() { static const std::string p = descriptorMesh("horse"); return p; }
+inline std::string bunnyPath() { static const std::string p = descriptorMesh("bunny"); return p; }
 
 }  // namespace graspgen::test

@@ -228,7 +228,7 @@ TEST(MeshIo, ColladaNodeTransformAndZUp) {
 }
 
 TEST(MeshIo, ShippedGlmarkMeshesLoad) {
-  const std::string horse = "/usr/share/glmark2/models/horse.3ds";
+  const std::string horse = test::horsePath();
   if (!std::filesystem::exists(horse)) GTEST_SKIP() << "glmark2-data not installed";
   MeshLoadOptions o;
   o.target_size = 0.2;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/select/arm_ik.hpp"
 
@@ -28,7 +29,7 @@ double angleError(const Pose& a, const Pose& b) {
 // a 7-DOF arm with the KUKA iiwa 14 proportions (d = 0.36, 0.42, 0.40, 0.126; alternating
 // +-pi/2 twists), written as URDF joint origins, limits of the real arm
 std::string writeSevenDofUrdf() {
-  const auto path = std::filesystem::temp_directory_path() / "graspgen_test_iiwa_like.urdf";
+  const auto path = graspgen::test::scratchDir("arm_ik") / "iiwa_like.urdf";
   std::ofstream f(path);
   f << R"(<robot name="iiwa_like">
   <link name="l0"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="l4"/>

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/select/base_ring.hpp"
 #include "graspgen/select/robot.hpp"
@@ -22,7 +23,7 @@ const std::string kConfig = std::string(GRASPGEN_SOURCE_DIR) + "/config";
 
 // writes text to a temp file and returns its path
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "graspgen_test_select_inputs";
+  const fs::path dir = graspgen::test::scratchDir("select_inputs");
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

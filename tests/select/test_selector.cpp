@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/kinematics.hpp"
@@ -26,7 +27,7 @@ const std::string kScene = kSource + "/config/scenes/mug_table.yaml";
 const std::string kMug = kSource + "/objects/mug.obj";
 
 fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / "graspgen_test_selector";
+  const fs::path d = graspgen::test::scratchDir("selector");
   fs::create_directories(d);
   return d;
 }
