@@ -87,6 +87,37 @@ std::vector<Tag> scanTags(const std::string& xml, const std::string& path) {
   return tags;
 }
 
+// refuses joints that form a cycle (a child that is its own ancestor) before urdfdom sees them:
+// urdfdom accepts a cycle away from its root, and its links, holding their children by
+// shared_ptr, then leak
+void refuseJointCycles(const std::string& xml, const std::string& path) {
+  std::map<std::string, std::string> parent_of;  // child link -> parent link (first joint naming it)
+  std::map<std::string, int> line_of;
+  std::string parent, child;
+  int joint_line = 0;
+  bool in_joint = false;
+  for (const Tag& t : scanTags(xml, path)) {
+    if (t.name == "joint" && !t.closing && t.attr.count("type")) { in_joint = true; parent.clear(); child.clear(); joint_line = t.line; }
+    if (in_joint && !t.closing && (t.name == "parent" || t.name == "child") && t.attr.count("link"))
+      (t.name == "parent" ? parent : child) = t.attr.at("link");
+    if (in_joint && t.name == "joint" && (t.closing || t.self_closing)) {
+      in_joint = false;
+      if (!parent.empty() && !child.empty() && !parent_of.count(child)) { parent_of[child] = parent; line_of[child] = joint_line; }
+    }
+  }
+  for (const auto& [link, p0] : parent_of) {
+    std::string l = p0;
+    for (std::size_t steps = 0; steps <= parent_of.size(); ++steps) {
+      if (l == link)
+        throw Error(path, "line " + std::to_string(line_of[link]) + ", link '" + link + "'",
+                    "the joints form a cycle: link '" + link + "' is its own ancestor", "remove the joint that closes the cycle");
+      const auto it = parent_of.find(l);
+      if (it == parent_of.end()) break;
+      l = it->second;
+    }
+  }
+}
+
 // explains a file urdfdom refused: XML structure, joints without limits, two parents, unknown links
 [[noreturn]] void explainUrdfFailure(const std::string& xml, const std::string& path) {
   const std::vector<Tag> tags = scanTags(xml, path);
@@ -241,6 +272,8 @@ LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const st
 
 }  // namespace
 
+void refuseUrdfJointCycles(const std::string& xml, const std::string& urdf_path) { refuseJointCycles(xml, urdf_path); }
+
 std::string resolveUrdfMesh(const std::string& name, const std::string& urdf_path, const std::string& where) {
   return resolveMesh(name, fs::path(urdf_path).parent_path(), urdf_path, where);
 }
@@ -254,6 +287,7 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
   const size_t first = xml.find_first_not_of(" \t\r\n");
   if (first == std::string::npos || xml[first] != '<')
     throw Error(urdf_path, "line 1", "expected an XML file starting with '<'", "check that this is a URDF file");
+  refuseJointCycles(xml, urdf_path);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) explainUrdfFailure(xml, urdf_path);
 

@@ -20,6 +20,10 @@ struct UrdfTree {
 // throws Error(urdf_path, where) when no such regular file exists
 std::string resolveUrdfMesh(const std::string& name, const std::string& urdf_path, const std::string& where);
 
+// throws Error(urdf_path, line) when the joints of the URDF text form a cycle; run before urdfdom
+// parses the text (it accepts a cycle away from its root, and leaks it)
+void refuseUrdfJointCycles(const std::string& xml, const std::string& urdf_path);
+
 // links below the root a URDF may have (README, 'Input limits')
 constexpr std::size_t kMaxUrdfLinks = 1000;
 

@@ -327,6 +327,33 @@ void checkOff(const std::string& path, const std::string& s) {
   }
 }
 
+// ---------------------------------------------------------------- COLLADA
+
+// assimp 5.2's COLLADA parser trusts the count of <float_array> and <int_array>: every array must
+// carry a whole-number count equal to the values it holds
+void checkCollada(const std::string& path, const std::string& s) {
+  for (const char* tag : {"<float_array", "<int_array", "<Name_array", "<IDREF_array", "<bool_array"}) {
+    for (std::size_t at = s.find(tag); at != std::string::npos; at = s.find(tag, at + 1)) {
+      const std::size_t gt = s.find('>', at);
+      if (gt == std::string::npos) bad(path, tag + 1, "unterminated element");
+      const std::string head = s.substr(at, gt - at);
+      const std::size_t c = head.find(" count=\"");
+      std::uint64_t count = 0;
+      const std::size_t q = c == std::string::npos ? std::string::npos : head.find('"', c + 8);
+      if (q == std::string::npos || !parseCount(head.substr(c + 8, q - c - 8), count))
+        bad(path, std::string(tag + 1), "expected a whole-number count attribute");
+      std::uint64_t n = 0;
+      if (head.back() != '/') {
+        const std::size_t end = s.find("</", gt);
+        if (end == std::string::npos) bad(path, std::string(tag + 1), "element never closed");
+        n = words(s.substr(gt + 1, end - gt - 1)).size();
+      }
+      if (n != count)
+        bad(path, std::string(tag + 1), "count " + std::to_string(count) + " but " + std::to_string(n) + " values");
+    }
+  }
+}
+
 }  // namespace
 
 void precheckMeshFile(const std::string& path, const std::string& bytes) {
@@ -343,6 +370,7 @@ void precheckMeshFile(const std::string& path, const std::string& bytes) {
   if (b != std::string::npos) first = bytes.substr(b, std::min<std::size_t>(bytes.find_first_of(" \t\r\n#", b) - b, 16));
   bool h4 = false, hn = false;
   if (ext == ".off" || offHeader(first, h4, hn)) checkOff(path, bytes);
+  if (ext == ".dae" || bytes.find("<COLLADA") != std::string::npos) checkCollada(path, bytes);
 }
 
 }  // namespace graspgen

@@ -94,6 +94,7 @@ std::shared_ptr<const ArmModel> loadArm(const std::string& urdf_path, const std:
                                         const std::string& flange_link) {
   // a folder, FIFO or device is refused before it is opened
   const std::string xml = readInputFile(urdf_path, "an arm URDF file", kMaxUrdfBytes);
+  refuseUrdfJointCycles(xml, urdf_path);
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf)
     throw Error(urdf_path, "", "expected a valid URDF, the urdfdom parser rejected it",
