@@ -11,3 +11,10 @@ bash scripts/build.sh release
 bash scripts/build.sh sanitize graspgen_tests
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
    ctest --output-on-failure -j "$jobs" --timeout 900 -LE cli)
+# ThreadSanitizer on the multi-threaded code: the planner and selector tests (threads share the
+# hand, object and scene models); any report fails
+bash scripts/build.sh tsan grasp_test_planner select_test_selector
+(cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+   ctest --output-on-failure -j "$jobs" --timeout 900 -R '^(Planner|Selector|Select)')
+# each fuzz harness for a bounded time under ASan+UBSan (clang); a crash, hang or leak fails
+bash scripts/fuzz.sh "${GRASPGEN_FUZZ_SECONDS:-60}"
