@@ -11,3 +11,13 @@ bash scripts/build.sh release
 bash scripts/build.sh sanitize graspgen_tests
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
    ctest --output-on-failure -j "$jobs" --timeout 900 -LE cli)
+# ThreadSanitizer on the multi-threaded code: the planner and selector tests (threads share the
+# hand, object and scene models); any report fails
+bash scripts/build.sh tsan grasp_test_planner select_test_selector
+(cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+   ctest --output-on-failure -j "$jobs" --timeout 900 -R '^(Planner|Selector|Select)')
+# each fuzz harness for a bounded time under ASan+UBSan (clang). Report-only for now: assimp's
+# own parsers (3DS, glTF, OBJ, STL, DAE) are not yet isolated and fuzzing still finds crashes in
+# them within minutes (issue 10 stays open until they run in a child process); the corpus and
+# regression inputs are replayed as ordinary, failing tests in ctest above
+bash scripts/fuzz.sh "${GRASPGEN_FUZZ_SECONDS:-30}" || echo "test.sh: fuzzing found a failing input (report-only, see above)" >&2

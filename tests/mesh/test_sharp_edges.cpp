@@ -9,6 +9,7 @@
 #include "graspgen/mesh/mesh_topology.hpp"
 #include "graspgen/mesh/primitives.hpp"
 #include "graspgen/mesh/sharp_edges.hpp"
+#include "graspgen/mesh/surface_query.hpp"
 
 using namespace graspgen;
 
@@ -68,4 +69,30 @@ TEST(SharpEdges, SegmentDistance) {
   EXPECT_DOUBLE_EQ(pointSegmentDistance(Vec3(0.5, 2, 0), a, b), 2.0);
   EXPECT_DOUBLE_EQ(pointSegmentDistance(Vec3(-3, 4, 0), a, b), 5.0);  // beyond an end
   EXPECT_DOUBLE_EQ(pointSegmentDistance(Vec3(1, 1, 0), a, a), std::sqrt(2.0));  // point segment
+}
+
+TEST(SharpEdges, PatchDistanceCountsOnlyTheContactsOwnSurface) {
+  // box A (4 cm) and box B (2 cm, turned 45 deg about z) whose edge points at A's +x face across a
+  // 2 mm gap: at the face centre p, B's edge is 2 mm away in space but not on p's surface patch;
+  // on its own face the nearest sharp edge is A's border, 20 mm away
+  TriangleMesh a = makeBox(Vec3(0.04, 0.04, 0.04));
+  const size_t a_triangles = a.triangles.size();
+  Pose X = Pose::Identity();
+  X.linear() = Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()).toRotationMatrix();
+  X.translation() = Vec3(0.022 + 0.01 * std::sqrt(2.0), 0, 0);
+  a.append(makeBox(Vec3(0.02, 0.02, 0.02)).transformed(X));
+  const EdgeTopology topo = buildEdgeTopology(a);
+  const SharpEdges edges(a, topo, 80.0 * M_PI / 180.0);
+  const Vec3 p(0.02, 0.0, 0.001);
+  int tri = -1;
+  for (size_t t = 0; t < a_triangles && tri < 0; ++t) {
+    const auto& f = a.triangles[t];
+    if (a.faceNormal(int(t)).x() > 0.99 &&
+        (closestPointOnTriangle(p, a.vertices[f[0]], a.vertices[f[1]], a.vertices[f[2]]) - p).norm() < 1e-12)
+      tri = int(t);
+  }
+  ASSERT_GE(tri, 0);
+  EXPECT_NEAR(edges.distance(p), 0.002, 1e-9);                  // B's edge, across the gap
+  EXPECT_NEAR(edges.patchDistance(p, tri, 0.03), 0.019, 1e-9);  // A's own border (z = 0.02)
+  EXPECT_EQ(edges.patchDistance(p, tri, 0.01), std::numeric_limits<double>::infinity());  // beyond the reach
 }

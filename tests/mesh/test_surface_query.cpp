@@ -197,3 +197,17 @@ TEST(SurfaceQuery, ThreadsAgreeWithSerial) {
   EXPECT_EQ(da, dist);
   EXPECT_EQ(db, dist);
 }
+
+TEST(SurfaceQuery, FirstHitCrossesABoxAndSegmentsSeeTheSurface) {
+  const SurfaceQuery q(makeBox(Vec3(0.1, 0.06, 0.04)));
+  double t = 0;
+  int tri = -1;
+  // from the +x face inward: leaves through the -x face, 0.1 m on
+  ASSERT_TRUE(q.firstHit(Vec3(0.05, 0.01, 0.005), Vec3(-1, 0, 0), 1e-6, t, tri));
+  EXPECT_NEAR(t, 0.1, 1e-12);
+  // t_max shorter than the box: no hit
+  EXPECT_FALSE(q.firstHit(Vec3(0.05, 0.01, 0.005), Vec3(-1, 0, 0), 1e-6, t, tri, 0.09));
+  EXPECT_TRUE(q.segmentCrosses(Vec3(0, 0, 0), Vec3(0, 0, 0.05)));    // inside -> outside
+  EXPECT_FALSE(q.segmentCrosses(Vec3(0, 0, 0), Vec3(0, 0, 0.015)));  // inside the box
+  EXPECT_FALSE(q.segmentCrosses(Vec3(0.1, 0, 0), Vec3(0.1, 0, 0.2)));  // beside it
+}

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/yaml_reader.hpp"
 
@@ -33,6 +34,15 @@ double degrees(YamlMap& m, const std::string& key, double fallback_rad, double l
 
 }  // namespace
 
+void checkOutputName(const std::string& name, const std::string& file, const std::string& where) {
+  bool plain = !name.empty() && name.size() <= 200 && name != "." && name != ".." && isValidUtf8(name);
+  for (unsigned char c : name) plain = plain && c >= 0x20 && c != 0x7f && c != '/' && c != '\\';
+  if (!plain)
+    throw Error(file, where, "expected a plain file stem (valid UTF-8, at most 200 bytes, no '/', no control characters), got '" +
+                                 (isValidUtf8(name) ? name : std::string("<invalid UTF-8>")) + "'",
+                "write e.g. name: mug_sah");
+}
+
 Job readJob(const std::string& path) {
   YamlMap m = YamlMap::load(path);
   Job j;
@@ -40,15 +50,25 @@ Job readJob(const std::string& path) {
   j.hand_yaml = resolve(path, m.requiredText("hand"));
   j.object = resolve(path, m.requiredText("object"));
   j.object_scale = m.number("object_scale", 0.0, 0.0, 1e6);
+  if (m.has("object_scale") && !(j.object_scale > 0))  // 0 is not "the descriptor's scale"
+    throw Error(path, m.where("object_scale"), "expected a scale > 0, got " + formatDouble(j.object_scale), "write e.g. object_scale: 0.001, or leave the key out");
   j.object_target_size = m.number("object_target_size", 0.0, 0.0, 100.0);
   if (j.object_scale > 0 && j.object_target_size > 0)
     throw Error(path, m.where("object_target_size"), "both object_scale and object_target_size are given", "keep one of them");
   j.frames = m.choice("frames", j.frames, {"surface", "grid"});
-  j.positions = m.integer("positions", j.positions, 1, 100000000);
-  j.orientations = m.integer("orientations", j.orientations, 1, 100000000);
-  j.surface_points = m.integer("surface_points", j.surface_points, 1, 100000000);
+  j.positions = m.integer("positions", j.positions, 1, kMaxPositions);
+  j.orientations = m.integer("orientations", j.orientations, 1, kMaxOrientations);
+  if (double(j.positions) * double(j.orientations) > double(kMaxFrames))
+    throw Error(path, m.where("orientations"), "expected positions x orientations of at most " + std::to_string(kMaxFrames) + " frames, got " +
+                                                   std::to_string(j.positions) + " x " + std::to_string(j.orientations) + " = " +
+                                                   formatDouble(double(j.positions) * double(j.orientations)),
+                "ask for fewer positions or orientations (README, 'Input limits')");
+  j.surface_points = m.integer("surface_points", j.surface_points, 1, kMaxPositions);
   j.rolls = int(m.integer("rolls", j.rolls, 1, 3600));
   j.standoffs = m.numberList("standoffs", j.standoffs, -0.5, 0.5);
+  if (double(j.surface_points) * j.rolls * double(j.standoffs.size()) > double(kMaxFrames))
+    throw Error(path, m.where("surface_points"), "expected surface_points x rolls x standoffs of at most " + std::to_string(kMaxFrames) + " frames",
+                "ask for fewer surface points or rolls (README, 'Input limits')");
   for (const char* k : {"positions", "orientations"})
     if (j.frames == "surface" && m.has(k))
       throw Error(path, m.where(k), std::string("'") + k + "' sets the grid, but frames is 'surface'",
@@ -81,8 +101,7 @@ Job readJob(const std::string& path) {
   YamlMap out = m.map("output");
   j.out_dir = resolve(path, out.text("dir", "out"));
   j.name = out.text("name", fs::path(path).stem().string());
-  if (j.name.empty() || j.name.find('/') != std::string::npos)
-    throw Error(path, out.where("name"), "expected a plain file stem, got '" + j.name + "'", "write e.g. name: mug_sah");
+  checkOutputName(j.name, path, out.where("name"));
   const auto formats = out.textList("formats", {"csv", "yaml"});
   j.write_csv = j.write_yaml = false;
   for (const auto& f : formats) {
