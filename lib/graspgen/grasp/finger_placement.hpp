@@ -52,9 +52,9 @@ class FramePlanner {
   bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched);
   // a link of the finger collides with the palm, another finger or its own non-adjacent links
   bool fingerHitsHand(int finger);
-  // the contact of link at the current configuration: where it overlaps the surface (touching) or
-  // its nearest point within the contact tolerance
-  bool linkContact(int finger, int link, bool touching, LinkTouch& out) const;
+  // the contact of a link that just touches the object at the current configuration (it overlaps
+  // the surface by no more than a bisection step)
+  bool linkContact(int finger, int link, LinkTouch& out) const;
   // the list entry of a link contact (finger: the finger's name, or "palm")
   FingerContact linkFingerContact(const LinkTouch& t, const std::string& finger) const;
   // the whole hand at its current configuration touches the object (core, FCL and inside tests)

@@ -6,7 +6,6 @@
 // and normal from the exact nearest points of link and object; force closure over them all.
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
-#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +23,8 @@ namespace {
 
 // bisection steps on the closing parameter between the last free and the first touching step
 constexpr int kBisections = 14;
+// a touching link stops this far (m, at most: travel bounds every point's motion) from the surface
+constexpr double kBackoff = 1e-4;
 
 }  // namespace
 
@@ -53,36 +54,20 @@ bool FramePlanner::fingerHitsHand(int finger) {
   return false;
 }
 
-bool FramePlanner::linkContact(int finger, int link, bool touching, LinkTouch& out) const {
-  // touching (the link overlaps the surface by the last bisection step): the mean of FCL's contact
-  // points; else the nearest points of link and object (FCL leaves them unset at zero distance).
-  // Either is snapped onto the mesh (exact closest point and triangle); the normal is the
-  // triangle's outward normal
-  Vec3 p_link = Vec3::Zero();
-  bool found = false;
-  if (touching) {
-    fcl::CollisionRequestd req(8, true);
-    Vec3 sum = Vec3::Zero();
-    int n = 0;
-    for (const auto& co : collision_.objects[link]) {
-      fcl::CollisionResultd res;
-      fcl::collide(co.get(), object_co_.get(), req, res);
-      for (size_t i = 0; i < res.numContacts(); ++i, ++n) sum += res.getContact(i).pos;
-    }
-    if (n > 0) { p_link = sum / n; found = true; }
-  } else {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& co : collision_.objects[link]) {
-      fcl::DistanceRequestd req(true);
-      fcl::DistanceResultd res;
-      fcl::distance(co.get(), object_co_.get(), req, res);
-      if (res.min_distance > 0 && res.min_distance < best) {
-        best = res.min_distance;
-        p_link = res.nearest_points[1];  // the object's side (its frame is FCL's world frame)
-      }
-    }
-    found = best <= options_.contact_tolerance;
+bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
+  // the link overlaps the surface by the last bisection step: the mean of FCL's contact points,
+  // snapped onto the mesh (exact closest point and triangle); the normal is the triangle's
+  // outward normal (FCL's nearest points are no help here: it leaves them unset at zero distance)
+  fcl::CollisionRequestd req(8, true);
+  Vec3 sum = Vec3::Zero();
+  int n = 0;
+  for (const auto& co : collision_.objects[link]) {
+    fcl::CollisionResultd res;
+    fcl::collide(co.get(), object_co_.get(), req, res);
+    for (size_t i = 0; i < res.numContacts(); ++i, ++n) sum += res.getContact(i).pos;
   }
+  const bool found = n > 0;
+  const Vec3 p_link = found ? Vec3(sum / n) : Vec3::Zero();
   if (!found) return false;
   Vec3 closest;
   int tri = -1;
@@ -115,6 +100,7 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
     X_PO_ = X_OP_.inverse();
     poseHand(hand_, data_, X_OP_, collision_);
   };
+  touches_.clear();
   if (!handHitsObject()) return true;  // already free: the frame's stand-off stands
   // 1 cm steps back, then bisection to 0.3 mm of the first free offset (within contact tolerance)
   constexpr double kStep = 0.01;
@@ -130,7 +116,17 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
     at(mid);
     (handHitsObject() ? lo : hi) = mid;
   }
-  at(hi);
+  // the palm (and every link no finger moves) touching just before the hand came free holds a
+  // contact: where it overlaps the surface at the last colliding offset, 0.3 mm from the free one
+  if (lo > 0) {
+    at(lo);
+    for (size_t l = 0; l < hand_.links.size(); ++l) {
+      LinkTouch c;
+      if (link_finger_order_[l] < 0 && linkCollides(collision_, int(l), *object_co_) && linkContact(-1, int(l), c))
+        touches_.push_back(c);
+    }
+  }
+  at(hi + kBackoff);
   return true;
 }
 
@@ -178,9 +174,12 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
         }
         at(hi);
         LinkTouch c;
-        if (movingLinksHitObject(finger, moving, &touched) && linkContact(finger, touched, true, c)) touches_.push_back(c);
+        if (movingLinksHitObject(finger, moving, &touched) && linkContact(finger, touched, c)) touches_.push_back(c);
       }
-      at(lo);  // the last free configuration
+      // the last free configuration, backed off by kBackoff: a gap of a micrometre passes FCL's
+      // boolean test but not every penetration test (a re-check must find the link free too)
+      if (!hit_hand) lo = std::max(0.0, lo - kBackoff / std::max(travel, 1e-9));
+      at(lo);
     }
     if (hit_hand || touched < 0) return;  // stopped by the hand itself: no contact there
     // the joints that move the touching link stop; those beyond it go on closing
@@ -223,12 +222,7 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
   }
   if (st.fingers.size() < size_t(nf)) st.fingers.resize(nf);
   if (!retreatUntilFree(st)) { ++st.palm_collisions; return false; }
-  touches_.clear();
-  // the palm (and every link no finger moves) touching after the retreat holds a contact too
-  for (size_t l = 0; l < hand_.links.size(); ++l) {
-    LinkTouch c;
-    if (link_finger_order_[l] < 0 && linkContact(-1, int(l), false, c)) touches_.push_back(c);
-  }
+  // touches_ holds the palm's contacts from the retreat
   for (int fi = 0; fi < nf; ++fi) {
     const size_t before = touches_.size();
     closeFingerLinks(fi, st);
