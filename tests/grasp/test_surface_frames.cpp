@@ -53,25 +53,37 @@ TEST(SurfaceFrames, ChordsOfASphereAreDiameters) {
     for (size_t j = i + 1; j < 8; ++j) EXPECT_GT((s.chords()[i].p - s.chords()[j].p).norm(), 0.02);
 }
 
-TEST(SurfaceFrames, FramesPutTheHandAxisOnTheChordAtItsMidpoint) {
+TEST(SurfaceFrames, FramesPutTheHandAxisOnTheChordAndTheThumbAtItsTarget) {
   const Models m = models(makeBox(Vec3(0.05, 0.05, 0.08)), "sah");
-  SurfaceFrameOptions o;
-  o.points = 20;
-  o.rolls = 3;
-  o.standoffs = {0.0, 0.015};
-  const SurfaceFrameSampler s(*m.object, *m.hand, *m.workspace, o);
   const HandGraspAxis a = handGraspAxis(*m.hand, *m.workspace);
-  for (std::uint64_t f = 0; f < s.size(); ++f) {
-    const auto& c = s.chords()[f / (3 * 2)];
-    const Pose X = s.palmPose(f);
-    EXPECT_NEAR((X.linear() * a.axis_P - c.u).norm(), 0.0, 1e-12);  // axis along the chord
-    const double standoff = o.standoffs[f % 2];
-    // the centre lands on the midpoint, moved back by the stand-off along the approach
-    EXPECT_NEAR((X * a.centre_P + standoff * (X.linear() * a.approach_P) - 0.5 * (c.p + c.q)).norm(), 0.0, 1e-12);
+  const double r = m.hand->fingers[0].tip_radius;  // every SAH fingertip: 13 mm
+  for (bool thumb_at_surface : {true, false}) {
+    SurfaceFrameOptions o;
+    o.points = 20;
+    o.rolls = 3;
+    o.standoffs = {0.0, 0.015};
+    o.thumb_at_surface = thumb_at_surface;
+    const SurfaceFrameSampler s(*m.object, *m.hand, *m.workspace, o);
+    for (std::uint64_t f = 0; f < s.size(); ++f) {
+      const auto& c = s.chords()[f / (3 * 2)];
+      const Pose X = s.palmPose(f);
+      EXPECT_NEAR((X.linear() * a.axis_P - c.u).norm(), 0.0, 1e-12);  // axis along the chord
+      const Vec3 back = o.standoffs[f % 2] * (X.linear() * a.approach_P);
+      if (thumb_at_surface) {
+        // the thumb's target for this thickness lands just outside p (stand-off aside)
+        const Vec3 tip = X * a.thumbTip((c.q - c.p).norm() + 2 * r) + back;
+        EXPECT_NEAR((tip - (c.p - r * c.u)).norm(), 0.0, 1e-12);
+      } else {
+        // the centre lands on the midpoint, moved back by the stand-off along the approach
+        EXPECT_NEAR((X * a.centre_P + back - 0.5 * (c.p + c.q)).norm(), 0.0, 1e-12);
+      }
+    }
+    // the same options give the same frames (seeded)
+    const SurfaceFrameSampler t(*m.object, *m.hand, *m.workspace, o);
+    for (std::uint64_t f = 0; f < s.size(); ++f) EXPECT_TRUE(s.palmPose(f).isApprox(t.palmPose(f), 0.0));
   }
-  // the same options give the same frames (seeded)
-  const SurfaceFrameSampler t(*m.object, *m.hand, *m.workspace, o);
-  for (std::uint64_t f = 0; f < s.size(); ++f) EXPECT_TRUE(s.palmPose(f).isApprox(t.palmPose(f), 0.0));
+  // the thumb target moves against the axis as the thickness grows (the fingers reach farther)
+  EXPECT_LT((a.thumbTip(0.08) - a.thumbTip(0.02)).dot(a.axis_P), 0.0);
 }
 
 TEST(SurfaceFrames, HandAxisOpposesThumbToFingers) {

@@ -40,25 +40,25 @@ Vec3 meanPush(const HandModel& hand, HandData& data, int finger, const std::vect
   return sum.norm() > 0 ? Vec3(sum.normalized()) : sum;
 }
 
-// argmax_x min(depth_thumb(x), k-th largest depth_f(x) over the other fingers): where the thumb
-// and k other fingers reach deepest together (a grasp needs the thumb and min_contacts - 1
-// fingers, not every finger); best sphere centre, then a compass search as for the grasp centre
-Vec3 pinchCentre(const HandWorkspace& ws, int k) {
+// argmax_x min(depth_thumb(x), k-th largest depth_f(x + L a) over the other fingers): where the
+// thumb reaches deepest while k other fingers reach deepest L further along a (L = 0: where the
+// thumb and k fingers reach together; a grasp needs the thumb and min_contacts - 1 fingers, not
+// every finger); best sphere centre, then a compass search as for the grasp centre
+Vec3 pinchPoint(const HandWorkspace& ws, int k, const Vec3& offset, const Vec3& start) {
   const int others = int(ws.fingers.size()) - 1;
   k = std::clamp(k, 1, std::max(1, others));
   std::vector<double> d(std::max(1, others));
   auto phi = [&](const Vec3& x) {
-    for (int f = 0; f < others; ++f) d[f] = sphereSetDepth(ws.fingers[f + 1].spheres, x);
+    for (int f = 0; f < others; ++f) d[f] = sphereSetDepth(ws.fingers[f + 1].spheres, x + offset);
     std::nth_element(d.begin(), d.begin() + (k - 1), d.end(), std::greater<double>());
     return std::min(sphereSetDepth(ws.fingers[0].spheres, x), d[k - 1]);
   };
-  Vec3 best = ws.grasp_centre_P;
+  Vec3 best = start;
   double best_phi = phi(best);
-  for (const auto& f : ws.fingers)
-    for (const auto& s : f.spheres) {
-      const double p = phi(s.centre_P);
-      if (p > best_phi) { best_phi = p; best = s.centre_P; }
-    }
+  for (const auto& s : ws.fingers[0].spheres) {
+    const double p = phi(s.centre_P);
+    if (p > best_phi) { best_phi = p; best = s.centre_P; }
+  }
   for (double step = 0.01; step > 1e-6; step *= 0.5) {
     for (bool improved = true; improved;) {
       improved = false;
@@ -98,7 +98,7 @@ HandGraspAxis handGraspAxis(const HandModel& hand, const HandWorkspace& ws) {
   const Vec3 d = a.thumb_push_P - a.fingers_push_P;
   ensure(d.norm() > 1e-6, "thumb and fingers push the same way: no grasp axis");
   a.axis_P = d.normalized();
-  a.centre_P = pinchCentre(ws, 2);
+  a.centre_P = pinchPoint(ws, 2, Vec3::Zero(), ws.grasp_centre_P);
   // the approach: from the palm origin towards the grasp centre, across the axis (any normal to
   // the axis when the centre lies on it)
   Vec3 v = a.centre_P - a.centre_P.dot(a.axis_P) * a.axis_P;
@@ -108,7 +108,19 @@ HandGraspAxis handGraspAxis(const HandModel& hand, const HandWorkspace& ws) {
     for (size_t f = 1; f < ws.fingers.size(); ++f)
       for (const WorkspaceSphere& s : ws.fingers[f].spheres)
         a.max_opening = std::max(a.max_opening, (t.centre_P - s.centre_P).norm() + t.radius + s.radius);
+  // the thumb's fingertip target for each separation of the fingertip centres along the axis
+  Vec3 start = a.centre_P;
+  for (double L = 0; L <= a.max_opening + 1e-12; L += a.separation_step) {
+    start = pinchPoint(ws, 2, L * a.axis_P, start);
+    a.thumb_tip_P.push_back(start);
+  }
   return a;
+}
+
+const Vec3& HandGraspAxis::thumbTip(double L) const {
+  ensure(!thumb_tip_P.empty(), "grasp axis without thumb targets");
+  const long i = std::lround(std::max(0.0, L) / separation_step);
+  return thumb_tip_P[size_t(std::min<long>(i, long(thumb_tip_P.size()) - 1))];
 }
 
 }  // namespace graspgen

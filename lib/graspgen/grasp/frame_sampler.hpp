@@ -43,6 +43,14 @@ struct HandGraspAxis {
   Vec3 approach_P = Vec3::UnitZ(); // unit, palm origin -> centre_P, orthogonal to axis_P
   double opening = 0;              // |fingers_P - thumb_P|
   double max_opening = 0;          // largest distance between a thumb and another finger sphere's far sides
+  // where the thumb's fingertip centre goes for an object of a given thickness: for a separation L
+  // of the thumb's and the fingers' fingertip centres along the axis, the palm-frame point x that
+  // maximises min(thumb depth at x, 2nd-deepest finger depth at x + L axis) over the sphere sets.
+  // thumb_tip_P[i] is for L = i * separation_step
+  std::vector<Vec3> thumb_tip_P;
+  double separation_step = 0.005;
+  // thumb_tip_P for separation L (nearest entry, clamped)
+  const Vec3& thumbTip(double L) const;
 };
 HandGraspAxis handGraspAxis(const HandModel& hand, const HandWorkspace& workspace);
 

@@ -64,7 +64,9 @@ std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& obj
   if (options.frames == FrameKind::Grid)
     return std::make_shared<GridFrameSampler>(makeGraspFrameGrid(object.bounds, options.positions, options.orientations),
                                               workspace.grasp_centre_P);
-  return std::make_shared<SurfaceFrameSampler>(object, hand, workspace, options.surface);
+  SurfaceFrameOptions so = options.surface;
+  so.thumb_at_surface = options.contacts == ContactKind::Fingertips;
+  return std::make_shared<SurfaceFrameSampler>(object, hand, workspace, so);
 }
 
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,

@@ -7,6 +7,7 @@
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/rng.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
 namespace graspgen {
@@ -20,6 +21,8 @@ constexpr double kMinThickness = 1e-5;
 SurfaceFrameSampler::SurfaceFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                                          const SurfaceFrameOptions& options)
     : options_(options), axis_(handGraspAxis(hand, workspace)) {
+  tip_thumb_ = hand.fingers.front().tip_radius;
+  for (size_t f = 1; f < hand.fingers.size(); ++f) tip_fingers_ += hand.fingers[f].tip_radius / double(hand.fingers.size() - 1);
   ensure(options.points > 0 && options.rolls > 0 && !options.standoffs.empty(), "surface frames need counts");
   // every sample whose inward ray leaves the object somewhere
   std::vector<Chord> all;
@@ -75,7 +78,13 @@ Pose SurfaceFrameSampler::palmPose(std::uint64_t f) const {
                  Quat::FromTwoVectors(axis_.axis_P, c.u).toRotationMatrix();
   Pose X = Pose::Identity();
   X.linear() = R;
-  X.translation() = 0.5 * (c.p + c.q) - R * axis_.centre_P - standoff * (R * axis_.approach_P);
+  // the thumb's fingertip centre just outside p, at the thumb target for this thickness (the
+  // fingers' fingertip centres then lie just outside q)
+  const double L = (c.q - c.p).norm() + tip_thumb_ + tip_fingers_;
+  if (options_.thumb_at_surface)
+    X.translation() = (c.p - tip_thumb_ * c.u) - R * axis_.thumbTip(L) - standoff * (R * axis_.approach_P);
+  else
+    X.translation() = 0.5 * (c.p + c.q) - R * axis_.centre_P - standoff * (R * axis_.approach_P);
   return X;
 }
 

@@ -3,8 +3,10 @@
 // puts the object where the fingers must cross it (most candidate collisions are proximal links
 // through the object). Here every frame opposes the hand's thumb to its fingers across the object:
 // a surface point p (thumb side), the ray from p into the object along -n to where it leaves
-// (the far side q), the hand's thumb-to-fingers axis along that ray with its grasp centre at the
-// midpoint of p and q, rolled about the ray, the palm moved back along its approach by a stand-off.
+// (the far side q), the hand's thumb-to-fingers axis along that ray, the thumb's fingertip centre
+// just outside p where the hand model says a thumb opposing fingers across that thickness reaches
+// best (HandGraspAxis::thumbTip), rolled about the ray, the palm moved back along its approach by a
+// stand-off.
 //
 // Each surface sample gives one or two chords: to the first face its inward ray meets (the local
 // thickness: a wall, a handle, a leg) and, when farther, to the last (the whole width).
@@ -24,6 +26,9 @@ struct SurfaceFrameOptions {
   int rolls = 8;                       // rotations about the thumb-to-fingers axis
   std::vector<double> standoffs{0.0};  // palm moved back along its approach (m)
   std::uint64_t seed = 1;              // start of the farthest-point order
+  // true: the thumb's fingertip just outside p at HandGraspAxis::thumbTip (fingertip contacts);
+  // false: the hand's centre at the chord's midpoint (link contacts, whose palm then retreats)
+  bool thumb_at_surface = true;
 };
 
 class SurfaceFrameSampler : public GraspFrameSampler {
@@ -48,6 +53,7 @@ class SurfaceFrameSampler : public GraspFrameSampler {
   HandGraspAxis axis_;
   std::vector<Chord> chords_;   // [points] in farthest-point order
   std::uint64_t candidates_ = 0;
+  double tip_thumb_ = 0, tip_fingers_ = 0;  // fingertip radii: thumb, mean of the others
 };
 
 }  // namespace graspgen
