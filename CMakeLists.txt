@@ -30,6 +30,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Bullet in double precision (Debian's bullet-float64), for the shake test (lib/graspgen/physics)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_library(GLPK_LIBRARY NAMES glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 

@@ -13,7 +13,9 @@ graspgen_stage(io graspgen_core yaml-cpp nlohmann_json::nlohmann_json)
 graspgen_stage(mesh graspgen_io assimp::assimp fcl)
 graspgen_stage(hand graspgen_mesh urdfdom::urdfdom_model yaml-cpp fcl)
 graspgen_stage(collision graspgen_hand graspgen_mesh fcl)
-graspgen_stage(grasp graspgen_collision Qhull::qhullcpp Qhull::qhull_r ${GLPK_LIBRARY})
+# the shake test (Bullet): hand and object as rigid bodies, the list's grasps disturbed
+graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET)
+graspgen_stage(grasp graspgen_collision graspgen_physics Qhull::qhullcpp Qhull::qhull_r ${GLPK_LIBRARY})
 target_include_directories(graspgen_grasp PUBLIC ${GLPK_INCLUDE_DIR})
 graspgen_stage(select graspgen_grasp PkgConfig::IPOPT)
 

@@ -10,6 +10,7 @@
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/ranking.hpp"
+#include "graspgen/grasp/robust_quality.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
@@ -17,6 +18,7 @@
 #include "graspgen/io/ply_writer.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
+#include "graspgen/physics/shake.hpp"
 
 namespace graspgen {
 namespace {
@@ -112,6 +114,21 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   r.result = planGrasps(*r.models.object, *r.models.hand, *r.models.workspace, po);
 
   std::vector<Grasp> grasps = r.result.grasps;
+  // issue 9: the measures of the robust ranking, the quality floor, and the robust order (the
+  // planner's list comes in the paper's order)
+  if (job.ranking == "robust" || job.min_epsilon > 0) {
+    const auto t_quality = Clock::now();
+    RobustOptions ro;
+    ro.friction = job.friction;
+    ro.cone_edges = job.cone_edges;
+    ro.seed = job.seed;
+    ro.threads = job.threads;
+    computeRobustQuality(*r.models.object, grasps, ro);
+    r.below_min_epsilon = removeBelowEpsilon(grasps, job.min_epsilon);
+    if (job.ranking == "robust") rankGraspsRobust(grasps);
+    for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);
+    r.seconds_quality = since(t_quality);
+  }
   if (job.remove_duplicates) {
     const size_t before = grasps.size();
     removeDuplicateGrasps(grasps, job.duplicate_tolerance);
@@ -122,6 +139,22 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
     grasps.resize(size_t(job.max_grasps));
   }
   r.list = makeGraspList(job, r.models, std::move(grasps));
+  if (job.shake) {  // the physics check of the list as it will be written
+    const auto t_shake = Clock::now();
+    ShakeOptions so;
+    so.mass = job.shake_mass;
+    so.friction = job.friction;
+    so.max_torque = job.shake_max_torque;
+    so.squeeze_angle = job.shake_squeeze_angle;
+    so.threads = job.threads;
+    checkShakeOptions(so, job.path);
+    const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
+    r.shake = applyShake(r.list, shakeGrasps(*model, r.list.grasps, so), job.shake_keep);
+    r.shake.seconds = since(t_shake);
+    r.shake.threads = so.threads;
+    r.shaken = true;
+    for (const auto& kv : shakeOptionList(so)) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
+  }
 
   const auto t_write = Clock::now();
   const fs::path dir(job.out_dir);
@@ -158,6 +191,12 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   for (const auto& [k, v] : statCounts(r.result.stats)) counts[k] = v;
   counts["duplicates_removed"] = r.duplicates_removed;
   counts["capped"] = r.capped;
+  counts["below_min_epsilon"] = r.below_min_epsilon;
+  if (r.shaken) {
+    counts["shaken"] = r.shake.shaken;
+    counts["shake_passed"] = r.shake.passed;
+    counts["shake_failed"] = r.shake.failed;
+  }
   counts["written"] = r.list.grasps.size();
   j["counts"] = counts;
   // frames that reached the filters, by fingers placed and by contacts left (last bin: 5 or more)
@@ -182,6 +221,8 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
                   {"object_model", r.models.seconds_object},
                   {"workspace", r.models.seconds_workspace},
                   {"planning_wall", r.result.seconds},
+                  {"robust_quality", r.seconds_quality},
+                  {"shake", r.shake.seconds},
                   {"write", r.seconds_write},
                   {"total", r.seconds_total}};
   j["thread_seconds"] = {{"early_rejection", s.t_rejection}, {"contact_search", s.t_search},

@@ -9,6 +9,7 @@
 
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/io/job.hpp"
+#include "graspgen/physics/shake_result.hpp"
 
 namespace graspgen {
 
@@ -41,6 +42,10 @@ struct JobReport {
   PlannerResult result;
   GraspList list;
   std::uint64_t duplicates_removed = 0, capped = 0;
+  std::uint64_t below_min_epsilon = 0;  // dropped by min_epsilon (fine epsilon)
+  bool shaken = false;                  // job.shake: the written list went through the shake test
+  ShakeSummary shake;                   // its counts
+  double seconds_quality = 0;           // robust quality measures
   std::vector<std::string> outputs;  // files written
   double seconds_write = 0, seconds_total = 0;
 };

@@ -68,6 +68,11 @@ std::string graspListYaml(const GraspList& list) {
     s << "    contact_count: " << g.contact_count << "\n";
     s << "    curvature_quality: " << num(g.curvature_quality) << "\n";
     s << "    epsilon: " << num(g.epsilon) << "\n";
+    if (g.holding.has_quality)
+      s << "    quality: {epsilon_fine: " << num(g.holding.epsilon_fine) << ", robustness: " << num(g.holding.robustness) << "}\n";
+    if (g.holding.shaken)
+      s << "    shake: {pass: " << (g.holding.shake_pass ? "true" : "false") << ", drift_mm: " << num(g.holding.shake_drift_mm)
+        << ", drift_deg: " << num(g.holding.shake_drift_deg) << "}\n";
     s << "    joints: {";
     for (size_t i = 0; i < g.joints.size(); ++i)
       s << (i ? ", " : "") << g.joints[i].first << ": " << num(g.joints[i].second);
@@ -87,6 +92,11 @@ std::string graspListYaml(const GraspList& list) {
 std::string graspListCsv(const GraspList& list) {
   std::ostringstream s;
   s << "rank,frame,x,y,z,qw,qx,qy,qz,contacts,curvature_quality,epsilon";
+  // the issue-9 columns, only when some grasp has them (lists without them keep their columns)
+  bool quality = false, shaken = false;
+  for (const Grasp& g : list.grasps) { quality |= g.holding.has_quality; shaken |= g.holding.shaken; }
+  if (quality) s << ",epsilon_fine,robustness";
+  if (shaken) s << ",shake_pass,shake_drift_mm,shake_drift_deg";
   const std::vector<std::pair<std::string, double>> none;
   const auto& joints0 = list.grasps.empty() ? none : list.grasps.front().joints;
   for (const auto& j : joints0) s << "," << j.first;
@@ -101,6 +111,9 @@ std::string graspListCsv(const GraspList& list) {
     s << g.rank << "," << g.frame_index << "," << num(t.x()) << "," << num(t.y()) << "," << num(t.z()) << ","
       << num(q.w()) << "," << num(q.x()) << "," << num(q.y()) << "," << num(q.z()) << "," << g.contact_count
       << "," << num(g.curvature_quality) << "," << num(g.epsilon);
+    if (quality) s << "," << num(g.holding.epsilon_fine) << "," << num(g.holding.robustness);
+    if (shaken)
+      s << "," << (g.holding.shake_pass ? 1 : 0) << "," << num(g.holding.shake_drift_mm) << "," << num(g.holding.shake_drift_deg);
     for (const auto& j : g.joints) s << "," << num(j.second);
     for (const FingerContact& f : g.fingers) {
       s << "," << (f.in_contact ? 1 : 0);
@@ -159,6 +172,17 @@ GraspList readGraspList(const std::string& path) {
       g.contact_count = gn["contact_count"].as<int>();
       g.curvature_quality = gn["curvature_quality"].as<double>();
       g.epsilon = gn["epsilon"].as<double>();
+      if (const YAML::Node qn2 = gn["quality"]) {  // absent in lists of the paper ranking
+        g.holding.has_quality = true;
+        g.holding.epsilon_fine = qn2["epsilon_fine"].as<double>();
+        g.holding.robustness = qn2["robustness"].as<double>();
+      }
+      if (const YAML::Node sn = gn["shake"]) {  // absent until graspgen shake ran
+        g.holding.shaken = true;
+        g.holding.shake_pass = sn["pass"].as<bool>();
+        g.holding.shake_drift_mm = sn["drift_mm"].as<double>();
+        g.holding.shake_drift_deg = sn["drift_deg"].as<double>();
+      }
       for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
       for (const YAML::Node& fn : gn["fingers"]) {
         FingerContact f;

@@ -21,6 +21,18 @@ struct FingerContact {
   double curvature_score = 0.0;   // c = 1 - normalised mean curvature (3.6.3)
 };
 
+// grasps that hold (issue 9), kept apart from the planner's fields: written only when set, so
+// lists without them read back unchanged
+struct GraspHolding {
+  bool has_quality = false;      // the robust-ranking measures below are set
+  double epsilon_fine = 0.0;     // Ferrari-Canny L1 with the fine friction cone (16 edges)
+  double robustness = 0.0;       // fraction of perturbed contact sets that stay force closure
+  bool shaken = false;           // the shake test ran (graspgen shake, physics/shake.hpp)
+  bool shake_pass = false;       // held in every direction
+  double shake_drift_mm = 0.0;   // largest object drift over the directions (mm)
+  double shake_drift_deg = 0.0;  // largest object rotation over the directions (deg)
+};
+
 struct Grasp {
   int rank = 0;                     // 1 = best
   std::uint64_t frame_index = 0;    // index of the grasp frame in the job's frame sequence
@@ -30,6 +42,7 @@ struct Grasp {
   double epsilon = 0.0;             // Ferrari-Canny L1 quality (0: on the boundary of closure)
   std::vector<std::pair<std::string, double>> joints;  // every movable URDF joint, by name
   std::vector<FingerContact> fingers;                   // planning order, thumb first
+  GraspHolding holding;                                 // robust quality and shake result (issue 9)
 };
 
 struct GraspListHeader {

@@ -60,6 +60,17 @@ Job readJob(const std::string& path) {
   j.max_grasps = m.integer("max_grasps", j.max_grasps, 0, 1000000000);
   j.remove_duplicates = m.boolean("remove_duplicates", j.remove_duplicates);
   j.duplicate_tolerance = m.number("duplicate_tolerance", j.duplicate_tolerance, 0.0, 1.0);
+  j.ranking = m.text("ranking", j.ranking);
+  if (j.ranking != "paper" && j.ranking != "robust")
+    throw Error(path, m.where("ranking"), "unknown ranking '" + j.ranking + "'", "use paper or robust");
+  j.min_epsilon = m.number("min_epsilon", j.min_epsilon, 0.0, 1.0);
+  YamlMap shake = m.map("shake");
+  j.shake = shake.boolean("enabled", j.shake);
+  j.shake_mass = shake.number("mass", j.shake_mass, 1e-4, 1000.0);
+  j.shake_max_torque = shake.number("max_torque", j.shake_max_torque, 1e-4, 100.0);
+  j.shake_squeeze_angle = degrees(shake, "squeeze_angle_deg", j.shake_squeeze_angle, 0.0, 45.0);
+  j.shake_keep = shake.boolean("keep", j.shake_keep);
+  shake.rejectUnknown();
   j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));
   j.threads = int(m.integer("threads", 1, 0, 1024));
   YamlMap out = m.map("output");
@@ -98,6 +109,8 @@ Job readJob(const std::string& path) {
   P("max_grasps", std::to_string(j.max_grasps));
   P("remove_duplicates", j.remove_duplicates ? "true" : "false");
   P("duplicate_tolerance", formatDouble(j.duplicate_tolerance));
+  P("ranking", j.ranking);
+  P("min_epsilon", formatDouble(j.min_epsilon));
   return j;
 }
 

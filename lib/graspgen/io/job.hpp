@@ -37,6 +37,14 @@ struct Job {
   long long max_grasps = 0;           // 0 = no cap
   bool remove_duplicates = false;
   double duplicate_tolerance = 0.005;  // metres, per contact
+  // grasps that hold (issue 9): ranking, quality floor, shake test after ranking
+  std::string ranking = "robust";      // "paper" (3.6.3 comparison) | "robust" (grasp/robust_quality.hpp)
+  double min_epsilon = 0.02;           // grasps with a lower fine (16-edge) epsilon are not written
+  bool shake = false;                  // shake.enabled: run the shake test on the written list
+  double shake_mass = 0.2;             // shake.mass (kg)
+  double shake_max_torque = 0.5;       // shake.max_torque (N m per finger joint)
+  double shake_squeeze_angle = 0.1;    // shake.squeeze_angle_deg (stored in rad)
+  bool shake_keep = false;             // shake.keep: write only the grasps that hold
   // run
   std::uint64_t seed = 1;
   int threads = 1;

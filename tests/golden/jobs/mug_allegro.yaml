@@ -4,6 +4,9 @@ hand: ../../../hands/allegro/hand.yaml
 object: ../../../objects/mug.yaml
 positions: 12
 orientations: 72
+# the paper's pipeline, pinned: its ranking (3.6.3) and no quality floor
+ranking: paper
+min_epsilon: 0
 seed: 3
 threads: 2
 output:

@@ -1,0 +1,85 @@
+// graspgen shake LIST.yaml [--out LIST2.yaml] [--keep] [--threads N] [--mass KG] ...: the shake test
+// of every grasp of a written list (physics/shake.hpp); writes the list with the verdicts (YAML, and
+// CSV beside it) and a summary NAME.shake.json.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "common/command.hpp"
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/physics/shake.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ShakeArgs {
+  std::string list, out;
+  bool keep = false, quiet = false, no_csv = false;
+  int threads = 1;
+  double mass = 0.2, friction = -1, torque = 0.5, squeeze_deg = -1, acceleration = 9.81;
+};
+
+int run(const ShakeArgs& a) {
+  graspgen::GraspList list = graspgen::readGraspList(a.list);
+  const auto hand = graspgen::loadHand(list.header.hand_yaml);
+  if (!list.header.hand_digest.empty() && hand->digest != list.header.hand_digest)
+    throw graspgen::Error(a.list, "header.hand.digest",
+                          "the list was made for other hand files than " + list.header.hand_yaml + " holds now",
+                          "regenerate the list with graspgen");
+  const auto object = graspgen::loadObjectModel(list.header.object_mesh, {list.header.object_scale, 0.0}, {});
+  graspgen::ShakeOptions o;
+  o.mass = a.mass;
+  o.friction = a.friction >= 0 ? a.friction : graspgen::listFriction(list, o.friction);
+  o.max_torque = a.torque;
+  if (a.squeeze_deg >= 0) o.squeeze_angle = a.squeeze_deg * M_PI / 180.0;
+  o.acceleration = a.acceleration;
+  o.threads = a.threads;
+  graspgen::checkShakeOptions(o, "command line");
+  fs::path out = a.out.empty() ? fs::path(a.list).replace_extension(".shaken.yaml") : fs::path(a.out);
+  if (out.extension() != ".yaml" && out.extension() != ".yml")
+    throw graspgen::Error("command line", "--out", "expected a .yaml file, got '" + out.string() + "'",
+                          "write e.g. --out list.shaken.yaml (the CSV and summary go beside it)");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto model = graspgen::makeShakeModel(hand, *object, o.mass, o.link_mass);
+  const auto outcomes = graspgen::shakeGrasps(*model, list.grasps, o);
+  graspgen::ShakeSummary s = graspgen::applyShake(list, outcomes, a.keep);
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.threads = o.threads;
+  for (const auto& kv : graspgen::shakeOptionList(o)) list.header.parameters.emplace_back("shake." + kv.first, kv.second);
+  const fs::path csv = fs::path(out).replace_extension(".csv");
+  const fs::path json = fs::path(out).replace_extension(".shake.json");
+  graspgen::writeFileAtomic(out, graspgen::graspListYaml(list));
+  if (!a.no_csv) graspgen::writeFileAtomic(csv, graspgen::graspListCsv(list));
+  graspgen::writeFileAtomic(json, graspgen::shakeSummaryJson(s, graspgen::shakeOptionList(o), a.list, out.string()));
+  if (!a.quiet)
+    std::cerr << "graspgen shake: " << s.shaken << " grasps, " << s.passed << " hold, " << s.failed << " slip ("
+              << o.mass << " kg, friction " << o.friction << ", " << s.seconds << " s)\n";
+  std::cout << a.list << ": " << s.passed << " of " << s.shaken << " grasps hold\nwrote:\n  " << out.string() << "\n";
+  if (!a.no_csv) std::cout << "  " << csv.string() << "\n";
+  std::cout << "  " << json.string() << "\n";
+  return 0;
+}
+
+graspgen::app::Register reg({"shake", "physics test of every grasp of a list: does it hold the object?", [](CLI::App& app) {
+  auto a = std::make_shared<ShakeArgs>();
+  app.add_option("list", a->list, "grasp list (YAML written by graspgen)")->required();
+  app.add_option("--out", a->out, "output list (YAML; CSV and .shake.json beside it); default LIST.shaken.yaml");
+  app.add_flag("--keep", a->keep, "write only the grasps that hold (ranks renumbered)");
+  app.add_option("--threads", a->threads, "worker threads (0 = all cores)");
+  app.add_option("--mass", a->mass, "object mass in kg (default 0.2)");
+  app.add_option("--friction", a->friction, "friction coefficient (default: the list's)");
+  app.add_option("--torque", a->torque, "torque limit per finger joint in N m (default 0.5)");
+  app.add_option("--squeeze-deg", a->squeeze_deg, "squeeze beyond the grasp joints in degrees (default 5.73)");
+  app.add_option("--acceleration", a->acceleration, "load in m/s^2 (default 9.81)");
+  app.add_flag("--no-csv", a->no_csv, "write no CSV");
+  app.add_flag("--quiet", a->quiet, "no summary on stderr");
+  return [a] { return run(*a); };
+}});
+
+}  // namespace

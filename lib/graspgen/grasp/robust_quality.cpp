@@ -1,0 +1,96 @@
+#include "graspgen/grasp/robust_quality.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "graspgen/core/rng.hpp"
+#include "graspgen/grasp/force_closure.hpp"
+#include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+namespace {
+
+// torques about the box centre, divided by the largest distance to a vertex (as the planner does)
+WrenchOptions wrenchOptions(const ObjectModel& object, double mu, int edges) {
+  WrenchOptions wo;
+  wo.mu = mu;
+  wo.cone_edges = edges;
+  wo.torque_origin = object.bounds.centre();
+  double lambda = 0;
+  for (const Vec3& v : object.mesh.vertices) lambda = std::max(lambda, (v - wo.torque_origin).norm());
+  wo.lambda = lambda > 0 ? lambda : 1.0;
+  return wo;
+}
+
+void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const WrenchOptions& fine,
+             const WrenchOptions& coarse) {
+  std::vector<ContactPoint> contacts;
+  for (const FingerContact& f : g.fingers)
+    if (f.in_contact) contacts.push_back({f.p_O, f.n_O});
+  g.holding.has_quality = true;
+  g.holding.epsilon_fine = contacts.empty() ? 0.0 : evaluateGrasp(contacts, fine).epsilon;
+  Rng rng = Rng(o.seed).split(g.frame_index);
+  int kept = 0;
+  std::vector<ContactPoint> moved(contacts.size());
+  for (int k = 0; k < o.perturbations; ++k) {
+    for (size_t c = 0; c < contacts.size(); ++c) {
+      Vec3 t1, t2;
+      tangentBasis(contacts[c].n, t1, t2);
+      const double r = o.slide * std::sqrt(rng.uniform01()), a = 2 * M_PI * rng.uniform01();
+      const Vec3 p = contacts[c].p + r * (std::cos(a) * t1 + std::sin(a) * t2);
+      Vec3 closest = p;
+      int tri = -1;
+      object.surface.surfaceDistance(p, &closest, &tri);
+      const Vec3 n = tri >= 0 ? object.mesh.faceNormal(tri) : contacts[c].n;
+      moved[c] = {closest, n.squaredNorm() > 0 ? n : contacts[c].n};
+    }
+    if (!moved.empty() && forceClosure(moved, coarse).force_closure) ++kept;
+  }
+  g.holding.robustness = o.perturbations > 0 ? double(kept) / o.perturbations : 0.0;
+}
+
+}  // namespace
+
+void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps, const RobustOptions& o) {
+  const WrenchOptions fine = wrenchOptions(object, o.friction, o.fine_cone_edges);
+  const WrenchOptions coarse = wrenchOptions(object, o.friction, o.cone_edges);
+  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = int(std::min<size_t>(size_t(threads), std::max<size_t>(1, grasps.size())));
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < grasps.size(); i = next++) measure(object, grasps[i], o, fine, coarse);
+  };
+  if (threads == 1) {
+    work();
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+}
+
+std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon) {
+  const size_t before = grasps.size();
+  grasps.erase(std::remove_if(grasps.begin(), grasps.end(),
+                              [&](const Grasp& g) { return g.holding.epsilon_fine < min_epsilon; }),
+               grasps.end());
+  return before - grasps.size();
+}
+
+bool robustRankedBefore(const Grasp& a, const Grasp& b) {
+  const GraspHolding &x = a.holding, &y = b.holding;
+  if (x.robustness != y.robustness) return x.robustness > y.robustness;
+  if (x.epsilon_fine != y.epsilon_fine) return x.epsilon_fine > y.epsilon_fine;
+  if (a.curvature_quality != b.curvature_quality) return a.curvature_quality > b.curvature_quality;
+  return a.frame_index < b.frame_index;
+}
+
+void rankGraspsRobust(std::vector<Grasp>& grasps) {
+  std::stable_sort(grasps.begin(), grasps.end(), robustRankedBefore);
+  for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);
+}
+
+}  // namespace graspgen

@@ -1,0 +1,43 @@
+#pragma once
+// Quality that predicts holding (issue 9): measures of a planned grasp beyond the paper's, and the
+// `robust` ranking built on them (ranking.hpp keeps the paper's comparison unchanged).
+//   - epsilon_fine: the Ferrari-Canny L1 epsilon with a finer friction cone (16 edges instead of
+//     8: the 8-edge cone's inscribed radius is cos(pi/8) = 0.92 of the true cone, 16 edges: 0.98);
+//   - robustness: the share of K perturbed contact sets that stay force closure. Each perturbation
+//     slides every contact independently on the surface (a uniform offset in the tangent disc of
+//     radius `slide`, back onto the closest surface point, with the normal of the triangle there):
+//     what a finger landing a few mm off its planned point does. (A rigid motion of all contacts
+//     together does not change force closure, so it is not used.)
+// Deterministic: each grasp's perturbations come from Rng(seed).split(frame index).
+#include <cstdint>
+#include <vector>
+
+#include "graspgen/io/grasp_list.hpp"
+
+namespace graspgen {
+
+struct ObjectModel;
+
+struct RobustOptions {
+  double friction = 0.5;      // Coulomb coefficient (the job's)
+  int cone_edges = 8;         // of the force-closure test of the perturbed contacts
+  int fine_cone_edges = 16;   // of epsilon_fine
+  int perturbations = 16;     // K
+  double slide = 0.003;       // m, radius of the per-contact slide
+  std::uint64_t seed = 1;
+  int threads = 1;            // 0 = all cores
+};
+
+// sets g.holding.{has_quality, epsilon_fine, robustness} of every grasp (in parallel)
+void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps, const RobustOptions& o);
+
+// drops the grasps whose epsilon_fine is below min_epsilon (computeRobustQuality first); returns
+// how many were dropped
+std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon);
+
+// the robust order: a better than b (see robust_quality.cpp for the criteria and why)
+bool robustRankedBefore(const Grasp& a, const Grasp& b);
+// sorts best first by robustRankedBefore and sets rank = 1..n
+void rankGraspsRobust(std::vector<Grasp>& grasps);
+
+}  // namespace graspgen

@@ -1,0 +1,66 @@
+#pragma once
+// The shake test (issue 9): does a planned grasp hold the object when the hand closes on it and
+// the object is pulled in each of six directions?
+// Protocol, per grasp and per direction +x, -x, +y, -y, +z, -z of the palm frame, each in a fresh
+// world (shake_world.hpp):
+//   1. squeeze: the hand stands at the grasp joints; every finger that touches the object (status
+//      "contact" or "filtered") is driven towards the grasp joints closed further by squeeze_angle
+//      along J^T (-n) (the joint motion that pushes its fingertip into the surface, scaled so the
+//      largest joint moves squeeze_angle, squeeze_distance if prismatic); fingers at rest hold their joints. Every motor is
+//      limited to max_torque, so a blocked finger pushes with at most that torque per joint.
+//      No load for squeeze_time.
+//   2. load: an acceleration of the object (gravity-like, on the object only) along the
+//      direction, ramped from 0 to `acceleration` over ramp_time, then held to the end of
+//      load_time.
+//   3. verdict: the drift of the object from its planned pose at the end (centre-of-mass
+//      displacement, rotation angle); the trial passes when both are below the thresholds. A
+//      trial stops early once the drift exceeds 3 x a threshold (the object has left the hand).
+// The grasp passes when all six trials pass. Fixed time step, no clock, no randomness: the same
+// grasp gives the same result in any thread and order.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/physics/shake_result.hpp"
+#include "graspgen/physics/shake_world.hpp"
+
+namespace graspgen {
+
+struct ShakeOptions {
+  double mass = 0.2;                  // object mass (kg)
+  double friction = 0.5;              // hand-object Coulomb friction (the list's friction by default)
+  double acceleration = 9.81;         // load (m/s^2), one g
+  double squeeze_angle = 0.1;         // rad beyond the grasp joints (about 5.7 deg)
+  double squeeze_distance = 0.005;    // m beyond the grasp joints, for prismatic joints
+  double max_torque = 0.5;            // N m per finger joint (N for a prismatic joint)
+  double squeeze_time = 0.2;          // s
+  double ramp_time = 0.1;             // s
+  double load_time = 0.5;             // s, ramp included
+  double time_step = 1.0 / 500;       // s
+  int solver_iterations = 30;
+  double max_drift_mm = 20.0;         // pass thresholds
+  double max_drift_deg = 15.0;
+  double link_mass = 0.03;            // kg per hand link
+  int threads = 1;                    // 0 = all cores
+};
+
+// throws Error (bad input) naming the option when a value is out of range
+void checkShakeOptions(const ShakeOptions& o, const std::string& file = {});
+// the options as written in the summary and the list header (name, value)
+std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o);
+
+// one grasp, six trials (scratch: the calling thread's)
+ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& grasp, const ShakeOptions& o);
+// every grasp, in parallel over grasps (o.threads); outcome i belongs to grasps[i]
+std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o);
+
+// writes the outcomes into the grasps (holding.shaken, ...); keep: drop the grasps that failed
+// and number the survivors 1..n in their order; returns the counts (written = grasps left)
+ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep);
+
+// the friction recorded in a list header ("friction" parameter), else fallback
+double listFriction(const GraspList& list, double fallback);
+
+}  // namespace graspgen

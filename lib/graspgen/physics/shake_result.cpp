@@ -1,0 +1,36 @@
+#include "graspgen/physics/shake_result.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace graspgen {
+
+ShakeSummary summarizeShake(const std::vector<ShakeOutcome>& outcomes) {
+  ShakeSummary s;
+  for (const ShakeOutcome& o : outcomes) {
+    ++s.shaken;
+    (o.pass ? s.passed : s.failed)++;
+    for (size_t d = 0; d < o.trials.size(); ++d)
+      if (!o.trials[d].pass) ++s.failed_by_direction[d];
+  }
+  return s;
+}
+
+std::string shakeSummaryJson(const ShakeSummary& s, const std::vector<std::pair<std::string, std::string>>& options,
+                             const std::string& input, const std::string& output) {
+  nlohmann::ordered_json j;
+  j["program_version"] = GRASPGEN_VERSION;
+  j["input"] = input;
+  j["output"] = output;
+  nlohmann::ordered_json o;
+  for (const auto& [k, v] : options) o[k] = v;
+  j["options"] = o;
+  j["counts"] = {{"shaken", s.shaken}, {"passed", s.passed}, {"failed", s.failed}, {"written", s.written}};
+  nlohmann::ordered_json dirs;
+  for (size_t d = 0; d < kShakeDirections.size(); ++d) dirs[kShakeDirections[d]] = s.failed_by_direction[d];
+  j["failed_by_direction"] = dirs;
+  j["seconds"] = s.seconds;
+  j["threads"] = s.threads;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace graspgen

@@ -1,0 +1,281 @@
+#include "graspgen/physics/shake_world.hpp"
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+#include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
+#include <BulletCollision/Gimpact/btGImpactShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/kinematics.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+namespace {
+
+constexpr int kHandGroup = 1, kObjectGroup = 2;
+
+btVector3 bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion bt(const Mat3& R) {
+  const Quat q(R);
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+btTransform bt(const Pose& X) { return btTransform(bt(Mat3(X.linear())), bt(Vec3(X.translation()))); }
+Pose fromBt(const btTransform& T) {
+  Pose X = Pose::Identity();
+  const btQuaternion q = T.getRotation();
+  X.linear() = Quat(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  const btVector3 o = T.getOrigin();
+  X.translation() = Vec3(o.x(), o.y(), o.z());
+  return X;
+}
+
+// a link shape as a Bullet convex shape in the shape frame
+std::unique_ptr<btCollisionShape> convexShape(const LinkShape& s, double margin) {
+  const fcl::CollisionGeometryd* g = s.geometry.get();
+  std::unique_ptr<btConvexShape> out;
+  if (auto b = dynamic_cast<const fcl::Boxd*>(g)) out = std::make_unique<btBoxShape>(bt(Vec3(0.5 * b->side)));
+  else if (auto c = dynamic_cast<const fcl::Cylinderd*>(g))
+    out = std::make_unique<btCylinderShapeZ>(btVector3(c->radius, c->radius, 0.5 * c->lz));
+  else if (auto c = dynamic_cast<const fcl::Capsuled*>(g)) out = std::make_unique<btCapsuleShapeZ>(c->radius, c->lz);
+  else if (auto sp = dynamic_cast<const fcl::Sphered*>(g)) out = std::make_unique<btSphereShape>(sp->radius);
+  else {
+    // meshes and anything else: the convex hull of its tessellation
+    if (s.mesh.vertices.empty())
+      throw Error({}, "link shape", "a hand link shape has no tessellation for the physics world",
+                  "use boxes, cylinders, capsules, spheres or meshes in the URDF collisions", ErrorKind::Internal);
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (const Vec3& v : s.mesh.vertices) hull->addPoint(bt(v), false);
+    hull->recalcLocalAabb();
+    out = std::move(hull);
+  }
+  out->setMargin(margin);  // spheres and capsules keep their radius as margin
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const ShakeModel> makeShakeModel(std::shared_ptr<const HandModel> hand, const ObjectModel& object,
+                                                 double mass, double link_mass) {
+  auto m = std::make_shared<ShakeModel>();
+  m->hand = hand;
+  m->link_mass = link_mass;
+  m->mass = massProperties(object.mesh, object.report.closed, mass);
+  const Pose X_BO = m->mass.X_OB.inverse();
+  for (const Vec3& v : object.mesh.vertices) {
+    const Vec3 b = X_BO * v;
+    m->vertices_B.insert(m->vertices_B.end(), {b.x(), b.y(), b.z()});
+  }
+  for (const auto& t : object.mesh.triangles) m->indices.insert(m->indices.end(), {t[0], t[1], t[2]});
+
+  const HandModel& H = *hand;
+  m->link_of_urdf.assign(H.links.size(), -1);
+  for (size_t l = 0; l < H.links.size(); ++l) {
+    if (int(l) == H.palm_link) continue;
+    const HandLink& L = H.links[l];
+    ShakeLink sl;
+    sl.urdf_link = int(l);
+    sl.joint = L.parent_joint;
+    ensure(sl.joint >= 0, "hand link " + L.name + " has no parent joint");
+    const HandJoint& J = H.joints[size_t(sl.joint)];
+    sl.parent = m->link_of_urdf[size_t(J.parent_link)];
+    ensure(J.parent_link == H.palm_link || sl.parent >= 0, "hand links not in topological order");
+    sl.driven = J.movable() && J.dependsOnQ();
+    sl.prismatic = J.type == JointType::Prismatic;
+    Aabb box;
+    for (const LinkShape& s : L.shapes)
+      for (const Vec3& v : s.mesh.vertices) box.extend(Vec3(s.X_LS * v));
+    const Vec3 e = box.empty() ? Vec3::Constant(0.01) : Vec3(box.size().cwiseMax(1e-3));
+    sl.com_L = box.empty() ? Vec3::Zero() : box.centre();
+    sl.mass = link_mass;
+    sl.inertia = link_mass / 12.0 * Vec3(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y());
+    m->link_of_urdf[l] = int(m->links.size());
+    m->links.push_back(sl);
+  }
+  return m;
+}
+
+struct ShakeScratch::Impl {
+  std::unique_ptr<btTriangleIndexVertexArray> triangles;
+  std::unique_ptr<btGImpactMeshShape> object;
+  std::vector<std::unique_ptr<btCollisionShape>> parts;      // convex children
+  std::vector<std::unique_ptr<btCompoundShape>> compounds;   // [urdf links] nullptr: no shape
+};
+
+ShakeScratch makeShakeScratch(const ShakeModel& m) {
+  ShakeScratch s;
+  s.impl = std::make_shared<ShakeScratch::Impl>();
+  ShakeScratch::Impl& I = *s.impl;
+  const double margin = WorldOptions{}.margin;
+  // Bullet reads the arrays through non-const pointers but never writes them
+  I.triangles = std::make_unique<btTriangleIndexVertexArray>(
+      int(m.indices.size() / 3), const_cast<int*>(m.indices.data()), 3 * int(sizeof(int)), int(m.vertices_B.size() / 3),
+      const_cast<btScalar*>(m.vertices_B.data()), 3 * int(sizeof(btScalar)));
+  I.object = std::make_unique<btGImpactMeshShape>(I.triangles.get());
+  I.object->setMargin(margin);
+  I.object->updateBound();
+  const HandModel& H = *m.hand;
+  I.compounds.resize(H.links.size());
+  for (size_t l = 0; l < H.links.size(); ++l) {
+    const HandLink& L = H.links[l];
+    if (L.shapes.empty()) continue;
+    // children in the multibody link frame: the URDF link frame moved to the centre of mass
+    const int ml = m.link_of_urdf[l];
+    Pose X_CL = Pose::Identity();
+    if (ml >= 0) X_CL.translation() = -m.links[size_t(ml)].com_L;
+    auto compound = std::make_unique<btCompoundShape>(false, int(L.shapes.size()));
+    for (const LinkShape& sh : L.shapes) {
+      I.parts.push_back(convexShape(sh, margin));
+      compound->addChildShape(bt(X_CL * sh.X_LS), I.parts.back().get());
+    }
+    I.compounds[l] = std::move(compound);
+  }
+  return s;
+}
+
+struct ShakeWorld::Impl {
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btMultiBody> hand;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::unique_ptr<btRigidBody> object;
+  Pose X_OB = Pose::Identity();
+  double dt = 0;
+};
+
+ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOptions& o, const VecX& q,
+                       const VecX& q_target, const Pose& X_PO)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  ShakeScratch::Impl& S = *scratch.impl;
+  const HandModel& H = *m.hand;
+  I.dt = o.time_step;
+  I.X_OB = m.mass.X_OB;
+  btDefaultCollisionConstructionInfo ci;
+  ci.m_defaultMaxPersistentManifoldPoolSize = 256;
+  ci.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  I.config = std::make_unique<btDefaultCollisionConfiguration>(ci);
+  I.dispatcher = std::make_unique<btCollisionDispatcher>(I.config.get());
+  btGImpactCollisionAlgorithm::registerAlgorithm(I.dispatcher.get());
+  I.broadphase = std::make_unique<btDbvtBroadphase>();
+  I.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  I.world = std::make_unique<btMultiBodyDynamicsWorld>(I.dispatcher.get(), I.broadphase.get(), I.solver.get(), I.config.get());
+  I.world->setGravity(btVector3(0, 0, 0));
+  I.world->getSolverInfo().m_numIterations = o.solver_iterations;
+  I.world->getSolverInfo().m_splitImpulse = true;
+
+  // the hand: palm = fixed base at the world origin (the world frame is the palm frame)
+  const int n = int(m.links.size());
+  I.hand = std::make_unique<btMultiBody>(n, 0.0, btVector3(0, 0, 0), true, false);
+  I.hand->setBaseWorldTransform(btTransform::getIdentity());
+  auto comOf = [&](int ml) { return ml < 0 ? Vec3(Vec3::Zero()) : m.links[size_t(ml)].com_L; };
+  for (int i = 0; i < n; ++i) {
+    const ShakeLink& L = m.links[size_t(i)];
+    const HandJoint& J = H.joints[size_t(L.joint)];
+    // joint frame in the parent's centre-of-mass frame; a rigid joint folds in its fixed motion
+    Pose X_AJ = J.X_parent_joint;
+    X_AJ.translation() -= comOf(L.parent);
+    if (!L.driven) X_AJ = X_AJ * jointMotion(J, jointValue(J, q));
+    const btQuaternion rot = bt(Mat3(X_AJ.linear().transpose()));
+    const btVector3 pivot = bt(Vec3(X_AJ.translation()));
+    const btVector3 com = bt(L.com_L);
+    const btVector3 inertia = bt(L.inertia);
+    if (!L.driven) I.hand->setupFixed(i, L.mass, inertia, L.parent, rot, pivot, com, true);
+    else if (L.prismatic) I.hand->setupPrismatic(i, L.mass, inertia, L.parent, rot, bt(J.axis), pivot, com, true);
+    else I.hand->setupRevolute(i, L.mass, inertia, L.parent, rot, bt(J.axis), pivot, com, true);
+  }
+  I.hand->finalizeMultiDof();
+  I.hand->setHasSelfCollision(false);
+  I.hand->setLinearDamping(0.0);
+  I.hand->setAngularDamping(0.0);
+  for (int i = 0; i < n; ++i) {
+    const ShakeLink& L = m.links[size_t(i)];
+    if (L.driven) I.hand->setJointPos(i, jointValue(H.joints[size_t(L.joint)], q));
+  }
+  I.world->addMultiBody(I.hand.get());
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> lo;
+  I.hand->forwardKinematics(w2l, lo);
+  // colliders: the palm as the base collider, then the links
+  auto addCollider = [&](int urdf, int ml) {
+    btCompoundShape* shape = S.compounds[size_t(urdf)].get();
+    if (!shape) return;
+    auto c = std::make_unique<btMultiBodyLinkCollider>(I.hand.get(), ml);
+    c->setCollisionShape(shape);
+    c->setFriction(o.friction);
+    c->setRollingFriction(0);
+    c->setRestitution(0);
+    if (ml < 0) {
+      c->setWorldTransform(I.hand->getBaseWorldTransform());
+      I.hand->setBaseCollider(c.get());
+    } else {
+      I.hand->getLink(ml).m_collider = c.get();
+    }
+    I.world->addCollisionObject(c.get(), kHandGroup, kObjectGroup);
+    I.colliders.push_back(std::move(c));
+  };
+  addCollider(H.palm_link, -1);
+  for (int i = 0; i < n; ++i) addCollider(m.links[size_t(i)].urdf_link, i);
+  I.hand->updateCollisionObjectWorldTransforms(w2l, lo);
+  // motors: every driven joint aims at its target value with a bounded torque
+  for (int i = 0; i < n; ++i) {
+    const ShakeLink& L = m.links[size_t(i)];
+    if (!L.driven) continue;
+    auto motor = std::make_unique<btMultiBodyJointMotor>(I.hand.get(), i, 0.0, o.max_torque * o.time_step);
+    motor->setPositionTarget(jointValue(H.joints[size_t(L.joint)], q_target), o.motor_gain);
+    motor->setVelocityTarget(0.0, 1.0);
+    I.world->addMultiBodyConstraint(motor.get());
+    I.motors.push_back(std::move(motor));
+  }
+
+  // the object in its principal frame
+  const MassProperties& mp = m.mass;
+  btRigidBody::btRigidBodyConstructionInfo rb(mp.mass, nullptr, S.object.get(), bt(mp.principal));
+  rb.m_startWorldTransform = bt(X_PO * mp.X_OB);
+  rb.m_friction = o.friction;
+  rb.m_rollingFriction = 0;
+  rb.m_restitution = 0;
+  rb.m_linearDamping = 0;
+  rb.m_angularDamping = 0;
+  I.object = std::make_unique<btRigidBody>(rb);
+  I.object->setActivationState(DISABLE_DEACTIVATION);
+  I.world->addRigidBody(I.object.get(), kObjectGroup, kHandGroup);
+  I.object->setGravity(btVector3(0, 0, 0));
+}
+
+ShakeWorld::~ShakeWorld() {
+  Impl& I = *impl_;
+  if (!I.world) return;
+  I.world->removeRigidBody(I.object.get());
+  for (auto& mo : I.motors) I.world->removeMultiBodyConstraint(mo.get());
+  for (auto& c : I.colliders) I.world->removeCollisionObject(c.get());
+  I.world->removeMultiBody(I.hand.get());
+}
+
+void ShakeWorld::setGravity(const Vec3& g_P) { impl_->object->setGravity(bt(g_P)); }
+
+void ShakeWorld::step() { impl_->world->stepSimulation(impl_->dt, 0, impl_->dt); }
+
+Pose ShakeWorld::objectPose() const { return fromBt(impl_->object->getWorldTransform()) * impl_->X_OB.inverse(); }
+
+int ShakeWorld::contactCount() const {
+  int c = 0;
+  btDispatcher* d = impl_->world->getDispatcher();
+  for (int i = 0; i < d->getNumManifolds(); ++i) c += d->getManifoldByIndexInternal(i)->getNumContacts();
+  return c;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,89 @@
+#pragma once
+// The physics world of one shake trial (Bullet, double precision), built fresh for every grasp
+// and direction so that no trial depends on another (same bytes for any thread count).
+//   - object: one dynamic rigid body, the whole triangle mesh as a btGImpactMeshShape (exact
+//     surface, non-convex parts such as a mug's handle hole kept as they are), in its principal
+//     frame, mass from the options and inertia from the closed mesh (mass_properties.hpp);
+//   - hand: a btMultiBody with the palm as its fixed base (the world frame is the palm frame) and
+//     one link per URDF link; joints that q moves (actuated or mimic) are revolute/prismatic and
+//     driven by torque-limited position motors; fixed and planning-fixed joints are rigid. Every
+//     link's collision shapes are converted (box, cylinder, capsule, sphere; meshes as their
+//     convex hull). Hand links collide with the object only.
+// ShakeModel is immutable and shared; ShakeScratch holds a thread's Bullet shapes (reused by all
+// the worlds of that thread; shapes carry no simulation state).
+#include <memory>
+#include <vector>
+
+#include "graspgen/core/types.hpp"
+#include "graspgen/physics/mass_properties.hpp"
+
+class btCollisionShape;
+
+namespace graspgen {
+
+struct HandModel;
+struct ObjectModel;
+
+// one multibody link: a URDF link other than the palm
+struct ShakeLink {
+  int urdf_link = -1;          // index into HandModel::links
+  int parent = -1;             // multibody index of the parent link, -1 = the palm (base)
+  int joint = -1;              // HandModel joint index of the joint into this link
+  bool driven = false;         // its joint moves with q (a motor drives it), else rigid
+  bool prismatic = false;
+  Vec3 com_L = Vec3::Zero();   // centre of mass in the URDF link frame (centre of its shapes' box)
+  Vec3 inertia = Vec3::Zero(); // diagonal inertia in link axes (box of its shapes)
+  double mass = 0;
+};
+
+struct ShakeModel {
+  std::shared_ptr<const HandModel> hand;
+  MassProperties mass;                  // of the object
+  std::vector<double> vertices_B;       // [3 nv] object mesh vertices in the principal frame B
+  std::vector<int> indices;             // [3 nt] object triangles
+  std::vector<ShakeLink> links;         // multibody links, parents first
+  std::vector<int> link_of_urdf;        // [hand links] multibody index, -1 for the palm
+  double link_mass = 0.03;              // kg per hand link (the URDF inertials are not read)
+};
+
+// mass: object mass (kg); link_mass: mass of every hand link (kg)
+std::shared_ptr<const ShakeModel> makeShakeModel(std::shared_ptr<const HandModel> hand, const ObjectModel& object,
+                                                 double mass, double link_mass = 0.03);
+
+// a thread's Bullet shapes (object mesh shape, one compound per hand link)
+struct ShakeScratch {
+  struct Impl;
+  std::shared_ptr<Impl> impl;
+};
+ShakeScratch makeShakeScratch(const ShakeModel& model);
+
+// how the world steps and how the fingers are driven
+struct WorldOptions {
+  double friction = 0.5;       // Coulomb coefficient of every hand-object contact
+  double time_step = 1.0 / 500;
+  int solver_iterations = 30;
+  double max_torque = 0.5;     // N m per driven revolute joint (N for a prismatic one)
+  double motor_gain = 0.1;     // share of the position error a motor removes per step
+  double margin = 5e-4;        // collision margin of every shape (m)
+};
+
+// one world: hand at q with motors aiming at q_target, object at X_PO (object in the palm frame)
+class ShakeWorld {
+ public:
+  ShakeWorld(const ShakeModel& model, ShakeScratch& scratch, const WorldOptions& options, const VecX& q,
+             const VecX& q_target, const Pose& X_PO);
+  ~ShakeWorld();
+  ShakeWorld(const ShakeWorld&) = delete;
+  ShakeWorld& operator=(const ShakeWorld&) = delete;
+
+  void setGravity(const Vec3& g_P);  // acceleration on the object, palm frame (m/s^2)
+  void step();                       // one fixed time step
+  Pose objectPose() const;           // X_PO now (object frame in the palm frame)
+  int contactCount() const;          // hand-object contact points in the last step
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace graspgen

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# `graspgen shake` on a list made by a small job: verdicts in the YAML and CSV, a summary, --keep,
+# the same bytes for 1 and 2 threads, the job's shake keys, and bad input (exit 2, nothing written).
+# usage: shake.sh BIN_DIR SOURCE_DIR
+set -uo pipefail
+bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+export GRASPGEN_CACHE="$tmp/cache"
+
+# a small list: SAH on the cylinder, at most 6 grasps
+printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/cylinder.yaml" "positions: 12" \
+  "orientations: 72" "seed: 3" "max_grasps: 6" "output: {dir: $tmp/plan, name: cyl, scenes: 0}" > "$tmp/job.yaml"
+"$bin/graspgen" "$tmp/job.yaml" --quiet > /dev/null || fail "planning the small job"
+list="$tmp/plan/cyl.yaml"
+n=$(grep -c '^  - rank:' "$list")
+[ "$n" -ge 2 ] || fail "precondition: the small job should give at least 2 grasps, got $n"
+
+"$bin/graspgen" shake "$list" --out "$tmp/s1/cyl.yaml" --threads 1 --quiet > "$tmp/s1.out" || fail "shake, 1 thread"
+"$bin/graspgen" shake "$list" --out "$tmp/s2/cyl.yaml" --threads 2 --quiet > /dev/null || fail "shake, 2 threads"
+for f in cyl.yaml cyl.csv cyl.shake.json; do [ -s "$tmp/s1/$f" ] || fail "missing output $f"; done
+cmp -s "$tmp/s1/cyl.yaml" "$tmp/s2/cyl.yaml" || fail "shaken YAML differs between 1 and 2 threads"
+cmp -s "$tmp/s1/cyl.csv" "$tmp/s2/cyl.csv" || fail "shaken CSV differs between 1 and 2 threads"
+[ "$(grep -c '    shake: {pass: ' "$tmp/s1/cyl.yaml")" -eq "$n" ] || fail "not every grasp has a shake verdict"
+head -1 "$tmp/s1/cyl.csv" | grep -q ',shake_pass,shake_drift_mm,shake_drift_deg' || fail "CSV lacks the shake columns"
+grep -q "grasps hold" "$tmp/s1.out" || fail "stdout gives no count"
+grep -q '"shaken": '"$n" "$tmp/s1/cyl.shake.json" || fail "summary does not count $n shaken grasps"
+grep -q 'shake.mass: "0.2"' "$tmp/s1/cyl.yaml" || fail "the header does not record the shake mass"
+passed=$(grep -c 'shake: {pass: true' "$tmp/s1/cyl.yaml")
+# the shaken list reads back (verify re-checks it) and --keep writes the survivors only
+"$bin/graspgen" verify "$tmp/s1/cyl.yaml" --quiet > /dev/null || fail "verify of the shaken list"
+"$bin/graspgen" shake "$list" --out "$tmp/keep/cyl.yaml" --keep --quiet > /dev/null || fail "shake --keep"
+[ "$(grep -c '^  - rank:' "$tmp/keep/cyl.yaml" || true)" -eq "$passed" ] || fail "--keep: expected $passed grasps"
+grep -q 'pass: false' "$tmp/keep/cyl.yaml" && fail "--keep wrote a grasp that slips"
+# the same test from the job, after ranking
+printf '%s\n' "shake: {enabled: true, mass: 0.2}" >> "$tmp/job.yaml"
+"$bin/graspgen" "$tmp/job.yaml" --out "$tmp/jobshake" --quiet > /dev/null || fail "job with shake.enabled"
+grep -q '"shake_passed": '"$passed" "$tmp/jobshake/cyl.summary.json" || fail "job summary: expected shake_passed $passed"
+cmp -s <(grep '    shake: {' "$tmp/jobshake/cyl.yaml") <(grep '    shake: {' "$tmp/s1/cyl.yaml") ||
+  fail "the job's shake verdicts differ from graspgen shake's"
+
+# bad input: exit 2, a message, nothing written
+"$bin/graspgen" shake "$tmp/nope.yaml" --out "$tmp/bad1/x.yaml" 2> "$tmp/bad1.err" > /dev/null
+[ $? -eq 2 ] || fail "missing list: expected exit 2"
+grep -q "nope.yaml" "$tmp/bad1.err" || fail "missing list: message does not name it"
+"$bin/graspgen" shake "$list" --mass -1 --out "$tmp/bad2/x.yaml" 2> "$tmp/bad2.err" > /dev/null
+[ $? -eq 2 ] || fail "negative mass: expected exit 2"
+grep -q "mass" "$tmp/bad2.err" || fail "negative mass: message does not name the option"
+[ ! -e "$tmp/bad1" ] && [ ! -e "$tmp/bad2" ] || fail "output written despite bad input"
+printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/cylinder.yaml" "shake: {enabld: true}" > "$tmp/badjob.yaml"
+"$bin/graspgen" "$tmp/badjob.yaml" --out "$tmp/bad3" --quiet 2> "$tmp/bad3.err" > /dev/null
+[ $? -eq 2 ] || fail "unknown shake key: expected exit 2"
+grep -q "enabld" "$tmp/bad3.err" || fail "unknown shake key: message does not name it"
+echo "shake: all checks passed"

@@ -1,0 +1,178 @@
+// The shake test on cases whose outcome is known without a simulator:
+//   a 4 cm box of 0.2 kg pinched at the centres of two opposite faces by two opposed spherical
+//   fingertips on prismatic joints, each pushing with at most F = 5 N.
+//   - friction 1.0: along the pinch axis the fingers themselves carry the load (one finger's
+//     servo holds its target, the other pushes); across it friction can carry 2 mu F = 10 N,
+//     five times the weight m g = 1.96 N: every direction must hold.
+//   - friction 0.05: 2 mu F = 0.5 N < 1.96 N across the pinch axis: the box must slip in +-y and
+//     +-z, and still hold along +-x.
+//   - one finger only (contacts on one side): nothing opposes the squeeze: it must fail.
+// Plus mass properties by the divergence theorem (box: m (b^2 + c^2) / 12) and determinism.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/primitives.hpp"
+#include "graspgen/physics/mass_properties.hpp"
+#include "graspgen/physics/shake.hpp"
+
+using namespace graspgen;
+namespace fs = std::filesystem;
+
+namespace {
+
+// palm at the origin; fingers slide along +x (left, from x = -0.05) and -x (right, from x = 0.05) at
+// z = 0.1; fingertip spheres r = 1 cm; q = 0.02 puts them on the faces x = -+0.02 of the box
+const char* kUrdf = R"(<robot name="pinch">
+  <link name="palm"><collision><origin xyz="0 0 0.01"/><geometry><box size="0.12 0.04 0.02"/></geometry></collision></link>
+  <link name="left_tip"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <link name="right_tip"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <joint name="left" type="prismatic"><parent link="palm"/><child link="left_tip"/>
+    <origin xyz="-0.05 0 0.1"/><axis xyz="1 0 0"/><limit lower="0" upper="0.05" effort="10" velocity="1"/></joint>
+  <joint name="right" type="prismatic"><parent link="palm"/><child link="right_tip"/>
+    <origin xyz="0.05 0 0.1"/><axis xyz="-1 0 0"/><limit lower="0" upper="0.05" effort="10" velocity="1"/></joint>
+</robot>
+)";
+const char* kHandYaml = R"(name: pinch
+urdf: pinch.urdf
+palm_link: palm
+fingers:
+  - {name: left, tip_link: left_tip, tip_offset: [0, 0, 0], tip_radius: 0.01}
+  - {name: right, tip_link: right_tip, tip_offset: [0, 0, 0], tip_radius: 0.01}
+)";
+
+class ShakePinch : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::string tmpl = (fs::temp_directory_path() / "graspgen_shake_test_XXXXXX").string();  // our own folder
+    const char* made = mkdtemp(tmpl.data());
+    ASSERT_NE(made, nullptr);
+    dir_ = made;
+    std::ofstream(dir_ / "pinch.urdf") << kUrdf;
+    std::ofstream(dir_ / "hand.yaml") << kHandYaml;
+    hand_ = loadHand((dir_ / "hand.yaml").string());
+    object_ = buildObjectModel(makeBox(Vec3(0.04, 0.04, 0.04)), "box", ObjectModelOptions{});
+  }
+  static void TearDownTestSuite() {
+    hand_.reset();
+    object_.reset();
+    fs::remove_all(dir_);
+  }
+
+  // the pinch; one_sided: the right finger stays at rest (open) instead
+  static Grasp pinch(bool one_sided = false) {
+    Grasp g;
+    g.X_OP = Pose::Identity();
+    g.X_OP.translation() = Vec3(0, 0, -0.1);  // palm 10 cm below the box centre
+    g.joints = {{"left", 0.02}, {"right", one_sided ? 0.0 : 0.02}};
+    FingerContact l{"left", true, "contact", Vec3(-0.02, 0, 0), Vec3(-1, 0, 0), 0, 1.0};
+    FingerContact r{"right", true, "contact", Vec3(0.02, 0, 0), Vec3(1, 0, 0), 0, 1.0};
+    if (one_sided) r = FingerContact{"right", false, "rest", Vec3::Zero(), Vec3::Zero(), -1, 0.0};
+    g.fingers = {l, r};
+    g.contact_count = one_sided ? 1 : 2;
+    return g;
+  }
+  static ShakeOptions options(double friction) {
+    ShakeOptions o;
+    o.mass = 0.2;
+    o.friction = friction;
+    o.max_torque = 5.0;  // N (prismatic)
+    return o;
+  }
+
+  static inline fs::path dir_;
+  static inline std::shared_ptr<const HandModel> hand_;
+  static inline std::shared_ptr<const ObjectModel> object_;
+};
+
+}  // namespace
+
+TEST(MassProperties, BoxByDivergenceTheorem) {
+  // a 2 x 4 x 6 cm box of 0.3 kg centred at (1, 2, 3): I = m/12 diag(b^2+c^2, a^2+c^2, a^2+b^2)
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(1, 2, 3);
+  const TriangleMesh box = makeBox(Vec3(0.02, 0.04, 0.06)).transformed(X);
+  const MassProperties m = massProperties(box, true, 0.3);
+  EXPECT_TRUE(m.from_mesh);
+  EXPECT_NEAR(m.volume, 0.02 * 0.04 * 0.06, 1e-12);
+  EXPECT_NEAR((m.com_O - Vec3(1, 2, 3)).norm(), 0.0, 1e-12);
+  const Vec3 want = 0.3 / 12 * Vec3(0.04 * 0.04 + 0.06 * 0.06, 0.02 * 0.02 + 0.06 * 0.06, 0.02 * 0.02 + 0.04 * 0.04);
+  EXPECT_NEAR(m.inertia_com(0, 0), want.x(), 1e-12);
+  EXPECT_NEAR(m.inertia_com(1, 1), want.y(), 1e-12);
+  EXPECT_NEAR(m.inertia_com(2, 2), want.z(), 1e-12);
+  EXPECT_NEAR(m.inertia_com(0, 1), 0.0, 1e-12);
+  // principal moments ascending: z-axis smallest here
+  EXPECT_NEAR(m.principal[0], want.z(), 1e-12);
+  EXPECT_NEAR(m.principal[2], want.x(), 1e-12);
+}
+
+TEST(MassProperties, OpenMeshFallsBackToItsBoundingBox) {
+  TriangleMesh box = makeBox(Vec3(0.02, 0.04, 0.06));
+  box.triangles.pop_back();  // a hole: the divergence theorem no longer applies
+  const MassProperties m = massProperties(box, false, 0.3);
+  EXPECT_FALSE(m.from_mesh);
+  EXPECT_NEAR(m.inertia_com(2, 2), 0.3 / 12 * (0.02 * 0.02 + 0.04 * 0.04), 1e-12);
+}
+
+TEST_F(ShakePinch, HoldsWithEnoughFriction) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  ASSERT_TRUE(model->mass.from_mesh) << "precondition: the box is a closed mesh";
+  ShakeScratch scratch = makeShakeScratch(*model);
+  const ShakeOutcome r = shakeGrasp(*model, scratch, pinch(), options(1.0));
+  for (size_t d = 0; d < 6; ++d) {
+    EXPECT_TRUE(r.trials[d].pass) << kShakeDirections[d] << ": drift " << r.trials[d].drift_mm << " mm, "
+                                  << r.trials[d].drift_deg << " deg";
+    EXPECT_GT(r.trials[d].contacts, 0) << kShakeDirections[d] << ": the fingers do not touch the box";
+  }
+  EXPECT_TRUE(r.pass);
+  // along the pinch axis the load pushes the box back against one finger's saturated servo until
+  // the finger it moves away from reaches its target, squeeze_distance = 5 mm beyond contact, and
+  // holds there; across the axis static friction holds it in place
+  EXPECT_NEAR(r.trials[0].drift_mm, 5.0, 0.5);
+  EXPECT_NEAR(r.trials[1].drift_mm, 5.0, 0.5);
+  for (size_t d = 2; d < 6; ++d) EXPECT_LT(r.trials[d].drift_mm, 0.5) << kShakeDirections[d];
+}
+
+TEST_F(ShakePinch, SlipsWithLowFriction) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  const ShakeOutcome r = shakeGrasp(*model, scratch, pinch(), options(0.05));
+  EXPECT_FALSE(r.pass);
+  for (size_t d = 0; d < 6; ++d) {
+    const bool across = d >= 2;  // +-y, +-z: friction alone must carry the load
+    EXPECT_EQ(r.trials[d].pass, !across) << kShakeDirections[d] << ": drift " << r.trials[d].drift_mm << " mm";
+  }
+  EXPECT_GT(r.drift_mm, 20.0);
+}
+
+TEST_F(ShakePinch, OneSidedContactFails) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  const ShakeOutcome r = shakeGrasp(*model, scratch, pinch(true), options(1.0));
+  EXPECT_FALSE(r.pass);
+}
+
+TEST_F(ShakePinch, SameResultForAnyThreadCount) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  std::vector<Grasp> grasps;
+  for (int i = 0; i < 4; ++i) {
+    Grasp g = pinch(i == 3);
+    g.X_OP.translation().y() += 0.002 * i;  // slightly different grasps
+    grasps.push_back(g);
+  }
+  ShakeOptions o = options(0.3);
+  o.threads = 1;
+  const auto a = shakeGrasps(*model, grasps, o);
+  o.threads = 3;
+  const auto b = shakeGrasps(*model, grasps, o);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t d = 0; d < 6; ++d) {
+      EXPECT_EQ(a[i].trials[d].drift_mm, b[i].trials[d].drift_mm) << "grasp " << i << " " << kShakeDirections[d];
+      EXPECT_EQ(a[i].trials[d].drift_deg, b[i].trials[d].drift_deg) << "grasp " << i << " " << kShakeDirections[d];
+    }
+}
