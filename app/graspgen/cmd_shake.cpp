@@ -20,9 +20,9 @@ namespace fs = std::filesystem;
 
 struct ShakeArgs {
   std::string list, out;
-  bool keep = false, quiet = false, no_csv = false;
+  bool keep = false, quiet = false, no_csv = false, details = false;
   int threads = 1;
-  double mass = 0.2, friction = -1, torque = 0.5, squeeze_deg = -1, acceleration = 9.81;
+  double mass = 0.2, friction = -1, torque = 1.0, stiffness = 10, squeeze = 5, acceleration = 9.81;
 };
 
 int run(const ShakeArgs& a) {
@@ -37,7 +37,8 @@ int run(const ShakeArgs& a) {
   o.mass = a.mass;
   o.friction = a.friction >= 0 ? a.friction : graspgen::listFriction(list, o.friction);
   o.max_torque = a.torque;
-  if (a.squeeze_deg >= 0) o.squeeze_angle = a.squeeze_deg * M_PI / 180.0;
+  o.stiffness = a.stiffness;
+  o.squeeze_force = a.squeeze;
   o.acceleration = a.acceleration;
   o.threads = a.threads;
   graspgen::checkShakeOptions(o, "command line");
@@ -48,6 +49,16 @@ int run(const ShakeArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto model = graspgen::makeShakeModel(hand, *object, o.mass, o.link_mass);
   const auto outcomes = graspgen::shakeGrasps(*model, list.grasps, o);
+  if (a.details)  // per grasp and direction, before --keep drops any
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      std::cout << "grasp " << list.grasps[i].rank << " (frame " << list.grasps[i].frame_index << "):";
+      for (size_t d = 0; d < outcomes[i].trials.size(); ++d) {
+        const graspgen::ShakeTrial& t = outcomes[i].trials[d];
+        std::cout << "  " << graspgen::kShakeDirections[d] << " " << (t.pass ? "hold" : "SLIP") << " " << t.drift_mm
+                  << " mm " << t.drift_deg << " deg " << t.contacts << " pts" << (t.left ? " (left)" : "");
+      }
+      std::cout << "\n";
+    }
   graspgen::ShakeSummary s = graspgen::applyShake(list, outcomes, a.keep);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.threads = o.threads;
@@ -74,10 +85,12 @@ graspgen::app::Register reg({"shake", "physics test of every grasp of a list: do
   app.add_option("--threads", a->threads, "worker threads (0 = all cores)");
   app.add_option("--mass", a->mass, "object mass in kg (default 0.2)");
   app.add_option("--friction", a->friction, "friction coefficient (default: the list's)");
-  app.add_option("--torque", a->torque, "torque limit per finger joint in N m (default 0.5)");
-  app.add_option("--squeeze-deg", a->squeeze_deg, "squeeze beyond the grasp joints in degrees (default 5.73)");
+  app.add_option("--torque", a->torque, "torque limit of the joint springs in N m (default 1)");
+  app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad (default 10)");
+  app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N (default 5)");
   app.add_option("--acceleration", a->acceleration, "load in m/s^2 (default 9.81)");
   app.add_flag("--no-csv", a->no_csv, "write no CSV");
+  app.add_flag("--details", a->details, "print every trial (direction, verdict, drift, contact points)");
   app.add_flag("--quiet", a->quiet, "no summary on stderr");
   return [a] { return run(*a); };
 }});

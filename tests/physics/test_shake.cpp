@@ -1,6 +1,6 @@
 // The shake test on cases whose outcome is known without a simulator:
 //   a 4 cm box of 0.2 kg pinched at the centres of two opposite faces by two opposed spherical
-//   fingertips on prismatic joints, each pushing with at most F = 5 N.
+//   fingertips on prismatic joints, each pushing with F = 5 N and held by a 1000 N/m spring.
 //   - friction 1.0: along the pinch axis the fingers themselves carry the load (one finger's
 //     servo holds its target, the other pushes); across it friction can carry 2 mu F = 10 N,
 //     five times the weight m g = 1.96 N: every direction must hold.
@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
 #include "graspgen/physics/mass_properties.hpp"
@@ -80,7 +81,9 @@ class ShakePinch : public ::testing::Test {
     ShakeOptions o;
     o.mass = 0.2;
     o.friction = friction;
-    o.max_torque = 5.0;  // N (prismatic)
+    o.max_torque = 5.0;           // N (prismatic)
+    o.stiffness_linear = 1000.0;  // N/m
+    o.squeeze_force = 5.0;        // N
     return o;
   }
 
@@ -118,6 +121,28 @@ TEST(MassProperties, OpenMeshFallsBackToItsBoundingBox) {
   EXPECT_NEAR(m.inertia_com(2, 2), 0.3 / 12 * (0.02 * 0.02 + 0.04 * 0.04), 1e-12);
 }
 
+TEST(ShakeWorld, HandLinksWhereForwardKinematicsPutsThem) {
+  // the multibody built from the SAH (fixed thumb opposition, mimic distals) at random joints
+  const auto hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml");
+  const auto object = buildObjectModel(makeBox(Vec3(0.04, 0.04, 0.04)), "box", ObjectModelOptions{});
+  const auto model = makeShakeModel(hand, *object, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  HandData data = makeHandData(*hand);
+  for (int trial = 0; trial < 3; ++trial) {
+    VecX q = hand->q_rest;
+    for (int i = 0; i < hand->nq(); ++i) q[i] = hand->q_lower[i] + (0.2 + 0.3 * trial) * (hand->q_upper[i] - hand->q_lower[i]);
+    forwardKinematics(*hand, data, q);
+    Pose far = Pose::Identity();
+    far.translation() = Vec3(1, 0, 0);  // the object well away
+    ShakeWorld world(*model, scratch, WorldOptions{}, q, {}, far);
+    for (size_t l = 0; l < hand->links.size(); ++l) {
+      const Pose X = world.linkPose(int(l));
+      EXPECT_LT((X.translation() - data.X_PL[l].translation()).norm(), 1e-9) << hand->links[l].name;
+      EXPECT_LT((X.linear() - data.X_PL[l].linear()).norm(), 1e-9) << hand->links[l].name;
+    }
+  }
+}
+
 TEST_F(ShakePinch, HoldsWithEnoughFriction) {
   const auto model = makeShakeModel(hand_, *object_, 0.2);
   ASSERT_TRUE(model->mass.from_mesh) << "precondition: the box is a closed mesh";
@@ -129,11 +154,12 @@ TEST_F(ShakePinch, HoldsWithEnoughFriction) {
     EXPECT_GT(r.trials[d].contacts, 0) << kShakeDirections[d] << ": the fingers do not touch the box";
   }
   EXPECT_TRUE(r.pass);
-  // along the pinch axis the load pushes the box back against one finger's saturated servo until
-  // the finger it moves away from reaches its target, squeeze_distance = 5 mm beyond contact, and
-  // holds there; across the axis static friction holds it in place
-  EXPECT_NEAR(r.trials[0].drift_mm, 5.0, 0.5);
-  EXPECT_NEAR(r.trials[1].drift_mm, 5.0, 0.5);
+  // along the pinch axis: the squeeze forces (5 N each) cancel; the load m g moves the box and both
+  // holding springs (k = 1000 N/m) resist: 2 k x = m g, x = 0.98 mm; across the axis static
+  // friction holds it in place
+  const double x = 1000 * 0.2 * 9.81 / (2 * 1000.0);
+  EXPECT_NEAR(r.trials[0].drift_mm, x, 0.3);
+  EXPECT_NEAR(r.trials[1].drift_mm, x, 0.3);
   for (size_t d = 2; d < 6; ++d) EXPECT_LT(r.trials[d].drift_mm, 0.5) << kShakeDirections[d];
 }
 

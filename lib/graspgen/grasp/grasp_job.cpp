@@ -145,7 +145,7 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
     so.mass = job.shake_mass;
     so.friction = job.friction;
     so.max_torque = job.shake_max_torque;
-    so.squeeze_angle = job.shake_squeeze_angle;
+    so.squeeze_force = job.shake_squeeze_force;
     so.threads = job.threads;
     checkShakeOptions(so, job.path);
     const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);

@@ -68,7 +68,7 @@ Job readJob(const std::string& path) {
   j.shake = shake.boolean("enabled", j.shake);
   j.shake_mass = shake.number("mass", j.shake_mass, 1e-4, 1000.0);
   j.shake_max_torque = shake.number("max_torque", j.shake_max_torque, 1e-4, 100.0);
-  j.shake_squeeze_angle = degrees(shake, "squeeze_angle_deg", j.shake_squeeze_angle, 0.0, 45.0);
+  j.shake_squeeze_force = shake.number("squeeze_force", j.shake_squeeze_force, 0.0, 1000.0);
   j.shake_keep = shake.boolean("keep", j.shake_keep);
   shake.rejectUnknown();
   j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));

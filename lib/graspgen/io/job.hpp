@@ -42,8 +42,8 @@ struct Job {
   double min_epsilon = 0.02;           // grasps with a lower fine (16-edge) epsilon are not written
   bool shake = false;                  // shake.enabled: run the shake test on the written list
   double shake_mass = 0.2;             // shake.mass (kg)
-  double shake_max_torque = 0.5;       // shake.max_torque (N m per finger joint)
-  double shake_squeeze_angle = 0.1;    // shake.squeeze_angle_deg (stored in rad)
+  double shake_max_torque = 1.0;       // shake.max_torque (N m per finger joint)
+  double shake_squeeze_force = 5.0;    // shake.squeeze_force (N per touching finger)
   bool shake_keep = false;             // shake.keep: write only the grasps that hold
   // run
   std::uint64_t seed = 1;

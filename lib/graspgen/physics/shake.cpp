@@ -5,6 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <cstdio>
+#include <cstdlib>
+
+#include <glpk.h>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -23,31 +27,114 @@ VecX graspJoints(const HandModel& hand, const Grasp& g) {
   return q;
 }
 
-// q closed further: each touching finger moves along J^T (-n_P), its largest joint step = angle
-// (distance for a prismatic joint)
-VecX squeezeTarget(const HandModel& hand, const Grasp& g, const VecX& q, double angle, double distance) {
-  std::vector<bool> prismatic(size_t(hand.nq()), false);
-  for (const HandJoint& j : hand.joints)
-    if (j.actuated >= 0) prismatic[size_t(j.actuated)] = j.type == JointType::Prismatic;
+// balanced internal forces inside the friction cones (polyhedral, 8 edges, mu_in = 0.8 mu): the
+// LP  max sum lambda  s.t.  G E lambda = 0, 0.25 <= (normal part of finger i) <= 1, lambda >= 0.
+// Returns false when no such forces exist (the grasp cannot be squeezed without slipping).
+bool conesSqueeze(const MatX& G, const std::vector<Vec3>& n_in, double mu, VecX& x) {
+  const int k = int(n_in.size()), m = 8;
+  std::vector<Vec3> e(size_t(k * m));
+  for (int i = 0; i < k; ++i) {
+    const Vec3 n = n_in[size_t(i)].normalized();
+    Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    for (int j = 0; j < m; ++j) {
+      const double a = 2 * M_PI * j / m;
+      e[size_t(i * m + j)] = n + 0.8 * mu * (std::cos(a) * t1 + std::sin(a) * t2);
+    }
+  }
+  glp_term_out(GLP_OFF);
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MAX);
+  glp_add_cols(lp, k * m);
+  for (int c = 0; c < k * m; ++c) {
+    glp_set_col_bnds(lp, c + 1, GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp, c + 1, 1.0);
+  }
+  glp_add_rows(lp, 6 + k);
+  for (int r = 0; r < 6; ++r) glp_set_row_bnds(lp, r + 1, GLP_FX, 0.0, 0.0);
+  for (int i = 0; i < k; ++i) glp_set_row_bnds(lp, 6 + i + 1, GLP_DB, 0.25, 1.0);
+  std::vector<int> ia(1), ja(1);
+  std::vector<double> ar(1);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int c = i * m + j + 1;
+      const Vec6 w = G.block<6, 3>(0, 3 * i) * e[size_t(i * m + j)];
+      for (int r = 0; r < 6; ++r)
+        if (w[r] != 0) { ia.push_back(r + 1); ja.push_back(c); ar.push_back(w[r]); }
+      ia.push_back(6 + i + 1); ja.push_back(c); ar.push_back(1.0);  // normal part of each edge is 1
+    }
+  glp_load_matrix(lp, int(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_ON;
+  const int ret = glp_simplex(lp, &parm);
+  const bool ok = ret == 0 && glp_get_status(lp) == GLP_OPT;
+  if (ok) {
+    x = VecX::Zero(3 * k);
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < m; ++j) x.segment<3>(3 * i) += glp_get_col_prim(lp, i * m + j + 1) * e[size_t(i * m + j)];
+  }
+  glp_delete_prob(lp);
+  return ok;
+}
+
+// The squeeze: one force per touching finger, balanced (zero net force and torque on the object,
+// G the 6 x 3k grasp matrix about the centre of mass) so the squeeze alone does not push the
+// object away: inside the friction cones when possible (conesSqueeze, scaled by squeeze_force),
+// else the balanced forces closest (least squares) to squeeze_force along every inward normal,
+// f = f0 - G^T (G G^T)^-1 G f0, whose tangential parts then exceed friction somewhere.
+// Returns the feed-forward torque of every joint of the hand (URDF joint index), palm frame.
+std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const VecX& q, const Vec3& com_P,
+                                   double force, double mu) {
+  std::vector<double> tau(hand.joints.size(), 0.0);
   HandData data = makeHandData(hand);
   forwardKinematics(hand, data, q);
   const Mat3 R_PO = g.X_OP.linear().transpose();
-  VecX target = q;
+  const Pose X_PO = g.X_OP.inverse();
+  std::vector<int> fingers;
+  std::vector<Vec3> p, f0;
   for (size_t f = 0; f < hand.fingers.size() && f < g.fingers.size(); ++f) {
     const FingerContact& c = g.fingers[f];
     if (c.status == "rest") continue;
-    const Eigen::Matrix3Xd J = fingertipJacobian(hand, data, int(f));
-    const Eigen::VectorXd dq = J.transpose() * (-(R_PO * c.n_O));
-    const double m = dq.cwiseAbs().maxCoeff();
-    if (!(m > 1e-12)) continue;
-    const Finger& F = hand.fingers[f];
-    for (size_t k = 0; k < F.joints.size(); ++k) {
-      const int a = F.joints[k];
-      const double step = prismatic[size_t(a)] ? distance : angle;
-      target[a] = std::clamp(q[a] + step * dq[Eigen::Index(k)] / m, hand.q_lower[a], hand.q_upper[a]);
+    fingers.push_back(int(f));
+    p.push_back(X_PO * c.p_O);
+    f0.push_back(-force * (R_PO * c.n_O).normalized());
+  }
+  const Eigen::Index k = Eigen::Index(fingers.size());
+  if (k == 0) return tau;
+  MatX G = MatX::Zero(6, 3 * k);
+  VecX x0(3 * k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    G.block<3, 3>(0, 3 * i).setIdentity();
+    const Vec3 r = p[size_t(i)] - com_P;
+    Mat3 cross;
+    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+    G.block<3, 3>(3, 3 * i) = cross;
+    x0.segment<3>(3 * i) = f0[size_t(i)];
+  }
+  VecX x;
+  std::vector<Vec3> n_in;
+  for (const Vec3& f : f0) n_in.push_back(f.normalized());
+  if (conesSqueeze(G, n_in, mu, x)) {
+    x *= force;
+  } else {
+    const MatX GGt = G * G.transpose() + 1e-12 * MatX::Identity(6, 6);
+    x = x0 - G.transpose() * GGt.ldlt().solve(G * x0);
+  }
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Finger& F = hand.fingers[size_t(fingers[size_t(i)])];
+    const Vec3 tip = fingertipCentre(hand, data, fingers[size_t(i)]);
+    const Vec3 fi = x.segment<3>(3 * i);
+    for (int j : F.chain) {
+      const HandJoint& J = hand.joints[size_t(j)];
+      if (!J.movable() || !J.dependsOnQ()) continue;
+      const Vec3 axis = data.X_PJ[size_t(j)].linear() * J.axis;
+      const Vec3 o = data.X_PJ[size_t(j)].translation();
+      const Vec3 v = J.type == JointType::Prismatic ? axis : Vec3(axis.cross(tip - o));
+      tau[size_t(j)] += v.dot(fi);
     }
   }
-  return target;
+  return tau;
 }
 
 double rotationDeg(const Mat3& R) {
@@ -63,9 +150,10 @@ void checkShakeOptions(const ShakeOptions& o, const std::string& file) {
   need(o.mass > 0 && o.mass < 1e3, "mass", "give the object mass in kg, e.g. 0.2");
   need(o.friction >= 0 && o.friction <= 10, "friction", "use a Coulomb coefficient in [0, 10]");
   need(o.acceleration >= 0 && o.acceleration <= 1000, "acceleration", "use m/s^2, e.g. 9.81");
-  need(o.squeeze_angle >= 0 && o.squeeze_angle <= 1, "squeeze_angle_deg", "use a few degrees, e.g. 5.7");
-  need(o.squeeze_distance >= 0 && o.squeeze_distance <= 0.1, "squeeze_distance", "use a few mm, e.g. 0.005");
-  need(o.max_torque > 0 && o.max_torque <= 100, "max_torque", "use N m, e.g. 0.5");
+  need(o.squeeze_force >= 0 && o.squeeze_force <= 1000, "squeeze_force", "use N, e.g. 5");
+  need(o.stiffness > 0 && o.stiffness <= 1e4, "stiffness", "use N m/rad, e.g. 10");
+  need(o.stiffness_linear > 0 && o.stiffness_linear <= 1e6, "stiffness_linear", "use N/m, e.g. 1000");
+  need(o.max_torque > 0 && o.max_torque <= 100, "max_torque", "use N m, e.g. 1");
   need(o.squeeze_time >= 0 && o.squeeze_time <= 10, "squeeze_time", "use seconds, e.g. 0.2");
   need(o.load_time > 0 && o.load_time <= 10, "load_time", "use seconds, e.g. 0.5");
   need(o.ramp_time >= 0 && o.ramp_time <= o.load_time, "ramp_time", "use a ramp shorter than load_time");
@@ -82,8 +170,9 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
   return {{"mass", f(o.mass)},
           {"friction", f(o.friction)},
           {"acceleration", f(o.acceleration)},
-          {"squeeze_angle_deg", f(std::round(o.squeeze_angle * 180 / M_PI * 1e9) / 1e9)},
-          {"squeeze_distance", f(o.squeeze_distance)},
+          {"squeeze_force", f(o.squeeze_force)},
+          {"stiffness", f(o.stiffness)},
+          {"stiffness_linear", f(o.stiffness_linear)},
           {"max_torque", f(o.max_torque)},
           {"squeeze_time", f(o.squeeze_time)},
           {"ramp_time", f(o.ramp_time)},
@@ -98,14 +187,16 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
 ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
   const HandModel& hand = *model.hand;
   const VecX q = graspJoints(hand, g);
-  const VecX q_target = squeezeTarget(hand, g, q, o.squeeze_angle, o.squeeze_distance);
   const Pose X_PO = g.X_OP.inverse();
   const Vec3 com_P = X_PO * model.mass.com_O;
+  const std::vector<double> tau = squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction);
   WorldOptions wo;
   wo.friction = o.friction;
   wo.time_step = o.time_step;
   wo.solver_iterations = o.solver_iterations;
   wo.max_torque = o.max_torque;
+  wo.stiffness = o.stiffness;
+  wo.stiffness_linear = o.stiffness_linear;
   const int squeeze_steps = int(std::lround(o.squeeze_time / o.time_step));
   const int load_steps = int(std::lround(o.load_time / o.time_step));
   const int ramp_steps = int(std::lround(o.ramp_time / o.time_step));
@@ -114,7 +205,7 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
   for (size_t d = 0; d < kShakeDirections.size(); ++d) {
     Vec3 dir = Vec3::Zero();
     dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
-    ShakeWorld world(model, scratch, wo, q, q_target, X_PO);
+    ShakeWorld world(model, scratch, wo, q, tau, X_PO);
     ShakeTrial& t = out.trials[d];
     auto drift = [&] {
       const Pose X = world.objectPose();
@@ -126,6 +217,7 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
     for (int s = 0; s < squeeze_steps && !left; ++s) {
       world.step();
       if (s % 10 == 9) left = drift();
+      if (std::getenv("SHAKE_DEBUG") && s % 5 == 0) { drift(); const Eigen::AngleAxisd aa(Mat3(world.objectPose().linear() * X_PO.linear().transpose())); const Vec3 ax = g.X_OP.linear() * aa.axis(); std::fprintf(stderr, "sq %d: %.3f mm %.3f deg axis_O %.2f %.2f %.2f %d pts q=", s, t.drift_mm, t.drift_deg, ax.x(), ax.y(), ax.z(), world.contactCount()); const VecX jp = world.jointPositions(); for (int i = 0; i < jp.size(); ++i) std::fprintf(stderr, " %.3f", jp[i]); std::fprintf(stderr, "\n"); }
     }
     t.contacts = world.contactCount();
     for (int s = 0; s < load_steps && !left; ++s) {

@@ -3,12 +3,12 @@
 // the object is pulled in each of six directions?
 // Protocol, per grasp and per direction +x, -x, +y, -y, +z, -z of the palm frame, each in a fresh
 // world (shake_world.hpp):
-//   1. squeeze: the hand stands at the grasp joints; every finger that touches the object (status
-//      "contact" or "filtered") is driven towards the grasp joints closed further by squeeze_angle
-//      along J^T (-n) (the joint motion that pushes its fingertip into the surface, scaled so the
-//      largest joint moves squeeze_angle, squeeze_distance if prismatic); fingers at rest hold their joints. Every motor is
-//      limited to max_torque, so a blocked finger pushes with at most that torque per joint.
-//      No load for squeeze_time.
+//   1. squeeze: the hand stands at the grasp joints. Every finger that touches the object
+//      (status "contact" or "filtered") adds a constant joint torque J^T f: f are the balanced
+//      internal forces (zero net force and torque on the object) closest to squeeze_force along
+//      each inward contact normal. Every joint is also held at its grasp value by a spring: a
+//      Bullet position motor whose torque is bounded by stiffness x |q_grasp - q|, never above
+//      max_torque (recomputed every step). No load for squeeze_time.
 //   2. load: an acceleration of the object (gravity-like, on the object only) along the
 //      direction, ramped from 0 to `acceleration` over ramp_time, then held to the end of
 //      load_time.
@@ -32,14 +32,15 @@ struct ShakeOptions {
   double mass = 0.2;                  // object mass (kg)
   double friction = 0.5;              // hand-object Coulomb friction (the list's friction by default)
   double acceleration = 9.81;         // load (m/s^2), one g
-  double squeeze_angle = 0.1;         // rad beyond the grasp joints (about 5.7 deg)
-  double squeeze_distance = 0.005;    // m beyond the grasp joints, for prismatic joints
-  double max_torque = 0.5;            // N m per finger joint (N for a prismatic joint)
-  double squeeze_time = 0.2;          // s
+  double squeeze_force = 5.0;         // N per touching finger (before balancing)
+  double stiffness = 10.0;            // N m/rad: joint spring of every revolute finger joint
+  double stiffness_linear = 1000.0;   // N/m: the same for a prismatic joint
+  double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
+  double squeeze_time = 0.15;         // s
   double ramp_time = 0.1;             // s
-  double load_time = 0.5;             // s, ramp included
-  double time_step = 1.0 / 500;       // s
-  int solver_iterations = 30;
+  double load_time = 0.35;            // s, ramp included
+  double time_step = 1.0 / 240;       // s
+  int solver_iterations = 10;
   double max_drift_mm = 20.0;         // pass thresholds
   double max_drift_deg = 15.0;
   double link_mass = 0.03;            // kg per hand link

@@ -14,6 +14,9 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
@@ -151,19 +154,25 @@ struct ShakeWorld::Impl {
   std::unique_ptr<btMultiBody> hand;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::vector<int> motor_link;         // [motors] multibody link
+  std::vector<double> motor_target, motor_stiffness, motor_feed;  // [motors]
+  double max_torque = 0;
   std::unique_ptr<btRigidBody> object;
   Pose X_OB = Pose::Identity();
   double dt = 0;
+  const ShakeModel* model = nullptr;
 };
 
 ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOptions& o, const VecX& q,
-                       const VecX& q_target, const Pose& X_PO)
+                       const std::vector<double>& tau, const Pose& X_PO)
     : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
   ShakeScratch::Impl& S = *scratch.impl;
   const HandModel& H = *m.hand;
   I.dt = o.time_step;
+  I.max_torque = o.max_torque;
   I.X_OB = m.mass.X_OB;
+  I.model = &m;
   btDefaultCollisionConstructionInfo ci;
   ci.m_defaultMaxPersistentManifoldPoolSize = 256;
   ci.m_defaultMaxCollisionAlgorithmPoolSize = 256;
@@ -235,7 +244,11 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
     const ShakeLink& L = m.links[size_t(i)];
     if (!L.driven) continue;
     auto motor = std::make_unique<btMultiBodyJointMotor>(I.hand.get(), i, 0.0, o.max_torque * o.time_step);
-    motor->setPositionTarget(jointValue(H.joints[size_t(L.joint)], q_target), o.motor_gain);
+    I.motor_link.push_back(i);
+    I.motor_target.push_back(jointValue(H.joints[size_t(L.joint)], q));
+    I.motor_feed.push_back(size_t(L.joint) < tau.size() ? tau[size_t(L.joint)] : 0.0);
+    I.motor_stiffness.push_back(L.prismatic ? o.stiffness_linear : o.stiffness);
+    motor->setPositionTarget(I.motor_target.back(), o.motor_gain);
     motor->setVelocityTarget(0.0, 1.0);
     I.world->addMultiBodyConstraint(motor.get());
     I.motors.push_back(std::move(motor));
@@ -267,9 +280,39 @@ ShakeWorld::~ShakeWorld() {
 
 void ShakeWorld::setGravity(const Vec3& g_P) { impl_->object->setGravity(bt(g_P)); }
 
-void ShakeWorld::step() { impl_->world->stepSimulation(impl_->dt, 0, impl_->dt); }
+void ShakeWorld::step() {
+  Impl& I = *impl_;
+  // the spring bound of every drive from its error now (at least 1 % of the limit, so a drive at
+  // its target still holds against small loads)
+  for (size_t k = 0; k < I.motors.size(); ++k) {
+    const double err = std::abs(I.motor_target[k] - I.hand->getJointPos(I.motor_link[k]));
+    const double tau = std::clamp(I.motor_stiffness[k] * err, 0.01 * I.max_torque, I.max_torque);
+    I.motors[k]->setMaxAppliedImpulse(tau * I.dt);
+    if (I.motor_feed[k] != 0.0) I.hand->addJointTorque(I.motor_link[k], I.motor_feed[k]);
+  }
+  I.world->stepSimulation(I.dt, 0, I.dt);
+}
 
 Pose ShakeWorld::objectPose() const { return fromBt(impl_->object->getWorldTransform()) * impl_->X_OB.inverse(); }
+
+Pose ShakeWorld::linkPose(int urdf_link) const {
+  const int ml = impl_->model->link_of_urdf[size_t(urdf_link)];
+  if (ml < 0) return Pose::Identity();
+  // the link's centre-of-mass frame, then back to the URDF frame
+  const btVector3 o = impl_->hand->localPosToWorld(ml, btVector3(0, 0, 0));
+  const btMatrix3x3 R = impl_->hand->localFrameToWorld(ml, btMatrix3x3::getIdentity());
+  Pose X = Pose::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = R[r][c];
+  X.translation() = Vec3(o.x(), o.y(), o.z()) - X.linear() * impl_->model->links[size_t(ml)].com_L;
+  return X;
+}
+
+VecX ShakeWorld::jointPositions() const {
+  VecX q(impl_->hand->getNumLinks());
+  for (int i = 0; i < q.size(); ++i) q[i] = impl_->model->links[size_t(i)].driven ? impl_->hand->getJointPos(i) : 0.0;
+  return q;
+}
 
 int ShakeWorld::contactCount() const {
   int c = 0;

@@ -62,16 +62,21 @@ struct WorldOptions {
   double friction = 0.5;       // Coulomb coefficient of every hand-object contact
   double time_step = 1.0 / 500;
   int solver_iterations = 30;
+  // finger drives: a position servo at the grasp joints whose torque is bounded by
+  // stiffness x |q_grasp - q| (a spring) and never more than max_torque
   double max_torque = 0.5;     // N m per driven revolute joint (N for a prismatic one)
+  double stiffness = 5.0;      // N m / rad (revolute)
+  double stiffness_linear = 100.0;  // N / m (prismatic)
   double motor_gain = 0.1;     // share of the position error a motor removes per step
   double margin = 5e-4;        // collision margin of every shape (m)
 };
 
-// one world: hand at q with motors aiming at q_target, object at X_PO (object in the palm frame)
+// one world: hand at q, held there by its motors, with feed-forward torques tau ([hand joints],
+// N m or N; 0 for none) on its driven joints; object at X_PO (object in the palm frame)
 class ShakeWorld {
  public:
   ShakeWorld(const ShakeModel& model, ShakeScratch& scratch, const WorldOptions& options, const VecX& q,
-             const VecX& q_target, const Pose& X_PO);
+             const std::vector<double>& tau, const Pose& X_PO);
   ~ShakeWorld();
   ShakeWorld(const ShakeWorld&) = delete;
   ShakeWorld& operator=(const ShakeWorld&) = delete;
@@ -80,6 +85,8 @@ class ShakeWorld {
   void step();                       // one fixed time step
   Pose objectPose() const;           // X_PO now (object frame in the palm frame)
   int contactCount() const;          // hand-object contact points in the last step
+  Pose linkPose(int urdf_link) const;  // X_PL of a hand link now (its URDF frame in the palm frame)
+  VecX jointPositions() const;       // [multibody links] joint values now (0 for rigid links)
 
  private:
   struct Impl;
