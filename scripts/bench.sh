@@ -24,3 +24,14 @@ for v in "sharp_edge_distance: 0.013" "sharp_edge_distance: 0.0065" "sharp_edge_
   echo "  $v: $(grep -o '"force_closure": [0-9]*' "$tmp/out/horse_sah.summary.json")"
 done
 rm -rf "$tmp"
+# the shake test (issue 9): 50 grasps of the SAH on the mug and on the sphere, one thread
+echo "== graspgen shake, 50 grasps, 1 thread"
+tmp=$(mktemp -d)
+for o in mug sphere; do
+  printf '%s\n' "hand: $PWD/hands/sah/hand.yaml" "object: $PWD/objects/$o.yaml" "positions: 64" "orientations: 72" \
+    "min_epsilon: 0" "max_grasps: 50" "threads: 0" "output: {dir: $tmp/$o, name: $o, scenes: 0}" > "$tmp/$o.yaml"
+  build/bin/graspgen "$tmp/$o.yaml" --quiet > /dev/null
+  build/bin/graspgen shake "$tmp/$o/$o.yaml" --threads 1 --quiet > "$tmp/$o.out"
+  echo "  $o: $(head -1 "$tmp/$o.out" | sed 's/.*: //'), $(grep -o '"seconds": [0-9.]*' "$tmp/$o/$o.shaken.shake.json") (object load excluded)"
+done
+rm -rf "$tmp"

@@ -10,7 +10,7 @@ export GRASPGEN_CACHE="$tmp/cache"
 
 # a small list: SAH on the cylinder, at most 6 grasps
 printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/cylinder.yaml" "positions: 12" \
-  "orientations: 72" "seed: 3" "max_grasps: 6" "output: {dir: $tmp/plan, name: cyl, scenes: 0}" > "$tmp/job.yaml"
+  "orientations: 72" "seed: 3" "min_epsilon: 0" "max_grasps: 6" "output: {dir: $tmp/plan, name: cyl, scenes: 0}" > "$tmp/job.yaml"
 "$bin/graspgen" "$tmp/job.yaml" --quiet > /dev/null || fail "planning the small job"
 list="$tmp/plan/cyl.yaml"
 n=$(grep -c '^  - rank:' "$list")

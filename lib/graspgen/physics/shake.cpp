@@ -5,8 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
-#include <cstdio>
-#include <cstdlib>
 
 #include <glpk.h>
 
@@ -101,7 +99,7 @@ std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const 
     f0.push_back(-force * (R_PO * c.n_O).normalized());
   }
   const Eigen::Index k = Eigen::Index(fingers.size());
-  if (k == 0) return tau;
+  if (k == 0 || !(force > 0)) return tau;
   MatX G = MatX::Zero(6, 3 * k);
   VecX x0(3 * k);
   for (Eigen::Index i = 0; i < k; ++i) {
@@ -217,7 +215,6 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
     for (int s = 0; s < squeeze_steps && !left; ++s) {
       world.step();
       if (s % 10 == 9) left = drift();
-      if (std::getenv("SHAKE_DEBUG") && s % 5 == 0) { drift(); const Eigen::AngleAxisd aa(Mat3(world.objectPose().linear() * X_PO.linear().transpose())); const Vec3 ax = g.X_OP.linear() * aa.axis(); std::fprintf(stderr, "sq %d: %.3f mm %.3f deg axis_O %.2f %.2f %.2f %d pts q=", s, t.drift_mm, t.drift_deg, ax.x(), ax.y(), ax.z(), world.contactCount()); const VecX jp = world.jointPositions(); for (int i = 0; i < jp.size(); ++i) std::fprintf(stderr, " %.3f", jp[i]); std::fprintf(stderr, "\n"); }
     }
     t.contacts = world.contactCount();
     for (int s = 0; s < load_steps && !left; ++s) {

@@ -40,7 +40,7 @@ struct ShakeOptions {
   double ramp_time = 0.1;             // s
   double load_time = 0.35;            // s, ramp included
   double time_step = 1.0 / 240;       // s
-  int solver_iterations = 10;
+  int solver_iterations = 40;         // fewer do not converge: at 10, 1 of 20 sphere grasps held, at 40 and 80 all
   double max_drift_mm = 20.0;         // pass thresholds
   double max_drift_deg = 15.0;
   double link_mass = 0.03;            // kg per hand link

@@ -258,7 +258,7 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
   const MassProperties& mp = m.mass;
   btRigidBody::btRigidBodyConstructionInfo rb(mp.mass, nullptr, S.object.get(), bt(mp.principal));
   rb.m_startWorldTransform = bt(X_PO * mp.X_OB);
-  rb.m_friction = o.friction;
+  rb.m_friction = 1.0;  // Bullet multiplies the two bodies' coefficients: the hand's carries mu
   rb.m_rollingFriction = 0;
   rb.m_restitution = 0;
   rb.m_linearDamping = 0;

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# shake_study.sh [OUT_DIR] [POSITIONS]: plans the SAH on 9 objects (the shipped box, cylinder,
+# sphere, mug, glmark2 horse and bunny, and a capsule, a flat box and a thin cylinder made with
+# `graspgen make-object`), shakes every grasp (0.2 kg, the list's friction), and prints per object
+# the survival of the whole list and of its top 50 (robust order), then the Spearman rank
+# correlation of each quality with survival over all grasps. Needs build/bin/graspgen (release).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-$(mktemp -d)}; positions=${2:-64}
+bin=build/bin/graspgen
+mkdir -p "$out/objects"
+export GRASPGEN_CACHE="$out/cache"
+$bin make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.08 > /dev/null
+$bin make-object box "$out/objects/flatbox.obj" --size 0.03 0.08 0.12 > /dev/null
+$bin make-object cylinder "$out/objects/thincyl.obj" --radius 0.02 --height 0.15 > /dev/null
+objects=("box:objects/box.yaml" "cylinder:objects/cylinder.yaml" "sphere:objects/sphere.yaml" "mug:objects/mug.yaml"
+         "horse:objects/horse.yaml" "bunny:objects/bunny.yaml" "capsule:$out/objects/capsule.obj"
+         "flatbox:$out/objects/flatbox.obj" "thincyl:$out/objects/thincyl.obj")
+for entry in "${objects[@]}"; do
+  name=${entry%%:*}; obj=$(realpath "${entry#*:}")
+  printf '%s\n' "hand: $PWD/hands/sah/hand.yaml" "object: $obj" "positions: $positions" "orientations: 72" \
+    "ranking: robust" "min_epsilon: 0" "seed: 1" "threads: 0" "output: {dir: $out/$name, name: $name, scenes: 0}" > "$out/$name.job.yaml"
+  $bin "$out/$name.job.yaml" --quiet > /dev/null
+  $bin shake "$out/$name/$name.yaml" --out "$out/$name/$name.shaken.yaml" --threads 0 --quiet > /dev/null
+  echo "$name: $(grep -c '^  - rank:' "$out/$name/$name.shaken.yaml" || true) grasps shaken" >&2
+done
+python3 - "$out" "${objects[@]}" <<'PY'
+import sys, csv
+out, entries = sys.argv[1], sys.argv[2:]
+def ranks(v):  # average ranks (ties share)
+    order = sorted(range(len(v)), key=lambda i: v[i]); r = [0.0] * len(v); i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and v[order[j + 1]] == v[order[i]]: j += 1
+        for k in range(i, j + 1): r[order[k]] = (i + j) / 2 + 1
+        i = j + 1
+    return r
+def spearman(x, y):
+    rx, ry = ranks(x), ranks(y); n = len(x); mx, my = sum(rx) / n, sum(ry) / n
+    sxy = sum((a - mx) * (b - my) for a, b in zip(rx, ry)); sxx = sum((a - mx) ** 2 for a in rx); syy = sum((b - my) ** 2 for b in ry)
+    return sxy / (sxx * syy) ** 0.5 if sxx > 0 and syy > 0 else float('nan')
+rows = []
+print("%-9s %6s %7s %8s %10s" % ("object", "grasps", "hold", "top50", "top50hold"))
+for e in entries:
+    name = e.split(':')[0]
+    with open(f"{out}/{name}/{name}.shaken.csv") as f: g = list(csv.DictReader(f))
+    for r in g: r['object'] = name; r['n'] = len(g)
+    rows += g
+    top = g[:50]; h = sum(int(r['shake_pass']) for r in g); th = sum(int(r['shake_pass']) for r in top)
+    print("%-9s %6d %6.0f%% %8d %9.0f%%" % (name, len(g), 100 * h / max(1, len(g)), len(top), 100 * th / max(1, len(top))))
+y = [int(r['shake_pass']) for r in rows]
+print(f"\nall: {len(rows)} grasps, {sum(y)} hold ({100 * sum(y) / max(1, len(rows)):.0f}%)")
+q = {"epsilon (8 edges)": [float(r['epsilon']) for r in rows],
+     "epsilon_fine (16 edges)": [float(r['epsilon_fine']) for r in rows],
+     "robustness": [float(r['robustness']) for r in rows],
+     "curvature quality": [float(r['curvature_quality']) for r in rows],
+     "contacts": [int(r['contacts']) for r in rows],
+     "robust rank (within object)": [-int(r['rank']) / r['n'] for r in rows]}
+print("\nSpearman rank correlation with shake survival (pooled):")
+for k, v in q.items(): print(f"  {k:30s} {spearman(v, y):+.3f}")
+# survival above epsilon_fine thresholds (to pick min_epsilon)
+print("\nsurvival by epsilon_fine floor:")
+for t in [0, 0.005, 0.01, 0.02, 0.03, 0.05]:
+    s = [yy for yy, e in zip(y, q["epsilon_fine (16 edges)"]) if e >= t]
+    print(f"  >= {t:<6} {len(s):5d} grasps, {100 * sum(s) / max(1, len(s)):.0f}% hold")
+PY
