@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
 #include <filesystem>
 
 #include "graspgen/core/atomic_file.hpp"
@@ -105,4 +107,36 @@ TEST(GraspList, BadFilesAreRefused) {
   EXPECT_THROW(readGraspList(p.string()), Error);
   writeFileAtomic(p, "format: \"graspgen-grasp-list/1\"\nheader: {hand: {name: x}}\n");
   EXPECT_THROW(readGraspList(p.string()), Error);
+}
+
+TEST(GraspList, HoldingFieldsRoundTripAndOldListsStayOld) {
+  // issue 9 fields: written only when set, read back exactly; a list without them has none
+  GraspList a = sampleList();
+  const std::string plain_csv = graspListCsv(a);
+  EXPECT_EQ(graspListYaml(a).find("shake:"), std::string::npos);
+  EXPECT_EQ(plain_csv.find("shake_pass"), std::string::npos);
+  a.grasps[0].holding = {true, 0.125, 0.75, true, true, 3.5, 1.0 / 3.0};
+  a.grasps[1].holding = {true, 0.0625, 0.25, true, false, 80.0, 45.5};
+  const std::string tmpl = (fs::temp_directory_path() / "graspgen_list_holding_XXXXXX").string();
+  std::string dir = tmpl;
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const fs::path p = fs::path(dir) / "list.yaml";
+  writeFileAtomic(p, graspListYaml(a));
+  const GraspList b = readGraspList(p.string());
+  for (size_t i = 0; i < 2; ++i) {
+    const GraspHolding &x = a.grasps[i].holding, &y = b.grasps[i].holding;
+    EXPECT_TRUE(y.has_quality && y.shaken);
+    EXPECT_EQ(y.epsilon_fine, x.epsilon_fine);
+    EXPECT_EQ(y.robustness, x.robustness);
+    EXPECT_EQ(y.shake_pass, x.shake_pass);
+    EXPECT_EQ(y.shake_drift_mm, x.shake_drift_mm);
+    EXPECT_EQ(y.shake_drift_deg, x.shake_drift_deg);
+  }
+  const std::string csv = graspListCsv(a);
+  EXPECT_NE(csv.find(",epsilon,epsilon_fine,robustness,shake_pass,shake_drift_mm,shake_drift_deg,"), std::string::npos);
+  writeFileAtomic(p, graspListYaml(sampleList()));
+  const GraspList c = readGraspList(p.string());
+  EXPECT_FALSE(c.grasps[0].holding.has_quality);
+  EXPECT_FALSE(c.grasps[0].holding.shaken);
+  fs::remove_all(dir);
 }

@@ -1,0 +1,67 @@
+// The robust-ranking measures on a box whose answers are known:
+//   - four contacts at the centres of the four side faces (two opposed pairs, mu 0.5): sliding any
+//     of them 3 mm keeps both pairs opposed, so every perturbation stays force closure;
+//   - the 16-edge cone contains the 8-edge cone (every 8-edge direction is one of the 16), so the
+//     fine epsilon is never below the 8-edge one;
+//   - the same numbers for any thread count; the robust order puts higher robustness first.
+#include <gtest/gtest.h>
+
+#include "graspgen/grasp/force_closure.hpp"
+#include "graspgen/grasp/grasp_quality.hpp"
+#include "graspgen/grasp/robust_quality.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+using namespace graspgen;
+
+namespace {
+
+Grasp graspOn(const std::vector<std::pair<Vec3, Vec3>>& contacts, std::uint64_t frame) {
+  Grasp g;
+  g.frame_index = frame;
+  for (const auto& [p, n] : contacts) g.fingers.push_back({"f", true, "contact", p, n, 0, 1.0});
+  g.contact_count = int(contacts.size());
+  return g;
+}
+
+}  // namespace
+
+TEST(RobustQuality, OpposedPairsOnABoxAreRobust) {
+  const auto box = buildObjectModel(makeBox(Vec3(0.06, 0.06, 0.10)), "box", ObjectModelOptions{});
+  Grasp good = graspOn({{Vec3(0.03, 0, 0), Vec3(1, 0, 0)}, {Vec3(-0.03, 0, 0), Vec3(-1, 0, 0)},
+                        {Vec3(0, 0.03, 0), Vec3(0, 1, 0)}, {Vec3(0, -0.03, 0), Vec3(0, -1, 0)}}, 1);
+  // three contacts crowded on one side plus one opposite, off-centre: closure at best marginal
+  Grasp weak = graspOn({{Vec3(0.03, 0.0, 0.045), Vec3(1, 0, 0)}, {Vec3(-0.03, 0.0, -0.045), Vec3(-1, 0, 0)},
+                        {Vec3(0.0, 0.03, 0.045), Vec3(0, 1, 0)}}, 2);
+  std::vector<Grasp> grasps = {weak, good};
+  RobustOptions o;
+  o.friction = 0.5;
+  computeRobustQuality(*box, grasps, o);
+  EXPECT_EQ(grasps[1].holding.robustness, 1.0);
+  EXPECT_LT(grasps[0].holding.robustness, 1.0);
+  // the 8-edge epsilon of the good grasp, as the planner computes it
+  std::vector<ContactPoint> cps;
+  for (const auto& f : good.fingers) cps.push_back({f.p_O, f.n_O});
+  WrenchOptions wo;
+  wo.mu = 0.5;
+  wo.torque_origin = box->bounds.centre();
+  double lambda = 0;
+  for (const Vec3& v : box->mesh.vertices) lambda = std::max(lambda, (v - wo.torque_origin).norm());
+  wo.lambda = lambda;
+  const double eps8 = evaluateGrasp(cps, wo).epsilon;
+  ASSERT_GT(eps8, 0.0) << "precondition: the good grasp is force closure";
+  EXPECT_GE(grasps[1].holding.epsilon_fine, eps8 - 1e-12);
+  // any thread count, same numbers
+  std::vector<Grasp> again = {weak, good};
+  o.threads = 2;
+  computeRobustQuality(*box, again, o);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(again[i].holding.robustness, grasps[i].holding.robustness);
+    EXPECT_EQ(again[i].holding.epsilon_fine, grasps[i].holding.epsilon_fine);
+  }
+  rankGraspsRobust(grasps);
+  EXPECT_EQ(grasps[0].frame_index, 1u);
+  EXPECT_EQ(grasps[0].rank, 1);
+  // the floor drops what is below it
+  EXPECT_EQ(removeBelowEpsilon(grasps, grasps[0].holding.epsilon_fine), grasps[1].holding.epsilon_fine < grasps[0].holding.epsilon_fine ? 1u : 0u);
+}
