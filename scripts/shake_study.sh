@@ -18,6 +18,7 @@ objects=("box:objects/box.yaml" "cylinder:objects/cylinder.yaml" "sphere:objects
          "flatbox:$out/objects/flatbox.obj" "thincyl:$out/objects/thincyl.obj")
 for entry in "${objects[@]}"; do
   name=${entry%%:*}; obj=$(realpath "${entry#*:}")
+  [ -s "$out/$name/$name.shaken.csv" ] && continue  # done in an earlier, interrupted run
   printf '%s\n' "hand: $PWD/hands/sah/hand.yaml" "object: $obj" "positions: $positions" "orientations: 72" \
     "ranking: robust" "min_epsilon: 0" "seed: 1" "threads: 0" "output: {dir: $out/$name, name: $name, scenes: 0}" > "$out/$name.job.yaml"
   $bin "$out/$name.job.yaml" --quiet > /dev/null

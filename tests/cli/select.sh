@@ -16,6 +16,9 @@ hand: $src/hands/sah/hand.yaml
 object: $src/objects/mug.yaml
 positions: 27
 orientations: 72
+# the paper's ranking and no quality floor: the list this test was written against
+ranking: paper
+min_epsilon: 0
 seed: 1
 threads: 2
 output:

@@ -36,7 +36,9 @@ grep -q 'pass: false' "$tmp/keep/cyl.yaml" && fail "--keep wrote a grasp that sl
 printf '%s\n' "shake: {enabled: true, mass: 0.2}" >> "$tmp/job.yaml"
 "$bin/graspgen" "$tmp/job.yaml" --out "$tmp/jobshake" --quiet > /dev/null || fail "job with shake.enabled"
 grep -q '"shake_passed": '"$passed" "$tmp/jobshake/cyl.summary.json" || fail "job summary: expected shake_passed $passed"
-cmp -s <(grep '    shake: {' "$tmp/jobshake/cyl.yaml") <(grep '    shake: {' "$tmp/s1/cyl.yaml") ||
+# (the job shakes the grasps in memory, graspgen shake the ones read back from the quaternions: the
+# drifts may differ in the last digits, the verdicts must not)
+cmp -s <(grep -o '    shake: {pass: [a-z]*' "$tmp/jobshake/cyl.yaml") <(grep -o '    shake: {pass: [a-z]*' "$tmp/s1/cyl.yaml") ||
   fail "the job's shake verdicts differ from graspgen shake's"
 
 # bad input: exit 2, a message, nothing written

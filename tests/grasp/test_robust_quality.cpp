@@ -3,7 +3,7 @@
 //     of them 3 mm keeps both pairs opposed, so every perturbation stays force closure;
 //   - the 16-edge cone contains the 8-edge cone (every 8-edge direction is one of the 16), so the
 //     fine epsilon is never below the 8-edge one;
-//   - the same numbers for any thread count; the robust order puts higher robustness first.
+//   - the same numbers for any thread count; the robust order puts the good grasp first.
 #include <gtest/gtest.h>
 
 #include "graspgen/grasp/force_closure.hpp"

@@ -80,11 +80,18 @@ std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon) {
   return before - grasps.size();
 }
 
+// Chosen from the shake study (scripts/shake_study.sh, 728 SAH grasps on 9 objects, README):
+// within-object Spearman correlation of the order with survival: robustness first then
+// epsilon_fine +0.32, epsilon_fine alone +0.31, epsilon_fine x curvature_quality^0.1 +0.37 (the
+// best tried). So: that score, then robustness, then frame index.
+double robustScore(const Grasp& g) {
+  return g.holding.epsilon_fine * std::pow(std::max(g.curvature_quality, 1e-9), 0.1);
+}
+
 bool robustRankedBefore(const Grasp& a, const Grasp& b) {
-  const GraspHolding &x = a.holding, &y = b.holding;
-  if (x.robustness != y.robustness) return x.robustness > y.robustness;
-  if (x.epsilon_fine != y.epsilon_fine) return x.epsilon_fine > y.epsilon_fine;
-  if (a.curvature_quality != b.curvature_quality) return a.curvature_quality > b.curvature_quality;
+  const double sa = robustScore(a), sb = robustScore(b);
+  if (sa != sb) return sa > sb;
+  if (a.holding.robustness != b.holding.robustness) return a.holding.robustness > b.holding.robustness;
   return a.frame_index < b.frame_index;
 }
 

@@ -35,7 +35,8 @@ void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps,
 // how many were dropped
 std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon);
 
-// the robust order: a better than b (see robust_quality.cpp for the criteria and why)
+// the robust order: a better than b: larger epsilon_fine x curvature_quality^0.1, then larger
+// robustness, then smaller frame index (robust_quality.cpp says why)
 bool robustRankedBefore(const Grasp& a, const Grasp& b);
 // sorts best first by robustRankedBefore and sets rank = 1..n
 void rankGraspsRobust(std::vector<Grasp>& grasps);

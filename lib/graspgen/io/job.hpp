@@ -39,7 +39,7 @@ struct Job {
   double duplicate_tolerance = 0.005;  // metres, per contact
   // grasps that hold (issue 9): ranking, quality floor, shake test after ranking
   std::string ranking = "robust";      // "paper" (3.6.3 comparison) | "robust" (grasp/robust_quality.hpp)
-  double min_epsilon = 0.02;           // grasps with a lower fine (16-edge) epsilon are not written
+  double min_epsilon = 0.01;           // grasps with a lower fine (16-edge) epsilon are not written
   bool shake = false;                  // shake.enabled: run the shake test on the written list
   double shake_mass = 0.2;             // shake.mass (kg)
   double shake_max_torque = 1.0;       // shake.max_torque (N m per finger joint)

@@ -65,6 +65,7 @@ bool conesSqueeze(const MatX& G, const std::vector<Vec3>& n_in, double mu, VecX&
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
   parm.presolve = GLP_ON;
+  parm.it_lim = 2000;  // a few dozen pivots normally; a degenerate problem must not cycle (no time limit: no clock)
   const int ret = glp_simplex(lp, &parm);
   const bool ok = ret == 0 && glp_get_status(lp) == GLP_OPT;
   if (ok) {
