@@ -17,6 +17,9 @@ object: $src/objects/mug.yaml
 frames: grid
 positions: 27
 orientations: 72
+# the paper's ranking and no quality floor: the list this test was written against
+ranking: paper
+min_epsilon: 0
 seed: 1
 threads: 2
 output:

@@ -96,6 +96,17 @@ Job readJob(const std::string& path) {
   j.duplicate_angle = degrees(m, "duplicate_angle_deg", j.duplicate_angle, 0.0, 180.0);
   j.thin_to = m.integer("thin_to", j.thin_to, 0, 1000000000);
   j.thin_length = m.number("thin_length", j.thin_length, 0.0, 10.0);
+  j.ranking = m.text("ranking", j.ranking);
+  if (j.ranking != "paper" && j.ranking != "robust")
+    throw Error(path, m.where("ranking"), "unknown ranking '" + j.ranking + "'", "use paper or robust");
+  j.min_epsilon = m.number("min_epsilon", j.min_epsilon, 0.0, 1.0);
+  YamlMap shake = m.map("shake");
+  j.shake = shake.boolean("enabled", j.shake);
+  j.shake_mass = shake.number("mass", j.shake_mass, 1e-4, 1000.0);
+  j.shake_max_torque = shake.number("max_torque", j.shake_max_torque, 1e-4, 100.0);
+  j.shake_squeeze_force = shake.number("squeeze_force", j.shake_squeeze_force, 0.0, 1000.0);
+  j.shake_keep = shake.boolean("keep", j.shake_keep);
+  shake.rejectUnknown();
   j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));
   j.threads = int(m.integer("threads", 1, 0, 1024));
   YamlMap out = m.map("output");
@@ -146,6 +157,8 @@ Job readJob(const std::string& path) {
   P("duplicate_angle_deg", degrees(j.duplicate_angle));
   P("thin_to", std::to_string(j.thin_to));
   P("thin_length", formatDouble(j.thin_length));
+  P("ranking", j.ranking);
+  P("min_epsilon", formatDouble(j.min_epsilon));
   return j;
 }
 

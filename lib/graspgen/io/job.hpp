@@ -48,6 +48,14 @@ struct Job {
   double duplicate_angle = 10.0 * M_PI / 180.0;  // radians, between palm orientations
   long long thin_to = 0;               // > 0: thin the list to this many grasps (farthest-point sampling)
   double thin_length = 0.0;            // metres per radian in the thinning pose distance; 0 = palmReach of the list
+  // grasps that hold (issue 9): ranking, quality floor, shake test after ranking
+  std::string ranking = "robust";      // "paper" (3.6.3 comparison) | "robust" (grasp/robust_quality.hpp)
+  double min_epsilon = 0.01;           // grasps with a lower fine (16-edge) epsilon are not written
+  bool shake = false;                  // shake.enabled: run the shake test on the written list
+  double shake_mass = 0.2;             // shake.mass (kg)
+  double shake_max_torque = 1.0;       // shake.max_torque (N m per finger joint)
+  double shake_squeeze_force = 5.0;    // shake.squeeze_force (N per touching finger)
+  bool shake_keep = false;             // shake.keep: write only the grasps that hold
   // run
   std::uint64_t seed = 1;
   int threads = 1;

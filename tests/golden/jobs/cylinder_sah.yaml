@@ -5,6 +5,9 @@ object: ../../../objects/cylinder.yaml
 frames: grid
 positions: 12
 orientations: 72
+# the paper's pipeline, pinned: its ranking (3.6.3) and no quality floor
+ranking: paper
+min_epsilon: 0
 seed: 3
 threads: 2
 output:

@@ -5,6 +5,9 @@ object: ../../../objects/mug.yaml
 frames: surface
 surface_points: 60
 rolls: 8
+# the paper's ranking (3.6.3) pinned, and no quality floor
+ranking: paper
+min_epsilon: 0
 seed: 3
 threads: 2
 output:

@@ -1,0 +1,287 @@
+#include "graspgen/physics/shake.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <glpk.h>
+
+#include "graspgen/core/error.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/kinematics.hpp"
+#include "graspgen/io/number_format.hpp"
+
+namespace graspgen {
+namespace {
+
+// the grasp's joint values by name back into the actuated vector
+VecX graspJoints(const HandModel& hand, const Grasp& g) {
+  VecX q = hand.q_rest;
+  for (const auto& [name, value] : g.joints)
+    for (int i = 0; i < hand.nq(); ++i)
+      if (hand.q_names[i] == name) q[i] = value;
+  return q;
+}
+
+// balanced internal forces inside the friction cones (polyhedral, 8 edges, mu_in = 0.8 mu): the
+// LP  max sum lambda  s.t.  G E lambda = 0, 0.25 <= (normal part of finger i) <= 1, lambda >= 0.
+// Returns false when no such forces exist (the grasp cannot be squeezed without slipping).
+bool conesSqueeze(const MatX& G, const std::vector<Vec3>& n_in, double mu, VecX& x) {
+  const int k = int(n_in.size()), m = 8;
+  std::vector<Vec3> e(size_t(k * m));
+  for (int i = 0; i < k; ++i) {
+    const Vec3 n = n_in[size_t(i)].normalized();
+    Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    for (int j = 0; j < m; ++j) {
+      const double a = 2 * M_PI * j / m;
+      e[size_t(i * m + j)] = n + 0.8 * mu * (std::cos(a) * t1 + std::sin(a) * t2);
+    }
+  }
+  glp_term_out(GLP_OFF);
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MAX);
+  glp_add_cols(lp, k * m);
+  for (int c = 0; c < k * m; ++c) {
+    glp_set_col_bnds(lp, c + 1, GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp, c + 1, 1.0);
+  }
+  glp_add_rows(lp, 6 + k);
+  for (int r = 0; r < 6; ++r) glp_set_row_bnds(lp, r + 1, GLP_FX, 0.0, 0.0);
+  for (int i = 0; i < k; ++i) glp_set_row_bnds(lp, 6 + i + 1, GLP_DB, 0.25, 1.0);
+  std::vector<int> ia(1), ja(1);
+  std::vector<double> ar(1);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int c = i * m + j + 1;
+      const Vec6 w = G.block<6, 3>(0, 3 * i) * e[size_t(i * m + j)];
+      for (int r = 0; r < 6; ++r)
+        if (w[r] != 0) { ia.push_back(r + 1); ja.push_back(c); ar.push_back(w[r]); }
+      ia.push_back(6 + i + 1); ja.push_back(c); ar.push_back(1.0);  // normal part of each edge is 1
+    }
+  glp_load_matrix(lp, int(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_ON;
+  parm.it_lim = 2000;  // a few dozen pivots normally; a degenerate problem must not cycle (no time limit: no clock)
+  const int ret = glp_simplex(lp, &parm);
+  const bool ok = ret == 0 && glp_get_status(lp) == GLP_OPT;
+  if (ok) {
+    x = VecX::Zero(3 * k);
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < m; ++j) x.segment<3>(3 * i) += glp_get_col_prim(lp, i * m + j + 1) * e[size_t(i * m + j)];
+  }
+  glp_delete_prob(lp);
+  return ok;
+}
+
+// The squeeze: one force per touching finger, balanced (zero net force and torque on the object,
+// G the 6 x 3k grasp matrix about the centre of mass) so the squeeze alone does not push the
+// object away: inside the friction cones when possible (conesSqueeze, scaled by squeeze_force),
+// else the balanced forces closest (least squares) to squeeze_force along every inward normal,
+// f = f0 - G^T (G G^T)^-1 G f0, whose tangential parts then exceed friction somewhere.
+// Returns the feed-forward torque of every joint of the hand (URDF joint index), palm frame.
+std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const VecX& q, const Vec3& com_P,
+                                   double force, double mu) {
+  std::vector<double> tau(hand.joints.size(), 0.0);
+  HandData data = makeHandData(hand);
+  forwardKinematics(hand, data, q);
+  const Mat3 R_PO = g.X_OP.linear().transpose();
+  const Pose X_PO = g.X_OP.inverse();
+  std::vector<int> fingers;
+  std::vector<Vec3> p, f0;
+  for (size_t f = 0; f < hand.fingers.size() && f < g.fingers.size(); ++f) {
+    const FingerContact& c = g.fingers[f];
+    if (c.status == "rest") continue;
+    fingers.push_back(int(f));
+    p.push_back(X_PO * c.p_O);
+    f0.push_back(-force * (R_PO * c.n_O).normalized());
+  }
+  const Eigen::Index k = Eigen::Index(fingers.size());
+  if (k == 0 || !(force > 0)) return tau;
+  MatX G = MatX::Zero(6, 3 * k);
+  VecX x0(3 * k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    G.block<3, 3>(0, 3 * i).setIdentity();
+    const Vec3 r = p[size_t(i)] - com_P;
+    Mat3 cross;
+    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+    G.block<3, 3>(3, 3 * i) = cross;
+    x0.segment<3>(3 * i) = f0[size_t(i)];
+  }
+  VecX x;
+  std::vector<Vec3> n_in;
+  for (const Vec3& f : f0) n_in.push_back(f.normalized());
+  if (conesSqueeze(G, n_in, mu, x)) {
+    x *= force;
+  } else {
+    const MatX GGt = G * G.transpose() + 1e-12 * MatX::Identity(6, 6);
+    x = x0 - G.transpose() * GGt.ldlt().solve(G * x0);
+  }
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Finger& F = hand.fingers[size_t(fingers[size_t(i)])];
+    const Vec3 tip = fingertipCentre(hand, data, fingers[size_t(i)]);
+    const Vec3 fi = x.segment<3>(3 * i);
+    for (int j : F.chain) {
+      const HandJoint& J = hand.joints[size_t(j)];
+      if (!J.movable() || !J.dependsOnQ()) continue;
+      const Vec3 axis = data.X_PJ[size_t(j)].linear() * J.axis;
+      const Vec3 o = data.X_PJ[size_t(j)].translation();
+      const Vec3 v = J.type == JointType::Prismatic ? axis : Vec3(axis.cross(tip - o));
+      tau[size_t(j)] += v.dot(fi);
+    }
+  }
+  return tau;
+}
+
+double rotationDeg(const Mat3& R) {
+  return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI;
+}
+
+}  // namespace
+
+void checkShakeOptions(const ShakeOptions& o, const std::string& file) {
+  auto need = [&](bool ok, const char* key, const std::string& fix) {
+    if (!ok) throw Error(file, key, std::string("value of '") + key + "' out of range", fix);
+  };
+  need(o.mass > 0 && o.mass < 1e3, "mass", "give the object mass in kg, e.g. 0.2");
+  need(o.friction >= 0 && o.friction <= 10, "friction", "use a Coulomb coefficient in [0, 10]");
+  need(o.acceleration >= 0 && o.acceleration <= 1000, "acceleration", "use m/s^2, e.g. 9.81");
+  need(o.squeeze_force >= 0 && o.squeeze_force <= 1000, "squeeze_force", "use N, e.g. 5");
+  need(o.stiffness > 0 && o.stiffness <= 1e4, "stiffness", "use N m/rad, e.g. 10");
+  need(o.stiffness_linear > 0 && o.stiffness_linear <= 1e6, "stiffness_linear", "use N/m, e.g. 1000");
+  need(o.max_torque > 0 && o.max_torque <= 100, "max_torque", "use N m, e.g. 1");
+  need(o.squeeze_time >= 0 && o.squeeze_time <= 10, "squeeze_time", "use seconds, e.g. 0.2");
+  need(o.load_time > 0 && o.load_time <= 10, "load_time", "use seconds, e.g. 0.5");
+  need(o.ramp_time >= 0 && o.ramp_time <= o.load_time, "ramp_time", "use a ramp shorter than load_time");
+  need(o.time_step >= 1e-5 && o.time_step <= 0.02, "time_step", "use e.g. 0.002");
+  need(o.solver_iterations >= 1 && o.solver_iterations <= 1000, "solver_iterations", "use e.g. 30");
+  need(o.max_drift_mm > 0, "max_drift_mm", "use e.g. 20");
+  need(o.max_drift_deg > 0, "max_drift_deg", "use e.g. 15");
+  need(o.link_mass > 0 && o.link_mass < 100, "link_mass", "use e.g. 0.03 (kg)");
+  need(o.threads >= 0 && o.threads <= 1024, "threads", "use 0 (all cores) or a count");
+}
+
+std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o) {
+  auto f = [](double v) { return formatDouble(v); };
+  return {{"mass", f(o.mass)},
+          {"friction", f(o.friction)},
+          {"acceleration", f(o.acceleration)},
+          {"squeeze_force", f(o.squeeze_force)},
+          {"stiffness", f(o.stiffness)},
+          {"stiffness_linear", f(o.stiffness_linear)},
+          {"max_torque", f(o.max_torque)},
+          {"squeeze_time", f(o.squeeze_time)},
+          {"ramp_time", f(o.ramp_time)},
+          {"load_time", f(o.load_time)},
+          {"time_step", f(o.time_step)},
+          {"solver_iterations", std::to_string(o.solver_iterations)},
+          {"max_drift_mm", f(o.max_drift_mm)},
+          {"max_drift_deg", f(o.max_drift_deg)},
+          {"link_mass", f(o.link_mass)}};
+}
+
+ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
+  const HandModel& hand = *model.hand;
+  const VecX q = graspJoints(hand, g);
+  const Pose X_PO = g.X_OP.inverse();
+  const Vec3 com_P = X_PO * model.mass.com_O;
+  const std::vector<double> tau = squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction);
+  WorldOptions wo;
+  wo.friction = o.friction;
+  wo.time_step = o.time_step;
+  wo.solver_iterations = o.solver_iterations;
+  wo.max_torque = o.max_torque;
+  wo.stiffness = o.stiffness;
+  wo.stiffness_linear = o.stiffness_linear;
+  const int squeeze_steps = int(std::lround(o.squeeze_time / o.time_step));
+  const int load_steps = int(std::lround(o.load_time / o.time_step));
+  const int ramp_steps = int(std::lround(o.ramp_time / o.time_step));
+  ShakeOutcome out;
+  out.pass = true;
+  for (size_t d = 0; d < kShakeDirections.size(); ++d) {
+    Vec3 dir = Vec3::Zero();
+    dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
+    ShakeWorld world(model, scratch, wo, q, tau, X_PO);
+    ShakeTrial& t = out.trials[d];
+    auto drift = [&] {
+      const Pose X = world.objectPose();
+      t.drift_mm = 1000.0 * (X * model.mass.com_O - com_P).norm();
+      t.drift_deg = rotationDeg(X.linear() * X_PO.linear().transpose());
+      return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
+    };
+    bool left = false;
+    for (int s = 0; s < squeeze_steps && !left; ++s) {
+      world.step();
+      if (s % 10 == 9) left = drift();
+    }
+    t.contacts = world.contactCount();
+    for (int s = 0; s < load_steps && !left; ++s) {
+      const double ramp = ramp_steps > 0 ? std::min(1.0, double(s + 1) / ramp_steps) : 1.0;
+      world.setGravity(o.acceleration * ramp * dir);
+      world.step();
+      if (s % 10 == 9) left = drift();
+    }
+    drift();
+    t.left = left;
+    t.pass = !left && t.drift_mm < o.max_drift_mm && t.drift_deg < o.max_drift_deg;
+    out.pass = out.pass && t.pass;
+    out.drift_mm = std::max(out.drift_mm, t.drift_mm);
+    out.drift_deg = std::max(out.drift_deg, t.drift_deg);
+  }
+  return out;
+}
+
+std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o) {
+  std::vector<ShakeOutcome> out(grasps.size());
+  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = int(std::min<size_t>(size_t(threads), std::max<size_t>(1, grasps.size())));
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    ShakeScratch scratch = makeShakeScratch(model);
+    for (size_t i = next++; i < grasps.size(); i = next++) out[i] = shakeGrasp(model, scratch, grasps[i], o);
+  };
+  if (threads == 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+  return out;
+}
+
+ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep) {
+  ensure(outcomes.size() == list.grasps.size(), "one shake outcome per grasp");
+  ShakeSummary s = summarizeShake(outcomes);
+  std::vector<Grasp> kept;
+  for (size_t i = 0; i < list.grasps.size(); ++i) {
+    Grasp& g = list.grasps[i];
+    g.holding.shaken = true;
+    g.holding.shake_pass = outcomes[i].pass;
+    g.holding.shake_drift_mm = outcomes[i].drift_mm;
+    g.holding.shake_drift_deg = outcomes[i].drift_deg;
+    if (!keep || g.holding.shake_pass) kept.push_back(std::move(g));
+  }
+  list.grasps.swap(kept);
+  if (keep)
+    for (size_t i = 0; i < list.grasps.size(); ++i) list.grasps[i].rank = int(i + 1);
+  s.written = list.grasps.size();
+  return s;
+}
+
+double listFriction(const GraspList& list, double fallback) {
+  for (const auto& [k, v] : list.header.parameters)
+    if (k == "friction") {
+      try {
+        return std::stod(v);
+      } catch (const std::exception&) {
+        return fallback;
+      }
+    }
+  return fallback;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,67 @@
+#pragma once
+// The shake test (issue 9): does a planned grasp hold the object when the hand closes on it and
+// the object is pulled in each of six directions?
+// Protocol, per grasp and per direction +x, -x, +y, -y, +z, -z of the palm frame, each in a fresh
+// world (shake_world.hpp):
+//   1. squeeze: the hand stands at the grasp joints. Every finger that touches the object
+//      (status "contact" or "filtered") adds a constant joint torque J^T f: f are the balanced
+//      internal forces (zero net force and torque on the object) closest to squeeze_force along
+//      each inward contact normal. Every joint is also held at its grasp value by a spring: a
+//      Bullet position motor whose torque is bounded by stiffness x |q_grasp - q|, never above
+//      max_torque (recomputed every step). No load for squeeze_time.
+//   2. load: an acceleration of the object (gravity-like, on the object only) along the
+//      direction, ramped from 0 to `acceleration` over ramp_time, then held to the end of
+//      load_time.
+//   3. verdict: the drift of the object from its planned pose at the end (centre-of-mass
+//      displacement, rotation angle); the trial passes when both are below the thresholds. A
+//      trial stops early once the drift exceeds 3 x a threshold (the object has left the hand).
+// The grasp passes when all six trials pass. Fixed time step, no clock, no randomness: the same
+// grasp gives the same result in any thread and order.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/physics/shake_result.hpp"
+#include "graspgen/physics/shake_world.hpp"
+
+namespace graspgen {
+
+struct ShakeOptions {
+  double mass = 0.2;                  // object mass (kg)
+  double friction = 0.5;              // hand-object Coulomb friction (the list's friction by default)
+  double acceleration = 9.81;         // load (m/s^2), one g
+  double squeeze_force = 5.0;         // N per touching finger (before balancing)
+  double stiffness = 10.0;            // N m/rad: joint spring of every revolute finger joint
+  double stiffness_linear = 1000.0;   // N/m: the same for a prismatic joint
+  double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
+  double squeeze_time = 0.15;         // s
+  double ramp_time = 0.1;             // s
+  double load_time = 0.35;            // s, ramp included
+  double time_step = 1.0 / 240;       // s
+  int solver_iterations = 40;         // fewer do not converge: at 10, 1 of 20 sphere grasps held, at 40 and 80 all
+  double max_drift_mm = 20.0;         // pass thresholds
+  double max_drift_deg = 15.0;
+  double link_mass = 0.03;            // kg per hand link
+  int threads = 1;                    // 0 = all cores
+};
+
+// throws Error (bad input) naming the option when a value is out of range
+void checkShakeOptions(const ShakeOptions& o, const std::string& file = {});
+// the options as written in the summary and the list header (name, value)
+std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o);
+
+// one grasp, six trials (scratch: the calling thread's)
+ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& grasp, const ShakeOptions& o);
+// every grasp, in parallel over grasps (o.threads); outcome i belongs to grasps[i]
+std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o);
+
+// writes the outcomes into the grasps (holding.shaken, ...); keep: drop the grasps that failed
+// and number the survivors 1..n in their order; returns the counts (written = grasps left)
+ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep);
+
+// the friction recorded in a list header ("friction" parameter), else fallback
+double listFriction(const GraspList& list, double fallback);
+
+}  // namespace graspgen
