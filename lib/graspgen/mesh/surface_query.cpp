@@ -66,35 +66,48 @@ double SurfaceQuery::surfaceDistance(const Vec3& p, Vec3* closest, int* triangle
   return std::sqrt(best);
 }
 
+namespace {
+
+// the ray p + t inv^-1 (inv: componentwise inverse of the direction) meets the box for some t in [t0, t1]
+bool slabHits(const Aabb& box, const Vec3& p, const Vec3& inv, double t0, double t1) {
+  for (int k = 0; k < 3; ++k) {
+    double a = (box.lo[k] - p[k]) * inv[k], b = (box.hi[k] - p[k]) * inv[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  return t0 <= t1;
+}
+
+// Moeller-Trumbore: the line p + t d meets triangle (a, b, c) at parameter t; det < 0 means it
+// leaves through the face's front (the side its winding makes outward)
+bool rayTriangle(const Vec3& p, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c, double& t, double& det) {
+  const Vec3 e1 = b - a, e2 = c - a, q = d.cross(e2);
+  det = e1.dot(q);
+  if (det == 0.0) return false;
+  const Vec3 s = p - a;
+  const double u = s.dot(q) / det;
+  if (u < 0.0 || u > 1.0) return false;
+  const Vec3 r = s.cross(e1);
+  const double v = d.dot(r) / det;
+  if (v < 0.0 || u + v > 1.0) return false;
+  t = e2.dot(r) / det;
+  return true;
+}
+
+}  // namespace
+
 int SurfaceQuery::signedCrossings(const Vec3& p, const Vec3& d) const {
   const Vec3 inv(1.0 / d.x(), 1.0 / d.y(), 1.0 / d.z());
   int sum = 0;
-  tree_.visit(
-      [&](const Aabb& box) {  // slab test of the ray t >= 0 against the box
-        double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < 3; ++k) {
-          double a = (box.lo[k] - p[k]) * inv[k], b = (box.hi[k] - p[k]) * inv[k];
-          if (a > b) std::swap(a, b);
-          t0 = std::max(t0, a);
-          t1 = std::min(t1, b);
-        }
-        return t0 <= t1;
-      },
-      [&](int t) {  // Moeller-Trumbore; det < 0 means the ray leaves through the face's front
-        const auto& f = triangles_[t];
-        const Vec3& a = vertices_[f[0]];
-        const Vec3 e1 = vertices_[f[1]] - a, e2 = vertices_[f[2]] - a, q = d.cross(e2);
-        const double det = e1.dot(q);
-        if (det == 0.0) return false;
-        const Vec3 s = p - a;
-        const double u = s.dot(q) / det;
-        if (u < 0.0 || u > 1.0) return false;
-        const Vec3 r = s.cross(e1);
-        const double v = d.dot(r) / det;
-        if (v < 0.0 || u + v > 1.0) return false;
-        if (e2.dot(r) / det > 0.0) sum += det < 0.0 ? 1 : -1;
-        return false;
-      });
+  tree_.visit([&](const Aabb& box) { return slabHits(box, p, inv, 0.0, std::numeric_limits<double>::infinity()); },
+              [&](int t) {
+                const auto& f = triangles_[t];
+                double tt, det;
+                if (rayTriangle(p, d, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], tt, det) && tt > 0.0)
+                  sum += det < 0.0 ? 1 : -1;
+                return false;
+              });
   return sum;
 }
 
@@ -110,33 +123,16 @@ bool SurfaceQuery::firstHit(const Vec3& p, const Vec3& d, double t_min, double& 
   const Vec3 inv(1.0 / d.x(), 1.0 / d.y(), 1.0 / d.z());
   double best = t_max;
   int best_tri = -1;
-  tree_.visit(
-      [&](const Aabb& box) {  // slab test, pruned by the nearest hit so far
-        double t0 = t_min, t1 = best;
-        for (int k = 0; k < 3; ++k) {
-          double a = (box.lo[k] - p[k]) * inv[k], b = (box.hi[k] - p[k]) * inv[k];
-          if (a > b) std::swap(a, b);
-          t0 = std::max(t0, a);
-          t1 = std::min(t1, b);
-        }
-        return t0 <= t1;
-      },
-      [&](int t) {  // Moeller-Trumbore, either face side
-        const auto& f = triangles_[t];
-        const Vec3& a = vertices_[f[0]];
-        const Vec3 e1 = vertices_[f[1]] - a, e2 = vertices_[f[2]] - a, q = d.cross(e2);
-        const double det = e1.dot(q);
-        if (det == 0.0) return false;
-        const Vec3 s = p - a;
-        const double u = s.dot(q) / det;
-        if (u < 0.0 || u > 1.0) return false;
-        const Vec3 r = s.cross(e1);
-        const double v = d.dot(r) / det;
-        if (v < 0.0 || u + v > 1.0) return false;
-        const double tt = e2.dot(r) / det;
-        if (tt > t_min && tt < best) { best = tt; best_tri = t; }
-        return false;
-      });
+  tree_.visit([&](const Aabb& box) { return slabHits(box, p, inv, t_min, best); },  // pruned by the nearest hit
+              [&](int t) {
+                const auto& f = triangles_[t];
+                double tt, det;
+                if (rayTriangle(p, d, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], tt, det) && tt > t_min && tt < best) {
+                  best = tt;
+                  best_tri = t;
+                }
+                return false;
+              });
   if (best_tri < 0) return false;
   t_hit = best;
   triangle = best_tri;
