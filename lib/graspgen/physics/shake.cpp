@@ -39,6 +39,13 @@ bool conesSqueeze(const MatX& G, const std::vector<Vec3>& n_in, double mu, VecX&
       e[size_t(i * m + j)] = n + 0.8 * mu * (std::cos(a) * t1 + std::sin(a) * t2);
     }
   }
+  // GLPK allocates an environment per thread and never frees it: free it when this thread exits
+  // (shake workers are threads of their own; grasp/force_closure.cpp does the same for its LPs)
+  struct GlpkThreadEnv {
+    ~GlpkThreadEnv() { glp_free_env(); }
+  };
+  thread_local GlpkThreadEnv env;
+  (void)env;
   glp_term_out(GLP_OFF);
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MAX);
