@@ -55,8 +55,9 @@ bool clipOutsideBall(Vec3& a, Vec3& b, const Vec3& c, double r) {
 }  // namespace
 
 FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
-                           const PlannerOptions& options)
-    : object_(object),
+                           const PlannerOptions& options, const HandGraspAxis* axis)
+    : axis_(axis),
+      object_(object),
       hand_(hand),
       workspace_(workspace),
       options_(options),

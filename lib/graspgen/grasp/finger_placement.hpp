@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/grasp/frame_sampler.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_quality.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
@@ -22,8 +23,9 @@ Vec3 barycentricWeights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3&
 
 class FramePlanner {
  public:
+  // axis: the hand's grasp axis, computed once per run (contacts: links retreats along its approach)
   FramePlanner(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
-               const PlannerOptions& options);
+               const PlannerOptions& options, const HandGraspAxis* axis = nullptr);
   ~FramePlanner();
   // plans frame f with palm pose X_OP; true and g filled when it yields a force-closure grasp
   bool plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& stats);
@@ -62,7 +64,7 @@ class FramePlanner {
   // moves the palm back along its approach until the pre-shape is free of the object (GraspIt!'s
   // approach, from the other side): the palm ends close to the object; false when it never frees
   bool retreatUntilFree(PlannerStats& st);
-  Vec3 approach_P_ = Vec3::UnitZ();            // palm approach direction (HandGraspAxis)
+  const HandGraspAxis* axis_ = nullptr;        // the run's grasp axis (contacts: links)
   double retreat_max_ = 0.2;                   // how far the palm may move back (m)
   std::vector<LinkTouch> touches_;             // this frame's link contacts, in finger order
   std::vector<std::vector<bool>> moves_link_;

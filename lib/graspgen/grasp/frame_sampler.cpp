@@ -43,7 +43,7 @@ Vec3 meanPush(const HandModel& hand, HandData& data, int finger, const std::vect
 // argmax_x min(depth_thumb(x), k-th largest depth_f(x + L a) over the other fingers): where the
 // thumb reaches deepest while k other fingers reach deepest L further along a (L = 0: where the
 // thumb and k fingers reach together; a grasp needs the thumb and min_contacts - 1 fingers, not
-// every finger); best sphere centre, then a compass search as for the grasp centre
+// every finger); best thumb sphere centre, then compassMaximise
 Vec3 pinchPoint(const HandWorkspace& ws, int k, const Vec3& offset, const Vec3& start) {
   const int others = int(ws.fingers.size()) - 1;
   k = std::clamp(k, 1, std::max(1, others));
@@ -59,18 +59,7 @@ Vec3 pinchPoint(const HandWorkspace& ws, int k, const Vec3& offset, const Vec3& 
     const double p = phi(s.centre_P);
     if (p > best_phi) { best_phi = p; best = s.centre_P; }
   }
-  for (double step = 0.01; step > 1e-6; step *= 0.5) {
-    for (bool improved = true; improved;) {
-      improved = false;
-      for (int j = 0; j < 6; ++j) {
-        Vec3 x = best;
-        x[j / 2] += (j % 2 ? -step : step);
-        const double p = phi(x);
-        if (p > best_phi + 1e-15) { best = x; best_phi = p; improved = true; }
-      }
-    }
-  }
-  return best;
+  return compassMaximise(phi, best, best_phi);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "graspgen/core/error.hpp"
@@ -92,8 +93,12 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   // every thread's planner is built here, one after the other: FCL's CollisionObject constructor
   // writes the shared geometry's bounding data (computeLocalAABB), so no thread may build one
   // while another reads that geometry
+  // the grasp axis once for all threads (link contacts retreat along its approach)
+  std::optional<HandGraspAxis> axis;
+  if (options.contacts == ContactKind::Links) axis = handGraspAxis(hand, workspace);
   std::vector<std::unique_ptr<FramePlanner>> planners;
-  for (int t = 0; t < threads; ++t) planners.push_back(std::make_unique<FramePlanner>(object, hand, workspace, options));
+  for (int t = 0; t < threads; ++t)
+    planners.push_back(std::make_unique<FramePlanner>(object, hand, workspace, options, axis ? &*axis : nullptr));
   auto work = [&](int t) {
     try {
       FramePlanner& planner = *planners[t];

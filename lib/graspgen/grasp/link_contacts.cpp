@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/core/error.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
 #include "graspgen/grasp/frame_sampler.hpp"
 #include "graspgen/grasp/stage_timer.hpp"
@@ -92,7 +93,7 @@ bool FramePlanner::handHitsObject() {
 
 bool FramePlanner::retreatUntilFree(PlannerStats& st) {
   StageTimer timer(st.t_collision);
-  const Vec3 back_O = -(X_OP_.linear() * approach_P_);
+  const Vec3 back_O = -(X_OP_.linear() * axis_->approach_P);
   const Pose X0 = X_OP_;
   auto at = [&](double s) {
     X_OP_ = X0;
@@ -205,8 +206,7 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
         for (size_t b = 0; b < hand_.links.size(); ++b)
           rest_overlap_[a][b] = a != b && linksCollide(hand_, cd, int(a), int(b));
     }
-    const HandGraspAxis axis = handGraspAxis(hand_, workspace_);
-    approach_P_ = axis.approach_P;
+    ensure(axis_ != nullptr, "contacts: links needs the run's grasp axis");
     // never farther back than the hand is long
     retreat_max_ = 0;
     for (const Pose& X : data_.X_PL) retreat_max_ = std::max(retreat_max_, X.translation().norm());

@@ -220,6 +220,21 @@ FingerWorkspace buildFingerWorkspace(const HandModel& M, int f, const WorkspaceO
   return ws;
 }
 
+Vec3 compassMaximise(const std::function<double(const Vec3&)>& phi, Vec3 best, double& best_phi) {
+  for (double step = 0.01; step > 1e-6; step *= 0.5) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (int k = 0; k < 6; ++k) {
+        Vec3 x = best;
+        x[k / 2] += (k % 2 ? -step : step);
+        const double p = phi(x);
+        if (p > best_phi + 1e-15) { best = x; best_phi = p; improved = true; }
+      }
+    }
+  }
+  return best;
+}
+
 namespace {
 // argmax_x min_f depth_f(x): best sphere centre, then a deterministic compass search
 void graspCentre(HandWorkspace& H) {
@@ -239,18 +254,7 @@ void graspCentre(HandWorkspace& H) {
       if (p > best_phi) { best_phi = p; best = s.centre_P; }
     }
   if (!any) { H.grasp_centre_P = Vec3::Zero(); H.grasp_centre_depth = 0; return; }
-  for (double step = 0.01; step > 1e-6; step *= 0.5) {
-    bool improved = true;
-    while (improved) {
-      improved = false;
-      for (int k = 0; k < 6; ++k) {
-        Vec3 x = best;
-        x[k / 2] += (k % 2 ? -step : step);
-        const double p = phi(x);
-        if (p > best_phi + 1e-15) { best = x; best_phi = p; improved = true; }
-      }
-    }
-  }
+  best = compassMaximise(phi, best, best_phi);
   H.grasp_centre_P = best;
   H.grasp_centre_depth = best_phi;
 }

@@ -14,6 +14,7 @@
 // surface, not a subset of it: soundness (fraction of points in the spheres that IK reaches within
 // 0.1 mm) is then close to 0 by nature, and `dimension` says so.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,6 +77,10 @@ FingerWorkspace buildFingerWorkspace(const HandModel& model, int finger, const W
 // all fingers + grasp centre; loads cache_dir/<digest>-<params>.txt when present and valid, else
 // computes and writes it (hex floats: loaded == computed, bit for bit)
 std::shared_ptr<const HandWorkspace> buildHandWorkspace(const HandModel& model, const WorkspaceOptions& options);
+
+// a deterministic compass search for a maximum of phi from start (phi(start) = best_phi on
+// entry): axis steps from 1 cm halving to 1 um; best_phi holds the maximum on exit
+Vec3 compassMaximise(const std::function<double(const Vec3&)>& phi, Vec3 start, double& best_phi);
 
 // depth of x in a sphere set: max_k (r_k - |x - c_k|) (-inf for an empty set)
 double sphereSetDepth(const std::vector<WorkspaceSphere>& spheres, const Vec3& x);
