@@ -143,8 +143,8 @@ class FramePlanner {
   VecX fallback_q_;
   bool accepted_ = false;                 // the last placeFinger found a contact passing the filters
   std::vector<bool> prismatic_q_;        // [nq] actuated joint is prismatic (moves the tip by |dq|)
-  std::vector<int> closing_;             // closeFinger scratch: the joints that close
-  VecX q_start_, q_close_;               // closeFinger / sweepClosed scratch: start, far limits
+  std::vector<int> closing_;             // closeFinger / closeFingerLinks scratch: the joints that close
+  VecX q_start_, q_close_;               // closeFinger / sweepClosed / closeFingerLinks scratch: start, far limits
   std::vector<std::vector<std::pair<Vec3, Vec3>>> cores_;  // [links] core segments, link frame
   std::vector<int> tip_sphere_shape_;   // [fingers] shape index of the fingertip sphere in its tip link, -1 none
   std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)

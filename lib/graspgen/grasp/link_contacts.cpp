@@ -133,13 +133,17 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
 
 void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
-  std::vector<int> moving;
+  // per-thread scratch, no allocation per sweep: the closing joints, start and far configurations
+  std::vector<int>& moving = closing_;
+  moving.clear();
   for (int j : F.joints)
     if (!locked_[j] && j != F.abduction) moving.push_back(j);
   while (!moving.empty()) {
     ++st.closing_sweeps;
-    const VecX q0 = q_;
-    VecX q1 = q0;
+    VecX& q0 = q_start_;
+    VecX& q1 = q_close_;
+    q0 = q_;
+    q1 = q0;
     for (int j : moving)
       q1[j] = std::abs(hand_.q_upper[j] - q0[j]) >= std::abs(q0[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
     auto at = [&](double t) {
@@ -184,11 +188,9 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     }
     if (hit_hand || touched < 0) return;  // stopped by the hand itself: no contact there
     // the joints that move the touching link stop; those beyond it go on closing
-    std::vector<int> rest;
-    for (int j : moving)
-      if (!moves_link_[j][touched]) rest.push_back(j);
-    if (rest.size() == moving.size()) return;
-    moving = std::move(rest);
+    const size_t before = moving.size();
+    moving.erase(std::remove_if(moving.begin(), moving.end(), [&](int j) { return moves_link_[j][touched]; }), moving.end());
+    if (moving.size() == before) return;
   }
 }
 
