@@ -273,11 +273,15 @@ FramePlanner::SurfaceContact FramePlanner::touchingContact(int finger, const Vec
   // the sphere touches where the surface is nearest its centre: the normal points back at it
   c.n = (tip_O - closest).normalized();
   c.triangle = tri;
-  const auto& t = object_.mesh.triangles[tri];
-  const Vec3 bary = barycentricWeights(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
-  c.curvature_score = object_.curvatureScore(tri, bary);
-  c.sharp_edge_distance = object_.sharp_edges.patchDistance(closest, tri, options_.sharp_edge_distance);
+  surfaceProperties(closest, tri, c.curvature_score, c.sharp_edge_distance);
   return c;
+}
+
+void FramePlanner::surfaceProperties(const Vec3& p, int tri, double& curvature_score, double& sharp_edge_distance) const {
+  const auto& t = object_.mesh.triangles[tri];
+  const Vec3 bary = barycentricWeights(p, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
+  curvature_score = object_.curvatureScore(tri, bary);
+  sharp_edge_distance = object_.sharp_edges.patchDistance(p, tri, options_.sharp_edge_distance);
 }
 
 FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<int>& closing, bool want_fallback,

@@ -111,6 +111,8 @@ class FramePlanner {
   double tipGap(int finger, Vec3& closest, int& triangle) const;
   // the contact of a fingertip touching the surface at closest (triangle tri)
   SurfaceContact touchingContact(int finger, const Vec3& closest, int tri) const;
+  // curvature score and patch sharp-edge distance (up to the filter's threshold) at p on triangle tri
+  void surfaceProperties(const Vec3& p, int tri, double& curvature_score, double& sharp_edge_distance) const;
   // the first collision-free filtered candidate becomes the finger's contact (the filters drop it
   // from the grasp, the finger keeps its configuration); false when there is none
   bool takeFallback(int finger, bool have_fallback, PlannerStats& stats);

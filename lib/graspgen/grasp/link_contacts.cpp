@@ -78,10 +78,9 @@ bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
   out.p = closest;
   out.n = object_.mesh.faceNormal(tri);
   out.triangle = tri;
-  const auto& t = object_.mesh.triangles[tri];
-  const Vec3 bary = barycentricWeights(closest, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
-  out.curvature_score = object_.curvatureScore(tri, bary);
-  out.passes = object_.sharp_edges.patchDistance(closest, tri, options_.sharp_edge_distance) >= options_.sharp_edge_distance;
+  double sharp = 0;
+  surfaceProperties(closest, tri, out.curvature_score, sharp);
+  out.passes = sharp >= options_.sharp_edge_distance;
   return true;
 }
 
