@@ -46,13 +46,12 @@ class SurfaceFrameSampler : public GraspFrameSampler {
     double phase;    // roll phase in [0, 1)
   };
   const std::vector<Chord>& chords() const { return chords_; }
-  std::uint64_t candidateChords() const { return candidates_; }  // chords of all samples
 
  private:
   SurfaceFrameOptions options_;
   HandGraspAxis axis_;
   std::vector<Chord> chords_;   // [points] in farthest-point order
-  std::uint64_t candidates_ = 0;
+  std::uint64_t candidates_ = 0;          // chords of all samples (reported by describe)
   double tip_thumb_ = 0, tip_fingers_ = 0;  // fingertip radii: thumb, mean of the others
 };
 
