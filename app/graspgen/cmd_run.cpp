@@ -1,4 +1,4 @@
-// graspgen [run] JOB.yaml [--threads N] [--seed S] [--out DIR] [--quiet]
+// graspgen [run] JOB.yaml [--threads N] [--seed S] [--out DIR] [--shard K/N] [--quiet]
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +11,7 @@
 #include "common/command.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/grasp/grasp_part.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/io/job.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -22,8 +23,31 @@ struct RunArgs {
   std::string job;
   std::string threads, seed;  // as given: checked like the job's keys (whole numbers in range)
   std::string out;
+  std::string shard;  // K/N: plan shard K of N and write a part file (graspgen merge joins them)
   bool quiet = false;
 };
+
+// "K/N" with 1 <= K <= N
+std::pair<std::uint64_t, std::uint64_t> parseShard(const std::string& v) {
+  const auto slash = v.find('/');
+  if (slash == std::string::npos)
+    throw graspgen::Error("", "--shard", "expected K/N (shard K of N, e.g. 2/4), got '" + v + "'", "give --shard K/N with 1 <= K <= N");
+  const long long n = graspgen::app::flagInteger("--shard", v.substr(slash + 1), 1, 1000000);
+  const long long k = graspgen::app::flagInteger("--shard", v.substr(0, slash), 1, n);
+  return {std::uint64_t(k), std::uint64_t(n)};
+}
+
+int runShard(const graspgen::Job& job, const RunArgs& a) {
+  const auto [k, n] = parseShard(a.shard);
+  if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.seed << "), shard " << k << "/" << n << "\n";
+  const graspgen::ShardReport r = graspgen::runJobShard(job, k, n);
+  if (!a.quiet)
+    std::cerr << "graspgen: shard " << k << "/" << n << ": " << r.part.stats.frames << " of " << r.part.frames << " frames, "
+              << r.part.grasps.size() << " planned grasps"
+              << (r.skipped ? " (complete part of this job found: kept)" : "") << ", " << r.seconds_total << " s\n";
+  std::cout << (r.skipped ? "up to date:\n  " : "wrote:\n  ") << r.part_path << "\n";
+  return 0;
+}
 
 
 // the stage that removed the most frames, for a run that found nothing
@@ -45,6 +69,7 @@ int run(const RunArgs& a) {
   if (!a.threads.empty()) job.threads = int(graspgen::app::flagInteger("--threads", a.threads, 0, 1024));
   if (!a.seed.empty()) job.seed = std::uint64_t(graspgen::app::flagInteger("--seed", a.seed, 0, 1LL << 62));
   if (!a.out.empty()) job.out_dir = std::filesystem::absolute(a.out).lexically_normal().string();
+  if (!a.shard.empty()) return runShard(job, a);
   const bool show_progress = !a.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   double last = -1.0;
@@ -107,6 +132,8 @@ graspgen::app::Register reg({"run", "plan the grasp list of a job (the default c
   app.add_option("--threads", a->threads, "worker threads (0 = all cores); overrides the job");
   app.add_option("--seed", a->seed, "random seed; overrides the job");
   app.add_option("--out", a->out, "folder for every output of the run; overrides the job");
+  app.add_option("--shard", a->shard, "K/N: plan only shard K of N (frames f with f mod N = K-1) into NAME.part-K-of-N; "
+                 "graspgen merge ranks the parts' union");
   app.add_flag("--quiet", a->quiet, "no progress or summary on stderr");
   return [a] { return run(*a); };
 }});

@@ -6,10 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
 #include "graspgen/core/output_set.hpp"
 #include "graspgen/grasp/grasp_diversity.hpp"
 #include "graspgen/grasp/ranking.hpp"
@@ -20,6 +23,7 @@
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/ply_writer.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_spec.hpp"
 #include "graspgen/mesh/primitives.hpp"
 #include "graspgen/physics/shake.hpp"
 
@@ -137,7 +141,12 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   PlannerOptions po = plannerOptions(job, r.models);
   po.progress = progress;
   r.result = planGrasps(*r.models.object, *r.models.hand, *r.models.workspace, po);
+  r.job_digest = jobDigest(job, r.models.hand->digest);
+  finishJob(job, r, outputs, t_start);
+  return r;
+}
 
+void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start) {
   std::vector<Grasp> grasps = r.result.grasps;
   // issue 9: the measures of the robust ranking, the quality floor, and the robust order (the
   // planner's list comes in the paper's order)
@@ -199,7 +208,22 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   r.outputs.push_back(outputs.final(".summary.json"));
   writeFileAtomic(outputs.stage(".summary.json"), runSummaryJson(job, r));
   outputs.commit();
-  return r;
+}
+
+std::string jobDigest(const Job& job, const std::string& hand_digest) {
+  // every input that shapes the outputs: the job as read (path, name, parameters, scale, shake,
+  // formats, seed), the hand's files (hand_digest) and the object's bytes (descriptor and mesh)
+  std::ostringstream s;
+  s << "graspgen-job/1|" << GRASPGEN_VERSION << "|" << job.path << "|" << job.name << "|" << hand_digest << "|"
+    << formatDouble(job.object_scale) << "|" << formatDouble(job.object_target_size) << "|seed=" << job.seed;
+  for (const auto& [k, v] : job.parameters) s << "|" << k << "=" << v;
+  s << "|shake=" << job.shake << "," << formatDouble(job.shake_mass) << "," << formatDouble(job.shake_max_torque) << ","
+    << formatDouble(job.shake_squeeze_force) << "," << job.shake_keep << "|csv=" << job.write_csv
+    << "|yaml=" << job.write_yaml << "|scenes=" << job.scene_exports;
+  std::uint64_t h = fnv1a64(s.str());
+  h = fnv1a64(readInputFile(job.object, "an object file", kMaxMeshBytes), h);
+  if (isObjectSpecPath(job.object)) h = fnv1a64(readInputFile(readObjectSpec(job.object).mesh_path, "a mesh file", kMaxMeshBytes), h);
+  return hex16(h);
 }
 
 std::string runSummaryJson(const Job& job, const JobReport& r) {
@@ -210,6 +234,7 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   j["object"] = r.models.object_mesh;
   j["object_scale"] = r.models.object_scale;
   j["seed"] = job.seed;
+  j["job_digest"] = r.job_digest;
   j["threads"] = r.result.threads;
   j["surface_samples"] = r.models.object->samples.size();
   j["sample_step"] = r.models.sample_step;

@@ -2,6 +2,7 @@
 // A whole graspgen job: load the hand and the object, build (or load) the workspace spheres, plan,
 // rank, and write the grasp list (CSV, YAML), the run summary (JSON) and scenes (PLY).
 // Everything that can fail on bad input fails before the first output is written.
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -48,6 +49,7 @@ struct JobReport {
   double seconds_quality = 0;           // robust quality measures
   std::vector<std::string> outputs;  // files written
   double seconds_write = 0, seconds_total = 0;
+  std::string job_digest;            // jobDigest of the run
 };
 
 // true for the suffixes of a job's outputs (NAME + suffix): .csv, .yaml, .summary.json, .graspK.ply
@@ -56,6 +58,19 @@ bool isJobOutputSuffix(const std::string& suffix);
 // runs the job and writes its outputs into job.out_dir, as a set (core/output_set.hpp): the
 // folder is checked before planning; the previous run's files of the name are replaced at the end
 JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {});
+
+class OutputSet;
+
+// the stages after planning, on r.result (the planner's ranked list): robust quality, min_epsilon,
+// robust order, duplicates, thinning, cap, shake; then writes the outputs into the staged set and
+// commits it. runJob and a merge of shards (grasp_part.hpp) both end here, so a merge writes the
+// bytes the unsharded run writes.
+void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start);
+
+// 16 hex digits over every input that shapes a job's outputs: the job as read (path, name,
+// parameters, seed, formats), the hand's files (hand_digest: HandModel::digest) and the object's
+// bytes. Parts of another job, hand, seed or parameters carry another digest.
+std::string jobDigest(const Job& job, const std::string& hand_digest);
 
 // the JSON run summary (counts per stage, distinct grasps at 10 mm / 10 deg and 20 mm / 20 deg,
 // seconds per stage, threads)

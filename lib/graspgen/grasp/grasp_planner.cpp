@@ -70,13 +70,22 @@ std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& obj
   return std::make_shared<SurfaceFrameSampler>(object, hand, workspace, so);
 }
 
+void orderPlannedGrasps(std::vector<Grasp>& grasps) {
+  // canonical order before ranking: by frame index
+  std::sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) { return a.frame_index < b.frame_index; });
+  rankGrasps(grasps);
+}
+
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                          const PlannerOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   ensure(workspace.fingers.size() == hand.fingers.size(), "workspace and hand disagree on fingers");
   PlannerResult result;
   result.frames = makeFrameSampler(object, hand, workspace, options);
-  const std::uint64_t n = result.frames->size();
+  const std::uint64_t all = result.frames->size();
+  ensure(options.shards >= 1 && options.shard < options.shards, "shard outside 0..shards-1");
+  // this shard's frames: the j-th is frame shard + j * shards
+  const std::uint64_t n = all > options.shard ? (all - options.shard + options.shards - 1) / options.shards : 0;
   int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = int(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(1, n)));
   result.threads = threads;
@@ -106,7 +115,8 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         const std::uint64_t begin = next.fetch_add(kChunk);
         if (begin >= n) break;
         const std::uint64_t end = std::min(n, begin + kChunk);
-        for (std::uint64_t f = begin; f < end; ++f) {
+        for (std::uint64_t j = begin; j < end; ++j) {
+          const std::uint64_t f = options.shard + j * options.shards;
           Grasp g;
           if (planner.plan(f, result.frames->palmPose(f), g, stats[t])) {
             per_thread[t].push_back(std::move(g));
@@ -137,10 +147,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
     result.stats.add(stats[t]);
     for (Grasp& g : per_thread[t]) result.grasps.push_back(std::move(g));
   }
-  // canonical order before ranking: by frame index
-  std::sort(result.grasps.begin(), result.grasps.end(),
-            [](const Grasp& a, const Grasp& b) { return a.frame_index < b.frame_index; });
-  rankGrasps(result.grasps);
+  orderPlannedGrasps(result.grasps);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -40,6 +40,9 @@ struct PlannerOptions {
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
   int threads = 1;
+  // shards (issue 11): plan only the frames f with f % shards == shard (a fixed split by frame
+  // index, so the shards' grasps together are exactly the unsharded run's)
+  std::uint64_t shard = 0, shards = 1;
   // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
 };
@@ -94,6 +97,10 @@ std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& obj
 
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                          const PlannerOptions& options);
+
+// the planner's canonical order of its grasps: by frame index, then ranked (rankGrasps). A
+// merge of shards (grasp_part.hpp) calls it on the union so the order equals the unsharded run's.
+void orderPlannedGrasps(std::vector<Grasp>& grasps);
 
 // names and values of the stats in a fixed order (for summaries)
 std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats& s);

@@ -1,0 +1,385 @@
+#include "graspgen/grasp/grasp_part.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/digest.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/core/input_file.hpp"
+#include "graspgen/core/output_set.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+constexpr const char* kFormat = "graspgen-part/1";
+constexpr const char* kCheck = "check grasps ";
+
+// the counters of PlannerStats by name, in a fixed order (the histograms, fingers and seconds are
+// written apart)
+std::vector<std::pair<const char*, std::uint64_t*>> counters(PlannerStats& s) {
+  return {{"frames", &s.frames},
+          {"rejected_early", &s.rejected_early},
+          {"palm_collisions", &s.palm_collisions},
+          {"candidates", &s.candidates},
+          {"ik_failures", &s.ik_failures},
+          {"finger_object_collisions", &s.finger_object_collisions},
+          {"finger_finger_collisions", &s.finger_finger_collisions},
+          {"buried_links", &s.buried_links},
+          {"fingers_placed", &s.fingers_placed},
+          {"closing_sweeps", &s.closing_sweeps},
+          {"fingers_at_rest", &s.fingers_at_rest},
+          {"rest_finger_collisions", &s.rest_finger_collisions},
+          {"filtered_force_ellipsoid", &s.filtered_force_ellipsoid},
+          {"filtered_sharp_edge", &s.filtered_sharp_edge},
+          {"too_few_contacts", &s.too_few_contacts},
+          {"with_min_contacts", &s.with_min_contacts},
+          {"not_force_closure", &s.not_force_closure},
+          {"force_closure", &s.force_closure}};
+}
+std::vector<double*> seconds(PlannerStats& s) {
+  return {&s.t_rejection, &s.t_search, &s.t_ik, &s.t_collision, &s.t_filters, &s.t_stability};
+}
+
+// doubles as C99 hex floats: exact, so a merge ranks the very bits the unsharded run ranks
+std::string hx(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+std::string q(const std::string& s) {
+  std::ostringstream o;
+  o << std::quoted(s);
+  return o.str();
+}
+
+void writeContact(std::ostringstream& o, const FingerContact& c) {
+  o << q(c.finger) << " " << c.in_contact << " " << q(c.status);
+  for (int i = 0; i < 3; ++i) o << " " << hx(c.p_O[i]);
+  for (int i = 0; i < 3; ++i) o << " " << hx(c.n_O[i]);
+  o << " " << c.triangle << " " << hx(c.curvature_score) << " " << q(c.link) << "\n";
+}
+
+// reads the tokens of a part's body; any surprise is the same Error naming the file
+class Reader {
+ public:
+  Reader(const std::string& path, const std::string& body) : path_(path), in_(body) {}
+  std::string word() {
+    std::string w;
+    if (!(in_ >> std::quoted(w))) fail("the file ends early");
+    return w;
+  }
+  void expect(const std::string& key) {
+    const std::string w = word();
+    if (w != key) fail("expected '" + key + "', got '" + w + "'");
+  }
+  std::uint64_t u64() {
+    const std::string w = word();
+    if (w.empty() || w.find_first_not_of("0123456789") != std::string::npos) fail("expected a whole number, got '" + w + "'");
+    errno = 0;
+    const unsigned long long v = std::strtoull(w.c_str(), nullptr, 10);
+    if (errno) fail("number out of range: '" + w + "'");
+    return v;
+  }
+  long long i64() {
+    const std::string w = word();
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(w.c_str(), &end, 10);
+    if (w.empty() || *end || errno) fail("expected an integer, got '" + w + "'");
+    return v;
+  }
+  double dbl() {
+    const std::string w = word();
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (w.empty() || *end) fail("expected a number, got '" + w + "'");
+    return v;
+  }
+  bool flag() {
+    const std::uint64_t v = u64();
+    if (v > 1) fail("expected 0 or 1");
+    return v == 1;
+  }
+  FingerContact contact() {
+    FingerContact c;
+    c.finger = word();
+    c.in_contact = flag();
+    c.status = word();
+    for (int i = 0; i < 3; ++i) c.p_O[i] = dbl();
+    for (int i = 0; i < 3; ++i) c.n_O[i] = dbl();
+    c.triangle = int(i64());
+    c.curvature_score = dbl();
+    c.link = word();
+    return c;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Error(path_, "", "not a readable graspgen part file: " + what, "plan this shard again (graspgen JOB.yaml --shard K/N)");
+  }
+
+ private:
+  std::string path_;
+  std::istringstream in_;
+};
+
+}  // namespace
+
+std::string partSuffix(std::uint64_t shard, std::uint64_t shards) {
+  return ".part-" + std::to_string(shard) + "-of-" + std::to_string(shards);
+}
+
+std::string graspPartText(const GraspPart& p) {
+  std::ostringstream o;
+  PlannerStats st = p.stats;
+  o << kFormat << "\njob " << q(p.job_path) << " " << q(p.job_file) << "\njob_digest " << p.job_digest << "\nseed " << p.seed << "\nshard "
+    << p.shard << " " << p.shards << "\nframes " << p.frames << "\nseconds " << hx(p.seconds) << "\n";
+  const auto cs = counters(st);
+  o << "stats " << cs.size() << "\n";
+  for (const auto& [name, v] : cs) o << name << " " << *v << "\n";
+  o << "placed";
+  for (auto v : st.placed_histogram) o << " " << v;
+  o << "\ncontacts";
+  for (auto v : st.contact_histogram) o << " " << v;
+  o << "\ntimes";
+  for (double* t : seconds(st)) o << " " << hx(*t);
+  o << "\nfingers " << st.fingers.size() << "\n";
+  for (const FingerStats& f : st.fingers) o << f.searched << " " << f.contact << " " << f.filtered << " " << f.at_rest << "\n";
+  o << "grasps " << p.grasps.size() << "\n";
+  for (const Grasp& g : p.grasps) {
+    o << "grasp " << g.frame_index << " " << g.rank << " " << g.contact_count << " " << hx(g.curvature_quality) << " "
+      << hx(g.epsilon);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) o << " " << hx(g.X_OP.matrix()(r, c));
+    o << "\njoints " << g.joints.size();
+    for (const auto& [name, v] : g.joints) o << " " << q(name) << " " << hx(v);
+    o << "\nfingers " << g.fingers.size() << "\n";
+    for (const FingerContact& c : g.fingers) writeContact(o, c);
+    o << "link_contacts " << g.link_contacts.size() << "\n";
+    for (const FingerContact& c : g.link_contacts) writeContact(o, c);
+    const GraspHolding& h = g.holding;
+    o << "holding " << h.has_quality << " " << hx(h.epsilon_fine) << " " << hx(h.robustness) << " " << h.shaken << " "
+      << h.shake_pass << " " << hx(h.shake_drift_mm) << " " << hx(h.shake_drift_deg) << "\n";
+  }
+  const std::string body = o.str();
+  return body + kCheck + std::to_string(p.grasps.size()) + " digest " + hex16(fnv1a64(body)) + "\n";
+}
+
+GraspPart readGraspPart(const std::string& path) {
+  const std::string text = readInputFile(path, "a part file", kMaxGraspListBytes);
+  Reader seal(path, "");
+  // the seal first: the last line names the count and the digest of every byte before it
+  if (text.empty() || text.back() != '\n') seal.fail("no closing 'check' line (cut short?)");
+  const std::size_t at = text.rfind('\n', text.size() - 2);
+  const std::size_t start = at == std::string::npos ? 0 : at + 1;
+  const std::string body = text.substr(0, start), last = text.substr(start);
+  if (last.compare(0, std::char_traits<char>::length(kCheck), kCheck) != 0) seal.fail("no closing 'check' line (cut short?)");
+  Reader tail(path, last.substr(std::char_traits<char>::length(kCheck)));
+  const std::uint64_t count = tail.u64();
+  tail.expect("digest");
+  if (tail.word() != hex16(fnv1a64(body))) seal.fail("its bytes do not match its digest (cut short or edited)");
+
+  Reader r(path, body);
+  GraspPart p;
+  if (r.word() != kFormat) r.fail(std::string("expected the format line '") + kFormat + "'");
+  r.expect("job");
+  p.job_path = r.word();
+  p.job_file = r.word();
+  r.expect("job_digest");
+  p.job_digest = r.word();
+  r.expect("seed");
+  p.seed = r.u64();
+  r.expect("shard");
+  p.shard = r.u64();
+  p.shards = r.u64();
+  if (p.shards < 1 || p.shard < 1 || p.shard > p.shards) r.fail("shard outside 1..N");
+  r.expect("frames");
+  p.frames = r.u64();
+  r.expect("seconds");
+  p.seconds = r.dbl();
+  r.expect("stats");
+  auto cs = counters(p.stats);
+  if (r.u64() != cs.size()) r.fail("another set of stage counts (another graspgen version?)");
+  for (auto& [name, v] : cs) {
+    r.expect(name);
+    *v = r.u64();
+  }
+  r.expect("placed");
+  for (auto& v : p.stats.placed_histogram) v = r.u64();
+  r.expect("contacts");
+  for (auto& v : p.stats.contact_histogram) v = r.u64();
+  r.expect("times");
+  for (double* t : seconds(p.stats)) *t = r.dbl();
+  r.expect("fingers");
+  p.stats.fingers.resize(std::min<std::uint64_t>(r.u64(), 1000));
+  for (FingerStats& f : p.stats.fingers) {
+    f.searched = r.u64();
+    f.contact = r.u64();
+    f.filtered = r.u64();
+    f.at_rest = r.u64();
+  }
+  r.expect("grasps");
+  if (r.u64() != count) r.fail("grasp count differs from the closing line");
+  for (std::uint64_t i = 0; i < count; ++i) {
+    Grasp g;
+    r.expect("grasp");
+    g.frame_index = r.u64();
+    g.rank = int(r.i64());
+    g.contact_count = int(r.i64());
+    g.curvature_quality = r.dbl();
+    g.epsilon = r.dbl();
+    for (int row = 0; row < 3; ++row)
+      for (int c = 0; c < 4; ++c) g.X_OP.matrix()(row, c) = r.dbl();
+    r.expect("joints");
+    const std::uint64_t nj = r.u64();
+    for (std::uint64_t j = 0; j < nj; ++j) {
+      std::string name = r.word();
+      g.joints.emplace_back(std::move(name), r.dbl());
+    }
+    r.expect("fingers");
+    const std::uint64_t nf = r.u64();
+    for (std::uint64_t j = 0; j < nf; ++j) g.fingers.push_back(r.contact());
+    r.expect("link_contacts");
+    const std::uint64_t nl = r.u64();
+    for (std::uint64_t j = 0; j < nl; ++j) g.link_contacts.push_back(r.contact());
+    r.expect("holding");
+    GraspHolding& h = g.holding;
+    h.has_quality = r.flag();
+    h.epsilon_fine = r.dbl();
+    h.robustness = r.dbl();
+    h.shaken = r.flag();
+    h.shake_pass = r.flag();
+    h.shake_drift_mm = r.dbl();
+    h.shake_drift_deg = r.dbl();
+    p.grasps.push_back(std::move(g));
+  }
+  return p;
+}
+
+ShardReport runJobShard(const Job& job, std::uint64_t shard, std::uint64_t shards,
+                        const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress) {
+  const auto t0 = Clock::now();
+  if (shards < 1 || shard < 1 || shard > shards)
+    throw Error("", "--shard", "shard " + std::to_string(shard) + "/" + std::to_string(shards) + " is outside 1..N",
+                "give K/N with 1 <= K <= N");
+  ShardReport rep;
+  rep.part_path = (fs::path(job.out_dir) / (job.name + partSuffix(shard, shards))).string();
+  {  // an unwritable folder fails before any heavy work
+    std::error_code ec;
+    fs::create_directories(job.out_dir, ec);
+    if (ec || !fs::is_directory(job.out_dir))
+      throw Error(job.out_dir, "", "cannot create the output folder: " + ec.message(), "choose a writable --out");
+  }
+  const JobModels models = loadJobModels(job);
+  GraspPart& p = rep.part;
+  p.job_path = job.path;
+  p.job_file = fs::absolute(job.path).lexically_normal().string();
+  p.job_digest = jobDigest(job, models.hand->digest);
+  p.seed = job.seed;
+  p.shard = shard;
+  p.shards = shards;
+  // resume: a complete part of this very job is kept (anything else there is planned again)
+  if (fs::exists(rep.part_path)) {
+    try {
+      GraspPart old = readGraspPart(rep.part_path);
+      if (old.job_digest == p.job_digest && old.shard == shard && old.shards == shards && old.seed == job.seed &&
+          old.job_path == job.path) {
+        rep.part = std::move(old);
+        rep.skipped = true;
+        rep.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
+        return rep;
+      }
+    } catch (const Error&) {
+      // cut short or foreign: planned again below and replaced atomically
+    }
+  }
+  PlannerOptions po = plannerOptions(job, models);
+  po.shard = shard - 1;
+  po.shards = shards;
+  po.progress = progress;
+  PlannerResult res = planGrasps(*models.object, *models.hand, *models.workspace, po);
+  p.frames = res.frames->size();
+  p.seconds = res.seconds;
+  p.stats = res.stats;
+  p.grasps = std::move(res.grasps);
+  writeFileAtomic(rep.part_path, graspPartText(p));
+  rep.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
+  return rep;
+}
+
+JobReport mergeJobParts(const std::vector<std::string>& paths, const std::string& out_dir, int threads) {
+  const auto t_start = Clock::now();
+  if (paths.empty()) throw Error("", "parts", "no part file given", "give every part: graspgen merge OUT NAME.part-*-of-N");
+  std::vector<GraspPart> parts;
+  for (const auto& path : paths) parts.push_back(readGraspPart(path));
+  const GraspPart& first = parts.front();
+  std::map<std::uint64_t, std::size_t> seen;  // shard -> index into paths
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const GraspPart& p = parts[i];
+    if (p.job_digest != first.job_digest || p.shards != first.shards || p.seed != first.seed || p.job_path != first.job_path)
+      throw Error(paths[i], "job_digest",
+                  "a part of another job than " + paths[0] + " (job " + p.job_path + ", digest " + p.job_digest + ", seed " +
+                      std::to_string(p.seed) + ", " + std::to_string(p.shards) + " shards; versus " + first.job_path + ", " +
+                      first.job_digest + ", seed " + std::to_string(first.seed) + ", " + std::to_string(first.shards) + " shards)",
+                  "merge only the parts of one job, hand, seed and shard count");
+    const auto [it, fresh] = seen.emplace(p.shard, i);
+    if (!fresh)
+      throw Error(paths[i], "shard", "shard " + std::to_string(p.shard) + "/" + std::to_string(p.shards) + " is given twice (also " +
+                                         paths[it->second] + ")",
+                  "give each shard once");
+  }
+  for (std::uint64_t k = 1; k <= first.shards; ++k)
+    if (!seen.count(k))
+      throw Error(paths[0], "shard", "shard " + std::to_string(k) + "/" + std::to_string(first.shards) + " of this job is missing",
+                  "plan it (graspgen " + first.job_path + " --shard " + std::to_string(k) + "/" + std::to_string(first.shards) +
+                      ") and give its part too");
+
+  Job job = readJob(first.job_file);
+  job.path = first.job_path;  // as the shards were given it (the lists' header records it)
+  job.seed = first.seed;
+  job.out_dir = fs::absolute(out_dir).lexically_normal().string();
+  job.threads = threads;
+  OutputSet outputs(job.out_dir, job.name, isJobOutputSuffix);
+  JobReport r;
+  r.models = loadJobModels(job);
+  r.job_digest = jobDigest(job, r.models.hand->digest);
+  if (r.job_digest != first.job_digest)
+    throw Error(first.job_path, "", "the job or its inputs (hand files, object, parameters) changed since the parts were planned (digest " +
+                                        r.job_digest + ", parts " + first.job_digest + ")",
+                "plan every shard again");
+  PlannerOptions po = plannerOptions(job, r.models);
+  r.result.frames = makeFrameSampler(*r.models.object, *r.models.hand, *r.models.workspace, po);
+  if (r.result.frames->size() != first.frames)
+    throw Error(paths[0], "frames", "the parts cover " + std::to_string(first.frames) + " frames, the job has " +
+                                        std::to_string(r.result.frames->size()),
+                "plan every shard again");
+  for (GraspPart& p : parts) {
+    r.result.stats.add(p.stats);
+    r.result.seconds += p.seconds;
+    for (Grasp& g : p.grasps) {
+      if (g.frame_index >= first.frames || (g.frame_index % p.shards) + 1 != p.shard)
+        throw Error(paths[&p - parts.data()], "grasp", "frame " + std::to_string(g.frame_index) + " is not a frame of shard " +
+                                                           std::to_string(p.shard) + "/" + std::to_string(p.shards),
+                    "plan this shard again");
+      r.result.grasps.push_back(std::move(g));
+    }
+  }
+  orderPlannedGrasps(r.result.grasps);
+  r.result.threads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  finishJob(job, r, outputs, t_start);
+  return r;
+}
+
+}  // namespace graspgen

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Shards (issue 11): for 1, 2, 3 and 7 shards the merged CSV and YAML are byte-identical to the
+# unsharded run's (also with duplicate removal and thinning); missing, duplicated, foreign
+# (other seed, other parameters), cut or stale parts are refused with exit 2 naming the part and
+# leave no list; a rerun keeps complete parts and redoes a cut one; a shard killed with SIGKILL
+# and rerun gives the same bytes.
+# usage: bash shards.sh BIN_DIR SOURCE_DIR
+set -u
+bin="$1/graspgen"
+src=$(cd "$2" && pwd)
+source "$(dirname "$0")/common/check.sh"
+
+job() {  # job FILE ROLLS EXTRA
+  cat >"$1" <<JOB
+hand: $src/hands/sah/hand.yaml
+object: $src/objects/sphere.yaml
+surface_points: 40
+rolls: $2
+seed: 3
+threads: 1
+cache_dir: $tmp/cache
+output: {dir: $tmp/full, name: sph, scenes: 1}
+$3
+JOB
+}
+job "$tmp/j.yaml" 4 "remove_duplicates: true"
+"$bin" "$tmp/j.yaml" --quiet >/dev/null 2>"$tmp/err"
+check "unsharded run" test $? -eq 0
+n_full=$(($(wc -l <"$tmp/full/sph.csv") - 1))
+check "the unsharded list has many grasps ($n_full)" test "$n_full" -ge 40
+counts() { sed -n '/"counts"/,/}/p' "$1"; }
+
+shard_all() {  # shard_all N OUT: every shard of N into OUT
+  for k in $(seq 1 "$1"); do "$bin" "$tmp/j.yaml" --quiet --shard "$k/$1" --out "$2" >/dev/null 2>>"$tmp/err" || return 1; done
+}
+for n in 1 2 3 7; do
+  shard_all $n "$tmp/p$n"
+  check "$n shards planned" test $? -eq 0
+  "$bin" merge "$tmp/m$n" "$tmp"/p$n/sph.part-*-of-$n --quiet >/dev/null 2>>"$tmp/err"
+  check "$n shards merged" test $? -eq 0
+  check "$n shards: CSV byte-identical" cmp -s "$tmp/full/sph.csv" "$tmp/m$n/sph.csv"
+  check "$n shards: YAML byte-identical" cmp -s "$tmp/full/sph.yaml" "$tmp/m$n/sph.yaml"
+  check "$n shards: same stage counts" test "$(counts "$tmp/full/sph.summary.json")" = "$(counts "$tmp/m$n/sph.summary.json")"
+  check "$n shards: same scene" cmp -s "$tmp/full/sph.grasp1.ply" "$tmp/m$n/sph.grasp1.ply"
+done
+# the split is by frame index: shard k of 3 holds only frames f with f mod 3 = k - 1
+frames_ok=1
+for k in 1 2 3; do
+  for f in $(awk '$1 == "grasp" { print $2 }' "$tmp/p3/sph.part-$k-of-3"); do
+    [ $((f % 3)) -eq $((k - 1)) ] || frames_ok=0
+  done
+done
+check "shard k of 3 holds frames f mod 3 = k-1" test $frames_ok -eq 1
+
+# thinning ranks the union too
+job "$tmp/t.yaml" 4 "thin_to: 12"
+sed -i "s|dir: $tmp/full|dir: $tmp/thin_full|" "$tmp/t.yaml"
+"$bin" "$tmp/t.yaml" --quiet >/dev/null 2>>"$tmp/err"
+for k in 1 2 3; do "$bin" "$tmp/t.yaml" --quiet --shard $k/3 --out "$tmp/tp" >/dev/null 2>>"$tmp/err"; done
+"$bin" merge "$tmp/tm" "$tmp"/tp/sph.part-*-of-3 --quiet --threads 2 >/dev/null 2>>"$tmp/err"
+check "thinned list: merge of 3 (2 threads) byte-identical" cmp -s "$tmp/thin_full/sph.yaml" "$tmp/tm/sph.yaml"
+
+refused() {  # refused NAME NEEDLE PARTS...: exit 2, the message holds NEEDLE, no list written
+  local name=$1 needle=$2; shift 2
+  rm -rf "$tmp/bad"
+  "$bin" merge "$tmp/bad" "$@" --quiet >/dev/null 2>"$tmp/merr"
+  local code=$?
+  check "$name: exit 2 (got $code)" test $code -eq 2
+  check "$name: message names $needle" contains "$tmp/merr" "$needle"
+  check "$name: no list written" test ! -e "$tmp/bad/sph.csv" -a ! -e "$tmp/bad/sph.yaml"
+}
+p3="$tmp/p3/sph.part"
+refused "missing part" "shard 2/3 of this job is missing" "$p3-1-of-3" "$p3-3-of-3"
+refused "duplicated part" "$p3-1-of-3" "$p3-1-of-3" "$p3-2-of-3" "$p3-3-of-3" "$p3-1-of-3"
+"$bin" "$tmp/j.yaml" --quiet --shard 2/3 --seed 4 --out "$tmp/seed4" >/dev/null 2>>"$tmp/err"
+refused "part of another seed" "$tmp/seed4/sph.part-2-of-3" "$p3-1-of-3" "$tmp/seed4/sph.part-2-of-3" "$p3-3-of-3"
+job "$tmp/other.yaml" 5 "remove_duplicates: true"
+"$bin" "$tmp/other.yaml" --quiet --shard 2/3 --out "$tmp/other" >/dev/null 2>>"$tmp/err"
+refused "part of another job" "$tmp/other/sph.part-2-of-3" "$p3-1-of-3" "$tmp/other/sph.part-2-of-3" "$p3-3-of-3"
+refused "parts of another shard count" "$p3-1-of-3" "$p3-1-of-3" "$tmp/p2/sph.part-2-of-2"
+head -c 2000 "$p3-2-of-3" >"$tmp/cut.part"
+refused "cut part" "$tmp/cut.part" "$p3-1-of-3" "$tmp/cut.part" "$p3-3-of-3"
+sed '0,/^grasp /s/^grasp \([0-9]*\) /grasp \1 9/' "$p3-2-of-3" >"$tmp/edited.part"
+refused "edited part" "$tmp/edited.part" "$p3-1-of-3" "$tmp/edited.part" "$p3-3-of-3"
+refused "not a part" "$tmp/j.yaml" "$tmp/j.yaml"
+for bad in 0/3 4/3 3 a/b 1/0 -1/2; do
+  "$bin" "$tmp/j.yaml" --quiet --shard "$bad" --out "$tmp/badshard" >/dev/null 2>"$tmp/serr"
+  check "--shard $bad: exit 2" test $? -eq 2
+done
+check "a bad --shard writes nothing" test ! -e "$tmp/badshard/sph.part-1-of-3"
+# a job changed after its parts were planned
+cp -r "$tmp/p2" "$tmp/stale"
+job "$tmp/j.yaml" 4 "remove_duplicates: false"
+refused "parts of a changed job" "changed since the parts were planned" "$tmp"/stale/sph.part-*-of-2
+job "$tmp/j.yaml" 4 "remove_duplicates: true"
+
+# resume: complete parts are kept, a cut one is planned again
+before=$(stat -c %Y.%s "$p3-1-of-3")
+"$bin" "$tmp/j.yaml" --shard 1/3 --out "$tmp/p3" >"$tmp/out" 2>>"$tmp/err"
+check "a complete part is kept" contains "$tmp/out" "up to date"
+check "... unchanged" test "$(stat -c %Y.%s "$p3-1-of-3")" = "$before"
+cp "$p3-2-of-3" "$tmp/good.part"
+head -c 3000 "$tmp/good.part" >"$p3-2-of-3"
+"$bin" "$tmp/j.yaml" --shard 2/3 --out "$tmp/p3" >"$tmp/out" 2>>"$tmp/err"
+check "a cut part is planned again" contains "$tmp/out" "wrote:"
+nosec() { grep -v '^seconds \|^times \|^check ' "$1"; }
+check "... to the same grasps and counts" test "$(nosec "$tmp/good.part")" = "$(nosec "$p3-2-of-3")"
+# SIGKILL in the middle of a shard, then a rerun: the same bytes, no temporary left
+job "$tmp/k.yaml" 16 ""
+sed -i "s|dir: $tmp/full|dir: $tmp/kfull|" "$tmp/k.yaml"
+"$bin" "$tmp/k.yaml" --quiet >/dev/null 2>>"$tmp/err"
+"$bin" "$tmp/k.yaml" --quiet --shard 1/2 --out "$tmp/k" >/dev/null 2>&1 &
+pid=$!
+sleep 0.5
+kill -9 $pid
+wait $pid 2>/dev/null
+check "a shard killed mid-run leaves no part" test ! -e "$tmp/k/sph.part-1-of-2"
+for k in 1 2; do "$bin" "$tmp/k.yaml" --quiet --shard $k/2 --out "$tmp/k" >/dev/null 2>>"$tmp/err"; done
+"$bin" merge "$tmp/km" "$tmp"/k/sph.part-*-of-2 --quiet >/dev/null 2>>"$tmp/err"
+check "killed and rerun: YAML byte-identical" cmp -s "$tmp/kfull/sph.yaml" "$tmp/km/sph.yaml"
+check "no temporary file left" test -z "$(ls -A "$tmp/k" | grep -v '^sph.part-[12]-of-2$')"
+[ $fail -ne 0 ] && { echo "stderr of the runs:"; tail -20 "$tmp/err"; }
+exit $fail
