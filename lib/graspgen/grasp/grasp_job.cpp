@@ -290,6 +290,12 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
                          {"finger_ik", s.t_ik},            {"collision", s.t_collision},
                          {"contact_filters", s.t_filters}, {"stability", s.t_stability}};
   j["outputs"] = r.outputs;
+  // every file the outputs depend on (a Makefile's dependencies: scripts/dataset)
+  std::vector<std::string> inputs{fs::absolute(job.path).lexically_normal().string(), r.models.hand->yaml_path, r.models.hand->urdf_path};
+  for (const auto& m : r.models.hand->mesh_files) inputs.push_back(fs::absolute(m).lexically_normal().string());
+  inputs.push_back(job.object);
+  if (r.models.object_mesh != job.object) inputs.push_back(r.models.object_mesh);
+  j["inputs"] = inputs;
   return j.dump(2) + "\n";
 }
 

@@ -290,6 +290,7 @@ std::shared_ptr<const HandModel> loadHand(const std::string& yaml_path) {
   h = fnv1a(readFile(H->urdf_path), h);
   for (const auto& m : tree.mesh_files) h = fnv1a(readFile(m), h);
   H->digest = hex64(h);
+  H->mesh_files = tree.mesh_files;
   return H;
 }
 

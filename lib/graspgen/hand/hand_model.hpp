@@ -73,6 +73,7 @@ struct Finger {
 
 struct HandModel {
   std::string name, yaml_path, urdf_path, digest;  // digest: hash of URDF+hand.yaml+mesh files
+  std::vector<std::string> mesh_files;             // the URDF's mesh files (in the digest)
   int palm_link = 0;
   std::vector<HandLink> links;    // topological order, palm first
   std::vector<HandJoint> joints;  // topological order (joint j's child comes after its parent)
