@@ -146,18 +146,35 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   return r;
 }
 
+void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps) {
+  if (job.ranking != "robust" && job.min_epsilon <= 0) return;
+  RobustOptions ro;
+  ro.friction = job.friction;
+  ro.cone_edges = job.cone_edges;
+  ro.seed = job.seed;
+  ro.threads = job.threads;
+  // each grasp's measures depend on that grasp alone (its perturbations come from its frame
+  // index), so the grasps a shard already measured are kept as they are
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < grasps.size(); ++i)
+    if (!grasps[i].holding.has_quality) missing.push_back(i);
+  if (missing.size() == grasps.size()) {
+    computeRobustQuality(object, grasps, ro);
+    return;
+  }
+  std::vector<Grasp> some;
+  for (std::size_t i : missing) some.push_back(grasps[i]);
+  computeRobustQuality(object, some, ro);
+  for (std::size_t j = 0; j < missing.size(); ++j) grasps[missing[j]] = std::move(some[j]);
+}
+
 void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start) {
   std::vector<Grasp> grasps = r.result.grasps;
   // issue 9: the measures of the robust ranking, the quality floor, and the robust order (the
   // planner's list comes in the paper's order)
   if (job.ranking == "robust" || job.min_epsilon > 0) {
     const auto t_quality = Clock::now();
-    RobustOptions ro;
-    ro.friction = job.friction;
-    ro.cone_edges = job.cone_edges;
-    ro.seed = job.seed;
-    ro.threads = job.threads;
-    computeRobustQuality(*r.models.object, grasps, ro);
+    computeJobQuality(job, *r.models.object, grasps);
     r.below_min_epsilon = removeBelowEpsilon(grasps, job.min_epsilon);
     if (job.ranking == "robust") rankGraspsRobust(grasps);
     for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);

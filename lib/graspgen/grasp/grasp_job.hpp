@@ -61,6 +61,11 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
 
 class OutputSet;
 
+// the per-grasp measures of the robust ranking (robust_quality.hpp) for the grasps that lack
+// them, when the job ranks robustly or has a min_epsilon floor: a shard measures its own grasps
+// (they depend on each grasp alone), so a merge only ranks
+void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps);
+
 // the stages after planning, on r.result (the planner's ranked list): robust quality, min_epsilon,
 // robust order, duplicates, thinning, cap, shake; then writes the outputs into the staged set and
 // commits it. runJob and a merge of shards (grasp_part.hpp) both end here, so a merge writes the

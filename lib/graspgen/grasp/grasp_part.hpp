@@ -1,8 +1,9 @@
 #pragma once
 // Shards of a job (issue 11). Shard K of N (K = 1..N) plans the frames f with f mod N == K - 1
 // (a fixed split by frame index) and writes a part file: the shard's planned grasps exactly as
-// the planner returns them (before the ranking stages, every double bit-exact), its stage counts,
-// and the job digest (grasp_job.hpp). A merge reads the N parts, checks that they are the N
+// the planner returns them (before the ranking stages, every double bit-exact) with their
+// per-grasp robust measures (computeJobQuality: they depend on each grasp alone), its stage
+// counts, and the job digest (grasp_job.hpp). A merge reads the N parts, checks that they are the N
 // shards of one job whose inputs are unchanged, puts the union in the planner's order and runs
 // the same stages after planning (finishJob): its outputs are byte-identical to the unsharded run.
 // A part file is sealed like a grasp list: its last line carries the grasp count and a digest of
@@ -25,7 +26,7 @@ struct GraspPart {
   std::uint64_t frames = 0;      // frames of the whole job (all shards)
   double seconds = 0;            // wall clock of the shard's planning
   PlannerStats stats;            // of the shard's frames
-  std::vector<Grasp> grasps;     // the shard's planned grasps, planner order
+  std::vector<Grasp> grasps;     // the shard's planned grasps, planner order, with robust measures
 };
 
 // file name suffix of part K of N: NAME.part-K-of-N
