@@ -25,9 +25,10 @@ bool intoLimits(double q, double ref, double lo, double hi, double& out) {
 
 }  // namespace
 
-ArmIkData makeArmIkData(const ArmModel& model) {
+ArmIkData makeArmIkData(const ArmModel& model, const ArmIkConfig& config) {
   ArmIkData d;
   d.numeric = makeNumericIkData(model);
+  if (config.method == IkMethod::NumericIpopt) d.ipopt = makeIpoptIkData(model, config.ipopt);
   return d;
 }
 
@@ -66,6 +67,8 @@ ArmIkOutcome solveArmIk(const ArmModel& model, const ArmIkConfig& config, ArmIkD
       if (round == 0) break;  // the full restart budget failed once: treat as unreachable
       continue;
     }
+    if (config.method == IkMethod::NumericIpopt)
+      refineIk(model, data.ipopt, data.numeric, X_BF, config.numeric, rng, data.numeric_result.q);
     bool distinct = true;
     for (std::size_t k = first; k < out.size() && distinct; ++k)
       distinct = (out[k] - data.numeric_result.q).cwiseAbs().maxCoeff() > 1e-3;

@@ -1,23 +1,27 @@
 #pragma once
 // Arm IK front end used by the selector: the UR closed form when the robot file declares a UR
-// arm (all branches), the numeric solver otherwise (several distinct solutions from restarts).
-// Every returned configuration is within the joint limits.
+// arm (all branches), the numeric solver otherwise (several distinct solutions from restarts),
+// for redundant arms optionally each numeric solution refined by Ipopt towards the centre of the
+// joint ranges (ipopt_ik.hpp). Every returned configuration is within the joint limits.
 #include <vector>
 
 #include "graspgen/core/rng.hpp"
 #include "graspgen/select/arm_model.hpp"
+#include "graspgen/select/ipopt_ik.hpp"
 #include "graspgen/select/numeric_ik.hpp"
 #include "graspgen/select/ur_kinematics.hpp"
 
 namespace graspgen {
 
-enum class IkMethod { UrClosedForm, Numeric };
+// Numeric: damped least squares only; NumericIpopt: the same, then each solution refined by Ipopt
+enum class IkMethod { UrClosedForm, Numeric, NumericIpopt };
 
 struct ArmIkConfig {
   IkMethod method = IkMethod::Numeric;
   UrDh dh;                    // used by UrClosedForm
   UrIkRequest ur;             // closed-form options
   NumericIkRequest numeric;   // numeric options
+  IpoptIkRequest ipopt;       // NumericIpopt refinement options
   int numeric_solutions = 4;  // distinct numeric solutions wanted per pose
   int numeric_rounds = 8;     // numeric solver calls per pose (each with its own restarts)
 };
@@ -27,9 +31,10 @@ struct ArmIkData {
   NumericIkData numeric;
   UrIkResult ur;
   NumericIkResult numeric_result;
+  IpoptIkData ipopt;  // NumericIpopt only
 };
 
-ArmIkData makeArmIkData(const ArmModel& model);
+ArmIkData makeArmIkData(const ArmModel& model, const ArmIkConfig& config = {});
 
 // what one IK call found
 struct ArmIkOutcome {

@@ -30,8 +30,15 @@ std::shared_ptr<const RobotModel> loadRobot(const std::string& path) {
     checkUrChain(*robot->arm, robot->ik.dh, path);
   } else if (ik == "numeric") {
     robot->ik.method = IkMethod::Numeric;
+  } else if (ik == "ipopt") {
+    // damped least squares first, then Ipopt: only a redundant chain has a self-motion to use
+    if (robot->arm->nq() <= 6)
+      throw Error(path, arm.where("ik"), "expected a redundant arm (more than 6 joints) for ik: ipopt, got " +
+                                             std::to_string(robot->arm->nq()) + " joints",
+                  "use ik: numeric (or ur) for this arm");
+    robot->ik.method = IkMethod::NumericIpopt;
   } else {
-    throw Error(path, arm.where("ik"), "expected ik: ur or numeric, got '" + ik + "'", "write ur or numeric");
+    throw Error(path, arm.where("ik"), "expected ik: ur, numeric or ipopt, got '" + ik + "'", "write ur, numeric or ipopt");
   }
   robot->ik.numeric_solutions = int(arm.integer("numeric_solutions", 4, 1, 64));
   arm.rejectUnknown();

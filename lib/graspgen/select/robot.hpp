@@ -33,7 +33,8 @@ struct RobotModel {
 };
 
 // reads the robot description; the UR closed form is checked against the URDF chain.
-//   arm: {urdf, base_link, flange_link, ik: ur | numeric, dh: [d1, a2, a3, d4, d5, d6],
+//   arm: {urdf, base_link, flange_link, ik: ur | numeric | ipopt (> 6 joints: DLS, then Ipopt
+//         away from the joint limits), dh: [d1, a2, a3, d4, d5, d6],
 //         numeric_solutions: distinct numeric IK solutions per pose (default 4)}
 //   hand: {yaml, mount: {position, rpy | rpy_deg | quaternion}}
 //   mobile_base: {footprint: {size, position, rpy...}, arm_mount: {position, rpy...}}

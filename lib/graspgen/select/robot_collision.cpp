@@ -52,7 +52,51 @@ bool tipTouchesOnlyAtContact(const std::vector<fcl::CollisionObjectd>& shapes, c
   return true;
 }
 
+// lowers c to the distance of a and b when they are nearer than c
+void nearer(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const std::string& between, Clearance& c) {
+  if (a.getAABB().distance(b.getAABB()) >= c.distance) return;
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  const double d = std::max(0.0, fcl::distance(&a, &b, request, result));
+  if (d < c.distance) {
+    c.distance = d;
+    c.between = between;
+  }
+}
+
+void nearer(const std::vector<fcl::CollisionObjectd>& a, const fcl::CollisionObjectd& b, const std::string& between,
+            Clearance& c) {
+  for (const auto& o : a) nearer(o, b, between, c);
+}
+
+void nearer(const std::vector<fcl::CollisionObjectd>& a, const std::vector<fcl::CollisionObjectd>& b,
+            const std::string& between, Clearance& c) {
+  for (const auto& o : b) nearer(a, o, between, c);
+}
+
 }  // namespace
+
+Clearance robotClearance(const RobotCollisionModel& model, RobotCollisionData& data) {
+  const ArmModel& A = *model.robot->arm;
+  const HandModel& H = *model.robot->hand;
+  Clearance c;
+  // the base first: the floor-level and under-table gaps are usually the smallest
+  for (std::size_t k = 0; k < data.scene.size(); ++k) nearer(*data.base, data.scene[k], "mobile_base|" + model.scene->obstacles[k].name, c);
+  nearer(*data.base, *data.object, "mobile_base|object", c);
+  for (std::size_t k = 0; k < data.scene.size(); ++k) {
+    const std::string& o = model.scene->obstacles[k].name;
+    for (std::size_t l = 0; l < A.links.size(); ++l) nearer(data.arm[l], data.scene[k], A.links[l].name + "|" + o, c);
+    for (std::size_t l = 0; l < H.links.size(); ++l) nearer(data.hand[l], data.scene[k], H.links[l].name + "|" + o, c);
+  }
+  for (std::size_t l = 0; l < A.links.size(); ++l) {
+    nearer(data.arm[l], *data.object, A.links[l].name + "|object", c);
+    if (model.arm_vs_base[l]) nearer(data.arm[l], *data.base, A.links[l].name + "|mobile_base", c);
+  }
+  for (std::size_t l = 0; l < H.links.size(); ++l) nearer(data.hand[l], *data.base, H.links[l].name + "|mobile_base", c);
+  for (const auto& [i, j] : model.arm_self_pairs) nearer(data.arm[i], data.arm[j], A.links[i].name + "|" + A.links[j].name, c);
+  for (const auto& [i, h] : model.arm_hand_pairs) nearer(data.arm[i], data.hand[h], A.links[i].name + "|" + H.links[h].name, c);
+  return c;
+}
 
 bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& obs, const SurfaceQuery* solid,
                const Pose& X_WS) {

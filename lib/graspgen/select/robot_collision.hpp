@@ -4,6 +4,7 @@
 // CollisionObjects in RobotCollisionData, a check fills a CollisionVerdict.
 #include <fcl/fcl.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,5 +73,17 @@ CollisionVerdict checkHandVsBase(const RobotCollisionModel& model, RobotCollisio
 // arm with link poses X_WL [arm links]: self, vs hand, vs mobile base, vs object, vs scene
 // (hand and base as placed by the last checkHandStatic or placeHand / checkBase)
 CollisionVerdict checkArm(const RobotCollisionModel& model, RobotCollisionData& data, const std::vector<Pose>& X_WL);
+
+// the smallest gap of a collision-free robot and the pair that has it
+struct Clearance {
+  double distance = std::numeric_limits<double>::infinity();  // m
+  std::string between;  // "robot link|obstacle" or "linkA|linkB" ("mobile_base", "object" too)
+};
+// exact minimum distance (FCL distance queries) of the robot as placed by the last checkBase,
+// checkHandStatic/placeHand and checkArm: mobile base, arm and hand vs every scene obstacle, base
+// and arm vs the object (the hand touches it by design), and every robot pair the collision
+// check tests (arm-arm, arm-hand, arm-base, hand-base). Pairs whose bounding boxes are farther
+// apart than the smallest distance so far cannot lower it and are skipped.
+Clearance robotClearance(const RobotCollisionModel& model, RobotCollisionData& data);
 
 }  // namespace graspgen

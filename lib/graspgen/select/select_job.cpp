@@ -53,6 +53,7 @@ SelectJob readSelectJob(const std::string& path) {
   job.solutions = int(top.integer("solutions", 5, 1, 1000000));
   job.solutions_per_base = int(top.integer("solutions_per_base", 1, 1, 1000000));
   job.threads = int(top.integer("threads", 0, 0, 1024));
+  job.clearance = top.number("clearance", 0.002, 0.0, 1.0);
   {
     YamlMap o = top.map("output");
     job.out_dir = o.has("dir") ? readPath(o, "dir") : std::filesystem::path(path).parent_path().string();

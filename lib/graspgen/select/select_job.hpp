@@ -28,6 +28,7 @@ struct SelectJob {
   std::uint64_t seed = 1;
   int solutions = 5;                // solutions wanted in total
   int solutions_per_base = 1;       // at most this many from one base pose
+  double clearance = 0.002;         // m: smallest gap robot vs scene, object and itself
   int threads = 0;                  // 0 = every core
   std::string out_dir;              // resolved
   std::string out_name = "selection";  // NAME.yaml, NAME.csv, NAME.summary.json, NAME.scene.ply

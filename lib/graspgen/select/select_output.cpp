@@ -69,7 +69,8 @@ std::string verdict(const SelectResult& r) {
     return s.str() + "every sampled base pose (" + std::to_string(S.bases_sampled) + ") collides with the scene or the object";
   s << S.bases_sampled << " base poses (" << S.bases_in_collision << " in collision), " << S.candidates
     << " base/grasp pairs: " << S.unreachable << " unreachable, " << S.joint_limits << " IK branches outside joint limits, "
-    << S.hand_vs_mobile_base << " hand vs mobile base, " << S.configurations << " configurations in collision";
+    << S.hand_vs_mobile_base << " hand vs mobile base, " << S.configurations << " configurations checked ("
+    << S.clearance << " collision-free but closer than the clearance)";
   // the most frequent reason
   std::string top;
   long best = 0;
@@ -104,6 +105,9 @@ std::string solutionsYaml(const SelectResult& r, const SelectOutputInfo& info) {
     s << "    flange_pose: " << poseFlow(x.X_WF) << "\n";
     s << "    arm_joints: " << jointsFlow(x.arm_joints) << "\n";
     s << "    hand_joints: " << jointsFlow(x.hand_joints) << "\n";
+    s << "    clearance: {distance: " << num(x.clearance) << ", between: " << quote(x.clearance_between) << "}\n";
+    s << "    joint_limit_margin: " << num(x.limit_margin) << "\n";
+    s << "    ipopt_refined: " << (x.ipopt_refined ? "true" : "false") << "\n";
   }
   return s.str();
 }
@@ -111,7 +115,7 @@ std::string solutionsYaml(const SelectResult& r, const SelectOutputInfo& info) {
 std::string solutionsCsv(const SelectResult& r) {
   std::ostringstream s;
   s << "solution,base_index,base_x,base_y,base_yaw,grasp_rank,grasp_index,frame_index,ik_branch,"
-       "palm_x,palm_y,palm_z,palm_qw,palm_qx,palm_qy,palm_qz";
+       "palm_x,palm_y,palm_z,palm_qw,palm_qx,palm_qy,palm_qz,clearance,joint_limit_margin";
   if (!r.solutions.empty()) {
     for (const auto& j : r.solutions.front().arm_joints) s << "," << j.first;
     for (const auto& j : r.solutions.front().hand_joints) s << "," << j.first;
@@ -125,6 +129,7 @@ std::string solutionsCsv(const SelectResult& r) {
       << x.grasp_rank << "," << x.grasp_index << "," << x.frame_index << "," << x.branch;
     for (int k = 0; k < 3; ++k) s << "," << num(p[k]);
     for (int k = 0; k < 4; ++k) s << "," << num(q[k]);
+    s << "," << num(x.clearance) << "," << num(x.limit_margin);
     for (const auto& j : x.arm_joints) s << "," << num(j.second);
     for (const auto& j : x.hand_joints) s << "," << num(j.second);
     s << "\n";
@@ -150,7 +155,8 @@ std::string summaryJson(const SelectResult& r, const SelectOutputInfo& info) {
   j["candidates"] = {{"base_grasp_pairs", S.candidates}, {"unreachable", S.unreachable},
                      {"hand_vs_mobile_base", S.hand_vs_mobile_base}};
   j["configurations"] = {{"ik_branches", S.ik_branches}, {"joint_limits", S.joint_limits},
-                         {"checked", S.configurations}, {"collision_free", S.valid}};
+                         {"checked", S.configurations}, {"too_close", S.clearance},
+                         {"collision_free", S.valid}, {"ipopt_refined", S.ipopt_refined}};
   j["failures_by_reason"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : S.reasons) j["failures_by_reason"][k] = v;
   j["collisions_by_obstacle"] = nlohmann::ordered_json::object();

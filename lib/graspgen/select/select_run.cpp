@@ -109,6 +109,7 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   O.seed = job.seed;
   O.solutions = job.solutions;
   O.solutions_per_base = job.solutions_per_base;
+  O.clearance = job.clearance;
   O.threads = job.threads;
   rep.result = selectGrasps(P, O);
   rep.message = verdict(rep.result);

@@ -56,6 +56,8 @@ void addCounts(SelectSummary& a, const SelectSummary& b) {
   a.joint_limits += b.joint_limits;
   a.configurations += b.configurations;
   a.valid += b.valid;
+  a.clearance += b.clearance;
+  a.ipopt_refined += b.ipopt_refined;
   for (const auto& [k, v] : b.reasons) a.reasons[k] += v;
   for (const auto& [k, v] : b.obstacles) a.obstacles[k] += v;
   for (const auto& [k, v] : b.links) a.links[k] += v;
@@ -95,6 +97,14 @@ VecX handJoints(const HandModel& H, const Grasp& g, const std::string& path) {
                   "use a grasp list made with this hand.yaml");
   }
   return q;
+}
+
+// the arm at q on base X_WA: link poses into w.X_WL, then checkArm
+CollisionVerdict placeArm(const RobotCollisionModel& CM, Worker& w, const Pose& X_WA, const VecX& q) {
+  const ArmModel& A = *CM.robot->arm;
+  forwardKinematics(A, w.arm, q);
+  for (std::size_t l = 0; l < A.links.size(); ++l) w.X_WL[l] = X_WA * w.arm.X_BL[l];
+  return checkArm(CM, w.collision, w.X_WL);
 }
 
 Pose basePoseWorld(const BasePose& b, double height) {
@@ -154,14 +164,35 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
       continue;
     }
     for (std::size_t k = 0; k < w.branches.size(); ++k) {
-      const VecX& q = w.branches[k];
+      VecX q = w.branches[k];
       ++out.counts.configurations;
-      forwardKinematics(A, w.arm, q);
-      for (std::size_t l = 0; l < A.links.size(); ++l) w.X_WL[l] = X_WA * w.arm.X_BL[l];
-      const CollisionVerdict av = checkArm(CM, w.collision, w.X_WL);
+      const CollisionVerdict av = placeArm(CM, w, X_WA, q);
       if (!av.free) {
         countFailure(out.counts, av);
         continue;
+      }
+      Clearance gap = robotClearance(CM, w.collision);
+      if (gap.distance < O.clearance) {
+        ++out.counts.clearance;
+        ++out.counts.reasons["clearance"];
+        ++out.counts.links[gap.between];
+        continue;
+      }
+      bool refined = false;
+      if (R.ik.method == IkMethod::NumericIpopt) {
+        // the redundancy spent on the joint-limit margin, only for a configuration that is
+        // already a solution (Ipopt costs ~100 DLS solves); the refined one must pass again
+        VecX r = q;
+        if (refineIk(A, w.ik.ipopt, w.ik.numeric, X_AF, R.ik.numeric, rng, r).improved &&
+            placeArm(CM, w, X_WA, r).free) {
+          const Clearance gap_r = robotClearance(CM, w.collision);
+          if (gap_r.distance >= O.clearance) {
+            q = r;
+            gap = gap_r;
+            refined = true;
+            ++out.counts.ipopt_refined;
+          }
+        }
       }
       ++out.counts.valid;
       SelectSolution s;
@@ -181,6 +212,10 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
       const auto names = A.jointNames();
       for (int i = 0; i < A.nq(); ++i) s.arm_joints.emplace_back(names[i], q[i]);
       s.hand_joints = G.joints;
+      s.clearance = gap.distance;
+      s.clearance_between = gap.between;
+      s.limit_margin = jointLimitMargin(A, q);
+      s.ipopt_refined = refined;
       s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       out.solutions.push_back(std::move(s));
       if (int(out.solutions.size()) >= O.solutions_per_base) return;
@@ -208,7 +243,7 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
   for (Worker& w : workers) {
     w.collision = makeRobotCollisionData(CM);
     w.arm = makeArmData(*R.arm);
-    w.ik = makeArmIkData(*R.arm);
+    w.ik = makeArmIkData(*R.arm, R.ik);
     w.X_WL.assign(R.arm->links.size(), Pose::Identity());
   }
   const Pose X_PF = R.X_FP.inverse();

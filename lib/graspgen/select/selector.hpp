@@ -32,6 +32,9 @@ struct SelectOptions {
   std::uint64_t seed = 1;
   int solutions = 5;
   int solutions_per_base = 1;
+  // a collision-free configuration is kept only when its exact clearance (robotClearance: robot
+  // vs scene, object and itself; FCL distance queries) is at least this (m)
+  double clearance = 0.002;
   int threads = 1;              // >= 1
 };
 
@@ -50,6 +53,10 @@ struct SelectSolution {
   VecX q_hand;                   // [hand nq] actuated
   std::vector<std::pair<std::string, double>> arm_joints;   // by URDF name
   std::vector<std::pair<std::string, double>> hand_joints;  // every movable hand joint by name
+  double clearance = 0;          // m, smallest gap (robotClearance) and the pair that has it
+  std::string clearance_between;
+  double limit_margin = 0;       // normalised joint-limit margin of q_arm (jointLimitMargin)
+  bool ipopt_refined = false;    // ik: ipopt moved the DLS solution away from the limits
   double seconds = 0;            // when it was found, since the start of the search
 };
 
@@ -65,7 +72,9 @@ struct SelectSummary {
   long ik_branches = 0;         // IK solutions before limits
   long joint_limits = 0;        // branches outside the limits
   long configurations = 0;      // in-limit configurations checked for collision
+  long clearance = 0;           // collision-free configurations closer than the clearance
   long valid = 0;               // collision-free configurations found (before the solutions cut)
+  long ipopt_refined = 0;       // valid configurations improved by the Ipopt refinement
   std::map<std::string, long> reasons;    // failure reason -> count
   std::map<std::string, long> obstacles;  // obstacle name ("object", "mobile_base" too) -> collisions
   std::map<std::string, long> links;      // robot link or link pair -> collisions
