@@ -434,3 +434,74 @@ TEST(Selector, ShapeBuriedInAMeshIsCaught) {
   across.computeAABB();
   EXPECT_TRUE(shapeHits(across, obs, &solid, X_WS));
 }
+
+// clearance: a plate put 1 nm behind the mobile base of the first solution (a gap ~0, no
+// contact) leaves that solution standing with clearance 0 and reporting the gap; with the
+// default clearance the same run rejects it for that pair, and every solution kept has its gap
+TEST(Selector, ClearanceRejectsASolutionTouchingTheScene) {
+  const Fixture& F = fixture();
+  SelectOptions O = F.options(1);
+  O.solutions = 1;
+  O.clearance = 0.0;
+  const SelectResult first = selectGrasps(F.problem(), O);
+  ASSERT_EQ(first.solutions.size(), 1u) << verdict(first);
+  const SelectSolution& s = first.solutions[0];
+  EXPECT_GT(s.clearance, 0.0);
+  const Vec3 side = static_cast<const fcl::Boxd&>(*F.robot->footprint.geometry).side;
+  Scene scene = F.scene;
+  Obstacle plate;
+  plate.name = "plate";
+  plate.shape = boxShape(Vec3(0.05, 0.3, 0.2));
+  Pose X_MP = F.robot->X_MB;
+  X_MP.translation() += Vec3(-0.5 * side.x() - 0.025 - 1e-9, 0, 0.1 - 0.5 * side.z() + 0.02);
+  plate.X_WS = s.X_WM * X_MP;
+  scene.obstacles.push_back(plate);
+  SelectProblem P = F.problem();
+  P.scene = &scene;
+  const SelectResult touching = selectGrasps(P, O);
+  ASSERT_EQ(touching.solutions.size(), 1u) << verdict(touching);
+  EXPECT_EQ(touching.solutions[0].base_index, s.base_index);
+  EXPECT_LT(touching.solutions[0].clearance, 1e-6);
+  EXPECT_EQ(touching.solutions[0].clearance_between, "mobile_base|plate");
+
+  O.clearance = 0.002;
+  O.solutions = 3;
+  const SelectResult kept = selectGrasps(P, O);
+  EXPECT_GE(kept.summary.reasons.at("clearance"), 1);
+  EXPECT_GE(kept.summary.links.at("mobile_base|plate"), 1);
+  for (const SelectSolution& k : kept.solutions) {
+    EXPECT_GE(k.clearance, 0.002);
+    EXPECT_NE(k.base_index, s.base_index);
+  }
+}
+
+// the 7-DOF robot on its shipped scene (shelf board above the table): solutions within the
+// limits whose FK gives the palm pose, the clearance kept, and the Ipopt refinement used
+TEST(Selector, PandaOnTheShelfSceneFindsSolutions) {
+  const Fixture& F = fixture();
+  const auto robot = loadRobot(kSource + "/config/robots/panda_sah.yaml");
+  ASSERT_EQ(robot->arm->nq(), 7);
+  ASSERT_EQ(robot->ik.method, IkMethod::NumericIpopt);
+  const Scene scene = loadScene(kSource + "/config/scenes/mug_shelf.yaml");
+  SelectProblem P = F.problem();
+  P.robot = robot;
+  P.scene = &scene;
+  SelectOptions O = F.options(2);
+  O.ring.inner_radius = 0.4;
+  O.ring.outer_radius = 0.9;
+  O.solutions = 2;
+  O.solutions_per_base = 1;
+  O.clearance = 0.005;
+  const SelectResult r = selectGrasps(P, O);
+  ASSERT_EQ(r.solutions.size(), 2u) << verdict(r);
+  ArmData d = makeArmData(*robot->arm);
+  for (const SelectSolution& s : r.solutions) {
+    EXPECT_TRUE(robot->arm->withinLimits(s.q_arm));
+    EXPECT_GE(s.clearance, 0.005);
+    EXPECT_NEAR(s.limit_margin, jointLimitMargin(*robot->arm, s.q_arm), 1e-12);
+    forwardKinematics(*robot->arm, d, s.q_arm);
+    const Pose X_WP = s.X_WA * flangePose(d) * robot->X_FP;
+    EXPECT_LT((X_WP.translation() - s.X_WP.translation()).norm(), 1e-8);
+    EXPECT_LT(Eigen::AngleAxisd(X_WP.linear().transpose() * s.X_WP.linear()).angle(), 1e-8);
+  }
+}

@@ -2,8 +2,10 @@
 // IK for redundant chains (7-DOF arms) with Ipopt: the flange pose as six equality constraints,
 // the joint limits as bounds, and the redundancy spent on a secondary objective, the distance
 // from the joint limits:
-//   minimise  sum_i ((q_i - mid_i) / half_i)^2     (mid, half: centre and half-range of joint i)
-// (Liegeois' joint-limit criterion; unbounded joints do not enter it). Started from a solution
+//   minimise  sum_i ((q_i - mid_i) / half_i)^8     (mid, half: centre and half-range of joint i)
+// (Liegeois' joint-limit criterion with a high power, so that the joint nearest its limit
+// dominates: the quadratic one trades a tighter worst joint for a better mean; unbounded joints
+// do not enter it). Started from a solution
 // of the damped-least-squares solver (numeric_ik.hpp, the fast first try), so Ipopt begins
 // feasible and moves along the self-motion manifold; the result is polished back to the DLS
 // tolerance and kept only when it is a solution with a larger limit margin.
