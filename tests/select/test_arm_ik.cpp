@@ -7,6 +7,7 @@
 
 #include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/hand/urdf_reader.hpp"
 #include "graspgen/select/arm_ik.hpp"
 
 using namespace graspgen;
@@ -299,5 +300,47 @@ TEST(ArmModel, BadInputThrows) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("gripper"), std::string::npos);
+  }
+}
+
+// one URDF reader for hands and arms: an arm laid out as a ROS package (meshes named
+// package://PKG/...) loads, its mesh resolved as the hand reader resolves it, and the hand
+// reader's checks apply to arms (an origin 20 m away is refused, naming the joint)
+TEST(ArmModel, PackageMeshesAndTheHandReadersChecks) {
+  const auto root = graspgen::test::scratchDir("arm_ik_package") / "ws" / "my_arm";
+  std::filesystem::create_directories(root / "meshes");
+  std::filesystem::create_directories(root / "urdf");
+  std::ofstream(root / "meshes" / "link.obj") << "v -0.02 -0.02 0\nv 0.02 -0.02 0\nv 0 0.02 0\nv 0 0 0.2\n"
+                                                 "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+  auto write = [&](const std::string& name, const std::string& origin) {
+    const auto path = root / "urdf" / name;
+    std::ofstream(path) << R"(<robot name="my_arm">
+  <link name="base"/>
+  <link name="l1"><collision><geometry><mesh filename="package://my_arm/meshes/link.obj"/></geometry></collision></link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz=")" << origin
+                        << R"("/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="continuous"><parent link="l1"/><child link="tip"/><origin xyz="0 0 0.2"/><axis xyz="0 1 0"/></joint>
+</robot>)";
+    return path.string();
+  };
+  const std::string ok = write("arm.urdf", "0 0 0.1");
+  const auto arm = loadArm(ok, "base", "tip");
+  EXPECT_EQ(arm->robot_name, "my_arm");
+  ASSERT_EQ(arm->nq(), 2);
+  ASSERT_EQ(arm->links[1].shapes.size(), 1u);
+  EXPECT_EQ(arm->links[1].shapes[0].mesh.triangles.size(), 4u);
+  EXPECT_TRUE(std::isinf(arm->joints[1].upper));  // continuous: unbounded for the arm IK
+  // the same file through the hand reader: same links, same mesh
+  const UrdfTree tree = readUrdfTree(ok, "base", "test", "palm_link");
+  ASSERT_EQ(tree.links.size(), 3u);
+  ASSERT_EQ(tree.mesh_files.size(), 1u);
+  EXPECT_EQ(std::filesystem::canonical(tree.mesh_files[0]), std::filesystem::canonical(root / "meshes" / "link.obj"));
+  try {
+    loadArm(write("far.urdf", "0 0 20"), "base", "tip");
+    FAIL() << "an origin 20 m away was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'j1'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("within 10 m"), std::string::npos) << e.what();
   }
 }

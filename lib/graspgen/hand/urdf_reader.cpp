@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <algorithm>
 
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
@@ -278,11 +279,13 @@ std::string resolveUrdfMesh(const std::string& name, const std::string& urdf_pat
   return resolveMesh(name, fs::path(urdf_path).parent_path(), urdf_path, where);
 }
 
-UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link, const std::string& hand_yaml,
-                      const std::string& where_root) {
+namespace {
+
+// reads, checks and parses a URDF (hands and arms alike); yaml/where name the key that chose it
+urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& urdf_path, const std::string& yaml, const std::string& where) {
   std::error_code ec;
   if (!fs::exists(urdf_path, ec))
-    throw Error(hand_yaml, "key 'urdf'", "URDF file '" + urdf_path + "' does not exist", "give a path relative to the hand.yaml");
+    throw Error(yaml, where, "URDF file '" + urdf_path + "' does not exist", "give a path relative to " + yaml);
   const std::string xml = readInputFile(urdf_path, "a URDF file", kMaxUrdfBytes);
   const size_t first = xml.find_first_not_of(" \t\r\n");
   if (first == std::string::npos || xml[first] != '<')
@@ -290,11 +293,74 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
   refuseJointCycles(xml, urdf_path);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) explainUrdfFailure(xml, urdf_path);
+  return model;
+}
 
+// one URDF joint with every check (type, axis, limits, mimic); mimic receives the mimicked name
+HandJoint readJoint(const urdf::Joint& J, const std::string& urdf_path, std::string& mimic) {
+  const std::string where = "joint '" + J.name + "'";
+  HandJoint hj;
+  hj.name = J.name;
+  checkOrigin(J.parent_to_joint_origin_transform, urdf_path, where);
+  hj.X_parent_joint = toPose(J.parent_to_joint_origin_transform);
+  Vec3 axis(J.axis.x, J.axis.y, J.axis.z);
+  switch (J.type) {
+    case urdf::Joint::REVOLUTE: hj.type = JointType::Revolute; break;
+    case urdf::Joint::CONTINUOUS: hj.type = JointType::Continuous; break;
+    case urdf::Joint::PRISMATIC: hj.type = JointType::Prismatic; break;
+    case urdf::Joint::FIXED: hj.type = JointType::Fixed; break;
+    default:
+      throw Error(urdf_path, where, "unsupported joint type (floating/planar)", "use revolute, continuous, prismatic or fixed");
+  }
+  if (hj.movable()) {
+    if (!axis.allFinite() || !(axis.norm() > 1e-12)) throw Error(urdf_path, where, "joint axis is zero", "give a non-zero <axis xyz>");
+    hj.axis = axis.normalized();
+  }
+  if (hj.type == JointType::Continuous) {
+    hj.lower = -M_PI;
+    hj.upper = M_PI;
+  } else if (hj.movable()) {
+    if (!J.limits) throw Error(urdf_path, where, "missing <limit>", "add <limit lower= upper=>");
+    hj.lower = J.limits->lower;
+    hj.upper = J.limits->upper;
+    if (!(hj.lower <= hj.upper) || !std::isfinite(hj.lower) || !std::isfinite(hj.upper))
+      throw Error(urdf_path, where, "expected limits lower <= upper, got " + std::to_string(hj.lower) + " > " + std::to_string(hj.upper), "fix <limit>");
+    if (std::max(std::abs(hj.lower), std::abs(hj.upper)) > kMaxJointValue)
+      throw Error(urdf_path, where, "expected limits within +-1000 (rad or m), got [" + std::to_string(hj.lower) + ", " + std::to_string(hj.upper) + "]", "fix <limit>");
+  }
+  mimic.clear();
+  if (J.mimic) {
+    mimic = J.mimic->joint_name;
+    hj.mimic_multiplier = J.mimic->multiplier;
+    hj.mimic_offset = J.mimic->offset;
+    if (!(std::abs(hj.mimic_multiplier) <= kMaxJointValue) || !(std::abs(hj.mimic_offset) <= kMaxJointValue))
+      throw Error(urdf_path, where, "expected a finite <mimic> multiplier and offset within +-1000", "fix <mimic>");
+    if (!hj.movable()) throw Error(urdf_path, where, "a fixed joint cannot mimic", "remove <mimic>");
+  }
+  return hj;
+}
+
+HandLink readLink(const urdf::Link& L, const fs::path& dir, const std::string& urdf_path, std::vector<std::string>& mesh_files) {
+  HandLink hl;
+  hl.name = L.name;
+  int ci = 0;
+  for (const auto& c : L.collision_array) {
+    if (c) hl.shapes.push_back(makeShape(*c, dir, urdf_path, "link '" + L.name + "' collision " + std::to_string(ci), mesh_files));
+    ++ci;
+  }
+  return hl;
+}
+
+}  // namespace
+
+UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link, const std::string& hand_yaml,
+                      const std::string& where_root) {
+  const urdf::ModelInterfaceSharedPtr model = parseUrdf(urdf_path, hand_yaml, "key 'urdf'");
   const urdf::LinkConstSharedPtr root = model->getLink(root_link);
   if (!root) throw Error(hand_yaml, where_root, "palm link '" + root_link + "' is not a link of " + urdf_path, "use a <link name> of the URDF");
 
   UrdfTree tree;
+  tree.robot_name = model->getName();
   const fs::path dir = fs::path(urdf_path).parent_path();
   std::vector<urdf::LinkConstSharedPtr> order{root};
   std::map<std::string, int> link_index;
@@ -307,57 +373,13 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
                   "remove the joint that closes the cycle");
     if (order.size() > kMaxUrdfLinks)
       throw Error(urdf_path, "", "expected at most " + std::to_string(kMaxUrdfLinks) + " links below '" + root_link + "'", "split the model");
-    HandLink hl;
-    hl.name = L->name;
-    int ci = 0;
-    for (const auto& c : L->collision_array) {
-      if (c) hl.shapes.push_back(makeShape(*c, dir, urdf_path, "link '" + L->name + "' collision " + std::to_string(ci), tree.mesh_files));
-      ++ci;
-    }
-    tree.links.push_back(std::move(hl));
+    tree.links.push_back(readLink(*L, dir, urdf_path, tree.mesh_files));
     for (const auto& J : L->child_joints) {
-      const std::string where = "joint '" + J->name + "'";
-      HandJoint hj;
-      hj.name = J->name;
-      hj.parent_link = static_cast<int>(i);
-      checkOrigin(J->parent_to_joint_origin_transform, urdf_path, where);
-      hj.X_parent_joint = toPose(J->parent_to_joint_origin_transform);
-      Vec3 axis(J->axis.x, J->axis.y, J->axis.z);
-      switch (J->type) {
-        case urdf::Joint::REVOLUTE: hj.type = JointType::Revolute; break;
-        case urdf::Joint::CONTINUOUS: hj.type = JointType::Continuous; break;
-        case urdf::Joint::PRISMATIC: hj.type = JointType::Prismatic; break;
-        case urdf::Joint::FIXED: hj.type = JointType::Fixed; break;
-        default:
-          throw Error(urdf_path, where, "unsupported joint type (floating/planar)", "use revolute, continuous, prismatic or fixed");
-      }
-      if (hj.movable()) {
-        if (!axis.allFinite() || !(axis.norm() > 1e-12)) throw Error(urdf_path, where, "joint axis is zero", "give a non-zero <axis xyz>");
-        hj.axis = axis.normalized();
-      }
-      if (hj.type == JointType::Continuous) {
-        hj.lower = -M_PI;
-        hj.upper = M_PI;
-      } else if (hj.movable()) {
-        if (!J->limits) throw Error(urdf_path, where, "missing <limit>", "add <limit lower= upper=>");
-        hj.lower = J->limits->lower;
-        hj.upper = J->limits->upper;
-        if (!(hj.lower <= hj.upper) || !std::isfinite(hj.lower) || !std::isfinite(hj.upper))
-          throw Error(urdf_path, where, "expected limits lower <= upper, got " + std::to_string(hj.lower) + " > " + std::to_string(hj.upper), "fix <limit>");
-        if (std::max(std::abs(hj.lower), std::abs(hj.upper)) > kMaxJointValue)
-          throw Error(urdf_path, where, "expected limits within +-1000 (rad or m), got [" + std::to_string(hj.lower) + ", " + std::to_string(hj.upper) + "]", "fix <limit>");
-      }
       std::string mimic;
-      if (J->mimic) {
-        mimic = J->mimic->joint_name;
-        hj.mimic_multiplier = J->mimic->multiplier;
-        hj.mimic_offset = J->mimic->offset;
-        if (!(std::abs(hj.mimic_multiplier) <= kMaxJointValue) || !(std::abs(hj.mimic_offset) <= kMaxJointValue))
-          throw Error(urdf_path, where, "expected a finite <mimic> multiplier and offset within +-1000", "fix <mimic>");
-        if (!hj.movable()) throw Error(urdf_path, where, "a fixed joint cannot mimic", "remove <mimic>");
-      }
+      HandJoint hj = readJoint(*J, urdf_path, mimic);
+      hj.parent_link = static_cast<int>(i);
       const auto child = model->getLink(J->child_link_name);
-      if (!child) throw Error(urdf_path, where, "child link '" + J->child_link_name + "' does not exist", "declare it");
+      if (!child) throw Error(urdf_path, "joint '" + J->name + "'", "child link '" + J->child_link_name + "' does not exist", "declare it");
       hj.child_link = static_cast<int>(order.size());
       order.push_back(child);
       tree.joints.push_back(hj);
@@ -366,6 +388,45 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
   }
   // parent_joint of each link; joints are already in topological (breadth-first) order
   for (size_t j = 0; j < tree.joints.size(); ++j) tree.links[static_cast<size_t>(tree.joints[j].child_link)].parent_joint = static_cast<int>(j);
+  return tree;
+}
+
+UrdfTree readUrdfChain(const std::string& urdf_path, const std::string& base_link, const std::string& tip_link,
+                       const std::string& robot_yaml, const std::string& where_links) {
+  const urdf::ModelInterfaceSharedPtr model = parseUrdf(urdf_path, robot_yaml, "key 'urdf'");
+  if (!model->getLink(base_link))
+    throw Error(urdf_path, "base_link", "expected a link named '" + base_link + "', got none",
+                "name an existing link as base_link in " + robot_yaml + " (" + where_links + ")");
+  if (!model->getLink(tip_link))
+    throw Error(urdf_path, "flange_link", "expected a link named '" + tip_link + "', got none",
+                "name an existing link as flange_link in " + robot_yaml + " (" + where_links + ")");
+  // walk up from the tip (the cycle check above makes the walk finite)
+  std::vector<urdf::LinkConstSharedPtr> chain;
+  for (urdf::LinkConstSharedPtr l = model->getLink(tip_link); l; l = l->getParent()) {
+    chain.push_back(l);
+    if (l->name == base_link) break;
+    if (chain.size() > kMaxUrdfLinks)
+      throw Error(urdf_path, "link '" + tip_link + "'", "expected at most " + std::to_string(kMaxUrdfLinks) + " links above it", "split the model");
+  }
+  if (chain.back()->name != base_link)
+    throw Error(urdf_path, "link '" + tip_link + "'",
+                "expected flange_link below base_link in the tree, got no path from '" + base_link + "' to it",
+                "pick base_link and flange_link on one branch of the tree");
+  std::reverse(chain.begin(), chain.end());
+  UrdfTree tree;
+  tree.robot_name = model->getName();
+  const fs::path dir = fs::path(urdf_path).parent_path();
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    tree.links.push_back(readLink(*chain[i], dir, urdf_path, tree.mesh_files));
+    if (i == 0) continue;
+    std::string mimic;
+    HandJoint hj = readJoint(*chain[i]->parent_joint, urdf_path, mimic);
+    hj.parent_link = static_cast<int>(i) - 1;
+    hj.child_link = static_cast<int>(i);
+    tree.links.back().parent_joint = static_cast<int>(tree.joints.size());
+    tree.joints.push_back(hj);
+    tree.mimic_of.push_back(mimic);
+  }
   return tree;
 }
 

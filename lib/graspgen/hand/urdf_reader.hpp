@@ -1,6 +1,8 @@
 #pragma once
 // The only file pair that includes urdfdom (Pinocchio style): URDF -> links, joints and collision
-// shapes of the subtree below a given root link, in topological order.
+// shapes of the subtree below a given root link (hands) or of the chain between two links (arms),
+// one code path for both: the same parse and error explanations, package:// and file:// meshes,
+// origin, size, limit and mimic checks.
 #include <string>
 #include <vector>
 
@@ -9,6 +11,7 @@
 namespace graspgen {
 
 struct UrdfTree {
+  std::string robot_name;         // <robot name>
   std::vector<HandLink> links;    // topological order, root first; finger = -1
   std::vector<HandJoint> joints;  // topological order; actuated/mimic not yet resolved
   std::vector<std::string> mimic_of;  // [joints] name of the mimicked joint ("" if none)
@@ -31,5 +34,11 @@ constexpr std::size_t kMaxUrdfLinks = 1000;
 // element (hand_yaml/where_root name the hand.yaml key that chose root_link)
 UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link,
                       const std::string& hand_yaml, const std::string& where_root);
+
+// the chain base_link -> tip_link (arms): links in chain order, base first; joints[i] moves
+// links[i + 1]; links hanging off the chain are not read. Throws Error naming the file and the
+// element; robot_yaml/where_links name the file and key that chose the links.
+UrdfTree readUrdfChain(const std::string& urdf_path, const std::string& base_link, const std::string& tip_link,
+                       const std::string& robot_yaml, const std::string& where_links);
 
 }  // namespace graspgen
