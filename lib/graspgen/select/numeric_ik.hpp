@@ -2,8 +2,9 @@
 // General numeric IK for any serial chain (6 or 7 DOF, or others) with joint limits:
 // Levenberg-Marquardt on the 6-D pose error with an adaptive damping, joint limits enforced by
 // clamping each step, and deterministic random restarts (graspgen::Rng) when a run stalls.
-// Chosen over Ipopt because Ipopt 3.11 + MUMPS is not thread-safe (the selector solves in
-// parallel) and an NLP solve costs far more than a 6x6 LDLT per step. bench_arm_ik measures this
+// The fast first try for every numeric arm: an Ipopt solve costs ~100 of these (bench_panda_ik)
+// and Ipopt 3.11 + MUMPS is not thread-safe; redundant arms refine its solutions with Ipopt
+// afterwards (ipopt_ik.hpp). bench_arm_ik measures this
 // solver on the UR5: 99.99 % of 10,000 random reachable poses at 1e-9, ~60 us mean (TRAC-IK's
 // published UR5 figure: 99.17 %, 0.37 ms at 1e-5).
 #include "graspgen/core/rng.hpp"
