@@ -84,7 +84,7 @@ int run(const RunArgs& a) {
               << s.finger_object_collisions + s.finger_finger_collisions << ", buried " << s.buried_links
               << ", filtered: force ellipsoid " << s.filtered_force_ellipsoid << ", sharp edge "
               << s.filtered_sharp_edge << "\n"
-              << fingerLine(r) << "  " << r.result.threads << " thread(s), planning " << r.result.seconds << " s, total "
+              << fingerLine(r) << "  " << r.result.threads << " thread(s), planning " << r.result.seconds << " s (CPU " << r.result.cpu_seconds << " s), total "
               << r.seconds_total << " s\n";
     if (!r.models.workspace->cache_warning.empty()) std::cerr << "graspgen: warning: " << r.models.workspace->cache_warning << "\n";
     if (r.list.grasps.empty()) std::cerr << "graspgen: no grasp found: " << emptyRunReason(s) << "\n";

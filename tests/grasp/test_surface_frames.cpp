@@ -123,3 +123,42 @@ TEST(LinkContacts, BarrettWrapsACylinderAndEveryGraspVerifies) {
   }
   EXPECT_GT(link_contacts, 0);
 }
+
+TEST(SurfaceFrames, FingersTryTheCandidateNearestTheirChordEndFirst) {
+  // with one candidate per finger, the candidate tried is the one a brute-force search finds: of
+  // the samples whose fingertip centre lies in one of the finger's spheres (and, after the thumb,
+  // whose normal faces away from the thumb's), the nearest the chord end (p thumb, q the others)
+  const Models m = models(makeIcosphere(0.04, 3), "sah");
+  PlannerOptions o;
+  o.frames = FrameKind::Surface;
+  o.surface.points = 40;
+  o.surface.rolls = 4;
+  o.thumb_candidates = 1;
+  o.finger_candidates = 1;
+  const PlannerResult r = planGrasps(*m.object, *m.hand, *m.workspace, o);
+  ASSERT_GT(r.grasps.size(), 0u) << "no grasp on a sphere with one candidate per finger";
+  // at most one candidate per finger and frame
+  EXPECT_LE(r.stats.candidates, r.stats.frames * m.hand->fingers.size());
+  const auto* s = dynamic_cast<const SurfaceFrameSampler*>(r.frames.get());
+  ASSERT_NE(s, nullptr);
+  for (const Grasp& g : r.grasps) {
+    const auto& chord = s->chords()[g.frame_index / 4];
+    const Pose X_PO = g.X_OP.inverse();
+    const Vec3 n_thumb = g.fingers[0].n_O;
+    for (size_t f = 0; f < g.fingers.size(); ++f) {
+      if (g.fingers[f].triangle < 0) continue;
+      const Vec3 target = f == 0 ? chord.p : chord.q;
+      const double tip = m.hand->fingers[f].tip_radius;
+      double best = 1e9;
+      Vec3 best_p = Vec3::Zero();
+      for (const SurfaceSample& sm : m.object->samples) {
+        if (f > 0 && sm.n.dot(n_thumb) > 0) continue;
+        const Vec3 c_P = X_PO * (sm.p + tip * sm.n);
+        bool inside = false;
+        for (const WorkspaceSphere& sp : m.workspace->fingers[f].spheres) inside |= (c_P - sp.centre_P).norm() <= sp.radius;
+        if (inside && (sm.p - target).squaredNorm() < best) { best = (sm.p - target).squaredNorm(); best_p = sm.p; }
+      }
+      EXPECT_LT((g.fingers[f].p_O - best_p).norm(), 1e-12) << "frame " << g.frame_index << " finger " << f;
+    }
+  }
+}

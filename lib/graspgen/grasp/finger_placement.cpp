@@ -88,6 +88,14 @@ FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, con
         tip_sphere_shape_[f] = int(i);
     }
   }
+  // each finger's sphere set in one ball (palm frame): one tree query for targeted candidates
+  for (const FingerWorkspace& fw : workspace.fingers) {
+    Vec3 c = Vec3::Zero();
+    for (const WorkspaceSphere& s : fw.spheres) c += s.centre_P / double(std::max<size_t>(1, fw.spheres.size()));
+    double r = 0;
+    for (const WorkspaceSphere& s : fw.spheres) r = std::max(r, (s.centre_P - c).norm() + s.radius);
+    sphere_bounds_.emplace_back(c, r);
+  }
   prismatic_q_.assign(hand.nq(), false);
   for (const HandJoint& J : hand.joints)
     if (J.actuated >= 0 && J.type == JointType::Prismatic) prismatic_q_[J.actuated] = true;
@@ -412,6 +420,41 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
     }
     return tryOrdered() || takeFallback(finger, have_fallback, st);
   }
+  if (targets_) {
+    // a frame built from a chord (p, q): the thumb was put to touch p and the fingers to touch q.
+    // Candidates in the finger's spheres are tried nearest that point first, at most
+    // thumb_candidates / finger_candidates of them: the search order of the spheres tries the
+    // far candidates first, and a frame whose finger touches nowhere near its point is a frame
+    // the chord did not fit (the rest of it is rarely worth the IK and collision tests)
+    const Vec3& target = finger == 0 ? targets_[0] : targets_[1];
+    const int cap = finger == 0 ? options_.thumb_candidates : options_.finger_candidates;
+    {
+      StageTimer timer(st.t_search);
+      // one tree query over the sphere set's bounding ball, then membership per sphere
+      const auto& [b_P, b_r] = sphere_bounds_[finger];
+      query_.clear();
+      object_.tree.querySphere(X_OP_ * b_P, b_r + F.tip_radius, query_);
+      ordered_.clear();
+      for (int s : query_) {
+        const auto& sm = object_.samples[s];
+        if (!opposesThumb(finger, sm.n)) continue;
+        ordered_.emplace_back((sm.p - target).squaredNorm(), s);
+      }
+      std::sort(ordered_.begin(), ordered_.end());
+      size_t kept = 0;
+      for (const auto& [d2, s] : ordered_) {
+        if (cap > 0 && kept == size_t(cap)) break;
+        const auto& sm = object_.samples[s];
+        const Vec3 tip_P = X_PO_ * (sm.p + F.tip_radius * sm.n);
+        bool inside = false;
+        for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres)
+          if ((tip_P - sphere.centre_P).squaredNorm() <= sphere.radius * sphere.radius) { inside = true; break; }
+        if (inside) ordered_[kept++] = {d2, s};
+      }
+      ordered_.resize(kept);
+    }
+    return tryOrdered() || takeFallback(finger, have_fallback, st);
+  }
   for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres) {
     const Vec3 c_O = X_OP_ * sphere.centre_P;
     {
@@ -445,8 +488,9 @@ GraspQuality FramePlanner::stability(const std::vector<ContactPoint>& contacts, 
   return evaluateGrasp(contacts, wo);
 }
 
-bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& st) {
+bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& st, const Vec3* targets_O) {
   ++st.frames;
+  targets_ = options_.use_hierarchy ? targets_O : nullptr;
   X_OP_ = X_OP;
   X_PO_ = X_OP.inverse();
   const int nf = int(hand_.fingers.size());

@@ -28,7 +28,9 @@ class FramePlanner {
                const PlannerOptions& options, const HandGraspAxis* axis = nullptr);
   ~FramePlanner();
   // plans frame f with palm pose X_OP; true and g filled when it yields a force-closure grasp
-  bool plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& stats);
+  // targets_O: null, or the frame's chord ends [p, q] (GraspFrameSampler::contactTargets, object
+  // frame): the thumb's candidates are then tried nearest p first, the other fingers' nearest q
+  bool plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStats& stats, const Vec3* targets_O = nullptr);
 
  private:
   enum class Candidate { Rejected, Filtered, Accepted };
@@ -105,6 +107,8 @@ class FramePlanner {
   bool workspaceHoldsSample(int finger) const;
   // a candidate normal for a finger after the thumb faces away from the thumb's contact
   // (n . n_thumb <= 0), when the thumb holds one and PlannerOptions::require_opposition
+  const Vec3* targets_ = nullptr;  // this frame's chord ends [p, q] (object frame) or null
+  std::vector<std::pair<Vec3, double>> sphere_bounds_;  // [finger]: ball around its spheres, palm frame
   bool opposesThumb(int finger, const Vec3& n_O) const;
   // signed gap between the fingertip sphere and the surface at the current FK: < 0 when it sinks;
   // fills the closest surface point and its triangle when the sphere is near the surface

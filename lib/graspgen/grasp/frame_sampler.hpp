@@ -27,6 +27,9 @@ class GraspFrameSampler {
   virtual std::string kind() const = 0;
   // the counts that define the sequence, for the run summary (name, value)
   virtual std::vector<std::pair<std::string, double>> describe() const = 0;
+  // the surface points frame f was built for, when there are any (surface frames for fingertip
+  // contacts): p for the thumb, q (the chord's far side) for the other fingers
+  virtual bool contactTargets(std::uint64_t /*f*/, Vec3& /*p_O*/, Vec3& /*q_O*/) const { return false; }
 };
 
 // the hand's own grasp axis, read off its kinematics and workspace spheres (any hand): the

@@ -93,6 +93,8 @@ PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
   o.surface.points = std::uint64_t(job.surface_points);
   o.surface.rolls = job.rolls;
   o.surface.standoffs = job.standoffs;
+  o.thumb_candidates = job.thumb_candidates;
+  o.finger_candidates = job.finger_candidates;
   o.surface.seed = job.seed;
   o.contacts = job.contacts == "links" ? ContactKind::Links : ContactKind::Fingertips;
   o.force_ellipsoid_angle = job.force_ellipsoid_angle;
@@ -257,6 +259,7 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
                   {"object_model", r.models.seconds_object},
                   {"workspace", r.models.seconds_workspace},
                   {"planning_wall", r.result.seconds},
+                  {"planning_cpu", r.result.cpu_seconds},
                   {"robust_quality", r.seconds_quality},
                   {"shake", r.shake.seconds},
                   {"write", r.seconds_write},

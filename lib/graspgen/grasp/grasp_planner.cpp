@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -73,6 +74,7 @@ std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& obj
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                          const PlannerOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   ensure(workspace.fingers.size() == hand.fingers.size(), "workspace and hand disagree on fingers");
   PlannerResult result;
   result.frames = makeFrameSampler(object, hand, workspace, options);
@@ -108,7 +110,9 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         const std::uint64_t end = std::min(n, begin + kChunk);
         for (std::uint64_t f = begin; f < end; ++f) {
           Grasp g;
-          if (planner.plan(f, result.frames->palmPose(f), g, stats[t])) {
+          Vec3 target[2];  // the chord ends, when the frame has them
+          const bool has_target = result.frames->contactTargets(f, target[0], target[1]);
+          if (planner.plan(f, result.frames->palmPose(f), g, stats[t], has_target ? target : nullptr)) {
             per_thread[t].push_back(std::move(g));
             found.fetch_add(1);
           }
@@ -142,6 +146,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
             [](const Grasp& a, const Grasp& b) { return a.frame_index < b.frame_index; });
   rankGrasps(result.grasps);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   return result;
 }
 

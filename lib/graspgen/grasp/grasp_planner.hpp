@@ -37,6 +37,9 @@ struct PlannerOptions {
   bool require_opposition = true;
   // a frame whose thumb (planning order 0) gets no contact passing the filters is dropped (3.5)
   bool require_thumb = true;
+  // frames with chord targets (surface frames, fingertip contacts): candidates tried per finger,
+  // nearest the target first (0: every candidate in the spheres)
+  int thumb_candidates = 8, finger_candidates = 16;
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
   int threads = 1;
@@ -85,6 +88,8 @@ struct PlannerResult {
   PlannerStats stats;
   std::shared_ptr<const GraspFrameSampler> frames;
   double seconds = 0;         // wall clock of planGrasps
+  double cpu_seconds = 0;     // process CPU time (user + sys, every thread) of planGrasps: the
+                              // figure for grasps per CPU second on a loaded machine
   int threads = 1;
 };
 

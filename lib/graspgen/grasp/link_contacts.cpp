@@ -235,6 +235,10 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
     ++(touches_.size() == before ? fs.at_rest : good ? fs.contact : fs.filtered);
     if (touches_.size() > before) ++st.fingers_placed; else ++st.fingers_at_rest;
     for (size_t i = before; i < touches_.size(); ++i) st.filtered_sharp_edge += !touches_[i].passes;
+    // as with fingertips (3.5): no grasp without the opposing finger, so a frame whose first finger
+    // closes without a contact is dropped before the others close (on the mug and the horse every
+    // Barrett force-closure grasp had one; their closing sweeps were ~60 % of the run)
+    if (fi == 0 && !good && options_.require_thumb) { ++st.too_few_contacts; return false; }
   }
   std::vector<ContactPoint> contacts;
   for (const LinkTouch& t : touches_)

@@ -88,6 +88,14 @@ Pose SurfaceFrameSampler::palmPose(std::uint64_t f) const {
   return X;
 }
 
+bool SurfaceFrameSampler::contactTargets(std::uint64_t f, Vec3& p_O, Vec3& q_O) const {
+  if (!options_.thumb_at_surface || f >= size()) return false;
+  const Chord& c = chords_[f / (std::uint64_t(options_.rolls) * options_.standoffs.size())];
+  p_O = c.p;
+  q_O = c.q;
+  return true;
+}
+
 std::vector<std::pair<std::string, double>> SurfaceFrameSampler::describe() const {
   std::vector<std::pair<std::string, double>> d{{"surface_points", double(chords_.size())},
                                                 {"chords", double(candidates_)},

@@ -39,6 +39,7 @@ class SurfaceFrameSampler : public GraspFrameSampler {
   Pose palmPose(std::uint64_t f) const override;
   std::string kind() const override { return "surface"; }
   std::vector<std::pair<std::string, double>> describe() const override;
+  bool contactTargets(std::uint64_t f, Vec3& p_O, Vec3& q_O) const override;
 
   struct Chord {
     Vec3 p, q;       // thumb-side surface point and where the inward ray leaves, object frame

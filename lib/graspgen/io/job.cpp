@@ -73,7 +73,9 @@ Job readJob(const std::string& path) {
     if (j.frames == "surface" && m.has(k))
       throw Error(path, m.where(k), std::string("'") + k + "' sets the grid, but frames is 'surface'",
                   "add 'frames: grid', or set surface_points and rolls instead");
-  for (const char* k : {"surface_points", "rolls", "standoffs"})
+  j.thumb_candidates = int(m.integer("thumb_candidates", j.thumb_candidates, 0, 1000000));
+  j.finger_candidates = int(m.integer("finger_candidates", j.finger_candidates, 0, 1000000));
+  for (const char* k : {"surface_points", "rolls", "standoffs", "thumb_candidates", "finger_candidates"})
     if (j.frames == "grid" && m.has(k))
       throw Error(path, m.where(k), std::string("'") + k + "' sets surface frames, but frames is 'grid'",
                   "remove it, or write 'frames: surface'");
@@ -141,6 +143,10 @@ Job readJob(const std::string& path) {
     P("standoffs", so + "]");
   }
   P("contacts", j.contacts);
+  if (j.frames == "surface" && j.contacts == "fingertips") {
+    P("thumb_candidates", std::to_string(j.thumb_candidates));
+    P("finger_candidates", std::to_string(j.finger_candidates));
+  }
   P("k_max", std::to_string(j.k_max));
   P("r_min", formatDouble(j.r_min));
   P("sample_step", formatDouble(j.sample_step));

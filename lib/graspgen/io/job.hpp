@@ -23,6 +23,8 @@ struct Job {
   long long orientations = 72;
   long long surface_points = 640;
   int rolls = 8;
+  // surface frames with fingertip contacts: candidates tried per finger, nearest its chord end first
+  int thumb_candidates = 8, finger_candidates = 16;
   std::vector<double> standoffs{0.0};
   // "fingertips" (paper: fingertip point contacts through the sphere hierarchy) or "links"
   // (fingers close from their rest pose until their links touch: power grasps)
