@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -79,6 +80,7 @@ void orderPlannedGrasps(std::vector<Grasp>& grasps) {
 PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                          const PlannerOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   ensure(workspace.fingers.size() == hand.fingers.size(), "workspace and hand disagree on fingers");
   PlannerResult result;
   result.frames = makeFrameSampler(object, hand, workspace, options);
@@ -118,7 +120,9 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         for (std::uint64_t j = begin; j < end; ++j) {
           const std::uint64_t f = options.shard + j * options.shards;
           Grasp g;
-          if (planner.plan(f, result.frames->palmPose(f), g, stats[t])) {
+          Vec3 target[2];  // the chord ends, when the frame has them
+          const bool has_target = result.frames->contactTargets(f, target[0], target[1]);
+          if (planner.plan(f, result.frames->palmPose(f), g, stats[t], has_target ? target : nullptr)) {
             per_thread[t].push_back(std::move(g));
             found.fetch_add(1);
           }
@@ -149,6 +153,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   }
   orderPlannedGrasps(result.grasps);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   return result;
 }
 
