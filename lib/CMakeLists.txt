@@ -1,9 +1,16 @@
 # A static library per pipeline stage (folder under graspgen/); graspgen_lib bundles them all.
 # New .cpp files are picked up by the globs.
+# GLPK has no CMake package: an imported target, re-made by graspgenConfig.cmake for installed use
+add_library(graspgen::glpk UNKNOWN IMPORTED GLOBAL)
+set_target_properties(graspgen::glpk PROPERTIES IMPORTED_LOCATION ${GLPK_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${GLPK_INCLUDE_DIR})
 function(graspgen_stage name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspgen/${name}/*.cpp)
   add_library(graspgen_${name} STATIC ${srcs})
-  target_include_directories(graspgen_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  # PIC: the stages also link into the Python module (python/); installed as graspgen::NAME
+  set_target_properties(graspgen_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  target_include_directories(graspgen_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                     $<INSTALL_INTERFACE:include>)
   target_link_libraries(graspgen_${name} PUBLIC ${ARGN})
 endfunction()
 
@@ -14,11 +21,10 @@ graspgen_stage(mesh graspgen_io assimp::assimp fcl)
 graspgen_stage(hand graspgen_mesh urdfdom::urdfdom_model yaml-cpp fcl)
 graspgen_stage(collision graspgen_hand graspgen_mesh fcl)
 # the shake test (Bullet): hand and object as rigid bodies, the list's grasps disturbed
-graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET ${GLPK_LIBRARY})
-target_include_directories(graspgen_physics PUBLIC ${GLPK_INCLUDE_DIR})
-graspgen_stage(grasp graspgen_collision graspgen_physics Qhull::qhullcpp Qhull::qhull_r ${GLPK_LIBRARY})
-target_include_directories(graspgen_grasp PUBLIC ${GLPK_INCLUDE_DIR})
+graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET graspgen::glpk)
+graspgen_stage(grasp graspgen_collision graspgen_physics Qhull::qhullcpp Qhull::qhull_r graspgen::glpk)
 graspgen_stage(select graspgen_grasp PkgConfig::IPOPT)
 
 add_library(graspgen_lib INTERFACE)
 target_link_libraries(graspgen_lib INTERFACE graspgen_select)
+set_target_properties(graspgen_lib PROPERTIES EXPORT_NAME graspgen)

@@ -31,3 +31,12 @@ foreach(script ${CLI_TESTS})
 endforeach()
 # Fuzz harnesses: replayed on their corpus and regressions here; fuzzed by scripts/fuzz.sh.
 add_subdirectory(fuzz)
+# The installed CMake package, used by a project of its own (tests/consumer)
+add_test(NAME package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_consumer PROPERTIES LABELS "cli;package" TIMEOUT 600)
+# The Python module's tests (pytest; tests/python), when the module is built
+if(TARGET graspgen_python)
+  add_test(NAME python_tests COMMAND ${GRASPGEN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_tests PROPERTIES LABELS "cli;python" TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASPGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRASPGEN_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+endif()

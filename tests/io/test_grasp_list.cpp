@@ -141,3 +141,36 @@ TEST(GraspList, HoldingFieldsRoundTripAndOldListsStayOld) {
   EXPECT_FALSE(c.grasps[0].holding.shaken);
   fs::remove_all(dir);
 }
+
+TEST(GraspList, ReadsMajorVersionTwoWithAnyMinorAndRefusesOtherMajors) {
+  // docs/grasp_list_format.md: a minor version only adds keys; another major is refused by name
+  const fs::path dir = graspgen::test::scratchDir("list_versions");
+  auto message = [&](const std::string& format) -> std::string {
+    GraspList a = sampleList();
+    a.header.format = format;  // written sealed, as a writer of that version would
+    const fs::path p = dir / "v.yaml";
+    writeFileAtomic(p, graspListYaml(a));
+    try {
+      const GraspList b = readGraspList(p.string());
+      EXPECT_EQ(b.grasps.size(), a.grasps.size());
+      EXPECT_EQ(b.header.format, "graspgen-grasp-list/2");  // written again in this graspgen's format
+      return "";
+    } catch (const Error& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(message("graspgen-grasp-list/2"), "");
+  EXPECT_EQ(message("graspgen-grasp-list/2.7"), "");
+  EXPECT_NE(message("graspgen-grasp-list/3").find("format major version 3"), std::string::npos);
+  EXPECT_NE(message("graspgen-grasp-list/3.0").find("reads major version 2 only"), std::string::npos);
+  EXPECT_NE(message("graspgen-grasp-list/1").find("older list"), std::string::npos);
+  EXPECT_NE(message("graspgen-grasp-list/two").find("expected a graspgen grasp list"), std::string::npos);
+  // an unknown major is named even when its body is nothing this reader knows
+  writeFileAtomic(dir / "v4.yaml", "format: \"graspgen-grasp-list/4\"\nitems: 3\n");
+  try {
+    readGraspList((dir / "v4.yaml").string());
+    ADD_FAILURE() << "a list of major version 4 was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("format major version 4"), std::string::npos) << e.what();
+  }
+}

@@ -64,6 +64,31 @@ std::string digestOf(const std::string& text) {
 }
 constexpr const char* kCheckKey = "check: {grasps: ";
 
+// "graspgen-grasp-list/MAJOR[.MINOR]" (docs/grasp_list_format.md): this reader reads major 2 with
+// any minor (a minor version only adds keys, which it skips) and refuses every other major
+void checkFormat(const std::string& path, const std::string& format) {
+  const std::string stem = "graspgen-grasp-list/";
+  int major = -1;
+  if (format.rfind(stem, 0) == 0) {
+    const std::string v = format.substr(stem.size());
+    const std::size_t dot = v.find('.');
+    const std::string M = v.substr(0, dot), m = dot == std::string::npos ? "0" : v.substr(dot + 1);
+    auto digits = [](const std::string& x) { return !x.empty() && x.size() <= 6 && x.find_first_not_of("0123456789") == std::string::npos; };
+    if (digits(M) && digits(m)) major = std::stoi(M);
+  }
+  const std::string want = "'" + stem + std::to_string(kGraspListMajor) + "'";
+  if (major < 0)
+    throw Error(path, "format", "expected a graspgen grasp list (format " + want + "), got format '" + format + "'",
+                "pass a YAML grasp list written by graspgen");
+  if (major == 1)
+    throw Error(path, "format", "expected a grasp list of format " + want + ", got an older list (no count or digest)",
+                "regenerate the list with this graspgen");
+  if (major != kGraspListMajor)
+    throw Error(path, "format", "the list has format major version " + std::to_string(major) + " ('" + format + "'); this graspgen reads major version " +
+                                    std::to_string(kGraspListMajor) + " only (docs/grasp_list_format.md)",
+                major > kGraspListMajor ? "read it with the graspgen that wrote it, or a newer one" : "regenerate the list with this graspgen");
+}
+
 }  // namespace
 
 std::string graspListYaml(const GraspList& list) {
@@ -161,9 +186,16 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
   const std::string text = readInputFile(path, "a grasp list (YAML)", kMaxGraspListBytes);
   // the last line: check: {grasps: N, digest: "<16 hex of every byte before the line>"}
   const std::size_t at = text.rfind(std::string("\n") + kCheckKey);
-  if (text.rfind("format: \"graspgen-grasp-list/1\"", 0) == 0 || text.find("\nformat: \"graspgen-grasp-list/1\"") != std::string::npos)
-    throw Error(path, "format", "expected a grasp list of format 'graspgen-grasp-list/2', got an older list (no count or digest)",
-                "regenerate the list with this graspgen");
+  // the format line first: another major version is refused before its body is read, whatever
+  // the body looks like
+  const std::size_t fline = text.rfind("format:", 0) == 0 ? 0 : text.find("\nformat:");
+  if (fline != std::string::npos) {
+    const std::size_t b = text.find(':', fline) + 1, e = text.find('\n', b);
+    std::string format = text.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    format.erase(0, format.find_first_not_of(" \t\"'"));
+    format.erase(format.find_last_not_of(" \t\r\"'") + 1);
+    checkFormat(path, format);
+  }
   std::uint64_t count = 0;
   bool sealed = false;
   if (at == std::string::npos && !unsealed)
@@ -189,9 +221,11 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
   }
   GraspList list;
   try {
-    if (!root["format"] || root["format"].as<std::string>() != list.header.format)
+    if (!root["format"] || !root["format"].IsScalar())
       throw Error(path, "format", "expected a grasp list of format '" + list.header.format + "'",
                   "pass a YAML grasp list written by graspgen");
+    // a list read and written again (thin, shake) is in this graspgen's format
+    checkFormat(path, root["format"].as<std::string>());
     const YAML::Node h = root["header"];
     if (!h) throw Error(path, "header", "missing header", "regenerate the list with graspgen");
     GraspListHeader& H = list.header;

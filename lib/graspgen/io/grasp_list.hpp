@@ -49,6 +49,10 @@ struct Grasp {
   GraspHolding holding;                                 // robust quality and shake result (issue 9)
 };
 
+// the list format (docs/grasp_list_format.md): "graspgen-grasp-list/MAJOR[.MINOR]"; a reader reads
+// its major version with any minor (a minor only adds keys) and refuses every other major
+constexpr int kGraspListMajor = 2;
+
 struct GraspListHeader {
   std::string format = "graspgen-grasp-list/2";  // 2: closing line with count and digest
   std::string program_version;

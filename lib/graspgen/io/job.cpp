@@ -43,8 +43,13 @@ void checkOutputName(const std::string& name, const std::string& file, const std
                 "write e.g. name: mug_sah");
 }
 
-Job readJob(const std::string& path) {
-  YamlMap m = YamlMap::load(path);
+static Job readJobMap(YamlMap m, const std::string& path);
+
+Job readJob(const std::string& path) { return readJobMap(YamlMap::load(path), path); }
+
+Job readJobText(const std::string& text, const std::string& path) { return readJobMap(YamlMap::parse(text, path), path); }
+
+static Job readJobMap(YamlMap m, const std::string& path) {
   Job j;
   j.path = path;
   j.hand_yaml = resolve(path, m.requiredText("hand"));

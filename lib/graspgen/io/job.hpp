@@ -76,6 +76,9 @@ constexpr long long kMaxFrames = 1'000'000'000;
 
 // reads and checks a job; throws Error naming the file, line and key
 Job readJob(const std::string& path);
+// the same for a job given as text (the Python module's Job(**keywords)); path names it in
+// messages and relative paths resolve against its folder
+Job readJobText(const std::string& text, const std::string& path);
 
 // throws Error(file, where) unless name is a plain file stem: valid UTF-8, no '/' or control
 // characters, not '.' or '..', at most 200 bytes

@@ -10,7 +10,10 @@ namespace graspgen {
 
 YamlMap YamlMap::load(const std::string& path) {
   // a folder, FIFO or device is refused before it is opened; the size is bounded
-  const std::string text = readInputFile(path, "a YAML file", kMaxYamlBytes);
+  return parse(readInputFile(path, "a YAML file", kMaxYamlBytes), path);
+}
+
+YamlMap YamlMap::parse(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -14,6 +14,8 @@ class YamlMap {
  public:
   // loads path and expects a map at the top; throws Error on a missing file or bad YAML
   static YamlMap load(const std::string& path);
+  // the same for YAML text (file names it in messages)
+  static YamlMap parse(const std::string& text, const std::string& file);
   YamlMap(YAML::Node node, std::string file, std::string context);
 
   bool has(const std::string& key) const;

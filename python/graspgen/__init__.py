@@ -1,0 +1,80 @@
+"""graspgen for Python: plan ranked grasp lists for a multi-fingered hand and select a reachable grasp.
+
+    import graspgen
+    job = graspgen.Job("config/default.yaml", threads=2)   # or Job(hand=..., object=..., frames="grid", ...)
+    grasps = graspgen.plan(job)                            # a GraspList, best first
+    grasps.positions, grasps.quaternions, grasps.epsilon   # numpy arrays over the grasps
+    grasps[0].joints, grasps[0].contact_points             # one grasp
+    graspgen.write_grasp_list(grasps, "mug.yaml")
+    same = graspgen.read_grasp_list("mug.yaml")
+    result = graspgen.select("config/mug_select.yaml")     # graspselect
+
+Bad input raises graspgen.InputError (a ValueError) with the message the command line prints
+(file, place, fix; also as .file, .where, .problem, .fix); a broken invariant InternalError.
+The GIL is released while planning and selecting.
+"""
+import json
+import tempfile
+
+from . import _graspgen
+from ._graspgen import Grasp, GraspList, Hand, Job, Object, load_hand, load_object, read_grasp_list, write_grasp_list
+
+__version__ = _graspgen.__version__
+__all__ = ["Error", "InputError", "InternalError", "Job", "Hand", "Object", "Grasp", "GraspList", "load_hand",
+           "load_object", "plan", "read_grasp_list", "write_grasp_list", "select"]
+
+
+class Error(Exception):
+    """An error of graspgen; str(e) is the command line's message."""
+    file = where = problem = fix = ""
+
+
+class InputError(Error, ValueError):
+    """Bad input: malformed or impossible job, hand, object, list or selection (CLI exit 2)."""
+
+
+class InternalError(Error, RuntimeError):
+    """A broken invariant inside graspgen (CLI exit 1)."""
+
+
+_graspgen._set_error_types(InputError, InternalError)
+
+
+def plan(job, write=False):
+    """Plans the job like `graspgen JOB.yaml` and returns its ranked GraspList.
+
+    write=False: nothing is written (the list is the one the CLI would write); write=True: the
+    job's outputs (CSV, YAML, summary, scenes) go to job.output_dir as the CLI writes them, and
+    the list's .outputs names them. list.summary is the run summary (the CLI's NAME.summary.json).
+    """
+    if not isinstance(job, Job):
+        job = Job(job)
+    if write:
+        grasps, outputs = _graspgen._plan(job, None)
+    else:
+        with tempfile.TemporaryDirectory(prefix="graspgen-plan-") as scratch:
+            grasps, outputs = _graspgen._plan(job, scratch)
+    grasps.summary = json.loads(grasps._summary_json)
+    grasps.outputs = list(outputs)
+    return grasps
+
+
+def _whole(flag, value, hi):
+    # the CLI's --threads / --seed check (app/common/command.cpp)
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0 or value > hi:
+        problem, fix = "expected a whole number in [0, %d], got '%s'" % (hi, value), "choose a value in that range"
+        err = InputError("%s: %s (fix: %s)" % (flag, problem, fix))
+        err.where, err.problem, err.fix = flag, problem, fix
+        raise err
+    return value
+
+
+def select(selection, threads=None, seed=None, out=None):
+    """Runs graspselect on a selection file (config/mug_select.yaml) and writes its outputs like
+    the CLI (into out when given). Returns a dict: solutions (base (x, y, yaw), base_pose,
+    grasp_rank, frame, branch, palm_pose, flange_pose, arm_joints, hand_joints), summary, message,
+    outputs."""
+    return _graspgen._select(str(selection), _whole("--threads", threads, 1024), _whole("--seed", seed, 1 << 62),
+                             None if out is None else str(out))
