@@ -32,7 +32,8 @@ endforeach()
 # Fuzz harnesses: replayed on their corpus and regressions here; fuzzed by scripts/fuzz.sh.
 add_subdirectory(fuzz)
 # The installed CMake package, used by a project of its own (tests/consumer)
-add_test(NAME package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+  $<TARGET_EXISTS:graspgen_python>)
 set_tests_properties(package_consumer PROPERTIES LABELS "cli;package" TIMEOUT 600)
 # The Python module's tests (pytest; tests/python), when the module is built
 if(TARGET graspgen_python)

@@ -17,7 +17,9 @@ import json
 import tempfile
 
 from . import _graspgen
-from ._graspgen import Grasp, GraspList, Hand, Job, Object, load_hand, load_object, read_grasp_list, write_grasp_list
+import os
+
+from ._graspgen import Grasp, GraspList, Hand, Job, Object
 
 __version__ = _graspgen.__version__
 __all__ = ["Error", "InputError", "InternalError", "Job", "Hand", "Object", "Grasp", "GraspList", "load_hand",
@@ -57,6 +59,30 @@ def plan(job, write=False):
     grasps.summary = json.loads(grasps._summary_json)
     grasps.outputs = list(outputs)
     return grasps
+
+
+def load_hand(path):
+    """Loads hands/NAME/hand.yaml and its URDF: a Hand (name, fingers, joint names and limits,
+    mesh(joints) of the posed links in the palm frame)."""
+    return _graspgen.load_hand(os.fspath(path))
+
+
+def load_object(path, scale=0.0, target_size=0.0, sample_step=0.0, seed=1):
+    """Loads an object descriptor (objects/NAME.yaml) or a mesh file: an Object (vertices,
+    triangles, contact point samples, bounds; object frame, m). scale or target_size (the
+    largest bounding-box side, m) override the descriptor's."""
+    return _graspgen.load_object(os.fspath(path), scale, target_size, sample_step, seed)
+
+
+def read_grasp_list(path, unsealed=False):
+    """Reads a YAML list written by graspgen (docs/grasp_list_format.md); a list cut short,
+    edited (unless unsealed) or of another major format version raises InputError."""
+    return _graspgen.read_grasp_list(os.fspath(path), unsealed)
+
+
+def write_grasp_list(grasps, path):
+    """Writes a GraspList as YAML (.yaml, .yml) or CSV (.csv), replacing the file atomically."""
+    _graspgen.write_grasp_list(grasps, os.fspath(path))
 
 
 def _whole(flag, value, hi):

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plans a job (default: config/default.yaml, the SAH hand on the mug) with the Python module and
 draws its best grasps with matplotlib into a PNG: per grasp the object (grey), the hand posed at
-the grasp (blue), the contacts (red) and their normals.
+the grasp (blue, see-through), the contacts (red dots) and their outward normals (red, 4 cm).
 
     PYTHONPATH=build/python python3 scripts/examples/plan_and_plot.py [--job JOB.yaml] [--top 4]
         [--threads N] [--out grasps.png]
@@ -27,18 +27,18 @@ def transform(pose, v):
 
 
 def draw(ax, obj_v, obj_t, hand, grasp, view):
-    ax.add_collection3d(Poly3DCollection(obj_v[obj_t], facecolor=(0.75, 0.75, 0.75, 0.35), edgecolor=(0.5, 0.5, 0.5, 0.15),
-                                         linewidth=0.2))
+    # drawn in this order (computed_zorder off): object, hand, then the contacts on top
+    ax.add_collection3d(Poly3DCollection(obj_v[obj_t], facecolor=(0.7, 0.7, 0.7, 0.5), edgecolor=(0.45, 0.45, 0.45, 0.2),
+                                         linewidth=0.2, zorder=1))
     hv, ht = hand.mesh(grasp.joints)  # palm frame
     hv = transform(grasp.pose, hv)    # object frame
-    ax.add_collection3d(Poly3DCollection(hv[ht], facecolor=(0.2, 0.4, 0.85, 0.55), edgecolor=(0.1, 0.2, 0.5, 0.2),
-                                         linewidth=0.2))
+    ax.add_collection3d(Poly3DCollection(hv[ht], facecolor=(0.2, 0.4, 0.85, 0.3), edgecolor=(0.1, 0.2, 0.5, 0.12),
+                                         linewidth=0.2, zorder=2))
     p, n = grasp.contact_points, grasp.contact_normals
     if len(p):
-        ax.scatter(p[:, 0], p[:, 1], p[:, 2], color="red", s=25, depthshade=False)
-        q = p + 0.03 * n
-        for a, b in zip(p, q):
-            ax.plot(*zip(a, b), color="red", linewidth=1.5)
+        ax.scatter(p[:, 0], p[:, 1], p[:, 2], color="red", edgecolor="black", s=40, depthshade=False, zorder=10)
+        for a, b in zip(p, p + 0.04 * n):
+            ax.plot(*zip(a, b), color="red", linewidth=2, zorder=10)
     pts = np.vstack([obj_v, hv])
     centre, half = 0.5 * (pts.min(0) + pts.max(0)), 0.5 * (pts.max(0) - pts.min(0)).max()
     for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
@@ -75,7 +75,7 @@ def main():
     rows = (len(top) + cols - 1) // cols
     fig = plt.figure(figsize=(6 * cols, 5.2 * rows), dpi=110)
     for i, g in enumerate(top):
-        draw(fig.add_subplot(rows, cols, i + 1, projection="3d"), obj.vertices, obj.triangles, hand, g, (25, -60 + 35 * i))
+        draw(fig.add_subplot(rows, cols, i + 1, projection="3d", computed_zorder=False), obj.vertices, obj.triangles, hand, g, (25, -60 + 35 * i))
     fig.suptitle("%s on %s: %d grasps, best %d" % (hand.name, pathlib.Path(grasps.header["object_mesh"]).name, len(grasps), len(top)))
     fig.tight_layout()
     fig.savefig(a.out)

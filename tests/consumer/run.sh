@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The installed package: `cmake --install` into a fresh prefix, then this folder's project is
 # configured against it with find_package, built and run.
-# usage: run.sh BUILD_DIR SOURCE_DIR
+# usage: run.sh BUILD_DIR SOURCE_DIR [WITH_PYTHON (1: the Python module is built and installed)]
 set -uo pipefail
-build=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
+build=$(cd "$1" && pwd); src=$(cd "$2" && pwd); with_python=${3:-0}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 prefix="$tmp/prefix"
@@ -27,4 +27,7 @@ mkdir -p "$tmp/work"
 # the installed apps run on the installed data
 "$prefix/bin/graspgen" hand-info "$prefix/share/graspgen/hands/barrett/hand.yaml" > /dev/null || fail "installed graspgen hand-info"
 awk -v a="$t0" -v b="$t1" 'BEGIN { printf "install + consumer configure and build: %.1f s wall\n", b - a }'
+# the installed Python module
+[ "$with_python" = 1 ] && { PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "import graspgen, sys; h = graspgen.load_hand(sys.argv[1]); assert h.name == 'sah'" \
+  "$prefix/share/graspgen/hands/sah/hand.yaml" || fail "the installed Python module"; }
 echo "PASS"
