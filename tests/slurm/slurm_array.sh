@@ -106,7 +106,7 @@ done
 local_sharded_s=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
 
 t0=$(date +%s.%N)
-ids=$(GRASPGEN="$bin" bash "$src/scripts/slurm/submit.sh" "$tmp/jobs.txt" 2 "$tmp/cluster" --cpus-per-task=1 2>"$tmp/log/submit.err")
+ids=$(GRASPGEN="$bin" bash "$src/scripts/slurm/submit.sh" "$tmp/jobs.txt" 2 "$tmp/cluster" --cpus-per-task=2 2>"$tmp/log/submit.err")
 check "submit.sh submitted the array and the merge step" test $? -eq 0 -a -n "$ids"
 merge_id=${ids#* }
 done=0
@@ -123,14 +123,14 @@ for o in box sphere cylinder; do
   check "$o: merged YAML byte-identical to the local run" cmp -s "$tmp/local/$o/$o.yaml" "$tmp/cluster/lists/$o/$o.yaml"
 done
 # threads from SLURM_CPUS_PER_TASK
-check "threads from --cpus-per-task" test "$(jq -r .threads "$tmp/cluster/lists/box/box.summary.json")" -eq 1
+check "--threads from SLURM_CPUS_PER_TASK (2)" test "$(jq -r .threads "$tmp/cluster/lists/box/box.summary.json")" -eq 2
 # a failing submission: bad input is refused before sbatch, sbatch errors are reported
 GRASPGEN="$bin" bash "$src/scripts/slurm/submit.sh" "$tmp/jobs.txt" 0 "$tmp/bad" >/dev/null 2>"$tmp/log/bad.err"
 check "SHARDS 0 refused (exit 2)" test $? -eq 2
 GRASPGEN="$bin" bash "$src/scripts/slurm/submit.sh" "$tmp/jobs.txt" 2 "$tmp/bad2" --partition=nosuch >/dev/null 2>"$tmp/log/bad2.err"
 check "an unknown partition: non-zero exit" test $? -ne 0
 check "... said" contains "$tmp/log/bad2.err" "sbatch of the shard array failed"
-echo "figures: local unsharded ${local_s} s, local 2 shards + merge ${local_sharded_s} s (sequential), Slurm submit to merged ${slurm_s} s (9 tasks on 2 CPUs)"
-awk -v s="$slurm_s" -v l="$local_sharded_s" 'BEGIN { printf "figures: per-task overhead about %.2f s ((Slurm wall x 2 CPUs - local sequential) / 9 tasks)\n", (s * 2 - l) / 9 }'
+echo "figures: local unsharded ${local_s} s, local 2 shards + merge ${local_sharded_s} s (sequential), Slurm submit to merged ${slurm_s} s (9 tasks of 2 CPUs on 2 CPUs)"
+awk -v s="$slurm_s" -v l="$local_sharded_s" 'BEGIN { printf "figures: per-task overhead about %.2f s ((Slurm wall - local sequential) / 9 tasks, run one at a time)\n", (s - l) / 9 }'
 [ $fail -ne 0 ] && logs
 exit $fail
