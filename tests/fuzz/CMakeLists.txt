@@ -1,7 +1,7 @@
 # Fuzz harnesses. Every build makes fuzz_replay_<name> (the harness with fuzz_replay.cpp's main)
 # and a test that runs the seed corpus and the crash regressions through it; a clang build with
 # GRASPGEN_FUZZ=ON (scripts/fuzz.sh) also makes fuzz_<name>, the libFuzzer binary.
-set(FUZZ_HARNESSES job:graspgen_io grasp_list:graspgen_io mesh:graspgen_mesh hand:graspgen_hand)
+set(FUZZ_HARNESSES job:graspgen_io grasp_list:graspgen_io mesh:graspgen_mesh hand:graspgen_hand part:graspgen_grasp)
 foreach(entry ${FUZZ_HARNESSES})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

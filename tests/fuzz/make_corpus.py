@@ -189,3 +189,7 @@ for name in ("sah", "barrett", "allegro"):
     y = re.sub(r"(?m)^urdf:.*$", "urdf: hand.urdf", y)
     u = open(os.path.join(d, name + ".urdf")).read()
     out("hand", name + ".txt", y + "%%URDF%%\n" + u)
+
+# shard parts (fuzz_part.cpp; first byte odd: re-sealed): tests/fuzz/corpus/part/ holds a part of
+# 2 grasps written by `graspgen JOB --shard 1/2` (SAH, sphere, surface_points 3, rolls 2, seed 3),
+# the same with a stale seal, and its header alone; they are kept as files, not generated here
