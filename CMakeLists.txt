@@ -43,6 +43,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Bullet in double precision (Debian's bullet-float64), for the shake test (lib/graspgen/physics)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# meshoptimizer: simplifies dense object meshes for the shake test
+find_package(meshoptimizer REQUIRED)
 find_library(GLPK_LIBRARY NAMES glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 

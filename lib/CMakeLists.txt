@@ -14,7 +14,7 @@ graspgen_stage(mesh graspgen_io assimp::assimp fcl)
 graspgen_stage(hand graspgen_mesh urdfdom::urdfdom_model yaml-cpp fcl)
 graspgen_stage(collision graspgen_hand graspgen_mesh fcl)
 # the shake test (Bullet): hand and object as rigid bodies, the list's grasps disturbed
-graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET ${GLPK_LIBRARY})
+graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET ${GLPK_LIBRARY} meshoptimizer::meshoptimizer)
 target_include_directories(graspgen_physics PUBLIC ${GLPK_INCLUDE_DIR})
 graspgen_stage(grasp graspgen_collision graspgen_physics Qhull::qhullcpp Qhull::qhull_r ${GLPK_LIBRARY})
 target_include_directories(graspgen_grasp PUBLIC ${GLPK_INCLUDE_DIR})

@@ -4,7 +4,8 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config git libgtest-dev libgmock-dev libbenchmark-dev
       libeigen3-dev libassimp-dev libfcl-dev libccd-dev liburdfdom-dev coinor-libipopt-dev
       libyaml-cpp-dev libqhull-dev libglpk-dev libcli11-dev nlohmann-json3-dev
-      glmark2-data libchealpix-dev clang libclang-rt-dev libbullet-dev)
+      glmark2-data libchealpix-dev clang libclang-rt-dev libbullet-dev
+      libmeshoptimizer-dev)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

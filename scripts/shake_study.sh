@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# shake_study.sh [OUT_DIR] [POSITIONS]: plans the SAH on 9 objects (the shipped box, cylinder,
-# sphere, mug, glmark2 horse and bunny, and a capsule, a flat box and a thin cylinder made with
-# `graspgen make-object`), shakes every grasp (0.2 kg, the list's friction), and prints per object
-# the survival of the whole list and of its top 50 (robust order), then the Spearman rank
-# correlation of each quality with survival over all grasps. Needs build/bin/graspgen (release).
+# shake_study.sh [OUT_DIR] [FIRST]: plans the SAH with the default job (surface frames, 640 chords
+# x 8 rolls, robust ranking, min_epsilon 0 so that weak grasps are measured too) on 9 objects (the
+# shipped box, cylinder, sphere, mug, glmark2 horse and bunny, and a capsule, a flat box and a
+# thin cylinder made with `graspgen make-object`), shakes the first FIRST grasps of each list
+# (default 100; 0.2 kg, the list's friction), and prints per object the survival of the shaken
+# grasps and of the top 50, then the Spearman rank correlation of each quality with survival over
+# all shaken grasps. Needs build/bin/graspgen (release).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-$(mktemp -d)}; positions=${2:-64}
-bin=build/bin/graspgen
+out=${1:-$(mktemp -d)}; first=${2:-100}
+bin=${GRASPGEN_BIN:-build/bin/graspgen}
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE="$out/cache"
 $bin make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.08 > /dev/null
@@ -19,10 +21,10 @@ objects=("box:objects/box.yaml" "cylinder:objects/cylinder.yaml" "sphere:objects
 for entry in "${objects[@]}"; do
   name=${entry%%:*}; obj=$(realpath "${entry#*:}")
   [ -s "$out/$name/$name.shaken.csv" ] && continue  # done in an earlier, interrupted run
-  printf '%s\n' "hand: $PWD/hands/sah/hand.yaml" "object: $obj" "frames: grid" "positions: $positions" "orientations: 72" \
+  printf '%s\n' "hand: $PWD/hands/sah/hand.yaml" "object: $obj" \
     "ranking: robust" "min_epsilon: 0" "seed: 1" "threads: 0" "output: {dir: $out/$name, name: $name, scenes: 0}" > "$out/$name.job.yaml"
   $bin "$out/$name.job.yaml" --quiet > /dev/null
-  $bin shake "$out/$name/$name.yaml" --out "$out/$name/$name.shaken.yaml" --threads 0 --quiet > /dev/null
+  $bin shake "$out/$name/$name.yaml" --out "$out/$name/$name.shaken.yaml" --first "$first" --threads 0 --quiet > /dev/null
   echo "$name: $(grep -c '^  - rank:' "$out/$name/$name.shaken.yaml" || true) grasps shaken" >&2
 done
 python3 - "$out" "${objects[@]}" <<'PY'

@@ -21,8 +21,9 @@ namespace fs = std::filesystem;
 struct ShakeArgs {
   std::string list, out;
   bool keep = false, quiet = false, no_csv = false, details = false;
-  int threads = 1;
-  double mass = 0.2, friction = -1, torque = 1.0, stiffness = 10, squeeze = 5, acceleration = 9.81;
+  int threads = 1, first = 0;
+  double mass = 0.2, friction = -1, torque = 1.0, stiffness = 10, squeeze = 5, acceleration = 9.81, time_step = 0;
+  int iterations = 0, settle = -1;
 };
 
 int run(const ShakeArgs& a) {
@@ -41,12 +42,17 @@ int run(const ShakeArgs& a) {
   o.squeeze_force = a.squeeze;
   o.acceleration = a.acceleration;
   o.threads = a.threads;
+  if (a.time_step > 0) o.time_step = a.time_step;
+  if (a.iterations > 0) o.solver_iterations = a.iterations;
+  if (a.settle >= 0) o.settle_checks = a.settle;
+  o.all_directions = a.details;
   graspgen::checkShakeOptions(o, "command line");
   fs::path out = a.out.empty() ? fs::path(a.list).replace_extension(".shaken.yaml") : fs::path(a.out);
   if (out.extension() != ".yaml" && out.extension() != ".yml")
     throw graspgen::Error("command line", "--out", "expected a .yaml file, got '" + out.string() + "'",
                           "write e.g. --out list.shaken.yaml (the CSV and summary go beside it)");
   const auto t0 = std::chrono::steady_clock::now();
+  if (a.first > 0 && list.grasps.size() > size_t(a.first)) list.grasps.resize(size_t(a.first));
   const auto model = graspgen::makeShakeModel(hand, *object, o.mass, o.link_mass);
   const auto outcomes = graspgen::shakeGrasps(*model, list.grasps, o);
   if (a.details)  // per grasp and direction, before --keep drops any
@@ -54,8 +60,10 @@ int run(const ShakeArgs& a) {
       std::cout << "grasp " << list.grasps[i].rank << " (frame " << list.grasps[i].frame_index << "):";
       for (size_t d = 0; d < outcomes[i].trials.size(); ++d) {
         const graspgen::ShakeTrial& t = outcomes[i].trials[d];
+        if (!t.run) continue;
         std::cout << "  " << graspgen::kShakeDirections[d] << " " << (t.pass ? "hold" : "SLIP") << " " << t.drift_mm
-                  << " mm " << t.drift_deg << " deg " << t.contacts << " pts" << (t.left ? " (left)" : "");
+                  << " mm " << t.drift_deg << " deg " << t.speed_mm_s << " mm/s " << t.spin_deg_s << " deg/s " << t.contacts
+                  << " pts" << (t.left ? " (left)" : "") << (t.settled ? " (settled)" : "");
       }
       std::cout << "\n";
     }
@@ -70,7 +78,8 @@ int run(const ShakeArgs& a) {
   graspgen::writeFileAtomic(json, graspgen::shakeSummaryJson(s, graspgen::shakeOptionList(o), a.list, out.string()));
   if (!a.quiet)
     std::cerr << "graspgen shake: " << s.shaken << " grasps, " << s.passed << " hold, " << s.failed << " slip ("
-              << o.mass << " kg, friction " << o.friction << ", " << s.seconds << " s)\n";
+              << o.mass << " kg, friction " << o.friction << ", " << s.seconds << " s; object " << model->indices.size() / 3
+              << " of " << model->triangles_mesh << " triangles, deviation " << 1000 * model->simplify_deviation << " mm)\n";
   std::cout << a.list << ": " << s.passed << " of " << s.shaken << " grasps hold\nwrote:\n  " << out.string() << "\n";
   if (!a.no_csv) std::cout << "  " << csv.string() << "\n";
   std::cout << "  " << json.string() << "\n";
@@ -89,8 +98,12 @@ graspgen::app::Register reg({"shake", "physics test of every grasp of a list: do
   app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad (default 10)");
   app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N (default 5)");
   app.add_option("--acceleration", a->acceleration, "load in m/s^2 (default 9.81)");
+  app.add_option("--time-step", a->time_step, "simulation time step in s (default: ShakeOptions)");
+  app.add_option("--iterations", a->iterations, "constraint solver iterations per step (default: ShakeOptions)");
+  app.add_option("--settle", a->settle, "end a trial after N calm checks in a row under the full load (0 = never)");
+  app.add_option("--first", a->first, "shake (and write) only the first N grasps of the list (0 = all)")->check(CLI::NonNegativeNumber);
   app.add_flag("--no-csv", a->no_csv, "write no CSV");
-  app.add_flag("--details", a->details, "print every trial (direction, verdict, drift, contact points)");
+  app.add_flag("--details", a->details, "run and print every trial (direction, verdict, drift, contact points); without it a grasp stops at its first failed direction");
   app.add_flag("--quiet", a->quiet, "no summary on stderr");
   return [a] { return run(*a); };
 }});

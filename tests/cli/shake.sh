@@ -40,6 +40,19 @@ grep -q '"shake_passed": '"$passed" "$tmp/jobshake/cyl.summary.json" || fail "jo
 # drifts may differ in the last digits, the verdicts must not)
 cmp -s <(grep -o '    shake: {pass: [a-z]*' "$tmp/jobshake/cyl.yaml") <(grep -o '    shake: {pass: [a-z]*' "$tmp/s1/cyl.yaml") ||
   fail "the job's shake verdicts differ from graspgen shake's"
+# shake.candidates: the best N only, the holding ones of them first, then the unshaken rest, then
+# the ones that slip; --first N shakes and writes the first N
+if [ "$n" -ge 3 ]; then
+  sed -i 's/^shake: .*/shake: {enabled: true, candidates: 2}/' "$tmp/job.yaml"
+  "$bin/graspgen" "$tmp/job.yaml" --out "$tmp/jobcand" --quiet > /dev/null || fail "job with shake.candidates"
+  [ "$(grep -c '    shake: {pass: ' "$tmp/jobcand/cyl.yaml")" -eq 2 ] || fail "shake.candidates 2: expected 2 shaken grasps"
+  [ "$(grep -c '^  - rank:' "$tmp/jobcand/cyl.yaml")" -eq "$n" ] || fail "shake.candidates: expected all $n grasps written"
+  c=$(head -1 "$tmp/jobcand/cyl.csv" | tr ',' '\n' | grep -n '^shake_pass$' | cut -d: -f1)
+  order=$(awk -F, -v c="$c" 'NR > 1 {print ($c == "" ? "u" : ($c == 1 ? "h" : "s"))}' "$tmp/jobcand/cyl.csv" | tr -d '\n')
+  [[ "$order" =~ ^h*u*s*$ ]] || fail "shake.candidates: expected holding, unshaken, slipping in that order, got $order"
+  "$bin/graspgen" shake "$list" --first 2 --out "$tmp/first/cyl.yaml" --quiet > /dev/null || fail "shake --first 2"
+  [ "$(grep -c '^  - rank:' "$tmp/first/cyl.yaml")" -eq 2 ] || fail "--first 2: expected 2 grasps"
+fi
 
 # bad input: exit 2, a message, nothing written
 "$bin/graspgen" shake "$tmp/nope.yaml" --out "$tmp/bad1/x.yaml" 2> "$tmp/bad1.err" > /dev/null

@@ -166,13 +166,21 @@ TEST_F(ShakePinch, HoldsWithEnoughFriction) {
 TEST_F(ShakePinch, SlipsWithLowFriction) {
   const auto model = makeShakeModel(hand_, *object_, 0.2);
   ShakeScratch scratch = makeShakeScratch(*model);
-  const ShakeOutcome r = shakeGrasp(*model, scratch, pinch(), options(0.05));
+  ShakeOptions o = options(0.05);
+  o.all_directions = true;
+  const ShakeOutcome r = shakeGrasp(*model, scratch, pinch(), o);
   EXPECT_FALSE(r.pass);
   for (size_t d = 0; d < 6; ++d) {
+    EXPECT_TRUE(r.trials[d].run) << kShakeDirections[d];
     const bool across = d >= 2;  // +-y, +-z: friction alone must carry the load
     EXPECT_EQ(r.trials[d].pass, !across) << kShakeDirections[d] << ": drift " << r.trials[d].drift_mm << " mm";
   }
   EXPECT_GT(r.drift_mm, 20.0);
+  // without all_directions the grasp stops at its first failed trial (+y), with the same verdict
+  const ShakeOutcome fast = shakeGrasp(*model, scratch, pinch(), options(0.05));
+  EXPECT_FALSE(fast.pass);
+  for (size_t d = 0; d < 6; ++d) EXPECT_EQ(fast.trials[d].run, d <= 2) << kShakeDirections[d];
+  EXPECT_EQ(fast.trials[2].drift_mm, r.trials[2].drift_mm);
 }
 
 TEST_F(ShakePinch, OneSidedContactFails) {
@@ -201,4 +209,67 @@ TEST_F(ShakePinch, SameResultForAnyThreadCount) {
       EXPECT_EQ(a[i].trials[d].drift_mm, b[i].trials[d].drift_mm) << "grasp " << i << " " << kShakeDirections[d];
       EXPECT_EQ(a[i].trials[d].drift_deg, b[i].trials[d].drift_deg) << "grasp " << i << " " << kShakeDirections[d];
     }
+}
+
+TEST(ApplyShake, HoldingFirstThenUnshakenThenSlipping) {
+  // five grasps, the first three shaken: rank 1 slips, 2 holds, 3 slips; 4 and 5 not shaken
+  GraspList list;
+  for (int i = 0; i < 5; ++i) {
+    Grasp g;
+    g.rank = i + 1;
+    g.frame_index = 10 + i;
+    list.grasps.push_back(g);
+  }
+  std::vector<ShakeOutcome> out(3);
+  out[1].pass = true;
+  GraspList a = list;
+  const ShakeSummary s = applyShake(a, out, false, true);
+  EXPECT_EQ(s.shaken, 3u);
+  EXPECT_EQ(s.passed, 1u);
+  ASSERT_EQ(a.grasps.size(), 5u);
+  const std::vector<int> want = {11, 13, 14, 10, 12};  // held, unshaken (in order), slipped (in order)
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(a.grasps[i].frame_index, want[i]) << i;
+    EXPECT_EQ(a.grasps[i].rank, int(i + 1));
+  }
+  EXPECT_FALSE(a.grasps[1].holding.shaken);
+  EXPECT_TRUE(a.grasps[3].holding.shaken);
+  // keep: the slipping ones go, the unshaken stay
+  GraspList b = list;
+  applyShake(b, out, true, true);
+  ASSERT_EQ(b.grasps.size(), 3u);
+  EXPECT_EQ(b.grasps[0].frame_index, 11);
+  EXPECT_EQ(b.grasps[2].frame_index, 14);
+  // neither: the order stays, every shaken grasp keeps its rank
+  GraspList c = list;
+  applyShake(c, out, false, false);
+  for (size_t i = 0; i < 5; ++i) EXPECT_EQ(c.grasps[i].frame_index, 10 + int(i));
+}
+
+TEST(ShakeModel, DenseMeshSimplifiedWithinTheDeviation) {
+  // an icosphere of 20480 triangles (r = 4 cm): simplified towards 2000 triangles, never beyond
+  // 0.2 mm: every kept vertex is a mesh vertex, so it stays on the sphere; the mass properties
+  // are those of the full mesh
+  const auto hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml");
+  const auto object = buildObjectModel(makeIcosphere(0.04, 5), "sphere", ObjectModelOptions{});
+  ASSERT_EQ(object->mesh.triangles.size(), 20480u) << "precondition: a dense sphere";
+  const auto full = makeShakeModel(hand, *object, 0.2, 0.03, 0);
+  const auto simple = makeShakeModel(hand, *object, 0.2, 0.03, 2000, 2e-4);
+  EXPECT_EQ(full->indices.size(), 3u * 20480u);
+  EXPECT_LT(simple->indices.size(), full->indices.size() / 2);
+  EXPECT_GT(simple->simplify_deviation, 0.0);
+  EXPECT_LE(simple->simplify_deviation, 2e-4 * 1.01);
+  EXPECT_EQ(simple->mass.mass, full->mass.mass);
+  EXPECT_NEAR((simple->mass.com_O - full->mass.com_O).norm(), 0.0, 1e-15);
+  // the simplified surface: every triangle centroid within 0.2 mm (+ the chord sag of the
+  // original 1.2 mm triangles) of the sphere
+  for (size_t t = 0; t + 2 < simple->indices.size(); t += 3) {
+    Vec3 c = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const int v = simple->indices[t + size_t(k)];
+      c += Vec3(simple->vertices_B[3 * size_t(v)], simple->vertices_B[3 * size_t(v) + 1], simple->vertices_B[3 * size_t(v) + 2]);
+    }
+    c /= 3;
+    EXPECT_GT(c.norm(), 0.04 - 4e-4) << "triangle " << t / 3;
+  }
 }

@@ -176,10 +176,15 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
     so.friction = job.friction;
     so.max_torque = job.shake_max_torque;
     so.squeeze_force = job.shake_squeeze_force;
+    so.max_drift_mm = job.shake_max_drift_mm;
+    so.max_drift_deg = job.shake_max_drift_deg;
     so.threads = job.threads;
     checkShakeOptions(so, job.path);
     const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
-    r.shake = applyShake(r.list, shakeGrasps(*model, r.list.grasps, so), job.shake_keep);
+    // the best candidates only (shake.candidates); the grasps that hold then come first
+    const size_t n = job.shake_candidates > 0 ? std::min(r.list.grasps.size(), size_t(job.shake_candidates)) : r.list.grasps.size();
+    const std::vector<Grasp> best(r.list.grasps.begin(), r.list.grasps.begin() + long(n));
+    r.shake = applyShake(r.list, shakeGrasps(*model, best, so), job.shake_keep, job.shake_candidates > 0);
     r.shake.seconds = since(t_shake);
     r.shake.threads = so.threads;
     r.shaken = true;

@@ -143,7 +143,8 @@ std::string graspListCsv(const GraspList& list) {
       << num(q.w()) << "," << num(q.x()) << "," << num(q.y()) << "," << num(q.z()) << "," << g.contact_count
       << "," << num(g.curvature_quality) << "," << num(g.epsilon);
     if (quality) s << "," << num(g.holding.epsilon_fine) << "," << num(g.holding.robustness);
-    if (shaken)
+    if (shaken && !g.holding.shaken) s << ",,,";  // beyond shake.candidates: not shaken
+    else if (shaken)
       s << "," << (g.holding.shake_pass ? 1 : 0) << "," << num(g.holding.shake_drift_mm) << "," << num(g.holding.shake_drift_deg);
     for (const auto& j : g.joints) s << "," << num(j.second);
     for (const FingerContact& f : g.fingers) {

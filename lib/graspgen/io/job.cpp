@@ -106,6 +106,9 @@ Job readJob(const std::string& path) {
   j.shake_max_torque = shake.number("max_torque", j.shake_max_torque, 1e-4, 100.0);
   j.shake_squeeze_force = shake.number("squeeze_force", j.shake_squeeze_force, 0.0, 1000.0);
   j.shake_keep = shake.boolean("keep", j.shake_keep);
+  j.shake_candidates = int(shake.integer("candidates", j.shake_candidates, 0, 1000000));
+  j.shake_max_drift_mm = shake.number("max_drift_mm", j.shake_max_drift_mm, 0.1, 1000.0);
+  j.shake_max_drift_deg = shake.number("max_drift_deg", j.shake_max_drift_deg, 0.1, 180.0);
   shake.rejectUnknown();
   j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));
   j.threads = int(m.integer("threads", 1, 0, 1024));

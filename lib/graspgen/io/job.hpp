@@ -56,6 +56,9 @@ struct Job {
   double shake_max_torque = 1.0;       // shake.max_torque (N m per finger joint)
   double shake_squeeze_force = 5.0;    // shake.squeeze_force (N per touching finger)
   bool shake_keep = false;             // shake.keep: write only the grasps that hold
+  int shake_candidates = 0;            // shake.candidates: shake the best N (0 = all); holding first
+  double shake_max_drift_mm = 20.0;    // shake.max_drift_mm, .max_drift_deg: the pass thresholds
+  double shake_max_drift_deg = 15.0;
   // run
   std::uint64_t seed = 1;
   int threads = 1;

@@ -168,6 +168,9 @@ void checkShakeOptions(const ShakeOptions& o, const std::string& file) {
   need(o.max_drift_mm > 0, "max_drift_mm", "use e.g. 20");
   need(o.max_drift_deg > 0, "max_drift_deg", "use e.g. 15");
   need(o.link_mass > 0 && o.link_mass < 100, "link_mass", "use e.g. 0.03 (kg)");
+  need(o.settle_speed_mm_s >= 0, "settle_speed_mm_s", "use e.g. 2 (mm/s)");
+  need(o.settle_spin_deg_s >= 0, "settle_spin_deg_s", "use e.g. 2 (deg/s)");
+  need(o.settle_checks >= 0 && o.settle_checks <= 1000, "settle_checks", "use e.g. 4, or 0 to run every trial to its end");
   need(o.threads >= 0 && o.threads <= 1024, "threads", "use 0 (all cores) or a count");
 }
 
@@ -187,7 +190,10 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
           {"solver_iterations", std::to_string(o.solver_iterations)},
           {"max_drift_mm", f(o.max_drift_mm)},
           {"max_drift_deg", f(o.max_drift_deg)},
-          {"link_mass", f(o.link_mass)}};
+          {"link_mass", f(o.link_mass)},
+          {"settle_speed_mm_s", f(o.settle_speed_mm_s)},
+          {"settle_spin_deg_s", f(o.settle_spin_deg_s)},
+          {"settle_checks", std::to_string(o.settle_checks)}};
 }
 
 ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
@@ -208,7 +214,7 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
   const int ramp_steps = int(std::lround(o.ramp_time / o.time_step));
   ShakeOutcome out;
   out.pass = true;
-  for (size_t d = 0; d < kShakeDirections.size(); ++d) {
+  for (size_t d = 0; d < kShakeDirections.size() && (out.pass || o.all_directions); ++d) {
     Vec3 dir = Vec3::Zero();
     dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
     ShakeWorld world(model, scratch, wo, q, tau, X_PO);
@@ -225,14 +231,26 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
       if (s % 10 == 9) left = drift();
     }
     t.contacts = world.contactCount();
-    for (int s = 0; s < load_steps && !left; ++s) {
+    auto speeds = [&] {
+      t.speed_mm_s = 1000.0 * world.objectVelocity().norm();
+      t.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
+      return t.speed_mm_s < o.settle_speed_mm_s && t.spin_deg_s < o.settle_spin_deg_s;
+    };
+    int calm = 0;
+    for (int s = 0; s < load_steps && !left && !t.settled; ++s) {
       const double ramp = ramp_steps > 0 ? std::min(1.0, double(s + 1) / ramp_steps) : 1.0;
       world.setGravity(o.acceleration * ramp * dir);
       world.step();
       if (s % 10 == 9) left = drift();
+      if (s + 1 >= ramp_steps && s % 5 == 4) {
+        calm = speeds() ? calm + 1 : 0;
+        t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
+      }
     }
     drift();
+    speeds();
     t.left = left;
+    t.run = true;
     t.pass = !left && t.drift_mm < o.max_drift_mm && t.drift_deg < o.max_drift_deg;
     out.pass = out.pass && t.pass;
     out.drift_mm = std::max(out.drift_mm, t.drift_mm);
@@ -260,20 +278,31 @@ std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector
   return out;
 }
 
-ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep) {
-  ensure(outcomes.size() == list.grasps.size(), "one shake outcome per grasp");
+ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep, bool holding_first) {
+  ensure(outcomes.size() <= list.grasps.size(), "at most one shake outcome per grasp");
   ShakeSummary s = summarizeShake(outcomes);
-  std::vector<Grasp> kept;
+  std::vector<Grasp> held, unshaken, failed;
   for (size_t i = 0; i < list.grasps.size(); ++i) {
     Grasp& g = list.grasps[i];
+    if (i >= outcomes.size()) {
+      unshaken.push_back(std::move(g));
+      continue;
+    }
     g.holding.shaken = true;
     g.holding.shake_pass = outcomes[i].pass;
     g.holding.shake_drift_mm = outcomes[i].drift_mm;
     g.holding.shake_drift_deg = outcomes[i].drift_deg;
-    if (!keep || g.holding.shake_pass) kept.push_back(std::move(g));
+    if (g.holding.shake_pass || !holding_first) held.push_back(std::move(g));
+    else failed.push_back(std::move(g));
   }
-  list.grasps.swap(kept);
-  if (keep)
+  if (keep) {
+    held.erase(std::remove_if(held.begin(), held.end(), [](const Grasp& g) { return !g.holding.shake_pass; }), held.end());
+    failed.clear();
+  }
+  for (Grasp& g : unshaken) held.push_back(std::move(g));
+  for (Grasp& g : failed) held.push_back(std::move(g));
+  list.grasps.swap(held);
+  if (keep || holding_first)
     for (size_t i = 0; i < list.grasps.size(); ++i) list.grasps[i].rank = int(i + 1);
   s.written = list.grasps.size();
   return s;

@@ -15,7 +15,8 @@
 //   3. verdict: the drift of the object from its planned pose at the end (centre-of-mass
 //      displacement, rotation angle); the trial passes when both are below the thresholds. A
 //      trial stops early once the drift exceeds 3 x a threshold (the object has left the hand).
-// The grasp passes when all six trials pass. Fixed time step, no clock, no randomness: the same
+// The grasp passes when all six trials pass; it stops at its first failed trial (the verdict is
+// known) unless all_directions asks for every trial. Fixed time step, no clock, no randomness: the same
 // grasp gives the same result in any thread and order.
 #include <memory>
 #include <string>
@@ -44,6 +45,12 @@ struct ShakeOptions {
   double max_drift_mm = 20.0;         // pass thresholds
   double max_drift_deg = 15.0;
   double link_mass = 0.03;            // kg per hand link
+  // a trial under its full load ends once the object has been at rest (below both speeds) at
+  // settle_checks checks in a row, 5 steps apart (0 = run to the end of load_time)
+  double settle_speed_mm_s = 5.0;
+  double settle_spin_deg_s = 5.0;
+  int settle_checks = 3;
+  bool all_directions = false;        // run all six trials even after one failed (--details)
   int threads = 1;                    // 0 = all cores
 };
 
@@ -57,9 +64,12 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
 // every grasp, in parallel over grasps (o.threads); outcome i belongs to grasps[i]
 std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o);
 
-// writes the outcomes into the grasps (holding.shaken, ...); keep: drop the grasps that failed
-// and number the survivors 1..n in their order; returns the counts (written = grasps left)
-ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep);
+// writes the outcomes into the grasps (holding.shaken, ...): outcome i belongs to grasp i, grasps
+// beyond the outcomes stay unshaken; keep: drop the grasps that failed; holding_first: the grasps
+// that hold first, then the unshaken ones, then those that failed (each in its order); ranks are
+// renumbered 1..n when keep or holding_first; returns the counts (written = grasps left)
+ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep,
+                        bool holding_first = false);
 
 // the friction recorded in a list header ("friction" parameter), else fallback
 double listFriction(const GraspList& list, double fallback);

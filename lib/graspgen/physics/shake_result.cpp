@@ -10,7 +10,7 @@ ShakeSummary summarizeShake(const std::vector<ShakeOutcome>& outcomes) {
     ++s.shaken;
     (o.pass ? s.passed : s.failed)++;
     for (size_t d = 0; d < o.trials.size(); ++d)
-      if (!o.trials[d].pass) ++s.failed_by_direction[d];
+      if (o.trials[d].run && !o.trials[d].pass) ++s.failed_by_direction[d];
   }
   return s;
 }

@@ -20,6 +20,11 @@ struct ShakeTrial {
   bool pass = false;      // both below the thresholds
   bool left = false;      // stopped early: the object had clearly left the hand
   int contacts = 0;       // hand-object contact points after the squeeze
+  double speed_mm_s = 0;  // the object's centre-of-mass speed at the end (mm/s)
+  double spin_deg_s = 0;  // its angular speed at the end (deg/s)
+  bool settled = false;   // at rest under the full load (the trial ended there)
+  bool run = false;       // the trial was simulated (a grasp stops at its first failed direction
+                          // unless all_directions is set)
 };
 
 // one grasp over all directions
@@ -31,7 +36,7 @@ struct ShakeOutcome {
 
 struct ShakeSummary {
   std::uint64_t shaken = 0, passed = 0, failed = 0, written = 0;
-  std::array<std::uint64_t, 6> failed_by_direction{};  // trials that failed, per direction
+  std::array<std::uint64_t, 6> failed_by_direction{};  // trials that failed, per direction (of those run)
   double seconds = 0;                                  // wall clock of the shaking
   int threads = 1;
 };

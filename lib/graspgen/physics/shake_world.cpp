@@ -14,6 +14,8 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 
+#include <meshoptimizer.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -68,7 +70,7 @@ std::unique_ptr<btCollisionShape> convexShape(const LinkShape& s, double margin)
 }  // namespace
 
 std::shared_ptr<const ShakeModel> makeShakeModel(std::shared_ptr<const HandModel> hand, const ObjectModel& object,
-                                                 double mass, double link_mass) {
+                                                 double mass, double link_mass, int max_triangles, double max_deviation) {
   auto m = std::make_shared<ShakeModel>();
   m->hand = hand;
   m->link_mass = link_mass;
@@ -79,6 +81,25 @@ std::shared_ptr<const ShakeModel> makeShakeModel(std::shared_ptr<const HandModel
     m->vertices_B.insert(m->vertices_B.end(), {b.x(), b.y(), b.z()});
   }
   for (const auto& t : object.mesh.triangles) m->indices.insert(m->indices.end(), {t[0], t[1], t[2]});
+  m->triangles_mesh = object.mesh.triangles.size();
+  // a dense mesh is simplified for the contacts (GImpact's cost grows with the triangles under
+  // each fingertip: 48k triangles cost 15x the 480 of the same asteroid) within a bounded
+  // deviation: meshoptimizer's quadric edge collapse, the border locked on open meshes; the mass
+  // properties above stay those of the full mesh
+  if (max_triangles > 0 && m->indices.size() / 3 > size_t(max_triangles)) {
+    std::vector<float> xyz(m->vertices_B.begin(), m->vertices_B.end());
+    std::vector<unsigned> in(m->indices.begin(), m->indices.end()), out(in.size());
+    const size_t nv = xyz.size() / 3;
+    const float scale = meshopt_simplifyScale(xyz.data(), nv, 3 * sizeof(float));
+    float err = 0;
+    const size_t n = meshopt_simplify(out.data(), in.data(), in.size(), xyz.data(), nv, 3 * sizeof(float),
+                                      3 * size_t(max_triangles), float(max_deviation / scale),
+                                      object.report.closed ? 0u : unsigned(meshopt_SimplifyLockBorder), &err);
+    if (n >= 12) {  // at least a tetrahedron's worth
+      m->indices.assign(out.begin(), out.begin() + long(n));
+      m->simplify_deviation = double(err) * scale;
+    }
+  }
 
   const HandModel& H = *hand;
   m->link_of_urdf.assign(H.links.size(), -1);
@@ -294,6 +315,16 @@ void ShakeWorld::step() {
 }
 
 Pose ShakeWorld::objectPose() const { return fromBt(impl_->object->getWorldTransform()) * impl_->X_OB.inverse(); }
+
+Vec3 ShakeWorld::objectVelocity() const {
+  const btVector3 v = impl_->object->getLinearVelocity();
+  return {v.x(), v.y(), v.z()};
+}
+
+Vec3 ShakeWorld::objectSpin() const {
+  const btVector3 w = impl_->object->getAngularVelocity();
+  return {w.x(), w.y(), w.z()};
+}
 
 Pose ShakeWorld::linkPose(int urdf_link) const {
   const int ml = impl_->model->link_of_urdf[size_t(urdf_link)];

@@ -1,9 +1,10 @@
 #pragma once
 // The physics world of one shake trial (Bullet, double precision), built fresh for every grasp
 // and direction so that no trial depends on another (same bytes for any thread count).
-//   - object: one dynamic rigid body, the whole triangle mesh as a btGImpactMeshShape (exact
-//     surface, non-convex parts such as a mug's handle hole kept as they are), in its principal
-//     frame, mass from the options and inertia from the closed mesh (mass_properties.hpp);
+//   - object: one dynamic rigid body, the triangle mesh as a btGImpactMeshShape (the surface as
+//     it is, non-convex parts such as a mug's handle hole kept; a mesh denser than max_triangles
+//     simplified within 0.2 mm), in its principal frame, mass from the options and inertia from
+//     the closed mesh (mass_properties.hpp);
 //   - hand: a btMultiBody with the palm as its fixed base (the world frame is the palm frame) and
 //     one link per URDF link; joints that q moves (actuated or mimic) are revolute/prismatic and
 //     driven by torque-limited position motors; fixed and planning-fixed joints are rigid. Every
@@ -44,11 +45,16 @@ struct ShakeModel {
   std::vector<ShakeLink> links;         // multibody links, parents first
   std::vector<int> link_of_urdf;        // [hand links] multibody index, -1 for the palm
   double link_mass = 0.03;              // kg per hand link (the URDF inertials are not read)
+  std::size_t triangles_mesh = 0;       // of the object's mesh (indices hold the ones simulated)
+  double simplify_deviation = 0;        // m, meshoptimizer's error of the simplified mesh (0: as is)
 };
 
-// mass: object mass (kg); link_mass: mass of every hand link (kg)
+// mass: object mass (kg); link_mass: mass of every hand link (kg); a mesh of more than
+// max_triangles (0 = no limit) is simplified towards that count for the contacts, never beyond a
+// deviation of max_deviation (m) from the mesh
 std::shared_ptr<const ShakeModel> makeShakeModel(std::shared_ptr<const HandModel> hand, const ObjectModel& object,
-                                                 double mass, double link_mass = 0.03);
+                                                 double mass, double link_mass = 0.03, int max_triangles = 2000,
+                                                 double max_deviation = 2e-4);
 
 // a thread's Bullet shapes (object mesh shape, one compound per hand link)
 struct ShakeScratch {
@@ -84,6 +90,8 @@ class ShakeWorld {
   void setGravity(const Vec3& g_P);  // acceleration on the object, palm frame (m/s^2)
   void step();                       // one fixed time step
   Pose objectPose() const;           // X_PO now (object frame in the palm frame)
+  Vec3 objectVelocity() const;       // of its centre of mass now (m/s, palm frame)
+  Vec3 objectSpin() const;           // its angular velocity now (rad/s, palm frame)
   int contactCount() const;          // hand-object contact points in the last step
   Pose linkPose(int urdf_link) const;  // X_PL of a hand link now (its URDF frame in the palm frame)
   VecX jointPositions() const;       // [multibody links] joint values now (0 for rigid links)
