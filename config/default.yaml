@@ -31,13 +31,13 @@ friction: 0.5
 cone_edges: 8
 min_contacts: 3
 
-# grasps that hold (issue 9): the robust ranking (fine epsilon, robustness, curvature); then every
-# written grasp is shaken in physics (Bullet, 0.2 kg, six directions) and only those that hold with
-# half the drift the shake test allows (10 mm, 7.5 deg: a margin against the simulator's own
-# error) are written
+# grasps that hold (issue 9): the robust ranking (fine epsilon, robustness, curvature); then the
+# best 100 grasps are shaken in physics (Bullet, 0.2 kg, six directions) and of them only those
+# that hold with half the drift the shake test allows (10 mm, 7.5 deg: a margin against the
+# simulator's own error) are written
 ranking: robust
 min_epsilon: 0.01
-shake: {enabled: true, keep: true, mass: 0.2, max_drift_mm: 10, max_drift_deg: 7.5}
+shake: {enabled: true, candidates: 100, keep: true, mass: 0.2, max_drift_mm: 10, max_drift_deg: 7.5}
 
 seed: 1
 threads: 0          # 0 = every core

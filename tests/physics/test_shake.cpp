@@ -234,12 +234,12 @@ TEST(ApplyShake, HoldingFirstThenUnshakenThenSlipping) {
   }
   EXPECT_FALSE(a.grasps[1].holding.shaken);
   EXPECT_TRUE(a.grasps[3].holding.shaken);
-  // keep: the slipping ones go, the unshaken stay
+  // keep: only the grasp known to hold stays
   GraspList b = list;
   applyShake(b, out, true, true);
-  ASSERT_EQ(b.grasps.size(), 3u);
+  ASSERT_EQ(b.grasps.size(), 1u);
   EXPECT_EQ(b.grasps[0].frame_index, 11);
-  EXPECT_EQ(b.grasps[2].frame_index, 14);
+  EXPECT_EQ(b.grasps[0].rank, 1);
   // neither: the order stays, every shaken grasp keeps its rank
   GraspList c = list;
   applyShake(c, out, false, false);

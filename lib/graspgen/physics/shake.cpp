@@ -295,9 +295,10 @@ ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcom
     if (g.holding.shake_pass || !holding_first) held.push_back(std::move(g));
     else failed.push_back(std::move(g));
   }
-  if (keep) {
+  if (keep) {  // only grasps known to hold: the unshaken go too
     held.erase(std::remove_if(held.begin(), held.end(), [](const Grasp& g) { return !g.holding.shake_pass; }), held.end());
     failed.clear();
+    unshaken.clear();
   }
   for (Grasp& g : unshaken) held.push_back(std::move(g));
   for (Grasp& g : failed) held.push_back(std::move(g));

@@ -65,7 +65,7 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
 std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o);
 
 // writes the outcomes into the grasps (holding.shaken, ...): outcome i belongs to grasp i, grasps
-// beyond the outcomes stay unshaken; keep: drop the grasps that failed; holding_first: the grasps
+// beyond the outcomes stay unshaken; keep: drop the grasps that failed and the unshaken; holding_first: the grasps
 // that hold first, then the unshaken ones, then those that failed (each in its order); ranks are
 // renumbered 1..n when keep or holding_first; returns the counts (written = grasps left)
 ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep,
