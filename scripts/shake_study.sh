@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # shake_study.sh [OUT_DIR] [FIRST]: plans the SAH with the default job (surface frames, 640 chords
-# x 8 rolls, robust ranking, min_epsilon 0 so that weak grasps are measured too) on 9 objects (the
-# shipped box, cylinder, sphere, mug, glmark2 horse and bunny, and a capsule, a flat box and a
-# thin cylinder made with `graspgen make-object`), shakes the first FIRST grasps of each list
+# x 8 rolls, robust ranking, min_epsilon 0 so that weak grasps are measured too) on 11 objects (the
+# shipped box, cylinder, sphere, mug, glmark2 horse and bunny, and a capsule, a flat box, a thin
+# and a wide cylinder and a small ball made with `graspgen make-object`), shakes the first FIRST grasps of each list
 # (default 100; 0.2 kg, the list's friction), and prints per object the survival of the shaken
 # grasps and of the top 50, then the Spearman rank correlation of each quality with survival over
 # all shaken grasps. Needs build/bin/graspgen (release).
@@ -15,9 +15,12 @@ export GRASPGEN_CACHE="$out/cache"
 $bin make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.08 > /dev/null
 $bin make-object box "$out/objects/flatbox.obj" --size 0.03 0.08 0.12 > /dev/null
 $bin make-object cylinder "$out/objects/thincyl.obj" --radius 0.02 --height 0.15 > /dev/null
+$bin make-object cylinder "$out/objects/widecyl.obj" --radius 0.045 --height 0.1 > /dev/null
+$bin make-object sphere "$out/objects/ball.obj" --radius 0.032 > /dev/null
 objects=("box:objects/box.yaml" "cylinder:objects/cylinder.yaml" "sphere:objects/sphere.yaml" "mug:objects/mug.yaml"
          "horse:objects/horse.yaml" "bunny:objects/bunny.yaml" "capsule:$out/objects/capsule.obj"
-         "flatbox:$out/objects/flatbox.obj" "thincyl:$out/objects/thincyl.obj")
+         "flatbox:$out/objects/flatbox.obj" "thincyl:$out/objects/thincyl.obj" "widecyl:$out/objects/widecyl.obj"
+         "ball:$out/objects/ball.obj")
 for entry in "${objects[@]}"; do
   name=${entry%%:*}; obj=$(realpath "${entry#*:}")
   [ -s "$out/$name/$name.shaken.csv" ] && continue  # done in an earlier, interrupted run
@@ -60,7 +63,16 @@ q = {"epsilon (8 edges)": [float(r['epsilon']) for r in rows],
      "contacts": [int(r['contacts']) for r in rows],
      "robust rank (within object)": [-int(r['rank']) / r['n'] for r in rows]}
 print("\nSpearman rank correlation with shake survival (pooled):")
-for k, v in q.items(): print(f"  {k:30s} {spearman(v, y):+.3f}")
+names = sorted(set(r['object'] for r in rows))
+print(f"  {'quality':30s} {'pooled':>7s} {'within':>7s}  (within: mean over objects whose grasps neither all hold nor all slip)")
+for k, v in q.items():
+    w = []
+    for nm in names:
+        idx = [i for i, r in enumerate(rows) if r['object'] == nm]
+        yy = [y[i] for i in idx]
+        if 0 < sum(yy) < len(yy): w.append((len(idx), spearman([v[i] for i in idx], yy)))
+    wm = sum(n * c for n, c in w if c == c) / max(1, sum(n for n, c in w if c == c))
+    print(f"  {k:30s} {spearman(v, y):+7.3f} {wm:+7.3f}")
 # survival above epsilon_fine thresholds (to pick min_epsilon)
 print("\nsurvival by epsilon_fine floor:")
 for t in [0, 0.005, 0.01, 0.02, 0.03, 0.05]:
