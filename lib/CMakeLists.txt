@@ -21,7 +21,7 @@ graspgen_stage(mesh graspgen_io assimp::assimp fcl)
 graspgen_stage(hand graspgen_mesh urdfdom::urdfdom_model yaml-cpp fcl)
 graspgen_stage(collision graspgen_hand graspgen_mesh fcl)
 # the shake test (Bullet): hand and object as rigid bodies, the list's grasps disturbed
-graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET graspgen::glpk)
+graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET graspgen::glpk meshoptimizer::meshoptimizer)
 graspgen_stage(grasp graspgen_collision graspgen_physics Qhull::qhullcpp Qhull::qhull_r graspgen::glpk)
 graspgen_stage(select graspgen_grasp PkgConfig::IPOPT)
 
