@@ -494,6 +494,11 @@ TEST(Selector, PandaOnTheShelfSceneFindsSolutions) {
   O.clearance = 0.005;
   const SelectResult r = selectGrasps(P, O);
   ASSERT_EQ(r.solutions.size(), 2u) << verdict(r);
+  const SelectSummary& S = r.summary;
+  EXPECT_EQ(S.ipopt_refined + S.ipopt_no_gain + S.ipopt_blocked, S.valid);  // every valid one tried
+  long refined = 0;
+  for (const SelectSolution& s : r.solutions) refined += s.ipopt_refined;
+  EXPECT_GE(refined, 1);
   ArmData d = makeArmData(*robot->arm);
   for (const SelectSolution& s : r.solutions) {
     EXPECT_TRUE(robot->arm->withinLimits(s.q_arm));

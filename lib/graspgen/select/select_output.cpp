@@ -156,7 +156,8 @@ std::string summaryJson(const SelectResult& r, const SelectOutputInfo& info) {
                      {"hand_vs_mobile_base", S.hand_vs_mobile_base}};
   j["configurations"] = {{"ik_branches", S.ik_branches}, {"joint_limits", S.joint_limits},
                          {"checked", S.configurations}, {"too_close", S.clearance},
-                         {"collision_free", S.valid}, {"ipopt_refined", S.ipopt_refined}};
+                         {"collision_free", S.valid}, {"ipopt_refined", S.ipopt_refined},
+                         {"ipopt_no_gain", S.ipopt_no_gain}, {"ipopt_blocked", S.ipopt_blocked}};
   j["failures_by_reason"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : S.reasons) j["failures_by_reason"][k] = v;
   j["collisions_by_obstacle"] = nlohmann::ordered_json::object();

@@ -58,6 +58,8 @@ void addCounts(SelectSummary& a, const SelectSummary& b) {
   a.valid += b.valid;
   a.clearance += b.clearance;
   a.ipopt_refined += b.ipopt_refined;
+  a.ipopt_no_gain += b.ipopt_no_gain;
+  a.ipopt_blocked += b.ipopt_blocked;
   for (const auto& [k, v] : b.reasons) a.reasons[k] += v;
   for (const auto& [k, v] : b.obstacles) a.obstacles[k] += v;
   for (const auto& [k, v] : b.links) a.links[k] += v;
@@ -183,14 +185,17 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
         // the redundancy spent on the joint-limit margin, only for a configuration that is
         // already a solution (Ipopt costs ~100 DLS solves); the refined one must pass again
         VecX r = q;
-        if (refineIk(A, w.ik.ipopt, w.ik.numeric, X_AF, R.ik.numeric, rng, r).improved &&
-            placeArm(CM, w, X_WA, r).free) {
-          const Clearance gap_r = robotClearance(CM, w.collision);
-          if (gap_r.distance >= O.clearance) {
+        if (!refineIk(A, w.ik.ipopt, w.ik.numeric, X_AF, R.ik.numeric, rng, r).improved) {
+          ++out.counts.ipopt_no_gain;
+        } else {
+          Clearance gap_r;
+          if (placeArm(CM, w, X_WA, r).free && (gap_r = robotClearance(CM, w.collision)).distance >= O.clearance) {
             q = r;
             gap = gap_r;
             refined = true;
             ++out.counts.ipopt_refined;
+          } else {
+            ++out.counts.ipopt_blocked;
           }
         }
       }

@@ -75,6 +75,8 @@ struct SelectSummary {
   long clearance = 0;           // collision-free configurations closer than the clearance
   long valid = 0;               // collision-free configurations found (before the solutions cut)
   long ipopt_refined = 0;       // valid configurations improved by the Ipopt refinement
+  long ipopt_no_gain = 0;       // Ipopt found no solution with a lower limit cost: DLS kept
+  long ipopt_blocked = 0;       // the refined configuration collided or came too close: DLS kept
   std::map<std::string, long> reasons;    // failure reason -> count
   std::map<std::string, long> obstacles;  // obstacle name ("object", "mobile_base" too) -> collisions
   std::map<std::string, long> links;      // robot link or link pair -> collisions
