@@ -16,8 +16,7 @@ bash scripts/build.sh sanitize graspgen_tests
 bash scripts/build.sh tsan grasp_test_planner select_test_selector
 (cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
    ctest --output-on-failure -j "$jobs" --timeout 900 -R '^(Planner|Selector|Select)')
-# each fuzz harness for a bounded time under ASan+UBSan (clang). Report-only for now: assimp's
-# own parsers (3DS, glTF, OBJ, STL, DAE) are not yet isolated and fuzzing still finds crashes in
-# them within minutes (issue 10 stays open until they run in a child process); the corpus and
-# regression inputs are replayed as ordinary, failing tests in ctest above
-bash scripts/fuzz.sh "${GRASPGEN_FUZZ_SECONDS:-30}" || echo "test.sh: fuzzing found a failing input (report-only, see above)" >&2
+# each fuzz harness for a bounded time under ASan+UBSan (clang); any crash, sanitizer report,
+# hang (> 10 s) or memory blow-up (> 2 GB) fails. assimp reads meshes in a child process, so its
+# own crashes are answers there; the corpus and regression inputs also run in ctest above
+bash scripts/fuzz.sh "${GRASPGEN_FUZZ_SECONDS:-45}"

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/core/error.hpp"
 #include "graspgen/grasp/force_closure.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
@@ -40,6 +41,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
   forwardKinematics(hand, data, q);
   HandCollisionData hcd = makeHandCollisionData(hand);
   poseHand(hand, data, g.X_OP, hcd);
+  ensure(object.collision != nullptr, "verify needs the object's collision geometry (ObjectModelOptions::collision_geometry)");
   fcl::CollisionObjectd obj(std::const_pointer_cast<CollisionMesh>(object.collision));
 
   std::vector<ContactPoint> contacts;

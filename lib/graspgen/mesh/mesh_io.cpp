@@ -6,6 +6,10 @@
 //   twice). Collada files with <up_axis>Z_UP</up_axis> get assimp's root rotation to Y-up; we keep
 //   assimp's behaviour, so such a mesh arrives rotated by -90 deg about x compared with its file.
 // - points and lines in the file are ignored (they are no surface).
+// - assimp runs in a child process (core/isolated_call): its parsers for STL, OBJ, 3DS, glTF and
+//   DAE crash or spin on damaged files (fuzzing finds such inputs within minutes), so a file of
+//   any format may end the child, never graspgen; the parent gets plain vertices and triangles.
+//   It also keeps assimp's copies of a large mesh out of the parent's memory.
 #include "graspgen/mesh/mesh_io.hpp"
 
 #include <assimp/Exporter.hpp>
@@ -15,6 +19,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -25,6 +30,7 @@
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
+#include "graspgen/core/isolated_call.hpp"
 #include "graspgen/mesh/mesh_precheck.hpp"
 
 namespace graspgen {
@@ -161,19 +167,10 @@ void checkScene(const aiScene& scene, const std::string& path) {
   }
 }
 
-}  // namespace
-
-LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
-  // a folder, FIFO or device is refused before it is opened, the size is bounded, and PLY and
-  // OFF files are parsed by us first (assimp trusts their counts and indices)
-  const std::string bytes = readInputFile(path, "a mesh file", kMaxMeshBytes);
-  if (!(options.scale > 0.0) || !std::isfinite(options.scale))
-    throw Error(path, "scale", "expected a positive finite scale, got " + std::to_string(options.scale), "use scale > 0");
-  if (!(options.target_size >= 0.0) || !std::isfinite(options.target_size))
-    throw Error(path, "target_size", "expected target_size >= 0, got " + std::to_string(options.target_size),
-                "use a positive size in metres (0 = use scale)");
-  precheckMeshFile(path, bytes);
-
+// the child's side: assimp parses, we check its raw scene, assimp post-processes, the node tree is
+// flattened and exact duplicates welded; the mesh travels back as [nv, nt, skipped, welded]
+// (uint64), nv x 3 doubles, nt x 3 int32
+std::string parseWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   // drop nothing assimp would otherwise keep apart (normals, uvs) from the weld
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS | aiComponent_COLORS |
@@ -192,11 +189,121 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   TriangleMesh mesh;
   std::size_t skipped = 0;
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, skipped);
+  importer.FreeScene();
+  const std::uint64_t welded = static_cast<std::uint64_t>(weldExactVertices(mesh));
+  const std::uint64_t head[4] = {mesh.vertices.size(), mesh.triangles.size(), skipped, welded};
+  std::string out;
+  out.resize(sizeof head + mesh.vertices.size() * 3 * sizeof(double) + mesh.triangles.size() * 3 * sizeof(std::int32_t));
+  char* at = out.data();
+  std::memcpy(at, head, sizeof head);
+  at += sizeof head;
+  for (const Vec3& v : mesh.vertices) {
+    std::memcpy(at, v.data(), 3 * sizeof(double));
+    at += 3 * sizeof(double);
+  }
+  for (const auto& t : mesh.triangles) {
+    const std::int32_t k[3] = {t[0], t[1], t[2]};
+    std::memcpy(at, k, sizeof k);
+    at += sizeof k;
+  }
+  return out;
+}
+
+// the budget of the child that runs assimp: generous for real meshes (a 1M-triangle binary STL
+// parses in about a second), bounded for a small file that makes a parser spin or allocate
+// without end. GRASPGEN_MESH_CPU_SECONDS replaces the 20 s base (the fuzz harnesses use 2 s).
+IsolationLimits assimpLimits(std::uint64_t file_bytes) {
+  double base = 20.0;
+  if (const char* env = std::getenv("GRASPGEN_MESH_CPU_SECONDS")) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == 0 && v >= 1.0 && v <= 1e5) base = v;
+  }
+  const double mib = static_cast<double>(file_bytes) / double(1 << 20);
+  IsolationLimits l;
+  l.cpu_seconds = base + 2.0 * mib;
+  l.wall_seconds = 2.0 * l.cpu_seconds + 2.0;
+  l.memory_bytes = (2ull << 30) + 32 * file_bytes;
+  return l;
+}
+
+TriangleMesh decodeMesh(const std::string& bytes, const std::string& path, std::size_t& skipped, int& welded) {
+  std::uint64_t head[4];
+  const auto damaged = [&] {
+    return Error(path, "", "the mesh loader's child process sent a damaged answer", "", ErrorKind::Internal);
+  };
+  if (bytes.size() < sizeof head) throw damaged();
+  std::memcpy(head, bytes.data(), sizeof head);
+  if (head[0] > bytes.size() || head[1] > bytes.size() ||
+      bytes.size() != sizeof head + head[0] * 3 * sizeof(double) + head[1] * 3 * sizeof(std::int32_t))
+    throw damaged();
+  TriangleMesh mesh;
+  mesh.vertices.resize(head[0]);
+  mesh.triangles.resize(head[1]);
+  const char* at = bytes.data() + sizeof head;
+  for (Vec3& v : mesh.vertices) {
+    std::memcpy(v.data(), at, 3 * sizeof(double));
+    at += 3 * sizeof(double);
+  }
+  for (auto& t : mesh.triangles) {
+    std::int32_t k[3];
+    std::memcpy(k, at, sizeof k);
+    at += sizeof k;
+    for (int c = 0; c < 3; ++c) {
+      if (k[c] < 0 || static_cast<std::uint64_t>(k[c]) >= head[0]) throw damaged();
+      t[c] = k[c];
+    }
+  }
+  skipped = head[2];
+  welded = static_cast<int>(head[3]);
+  return mesh;
+}
+
+}  // namespace
+
+LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
+  if (!(options.scale > 0.0) || !std::isfinite(options.scale))
+    throw Error(path, "scale", "expected a positive finite scale, got " + std::to_string(options.scale), "use scale > 0");
+  if (!(options.target_size >= 0.0) || !std::isfinite(options.target_size))
+    throw Error(path, "target_size", "expected target_size >= 0, got " + std::to_string(options.target_size),
+                "use a positive size in metres (0 = use scale)");
+  // a folder, FIFO or device is refused before it is opened, the size is bounded, and PLY and
+  // OFF files are parsed by us first (clear messages for their common damage)
+  std::uint64_t file_bytes = 0;
+  {
+    const std::string bytes = readInputFile(path, "a mesh file", kMaxMeshBytes);
+    file_bytes = bytes.size();
+    precheckMeshFile(path, bytes);
+  }
+  // assimp's parsers and post-processing run in a child process: whatever a damaged file of any
+  // format does to them (a crash, an endless loop, a runaway allocation) ends the child only
+  const IsolationLimits limits = assimpLimits(file_bytes);
+  IsolatedResult r = runIsolated([&] { return parseWithAssimp(path); }, limits);
+  const std::string fix = "re-export the mesh (the file is damaged) or convert it to PLY or OFF, which graspgen checks itself";
+  switch (r.outcome) {
+    case IsolatedOutcome::Ok: break;
+    case IsolatedOutcome::Crashed:
+      throw Error(path, "", "assimp crashed reading the file (" + r.detail + ")", fix);
+    case IsolatedOutcome::TimedOut:
+      throw Error(path, "", "assimp exceeded its " + r.detail + " reading the file (" +
+                                std::to_string(static_cast<long>(limits.cpu_seconds)) + " s of CPU for this file size)",
+                  fix);
+    case IsolatedOutcome::OutOfMemory:
+      throw Error(path, "", "assimp exceeded its memory budget reading the file (" +
+                                std::to_string(limits.memory_bytes >> 20) + " MiB for this file size)",
+                  fix);
+    case IsolatedOutcome::Failed:
+      throw Error(path, "", "assimp failed reading the file: " + r.detail, fix);
+  }
+  std::size_t skipped = 0;
+  int welded = 0;
+  TriangleMesh mesh = decodeMesh(r.bytes, path, skipped, welded);
+  r.bytes = std::string();
   if (mesh.triangles.empty())
     throw Error(path, "", "expected triangles, got none (" + std::to_string(skipped) + " points or lines)",
                 "export the object as a surface mesh");
   LoadedMesh out;
-  out.welded_vertices = weldExactVertices(mesh);
+  out.welded_vertices = welded;
   out.applied_scale = options.scale;
   if (options.target_size > 0.0) {
     const Aabb b = mesh.bounds();

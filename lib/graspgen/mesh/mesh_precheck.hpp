@@ -4,8 +4,8 @@
 // negative, a truncated header or one without end_header crash its post-processing, spin forever
 // or allocate what the header claims. precheckMeshFile parses the PLY header and walks the body
 // (ASCII or binary), and parses OFF files line by line, and refuses (Error, BadInput) what would
-// hurt; other formats are checked after assimp's own parse (loadMesh: ValidateDataStructure,
-// then our index and count checks, then post-processing).
+// hurt, with a message naming the line or element. Every format (these two too) is then read by
+// assimp in a child process (loadMesh), whose crash or hang is an error message, not ours.
 #include <cstdint>
 #include <string>
 

@@ -68,20 +68,32 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path) {
       throw Error(path, "vertex " + std::to_string(i), "expected finite coordinates, got NaN or infinity",
                   "re-export the mesh (the exporter wrote invalid numbers)");
 
-  // degenerate and duplicate faces
-  std::vector<std::array<int, 3>> kept;
-  kept.reserve(mesh.triangles.size());
-  std::set<std::array<int, 3>> seen;
-  for (const auto& f : mesh.triangles) {
+  // degenerate and duplicate faces (a duplicate: the same three vertices as an earlier face, in
+  // any order; the first is kept). Sorted keys, not a std::set: a tenth of the time and memory on
+  // a million faces
+  std::vector<char> keep(mesh.triangles.size(), 0);
+  std::vector<std::pair<std::array<int, 3>, int>> keys;
+  keys.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& f = mesh.triangles[t];
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) { ++rep.repeated_index_triangles; continue; }
     const Vec3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
     const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     if (!((b - a).cross(c - a).norm() > kZeroAreaRatio * longest2)) { ++rep.zero_area_triangles; continue; }
     std::array<int, 3> key = f;
     std::sort(key.begin(), key.end());
-    if (!seen.insert(key).second) { ++rep.duplicate_triangles; continue; }
-    kept.push_back(f);
+    keys.push_back({key, static_cast<int>(t)});
   }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (i > 0 && keys[i].first == keys[i - 1].first) { ++rep.duplicate_triangles; continue; }
+    keep[static_cast<std::size_t>(keys[i].second)] = 1;
+  }
+  keys = {};
+  std::vector<std::array<int, 3>> kept;
+  kept.reserve(mesh.triangles.size() - static_cast<std::size_t>(rep.duplicate_triangles));
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (keep[t]) kept.push_back(mesh.triangles[t]);
   if (rep.repeated_index_triangles)
     rep.notes.push_back("removed " + plural(rep.repeated_index_triangles, "triangle") + " with a repeated vertex");
   if (rep.zero_area_triangles)

@@ -35,7 +35,7 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   m->curvature = computeMeanCurvature(m->mesh, topo);
   m->sharp_edges = SharpEdges(m->mesh, topo, opt.sharp_edge_angle);
   m->surface = SurfaceQuery(m->mesh);
-  m->collision = makeCollisionMesh(m->mesh);
+  if (opt.collision_geometry) m->collision = makeCollisionMesh(m->mesh);
 
   std::vector<SurfaceSample> samples = sampleSurface(m->mesh, opt.sample_step, opt.seed);
   // an open surface (boundary edges) has no inside to be buried in

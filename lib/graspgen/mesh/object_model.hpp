@@ -36,6 +36,10 @@ struct ObjectModelOptions {
   // with boundary edges (an open surface has no inside)
   bool drop_buried_samples = true;
   double buried_probe = 0.01;
+  // build the FCL collision geometry (ObjectModel::collision), which planning, verify and select
+  // need; inspect does without it: its OBBRSS tree is the largest part of the model (a
+  // 1.3M-triangle mesh: 2.6M nodes of 256 bytes, 670 MB, and 6-7 s of CPU to fit)
+  bool collision_geometry = true;
 };
 
 using CollisionMesh = fcl::BVHModel<fcl::OBBRSSd>;
@@ -53,7 +57,7 @@ struct ObjectModel {
   VertexCurvature curvature;           // per vertex of mesh
   SharpEdges sharp_edges;              // edges of mesh
   SurfaceQuery surface;                // inside test and closest points
-  std::shared_ptr<const CollisionMesh> collision;  // FCL geometry of mesh (object frame)
+  std::shared_ptr<const CollisionMesh> collision;  // FCL geometry of mesh (object frame); null without options.collision_geometry
   ObjectModelOptions options;          // as used
   double applied_scale = 1.0;          // scale applied when loading (1 if built from a mesh)
   int buried_samples_removed = 0;      // by drop_buried_samples
