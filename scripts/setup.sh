@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what graspgen needs on Debian (bookworm) with apt-get; does nothing when all is there.
 set -euo pipefail
-PKGS=(build-essential cmake pkg-config git libgtest-dev libgmock-dev libbenchmark-dev
+PKGS=(build-essential cmake pkg-config git libgtest-dev
       libeigen3-dev libassimp-dev libfcl-dev libccd-dev liburdfdom-dev coinor-libipopt-dev
       libyaml-cpp-dev libqhull-dev libglpk-dev libcli11-dev nlohmann-json3-dev
       glmark2-data libchealpix-dev clang libclang-rt-dev libbullet-dev)

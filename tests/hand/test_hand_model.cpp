@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -141,4 +142,39 @@ TEST(LoadHand, FingerJointSubset) {
   EXPECT_LT((q - qt).cwiseAbs().maxCoeff(), 1e-5);  // only proximal and middle moved, back to where they were (unique: middle > 0)
   expectError(variant("subset_bad", "    abduction_joint: fore_abduction", "    joints: [fore_proximal, ring_middle]"),
               {"hand.yaml", "joints", "ring_middle", "does not move finger 'fore'"});
+}
+
+// mimic joints: the URDF multiplier and offset reach the model (a multiplier read as 1 fails
+// here), and a mimic of a mimic folds into one linear map of the actuated joint
+TEST(LoadHand, MimicMultipliersAndChainsFold) {
+  const fs::path barrett = fs::path(GRASPGEN_SOURCE_DIR) / "hands/barrett";
+  const auto H = loadHand((barrett / "hand.yaml").string());
+  const int j12 = H->jointIndex("j12"), j13 = H->jointIndex("j13");
+  ASSERT_GE(j12, 0);
+  ASSERT_GE(j13, 0);
+  const HandJoint& distal = H->joints[static_cast<size_t>(j13)];
+  EXPECT_EQ(distal.actuated, -1);
+  EXPECT_EQ(distal.mimic_source, H->joints[static_cast<size_t>(j12)].actuated);
+  EXPECT_DOUBLE_EQ(distal.mimic_multiplier, 0.344);
+  VecX q = H->q_rest;
+  q[distal.mimic_source] = 1.5;
+  EXPECT_DOUBLE_EQ(jointValue(distal, q), 0.344 * 1.5);
+
+  // j13 mimics j12 (x0.344); make j23 mimic j13 with x0.5 and offset 0.1 rad: j23 = 0.172 q12 + 0.1
+  const fs::path d = graspgen::test::scratchDir("mimic_chain");
+  std::string u = readFile(barrett / "barrett.urdf");
+  const std::string from = "<mimic joint=\"j22\" multiplier=\"0.344\" offset=\"0\"/>";
+  const size_t at = u.find(from);
+  ASSERT_NE(at, std::string::npos);
+  u.replace(at, from.size(), "<mimic joint=\"j13\" multiplier=\"0.5\" offset=\"0.1\"/>");
+  writeFileAtomic(d / "barrett.urdf", u);
+  writeFileAtomic(d / "hand.yaml", readFile(barrett / "hand.yaml"));
+  const auto C = loadHand((d / "hand.yaml").string());
+  const HandJoint& j23 = C->joints[static_cast<size_t>(C->jointIndex("j23"))];
+  EXPECT_EQ(j23.mimic_source, C->joints[static_cast<size_t>(C->jointIndex("j12"))].actuated);
+  EXPECT_NEAR(j23.mimic_multiplier, 0.172, 1e-15);
+  EXPECT_NEAR(j23.mimic_offset, 0.1, 1e-15);
+  VecX qc = C->q_rest;
+  qc[j23.mimic_source] = 1.0;
+  EXPECT_NEAR(jointValue(j23, qc), 0.272, 1e-15);
 }
