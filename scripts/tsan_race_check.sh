@@ -3,7 +3,8 @@
 # It re-injects, for the length of the check, the race fixed in commit 4076445: every planner
 # thread builds its own FramePlanner, whose FCL CollisionObject constructor writes the shared
 # object geometry's bounding data while the other threads read it in their collision queries.
-# It then builds the TSan planner test in build-tsan/ (only grasp_planner.cpp recompiles), runs
+# (FCL itself is not instrumented, so the injection also writes that bounding data from our code,
+# which is what TSan can see.) It then builds the TSan planner test in build-tsan/ (only grasp_planner.cpp recompiles), runs
 # the two-thread planner test, restores grasp_planner.cpp (also on failure or Ctrl-C) and rebuilds
 # the test. It succeeds when TSan reports a data race with the injection, and fails if the
 # injection no longer applies or TSan stays silent.
@@ -17,7 +18,12 @@ cp -p "$planner" "$backup"
 restore() { cp "$backup" "$planner" && touch "$planner" && rm -f "$backup"; }
 trap restore EXIT
 text=$(cat "$planner")
-printf '%s\n' "${text/"$fixed"/"FramePlanner planner(object, hand, workspace, options, axis ? &*axis : nullptr);  // RACE INJECTED"}" > "$planner"
+# FCL is an uninstrumented Debian library: TSan cannot see its own writes (the constructor's
+# computeLocalAABB) or reads, so the injection also does what computeLocalAABB does, writing the
+# shared geometry's aabb_radius from this (instrumented) code in every thread
+inject='FramePlanner planner(object, hand, workspace, options, axis ? \&*axis : nullptr);  // RACE INJECTED
+      { auto g = std::const_pointer_cast<CollisionMesh>(object.collision); g->aabb_radius = (g->aabb_local.min_ - g->aabb_center).norm(); }'
+printf '%s\n' "${text/"$fixed"/$inject}" > "$planner"
 grep -n "RACE INJECTED" "$planner" >&2
 bash scripts/build.sh tsan grasp_test_planner >/dev/null
 log=build-tsan/tsan_race_check.log
