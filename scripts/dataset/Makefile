@@ -10,7 +10,9 @@
 #   JOBS       lists planned at once (same as make -jN)   THREADS  threads per list (default 1)
 #   SCENES     PLY scenes per list (default 0)            GRASPGEN the graspgen binary
 # A list is re-planned when its job (template, override), its object (descriptor, mesh) or its
-# hand (hand.yaml, URDF, link meshes: the run's summary lists them) is newer. A failed list is
+# hand (hand.yaml, URDF, link meshes: the run's summary lists them) is newer, and when it is no
+# longer whole (its seal, count and digest, fails; its CSV or summary is gone; its job digest is
+# not its row's: check_lists.sh). A failed list is
 # reported in index.csv and at the end (exit 1) and does not stop the others; it is retried by
 # the next make. Every file appears whole (written beside and renamed); a run killed at any
 # moment and restarted gives the bytes of an uninterrupted run.
@@ -61,6 +63,13 @@ yaml_of_hand = $(firstword $(foreach h,$(HANDS),$(if $(filter $(1),$(call hand_n
 
 PAIRS := $(foreach n,$(NAMES),$(foreach h,$(HAND_NAMES),$(n).$(h)))
 ROWS := $(foreach p,$(PAIRS),$(OUT)/rows/$(p).csv)
+
+# resume: a row whose list was edited, cut or replaced since is dropped, so its list is planned
+# again (not only lists older than their inputs)
+ifeq ($(filter clean,$(MAKECMDGOALS)),)
+STALE := $(shell bash $(HERE)/check_lists.sh $(GRASPGEN) $(wildcard $(ROWS)))
+$(foreach r,$(STALE),$(info dataset: $(r): its list is missing, cut or edited: planning it again))
+endif
 
 .PHONY: all clean FORCE
 all: $(OUT)/index.csv

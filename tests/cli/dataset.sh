@@ -74,6 +74,20 @@ touch "$tmp/template.yaml"
 dataset out JOBS=2
 check "touch the template: all 4 lists" test "$(planned)" -eq 4
 
+# resume by content, not only by file times: a list cut after it was written, and a list whose
+# CSV is gone, are planned again (only they), back to the same bytes; whole lists are kept
+cp "$tmp/out/lists/sah/box.yaml" "$tmp/box.sah.yaml"
+head -c -40 "$tmp/out/lists/sah/box.yaml" >"$tmp/cut" && mv "$tmp/cut" "$tmp/out/lists/sah/box.yaml"
+rm "$tmp/out/lists/barrett/sphere.csv"
+dataset out
+check "a cut list and a lost CSV: exit 0" test $? -eq 0
+check "... those 2 lists planned again, only they" test "$(planned)" -eq 2
+check "... named" contains "$tmp/log" "its list is missing, cut or edited"
+check "... the cut list has its bytes back" cmp -s "$tmp/box.sah.yaml" "$tmp/out/lists/sah/box.yaml"
+check "... the CSV is back" test -f "$tmp/out/lists/barrett/sphere.csv"
+dataset out
+check "then nothing to plan" test "$(planned)" -eq 0
+
 # SIGKILL of the whole make (its process group) mid-run, then a restart: the bytes of an
 # uninterrupted run into the same OUT (the lists' header names the job file)
 ref_lists="lists/sah/box.yaml lists/sah/box.csv lists/sah/sphere.yaml lists/barrett/box.yaml lists/barrett/sphere.csv"
