@@ -7,7 +7,7 @@ set_target_properties(graspgen::glpk PROPERTIES IMPORTED_LOCATION ${GLPK_LIBRARY
 function(graspgen_stage name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspgen/${name}/*.cpp)
   add_library(graspgen_${name} STATIC ${srcs})
-  # PIC: the stages also link into the Python module (python/); installed as graspgen::NAME
+  # PIC: the stages also link into the Python module (app/python/); installed as graspgen::NAME
   set_target_properties(graspgen_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
   target_include_directories(graspgen_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                      $<INSTALL_INTERFACE:include>)

@@ -143,7 +143,7 @@ TEST(GraspList, HoldingFieldsRoundTripAndOldListsStayOld) {
 }
 
 TEST(GraspList, ReadsMajorVersionTwoWithAnyMinorAndRefusesOtherMajors) {
-  // docs/grasp_list_format.md: a minor version only adds keys; another major is refused by name
+  // lib/graspgen/io/format/grasp_list_format.md: a minor version only adds keys; another major is refused by name
   const fs::path dir = graspgen::test::scratchDir("list_versions");
   auto message = [&](const std::string& format) -> std::string {
     GraspList a = sampleList();

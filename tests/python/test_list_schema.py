@@ -1,4 +1,4 @@
-# The list format (docs/grasp_list_format.md) against its JSON Schemas: every shipped golden CSV,
+# The list format (lib/graspgen/io/format/grasp_list_format.md) against its JSON Schemas: every shipped golden CSV,
 # and the YAML list the CLI writes beside it for the golden job, validates; so does a shaken list;
 # documented invariants the schema cannot say (ranks in order, unit quaternions and normals, the
 # closing count) hold; and a list that breaks the format fails the validator.
@@ -16,7 +16,7 @@ FINGER_COLUMNS = ["contact", "px", "py", "pz", "nx", "ny", "nz", "triangle", "cu
 
 
 def validator(src, name):
-    schema = json.loads((src / "docs" / "schema" / name).read_text())
+    schema = json.loads((src / "lib" / "graspgen" / "io" / "format" / "schema" / name).read_text())
     jsonschema.Draft202012Validator.check_schema(schema)
     return jsonschema.Draft202012Validator(schema)
 

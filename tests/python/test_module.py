@@ -1,4 +1,4 @@
-# The Python module (python/graspgen): models, jobs from a file or keywords, plan() giving the
+# The Python module (app/python/graspgen): models, jobs from a file or keywords, plan() giving the
 # CLI's bytes, numpy views, list I/O, select(), errors with the CLI's messages, the GIL released
 # while planning.
 import subprocess

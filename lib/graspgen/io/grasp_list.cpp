@@ -64,7 +64,7 @@ std::string digestOf(const std::string& text) {
 }
 constexpr const char* kCheckKey = "check: {grasps: ";
 
-// "graspgen-grasp-list/MAJOR[.MINOR]" (docs/grasp_list_format.md): this reader reads major 2 with
+// "graspgen-grasp-list/MAJOR[.MINOR]" (lib/graspgen/io/format/grasp_list_format.md): this reader reads major 2 with
 // any minor (a minor version only adds keys, which it skips) and refuses every other major
 void checkFormat(const std::string& path, const std::string& format) {
   const std::string stem = "graspgen-grasp-list/";
@@ -85,7 +85,7 @@ void checkFormat(const std::string& path, const std::string& format) {
                 "regenerate the list with this graspgen");
   if (major != kGraspListMajor)
     throw Error(path, "format", "the list has format major version " + std::to_string(major) + " ('" + format + "'); this graspgen reads major version " +
-                                    std::to_string(kGraspListMajor) + " only (docs/grasp_list_format.md)",
+                                    std::to_string(kGraspListMajor) + " only (lib/graspgen/io/format/grasp_list_format.md)",
                 major > kGraspListMajor ? "read it with the graspgen that wrote it, or a newer one" : "regenerate the list with this graspgen");
 }
 

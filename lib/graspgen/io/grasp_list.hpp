@@ -49,7 +49,7 @@ struct Grasp {
   GraspHolding holding;                                 // robust quality and shake result (issue 9)
 };
 
-// the list format (docs/grasp_list_format.md): "graspgen-grasp-list/MAJOR[.MINOR]"; a reader reads
+// the list format (lib/graspgen/io/format/grasp_list_format.md): "graspgen-grasp-list/MAJOR[.MINOR]"; a reader reads
 // its major version with any minor (a minor only adds keys) and refuses every other major
 constexpr int kGraspListMajor = 2;
 

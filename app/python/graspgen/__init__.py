@@ -75,7 +75,7 @@ def load_object(path, scale=0.0, target_size=0.0, sample_step=0.0, seed=1):
 
 
 def read_grasp_list(path, unsealed=False):
-    """Reads a YAML list written by graspgen (docs/grasp_list_format.md); a list cut short,
+    """Reads a YAML list written by graspgen (lib/graspgen/io/format/grasp_list_format.md); a list cut short,
     edited (unless unsealed) or of another major format version raises InputError."""
     return _graspgen.read_grasp_list(os.fspath(path), unsealed)
 

@@ -53,7 +53,7 @@ install(DIRECTORY hands objects config DESTINATION ${CMAKE_INSTALL_DATADIR}/gras
 set(cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/graspgen)
 set(GRASPGEN_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/graspgen)
 install(EXPORT graspgenTargets NAMESPACE graspgen:: DESTINATION ${cmake_dir})
-configure_package_config_file(cmake/graspgenConfig.cmake.in ${PROJECT_BINARY_DIR}/graspgenConfig.cmake
+configure_package_config_file(lib/cmake/graspgenConfig.cmake.in ${PROJECT_BINARY_DIR}/graspgenConfig.cmake
                               INSTALL_DESTINATION ${cmake_dir} PATH_VARS GRASPGEN_INSTALL_DATA_DIR)
 # 0.x: a minor release may change the API
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/graspgenConfigVersion.cmake

@@ -1,4 +1,4 @@
-# The Python module: python/graspgen (a package; its C++ part graspgen._graspgen) with pybind11 from
+# The Python module: app/python/graspgen (a package; its C++ part graspgen._graspgen) with pybind11 from
 # Debian. Built into build/python (PYTHONPATH=build/python), installed into
 # lib/python3/dist-packages; tests/python (pytest) run by ctest (tests/CMakeLists.txt).
 # Debian's interpreter: the apt packages of scripts/setup.sh (pybind11, numpy, pytest, matplotlib)
