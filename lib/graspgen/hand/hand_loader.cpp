@@ -8,6 +8,7 @@
 #include <set>
 
 #include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/finger_ik.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -37,17 +38,6 @@ double toNumber(const YAML::Node& n, const std::string& file, const std::string&
 // a fingertip is this close to its tip link at most (sane magnitude, metres)
 constexpr double kMaxTipOffset = 0.5;
 
-// FNV-1a 64 over bytes, chained: a stable content hash for cache keys
-std::uint64_t fnv1a(const std::string& s, std::uint64_t h) {
-  for (unsigned char c : s) { h ^= c; h *= 0x100000001b3ULL; }
-  return h;
-}
-
-std::string hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 // the stages of loadHand, in order; each reads one part of hand.yaml (or of the URDF tree) into H
 
@@ -316,10 +306,10 @@ void readFingers(YamlMap& y, const std::string& file, const std::string& palm, H
 // digest: content of hand.yaml, URDF and meshes (the workspace cache key)
 std::string contentDigest(const HandModel& H, const UrdfTree& tree) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
-  h = fnv1a(readFile(H.yaml_path), h);
-  h = fnv1a(readFile(H.urdf_path), h);
-  for (const auto& m : tree.mesh_files) h = fnv1a(readFile(m), h);
-  return hex64(h);
+  h = fnv1a64(readFile(H.yaml_path), h);
+  h = fnv1a64(readFile(H.urdf_path), h);
+  for (const auto& m : tree.mesh_files) h = fnv1a64(readFile(m), h);
+  return hex16(h);
 }
 
 }  // namespace

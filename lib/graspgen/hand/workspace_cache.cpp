@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
@@ -28,11 +29,6 @@ bool readHex(std::istream& in, double& v) {
   v = std::strtod(s.c_str(), &end);
   return end && *end == '\0';
 }
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s) { h ^= c; h *= 0x100000001b3ULL; }
-  return h;
-}
 }  // namespace
 
 // "<16 hex of the hash> <the parameters in clear>": the file name uses the hash, the file holds both
@@ -40,9 +36,7 @@ std::string workspaceCacheKey(const HandModel& M, const WorkspaceOptions& o) {
   std::ostringstream s;
   s << kMagic << "|" << M.digest << "|k_max=" << o.k_max << "|r_min=" << hexf(o.r_min) << "|spj=" << o.samples_per_joint
     << "|soundness=" << o.soundness_samples << "|seed=" << o.seed;
-  char h[17];
-  std::snprintf(h, sizeof h, "%016llx", static_cast<unsigned long long>(fnv1a(s.str())));
-  return std::string(h) + " " + s.str();
+  return hex16(fnv1a64(s.str())) + " " + s.str();
 }
 
 // the last line of a cache file: "digest <16 hex>" of every byte before it; a cut or edited file
@@ -58,8 +52,7 @@ bool loadWorkspaceCache(const std::string& path, const std::string& key, HandWor
   }
   const size_t d = text.rfind(std::string("\n") + kDigestLine);
   if (d == std::string::npos) return false;
-  char want[17];
-  std::snprintf(want, sizeof want, "%016llx", static_cast<unsigned long long>(fnv1a(text.substr(0, d + 1))));
+  const std::string want = hex16(fnv1a64(text.substr(0, d + 1)));
   if (text.compare(d + 1, std::string::npos, std::string(kDigestLine) + want + "\n") != 0) return false;
   std::istringstream in(text.substr(0, d + 1));
   std::string line;
@@ -104,9 +97,7 @@ void saveWorkspaceCache(const std::string& path, const std::string& key, const H
       s << hexf(sp.centre_P.x()) << " " << hexf(sp.centre_P.y()) << " " << hexf(sp.centre_P.z()) << " " << hexf(sp.radius) << "\n";
   }
   s << "end\n";
-  char digest[17];
-  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(fnv1a(s.str())));
-  s << kDigestLine << digest << "\n";
+  s << kDigestLine << hex16(fnv1a64(s.str())) << "\n";
   writeFileAtomic(path, s.str());
 }
 

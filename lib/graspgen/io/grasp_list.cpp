@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
 #include "graspgen/io/number_format.hpp"
@@ -55,13 +56,7 @@ Vec3 readVec3(const YAML::Node& n, const std::string& file, const char* key) {
 
 // FNV-1a 64 of the text: the list's last line carries it (and the grasp count), so a list cut
 // short (even at a grasp boundary) or edited is refused
-std::string digestOf(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) { h ^= c; h *= 0x100000001b3ULL; }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string digestOf(const std::string& text) { return hex16(fnv1a64(text)); }
 constexpr const char* kCheckKey = "check: {grasps: ";
 
 // "graspgen-grasp-list/MAJOR[.MINOR]" (lib/graspgen/io/format/grasp_list_format.md): this reader reads major 2 with
