@@ -97,7 +97,8 @@ void saveWorkspaceCache(const std::string& path, const std::string& key, const H
       s << hexf(sp.centre_P.x()) << " " << hexf(sp.centre_P.y()) << " " << hexf(sp.centre_P.z()) << " " << hexf(sp.radius) << "\n";
   }
   s << "end\n";
-  s << kDigestLine << hex16(fnv1a64(s.str())) << "\n";
+  const std::string digest = hex16(fnv1a64(s.str()));  // of the text before the digest line
+  s << kDigestLine << digest << "\n";
   writeFileAtomic(path, s.str());
 }
 
