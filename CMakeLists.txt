@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(graspgen VERSION 0.1.0 LANGUAGES CXX)
+# install directories (lib, include, share) before any subdirectory names them
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -39,7 +39,7 @@ host=$(hostname -s)
 port=$((20000 + RANDOM % 20000))
 cat >"$tmp/slurm.conf" <<CONF
 ClusterName=graspgen
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root
@@ -65,9 +65,12 @@ SwitchType=switch/none
 ReturnToService=2
 MailProg=/bin/true
 MaxArraySize=1001
-NodeName=$host CPUs=2 State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
+# no cgroup use (proctrack/linuxproc, task/none); v1 names a plugin whose start does not need a
+# mounted cgroup file system (autodetect fails without one, e.g. in a chroot)
+echo "CgroupPlugin=cgroup/v1" >"$tmp/cgroup.conf"
 export SLURM_CONF="$tmp/slurm.conf"
 slurmctld -D -f "$SLURM_CONF" >"$tmp/log/slurmctld.out" 2>&1 &
 pids+=($!)
