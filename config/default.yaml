@@ -4,11 +4,13 @@
 hand: ../hands/sah/hand.yaml
 object: ../objects/mug.yaml
 
-# grasp frames: from the surface (a chord across the object from each of 640 surface points, the
+# grasp frames: from the surface (a chord across the object from each of 1600 surface points, the
 # hand's thumb-to-fingers axis along it, 8 rolls about it); 'frames: grid' is the paper's 3.1
-# (positions in the bounding box x orientations of the incremental SO(3) grid)
+# (positions in the bounding box x orientations of the incremental SO(3) grid). 1600, not the
+# key's default 640: only ~1 in 10 force-closure grasps on the mug holds in the shake below, and
+# with 640 chords the 6 that did were all out of the UR5's reach in config/mug_select.yaml
 frames: surface
-surface_points: 640
+surface_points: 1600
 rolls: 8
 standoffs: [0.0]
 
