@@ -32,7 +32,7 @@ endforeach()
 # A real one-node Slurm cluster (issue 11; needs root, slurm-wlm and munge): label slurm, run
 # alone (RUN_SERIAL) so its daemons and array tasks do not compete with other tests
 add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm_array PROPERTIES LABELS slurm RUN_SERIAL TRUE TIMEOUT 400)
+set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" RUN_SERIAL TRUE TIMEOUT 400)
 # Fuzz harnesses: replayed on their corpus and regressions here; fuzzed by scripts/fuzz.sh.
 add_subdirectory(fuzz)
 # The installed CMake package, used by a project of its own (tests/consumer)
