@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -18,6 +17,7 @@
 #include "graspgen/core/output_set.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
+#include "graspgen/io/number_format.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
 namespace graspgen {
@@ -55,11 +55,7 @@ std::vector<double*> seconds(PlannerStats& s) {
 }
 
 // doubles as C99 hex floats: exact, so a merge ranks the very bits the unsharded run ranks
-std::string hx(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%a", v);
-  return b;
-}
+std::string hx(double v) { return formatHexDouble(v); }
 std::string q(const std::string& s) {
   std::ostringstream o;
   o << std::quoted(s);

@@ -1,6 +1,5 @@
 // On-disk cache of the hand workspace: a text file of hex floats (bit-exact round trip), keyed by
 // the hand digest (URDF + hand.yaml + meshes) and every parameter that changes the result.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,16 +11,13 @@
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/io/number_format.hpp"
 
 namespace graspgen {
 namespace {
 constexpr const char* kMagic = "graspgen-workspace 3";  // bump when Algorithm 1, the figures or the layout change
 
-std::string hexf(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
+std::string hexf(double v) { return formatHexDouble(v); }
 bool readHex(std::istream& in, double& v) {
   std::string s;
   if (!(in >> s)) return false;
