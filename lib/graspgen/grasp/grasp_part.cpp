@@ -28,31 +28,9 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kFormat = "graspgen-part/1";
 constexpr const char* kCheck = "check grasps ";
 
-// the counters of PlannerStats by name, in a fixed order (the histograms, fingers and seconds are
-// written apart)
-std::vector<std::pair<const char*, std::uint64_t*>> counters(PlannerStats& s) {
-  return {{"frames", &s.frames},
-          {"rejected_early", &s.rejected_early},
-          {"palm_collisions", &s.palm_collisions},
-          {"candidates", &s.candidates},
-          {"ik_failures", &s.ik_failures},
-          {"finger_object_collisions", &s.finger_object_collisions},
-          {"finger_finger_collisions", &s.finger_finger_collisions},
-          {"buried_links", &s.buried_links},
-          {"fingers_placed", &s.fingers_placed},
-          {"closing_sweeps", &s.closing_sweeps},
-          {"fingers_at_rest", &s.fingers_at_rest},
-          {"rest_finger_collisions", &s.rest_finger_collisions},
-          {"filtered_force_ellipsoid", &s.filtered_force_ellipsoid},
-          {"filtered_sharp_edge", &s.filtered_sharp_edge},
-          {"too_few_contacts", &s.too_few_contacts},
-          {"with_min_contacts", &s.with_min_contacts},
-          {"not_force_closure", &s.not_force_closure},
-          {"force_closure", &s.force_closure}};
-}
-std::vector<double*> seconds(PlannerStats& s) {
-  return {&s.t_rejection, &s.t_search, &s.t_ik, &s.t_collision, &s.t_filters, &s.t_stability};
-}
+// the counters (statCounters) are written by name; the histograms, fingers and seconds apart
+constexpr double PlannerStats::*kSeconds[] = {&PlannerStats::t_rejection, &PlannerStats::t_search, &PlannerStats::t_ik,
+                                              &PlannerStats::t_collision, &PlannerStats::t_filters, &PlannerStats::t_stability};
 
 // doubles as C99 hex floats: exact, so a merge ranks the very bits the unsharded run ranks
 std::string hx(double v) { return formatHexDouble(v); }
@@ -139,18 +117,17 @@ std::string partSuffix(std::uint64_t shard, std::uint64_t shards) {
 
 std::string graspPartText(const GraspPart& p) {
   std::ostringstream o;
-  PlannerStats st = p.stats;
+  const PlannerStats& st = p.stats;
   o << kFormat << "\njob " << q(p.job_path) << " " << q(p.job_file) << "\njob_digest " << p.job_digest << "\nseed " << p.seed << "\nshard "
     << p.shard << " " << p.shards << "\nframes " << p.frames << "\nseconds " << hx(p.seconds) << "\n";
-  const auto cs = counters(st);
-  o << "stats " << cs.size() << "\n";
-  for (const auto& [name, v] : cs) o << name << " " << *v << "\n";
+  o << "stats " << statCounters().size() << "\n";
+  for (const auto& [name, member] : statCounters()) o << name << " " << st.*member << "\n";
   o << "placed";
   for (auto v : st.placed_histogram) o << " " << v;
   o << "\ncontacts";
   for (auto v : st.contact_histogram) o << " " << v;
   o << "\ntimes";
-  for (double* t : seconds(st)) o << " " << hx(*t);
+  for (double PlannerStats::*t : kSeconds) o << " " << hx(st.*t);
   o << "\nfingers " << st.fingers.size() << "\n";
   for (const FingerStats& f : st.fingers) o << f.searched << " " << f.contact << " " << f.filtered << " " << f.at_rest << "\n";
   o << "grasps " << p.grasps.size() << "\n";
@@ -206,18 +183,17 @@ GraspPart readGraspPart(const std::string& path) {
   r.expect("seconds");
   p.seconds = r.dbl();
   r.expect("stats");
-  auto cs = counters(p.stats);
-  if (r.u64() != cs.size()) r.fail("another set of stage counts (another graspgen version?)");
-  for (auto& [name, v] : cs) {
+  if (r.u64() != statCounters().size()) r.fail("another set of stage counts (another graspgen version?)");
+  for (const auto& [name, member] : statCounters()) {
     r.expect(name);
-    *v = r.u64();
+    p.stats.*member = r.u64();
   }
   r.expect("placed");
   for (auto& v : p.stats.placed_histogram) v = r.u64();
   r.expect("contacts");
   for (auto& v : p.stats.contact_histogram) v = r.u64();
   r.expect("times");
-  for (double* t : seconds(p.stats)) *t = r.dbl();
+  for (double PlannerStats::*t : kSeconds) p.stats.*t = r.dbl();
   r.expect("fingers");
   p.stats.fingers.resize(std::min<std::uint64_t>(r.u64(), 1000));
   for (FingerStats& f : p.stats.fingers) {

@@ -40,25 +40,33 @@ void PlannerStats::add(const PlannerStats& o) {
   t_filters += o.t_filters; t_stability += o.t_stability;
 }
 
+const std::vector<std::pair<const char*, std::uint64_t PlannerStats::*>>& statCounters() {
+  static const std::vector<std::pair<const char*, std::uint64_t PlannerStats::*>> kCounters = {
+      {"frames", &PlannerStats::frames},
+      {"rejected_early", &PlannerStats::rejected_early},
+      {"palm_collisions", &PlannerStats::palm_collisions},
+      {"candidates", &PlannerStats::candidates},
+      {"ik_failures", &PlannerStats::ik_failures},
+      {"finger_object_collisions", &PlannerStats::finger_object_collisions},
+      {"finger_finger_collisions", &PlannerStats::finger_finger_collisions},
+      {"buried_links", &PlannerStats::buried_links},
+      {"fingers_placed", &PlannerStats::fingers_placed},
+      {"closing_sweeps", &PlannerStats::closing_sweeps},
+      {"fingers_at_rest", &PlannerStats::fingers_at_rest},
+      {"rest_finger_collisions", &PlannerStats::rest_finger_collisions},
+      {"filtered_force_ellipsoid", &PlannerStats::filtered_force_ellipsoid},
+      {"filtered_sharp_edge", &PlannerStats::filtered_sharp_edge},
+      {"too_few_contacts", &PlannerStats::too_few_contacts},
+      {"with_min_contacts", &PlannerStats::with_min_contacts},
+      {"not_force_closure", &PlannerStats::not_force_closure},
+      {"force_closure", &PlannerStats::force_closure}};
+  return kCounters;
+}
+
 std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats& s) {
-  return {{"frames", s.frames},
-          {"rejected_early", s.rejected_early},
-          {"palm_collisions", s.palm_collisions},
-          {"candidates", s.candidates},
-          {"ik_failures", s.ik_failures},
-          {"finger_object_collisions", s.finger_object_collisions},
-          {"finger_finger_collisions", s.finger_finger_collisions},
-          {"buried_links", s.buried_links},
-          {"fingers_placed", s.fingers_placed},
-          {"closing_sweeps", s.closing_sweeps},
-          {"fingers_at_rest", s.fingers_at_rest},
-          {"rest_finger_collisions", s.rest_finger_collisions},
-          {"filtered_force_ellipsoid", s.filtered_force_ellipsoid},
-          {"filtered_sharp_edge", s.filtered_sharp_edge},
-          {"too_few_contacts", s.too_few_contacts},
-          {"with_min_contacts", s.with_min_contacts},
-          {"not_force_closure", s.not_force_closure},
-          {"force_closure", s.force_closure}};
+  std::vector<std::pair<std::string, std::uint64_t>> out;
+  for (const auto& [name, member] : statCounters()) out.emplace_back(name, s.*member);
+  return out;
 }
 
 std::shared_ptr<const GraspFrameSampler> makeFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,

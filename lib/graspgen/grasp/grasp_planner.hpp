@@ -107,7 +107,9 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
 // merge of shards (grasp_part.hpp) calls it on the union so the order equals the unsharded run's.
 void orderPlannedGrasps(std::vector<Grasp>& grasps);
 
-// names and values of the stats in a fixed order (for summaries)
+// the counters of PlannerStats by name, in a fixed order (summaries, shard part files)
+const std::vector<std::pair<const char*, std::uint64_t PlannerStats::*>>& statCounters();
+// names and values of the stats in that order (for summaries)
 std::vector<std::pair<std::string, std::uint64_t>> statCounts(const PlannerStats& s);
 
 }  // namespace graspgen
