@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -156,18 +157,10 @@ void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Gr
   ro.seed = job.seed;
   ro.threads = job.threads;
   // each grasp's measures depend on that grasp alone (its perturbations come from its frame
-  // index), so the grasps a shard already measured are kept as they are
-  std::vector<std::size_t> missing;
-  for (std::size_t i = 0; i < grasps.size(); ++i)
-    if (!grasps[i].holding.has_quality) missing.push_back(i);
-  if (missing.size() == grasps.size()) {
-    computeRobustQuality(object, grasps, ro);
-    return;
-  }
-  std::vector<Grasp> some;
-  for (std::size_t i : missing) some.push_back(grasps[i]);
-  computeRobustQuality(object, some, ro);
-  for (std::size_t j = 0; j < missing.size(); ++j) grasps[missing[j]] = std::move(some[j]);
+  // index): the grasps of a merge were measured by their shards and are kept as they are (the
+  // shards of one job digest all measure, or none does)
+  if (std::all_of(grasps.begin(), grasps.end(), [](const Grasp& g) { return g.holding.has_quality; })) return;
+  computeRobustQuality(object, grasps, ro);
 }
 
 void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start) {

@@ -61,9 +61,9 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
 
 class OutputSet;
 
-// the per-grasp measures of the robust ranking (robust_quality.hpp) for the grasps that lack
-// them, when the job ranks robustly or has a min_epsilon floor: a shard measures its own grasps
-// (they depend on each grasp alone), so a merge only ranks
+// the per-grasp measures of the robust ranking (robust_quality.hpp), when the job ranks robustly
+// or has a min_epsilon floor and some grasp lacks them: a shard measures its own grasps (they
+// depend on each grasp alone), so a merge only ranks
 void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps);
 
 // the stages after planning, on r.result (the planner's ranked list): robust quality, min_epsilon,
