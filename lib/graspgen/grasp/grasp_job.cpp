@@ -46,10 +46,10 @@ bool isJobOutputSuffix(const std::string& s) {
   return true;
 }
 
-JobModels loadJobModels(const Job& job) {
+JobModels loadJobModels(const Job& job, std::shared_ptr<const HandModel> hand) {
   JobModels m;
   auto t0 = Clock::now();
-  m.hand = loadHand(job.hand_yaml);
+  m.hand = hand ? std::move(hand) : loadHand(job.hand_yaml);
   m.seconds_hand = since(t0);
 
   t0 = Clock::now();

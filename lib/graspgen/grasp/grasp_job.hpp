@@ -29,8 +29,9 @@ struct JobModels {
   double seconds_hand = 0, seconds_object = 0, seconds_workspace = 0;
 };
 
-// loads the hand, the object and the workspace spheres of a job
-JobModels loadJobModels(const Job& job);
+// loads the hand (unless given: loaded already from job.hand_yaml), the object and the workspace
+// spheres of a job
+JobModels loadJobModels(const Job& job, std::shared_ptr<const HandModel> hand = nullptr);
 
 // the planner options of a job
 PlannerOptions plannerOptions(const Job& job, const JobModels& models);

@@ -254,17 +254,18 @@ ShardReport runJobShard(const Job& job, std::uint64_t shard, std::uint64_t shard
     if (ec || !fs::is_directory(job.out_dir))
       throw Error(job.out_dir, "", "cannot create the output folder: " + ec.message(), "choose a writable --out");
   }
-  const JobModels models = loadJobModels(job);
+  std::shared_ptr<const HandModel> hand = loadHand(job.hand_yaml);
   GraspPart& p = rep.part;
   p.job_path = job.path;
   p.job_file = fs::absolute(job.path).lexically_normal().string();
-  p.job_digest = jobDigest(job, models.hand->digest);
   p.seed = job.seed;
   p.shard = shard;
   p.shards = shards;
-  // resume: a complete part of this very job is kept (anything else there is planned again)
+  // resume: a complete part of this very job is kept (anything else there is planned again). The
+  // job digest needs the hand's digest only, so a kept part loads no object model or workspace.
   if (fs::exists(rep.part_path)) {
     try {
+      p.job_digest = jobDigest(job, hand->digest);
       GraspPart old = readGraspPart(rep.part_path);
       if (old.job_digest == p.job_digest && old.shard == shard && old.shards == shards && old.seed == job.seed &&
           old.job_path == job.path) {
@@ -274,9 +275,12 @@ ShardReport runJobShard(const Job& job, std::uint64_t shard, std::uint64_t shard
         return rep;
       }
     } catch (const Error&) {
-      // cut short or foreign: planned again below and replaced atomically
+      // cut short or foreign: planned again below and replaced atomically (an input that cannot
+      // be read fails below, as in a run without a part)
     }
   }
+  const JobModels models = loadJobModels(job, std::move(hand));
+  if (p.job_digest.empty()) p.job_digest = jobDigest(job, models.hand->digest);
   PlannerOptions po = plannerOptions(job, models);
   po.shard = shard - 1;
   po.shards = shards;
