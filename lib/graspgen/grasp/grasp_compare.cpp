@@ -46,7 +46,7 @@ CompareResult compareGraspLists(const GraspList& golden, const GraspList& fresh,
   for (const Grasp& g : golden.grasps) by_frame_a[g.frame_index].push_back(&g);
   for (const Grasp& g : fresh.grasps) by_frame_b[g.frame_index].push_back(&g);
   for (auto& [frame, ga] : by_frame_a) {
-    std::vector<const Grasp*> gb = by_frame_b.count(frame) ? by_frame_b[frame] : std::vector<const Grasp*>{};
+    std::vector<const Grasp*>& gb = by_frame_b[frame];  // a paired grasp is set to null here
     for (const Grasp* g : ga) {
       // the nearest palm origin among the new grasps of this frame not yet paired
       std::size_t best = gb.size();
@@ -85,7 +85,6 @@ CompareResult compareGraspLists(const GraspList& golden, const GraspList& fresh,
                formatDouble(h->holding.epsilon_fine);
       if (!eps.empty()) r.epsilon_changed.push_back({frame, g->rank, h->rank, eps});
     }
-    by_frame_b[frame] = gb;
   }
   for (const auto& [frame, gb] : by_frame_b)
     for (const Grasp* h : gb)
