@@ -36,6 +36,20 @@ inline std::string writeFile(const std::string& name, const char* data, std::siz
   return p;
 }
 
+// the input of a harness of a sealed file (grasp list, shard part): the bytes after the first;
+// when that byte is odd, everything from the last line starting with `closing` on is dropped and
+// reseal(text) appends a valid closing line, so the fuzzer also reaches the body behind the digest
+template <typename Reseal>
+std::string sealedInput(const std::uint8_t* data, std::size_t size, const std::string& closing, Reseal&& reseal) {
+  std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  if (data[0] & 1) {
+    const std::size_t at = text.rfind("\n" + closing);
+    if (at != std::string::npos) text.resize(at + 1);
+    reseal(text);
+  }
+  return text;
+}
+
 // runs f; a BadInput Error is the expected answer to bad input, anything else aborts
 template <typename F>
 void expectReturnOrBadInput(F&& f) {

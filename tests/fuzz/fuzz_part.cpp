@@ -7,16 +7,13 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) {
-    // re-seal: drop any closing line, count the 'grasp ' lines, append a valid one
-    const std::size_t at = text.rfind("\ncheck grasps ");
-    if (at != std::string::npos) text.resize(at + 1);
-    if (!text.empty() && text.back() != '\n') text += '\n';
-    std::size_t n = text.compare(0, 6, "grasp ") == 0;
-    for (std::size_t k = text.find("\ngrasp "); k != std::string::npos; k = text.find("\ngrasp ", k + 1)) ++n;
-    text += "check grasps " + std::to_string(n) + " digest " + graspgen::hex16(graspgen::fnv1a64(text)) + "\n";
-  }
+  // re-seal: count the 'grasp ' lines, append a valid closing line
+  const std::string text = fuzz::sealedInput(data, size, "check grasps ", [](std::string& t) {
+    if (!t.empty() && t.back() != '\n') t += '\n';
+    std::size_t n = t.compare(0, 6, "grasp ") == 0;
+    for (std::size_t k = t.find("\ngrasp "); k != std::string::npos; k = t.find("\ngrasp ", k + 1)) ++n;
+    t += "check grasps " + std::to_string(n) + " digest " + graspgen::hex16(graspgen::fnv1a64(t)) + "\n";
+  });
   const std::string p = fuzz::writeFile("list.part", text.data(), text.size());
   fuzz::expectReturnOrBadInput([&] { graspgen::readGraspPart(p); });
   return 0;
