@@ -11,14 +11,11 @@ src=$(cd "$2" && pwd)
 source "$(dirname "$0")/common/check.sh"
 
 job() {  # job FILE SEED SCENES
-  cat >"$1" <<JOB
-hand: $src/hands/sah/hand.yaml
-object: $src/objects/box.yaml
+  sah_job "$1" box <<JOB
 frames: grid
 positions: 27
 orientations: 72
 seed: $2
-cache_dir: $tmp/cache
 output: {dir: $tmp/out, name: box, scenes: $3}
 JOB
 }

@@ -9,13 +9,10 @@ src=$(cd "$2" && pwd)
 source "$(dirname "$0")/common/check.sh"
 
 job() {  # job FILE OBJECT EXTRA
-  cat >"$1" <<JOB
-hand: $src/hands/sah/hand.yaml
-object: $src/objects/$2.yaml
+  sah_job "$1" "$2" <<JOB
 surface_points: 40
 rolls: 4
 threads: 1
-cache_dir: $tmp/cache
 output: {dir: $tmp/out, scenes: 0}
 $3
 JOB

@@ -11,14 +11,11 @@ src=$(cd "$2" && pwd)
 source "$(dirname "$0")/common/check.sh"
 
 job() {  # job FILE ROLLS EXTRA
-  cat >"$1" <<JOB
-hand: $src/hands/sah/hand.yaml
-object: $src/objects/sphere.yaml
+  sah_job "$1" sphere <<JOB
 surface_points: 40
 rolls: $2
 seed: 3
 threads: 1
-cache_dir: $tmp/cache
 output: {dir: $tmp/full, name: sph, scenes: 1}
 $3
 JOB
