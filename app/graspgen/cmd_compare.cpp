@@ -33,12 +33,11 @@ int compare(const CompareArgs& a) {
   tol.joint = a.tol_joint;
   tol.epsilon = a.tol_epsilon;
   const graspgen::CompareResult r = graspgen::compareGraspLists(golden, fresh, tol);
-  const std::string report = graspgen::compareReport(r, a.max_lines);
   if (!r.incomparable.empty()) {
     std::cerr << "error: " << a.fresh << ": " << r.incomparable << " (fix: compare lists of one hand and object)\n";
     return 2;
   }
-  std::cout << report;
+  std::cout << graspgen::compareReport(r, a.max_lines);
   return r.same() ? 0 : 1;
 }
 
