@@ -33,7 +33,6 @@ using namespace graspgen;
 namespace {
 
 constexpr const char* kKeywordJob = "Job(keyword arguments)";
-constexpr std::uint64_t kMaxJobBytes = 16ull << 20;  // as every YAML input (README, 'Input limits')
 
 // graspgen.InputError / graspgen.InternalError (classes made in __init__.py); never freed, as the
 // translator may run until the interpreter ends
@@ -119,10 +118,12 @@ PyJob makeJob(const std::string& path, const py::dict& kwargs, const YAML::Node&
     merge(pj.overrides, one);
   }
   if (!path.empty()) {
-    // the file alone first: its own mistakes get the CLI's message and line
-    pj.job = readJob(path);
+    // the file alone first: its own mistakes get the CLI's message and line (readJob reads the
+    // same text the same way); read once, it is then merged with the overrides
+    const std::string text = readInputFile(path, "a YAML file", kMaxYamlBytes);
+    pj.job = readJobText(text, path);
     if (pj.overrides.size() == 0) return pj;
-    YAML::Node root = YAML::Load(readInputFile(path, "a YAML file", kMaxJobBytes));
+    YAML::Node root = YAML::Load(text);
     merge(root, pj.overrides);
     pj.job = readJobText(emit(root), path);
     return pj;
