@@ -140,9 +140,11 @@ PyJob makeJob(const std::string& path, const py::dict& kwargs, const YAML::Node&
   return pj;
 }
 
-py::dict jobParameters(const Job& j) {
+// the library's (name, value) lists (parameters, joints) as dicts, in their order
+template <typename V>
+py::dict byName(const std::vector<std::pair<std::string, V>>& kv) {
   py::dict d;
-  for (const auto& [k, v] : j.parameters) d[py::str(k)] = v;
+  for (const auto& [k, v] : kv) d[py::str(k)] = v;
   return d;
 }
 
@@ -226,9 +228,7 @@ py::dict headerDict(const GraspListHeader& h) {
   d["object_mesh"] = h.object_mesh;
   d["object_scale"] = h.object_scale;
   d["seed"] = h.seed;
-  py::dict p;
-  for (const auto& [k, v] : h.parameters) p[py::str(k)] = v;
-  d["parameters"] = p;
+  d["parameters"] = byName(h.parameters);
   return d;
 }
 
@@ -323,7 +323,7 @@ PYBIND11_MODULE(_graspgen, m) {
       .def_property_readonly("output_dir", [](const PyJob& j) { return j.job.out_dir; })
       .def_property_readonly("name", [](const PyJob& j) { return j.job.name; })
       .def_property_readonly("cache_dir", [](const PyJob& j) { return j.job.cache_dir; })
-      .def_property_readonly("parameters", [](const PyJob& j) { return jobParameters(j.job); },
+      .def_property_readonly("parameters", [](const PyJob& j) { return byName(j.job.parameters); },
                              "the parameters as the list header records them")
       .def("__repr__", [](const PyJob& j) { return "<graspgen.Job " + j.job.path + " (" + j.job.name + ")>"; });
 
@@ -368,11 +368,7 @@ PYBIND11_MODULE(_graspgen, m) {
         if (h.shaken) { d["shake_pass"] = h.shake_pass; d["shake_drift_mm"] = h.shake_drift_mm; d["shake_drift_deg"] = h.shake_drift_deg; }
         return d;
       }, "every quality measure the list carries")
-      .def_property_readonly("joints", [](const PyGrasp& g) {
-        py::dict d;
-        for (const auto& [k, v] : g.g().joints) d[py::str(k)] = v;
-        return d;
-      }, "every movable hand joint by URDF name (rad or m)")
+      .def_property_readonly("joints", [](const PyGrasp& g) { return byName(g.g().joints); }, "every movable hand joint by URDF name (rad or m)")
       .def_property_readonly("joint_values", [](const PyGrasp& g) {
         VecX v(Eigen::Index(g.g().joints.size()));
         for (size_t i = 0; i < g.g().joints.size(); ++i) v[Eigen::Index(i)] = g.g().joints[i].second;
@@ -568,11 +564,8 @@ PYBIND11_MODULE(_graspgen, m) {
           d["branch"] = s.branch;
           d["palm_pose"] = poseMatrix(s.X_WP);
           d["flange_pose"] = poseMatrix(s.X_WF);
-          py::dict arm, hand;
-          for (const auto& [k, v] : s.arm_joints) arm[py::str(k)] = v;
-          for (const auto& [k, v] : s.hand_joints) hand[py::str(k)] = v;
-          d["arm_joints"] = arm;
-          d["hand_joints"] = hand;
+          d["arm_joints"] = byName(s.arm_joints);
+          d["hand_joints"] = byName(s.hand_joints);
           sols.append(d);
         }
         const auto& S = r.result.summary;
