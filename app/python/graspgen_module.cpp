@@ -258,6 +258,20 @@ VecX handQ(const HandModel& h, py::object joints) {
   return q;
 }
 
+// N x 3 points, M x 3 vertex indices
+py::array_t<double> points(const std::vector<Vec3>& p) {
+  py::array_t<double> a({py::ssize_t(p.size()), py::ssize_t(3)});
+  auto r = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < p.size(); ++i) for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = p[i][k];
+  return a;
+}
+py::array_t<int> triangles(const std::vector<std::array<int, 3>>& t) {
+  py::array_t<int> a({py::ssize_t(t.size()), py::ssize_t(3)});
+  auto r = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < t.size(); ++i) for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = t[i][size_t(k)];
+  return a;
+}
+
 // every link shape posed at q, one mesh in the palm frame (vertices, triangles)
 py::tuple handMesh(const HandModel& h, const VecX& q) {
   HandData d = makeHandData(h);
@@ -271,20 +285,7 @@ py::tuple handMesh(const HandModel& h, const VecX& q) {
       for (const Vec3& p : s.mesh.vertices) v.push_back(X * p);
       for (const auto& tri : s.mesh.triangles) t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
     }
-  py::array_t<double> V({py::ssize_t(v.size()), py::ssize_t(3)});
-  py::array_t<int> T({py::ssize_t(t.size()), py::ssize_t(3)});
-  auto rv = V.mutable_unchecked<2>();
-  auto rt = T.mutable_unchecked<2>();
-  for (size_t i = 0; i < v.size(); ++i) for (int k = 0; k < 3; ++k) rv(py::ssize_t(i), k) = v[i][k];
-  for (size_t i = 0; i < t.size(); ++i) for (int k = 0; k < 3; ++k) rt(py::ssize_t(i), k) = t[i][size_t(k)];
-  return py::make_tuple(V, T);
-}
-
-py::array_t<double> points(const std::vector<Vec3>& p) {
-  py::array_t<double> a({py::ssize_t(p.size()), py::ssize_t(3)});
-  auto r = a.mutable_unchecked<2>();
-  for (size_t i = 0; i < p.size(); ++i) for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = p[i][k];
-  return a;
+  return py::make_tuple(points(v), triangles(t));
 }
 
 }  // namespace
@@ -511,13 +512,7 @@ PYBIND11_MODULE(_graspgen, m) {
       .def_property_readonly("source", [](const PyObjectModel& o) { return o.m->source; })
       .def_property_readonly("scale", [](const PyObjectModel& o) { return o.m->applied_scale; })
       .def_property_readonly("vertices", [](const PyObjectModel& o) { return points(o.m->mesh.vertices); }, "object frame (m)")
-      .def_property_readonly("triangles", [](const PyObjectModel& o) {
-        py::array_t<int> T({py::ssize_t(o.m->mesh.triangles.size()), py::ssize_t(3)});
-        auto r = T.mutable_unchecked<2>();
-        for (size_t i = 0; i < o.m->mesh.triangles.size(); ++i)
-          for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = o.m->mesh.triangles[i][size_t(k)];
-        return T;
-      })
+      .def_property_readonly("triangles", [](const PyObjectModel& o) { return triangles(o.m->mesh.triangles); })
       .def_property_readonly("samples", [](const PyObjectModel& o) {
         std::vector<Vec3> p;
         for (const auto& s : o.m->samples) p.push_back(s.p);
