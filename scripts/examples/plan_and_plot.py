@@ -74,8 +74,9 @@ def main():
     cols = min(len(top), 2)
     rows = (len(top) + cols - 1) // cols
     fig = plt.figure(figsize=(6 * cols, 5.2 * rows), dpi=110)
+    obj_v, obj_t = obj.vertices, obj.triangles  # each access builds a new array: once for every plot
     for i, g in enumerate(top):
-        draw(fig.add_subplot(rows, cols, i + 1, projection="3d", computed_zorder=False), obj.vertices, obj.triangles, hand, g, (25, -60 + 35 * i))
+        draw(fig.add_subplot(rows, cols, i + 1, projection="3d", computed_zorder=False), obj_v, obj_t, hand, g, (25, -60 + 35 * i))
     fig.suptitle("%s on %s: %d grasps, best %d" % (hand.name, pathlib.Path(grasps.header["object_mesh"]).name, len(grasps), len(top)))
     fig.tight_layout()
     fig.savefig(a.out)
