@@ -33,7 +33,6 @@ using namespace graspgen;
 namespace {
 
 constexpr const char* kKeywordJob = "Job(keyword arguments)";
-constexpr std::uint64_t kMaxJobBytes = 16ull << 20;  // as every YAML input (README, 'Input limits')
 
 // graspgen.InputError / graspgen.InternalError (classes made in __init__.py); never freed, as the
 // translator may run until the interpreter ends
@@ -119,10 +118,12 @@ PyJob makeJob(const std::string& path, const py::dict& kwargs, const YAML::Node&
     merge(pj.overrides, one);
   }
   if (!path.empty()) {
-    // the file alone first: its own mistakes get the CLI's message and line
-    pj.job = readJob(path);
+    // the file alone first: its own mistakes get the CLI's message and line (readJob reads the
+    // same text the same way); read once, it is then merged with the overrides
+    const std::string text = readInputFile(path, "a YAML file", kMaxYamlBytes);
+    pj.job = readJobText(text, path);
     if (pj.overrides.size() == 0) return pj;
-    YAML::Node root = YAML::Load(readInputFile(path, "a YAML file", kMaxJobBytes));
+    YAML::Node root = YAML::Load(text);
     merge(root, pj.overrides);
     pj.job = readJobText(emit(root), path);
     return pj;
@@ -139,9 +140,11 @@ PyJob makeJob(const std::string& path, const py::dict& kwargs, const YAML::Node&
   return pj;
 }
 
-py::dict jobParameters(const Job& j) {
+// the library's (name, value) lists (parameters, joints) as dicts, in their order
+template <typename V>
+py::dict byName(const std::vector<std::pair<std::string, V>>& kv) {
   py::dict d;
-  for (const auto& [k, v] : j.parameters) d[py::str(k)] = v;
+  for (const auto& [k, v] : kv) d[py::str(k)] = v;
   return d;
 }
 
@@ -225,9 +228,7 @@ py::dict headerDict(const GraspListHeader& h) {
   d["object_mesh"] = h.object_mesh;
   d["object_scale"] = h.object_scale;
   d["seed"] = h.seed;
-  py::dict p;
-  for (const auto& [k, v] : h.parameters) p[py::str(k)] = v;
-  d["parameters"] = p;
+  d["parameters"] = byName(h.parameters);
   return d;
 }
 
@@ -257,6 +258,20 @@ VecX handQ(const HandModel& h, py::object joints) {
   return q;
 }
 
+// N x 3 points, M x 3 vertex indices
+py::array_t<double> points(const std::vector<Vec3>& p) {
+  py::array_t<double> a({py::ssize_t(p.size()), py::ssize_t(3)});
+  auto r = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < p.size(); ++i) for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = p[i][k];
+  return a;
+}
+py::array_t<int> triangles(const std::vector<std::array<int, 3>>& t) {
+  py::array_t<int> a({py::ssize_t(t.size()), py::ssize_t(3)});
+  auto r = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < t.size(); ++i) for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = t[i][size_t(k)];
+  return a;
+}
+
 // every link shape posed at q, one mesh in the palm frame (vertices, triangles)
 py::tuple handMesh(const HandModel& h, const VecX& q) {
   HandData d = makeHandData(h);
@@ -270,20 +285,7 @@ py::tuple handMesh(const HandModel& h, const VecX& q) {
       for (const Vec3& p : s.mesh.vertices) v.push_back(X * p);
       for (const auto& tri : s.mesh.triangles) t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
     }
-  py::array_t<double> V({py::ssize_t(v.size()), py::ssize_t(3)});
-  py::array_t<int> T({py::ssize_t(t.size()), py::ssize_t(3)});
-  auto rv = V.mutable_unchecked<2>();
-  auto rt = T.mutable_unchecked<2>();
-  for (size_t i = 0; i < v.size(); ++i) for (int k = 0; k < 3; ++k) rv(py::ssize_t(i), k) = v[i][k];
-  for (size_t i = 0; i < t.size(); ++i) for (int k = 0; k < 3; ++k) rt(py::ssize_t(i), k) = t[i][size_t(k)];
-  return py::make_tuple(V, T);
-}
-
-py::array_t<double> points(const std::vector<Vec3>& p) {
-  py::array_t<double> a({py::ssize_t(p.size()), py::ssize_t(3)});
-  auto r = a.mutable_unchecked<2>();
-  for (size_t i = 0; i < p.size(); ++i) for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = p[i][k];
-  return a;
+  return py::make_tuple(points(v), triangles(t));
 }
 
 }  // namespace
@@ -322,7 +324,7 @@ PYBIND11_MODULE(_graspgen, m) {
       .def_property_readonly("output_dir", [](const PyJob& j) { return j.job.out_dir; })
       .def_property_readonly("name", [](const PyJob& j) { return j.job.name; })
       .def_property_readonly("cache_dir", [](const PyJob& j) { return j.job.cache_dir; })
-      .def_property_readonly("parameters", [](const PyJob& j) { return jobParameters(j.job); },
+      .def_property_readonly("parameters", [](const PyJob& j) { return byName(j.job.parameters); },
                              "the parameters as the list header records them")
       .def("__repr__", [](const PyJob& j) { return "<graspgen.Job " + j.job.path + " (" + j.job.name + ")>"; });
 
@@ -367,11 +369,7 @@ PYBIND11_MODULE(_graspgen, m) {
         if (h.shaken) { d["shake_pass"] = h.shake_pass; d["shake_drift_mm"] = h.shake_drift_mm; d["shake_drift_deg"] = h.shake_drift_deg; }
         return d;
       }, "every quality measure the list carries")
-      .def_property_readonly("joints", [](const PyGrasp& g) {
-        py::dict d;
-        for (const auto& [k, v] : g.g().joints) d[py::str(k)] = v;
-        return d;
-      }, "every movable hand joint by URDF name (rad or m)")
+      .def_property_readonly("joints", [](const PyGrasp& g) { return byName(g.g().joints); }, "every movable hand joint by URDF name (rad or m)")
       .def_property_readonly("joint_values", [](const PyGrasp& g) {
         VecX v(Eigen::Index(g.g().joints.size()));
         for (size_t i = 0; i < g.g().joints.size(); ++i) v[Eigen::Index(i)] = g.g().joints[i].second;
@@ -514,13 +512,7 @@ PYBIND11_MODULE(_graspgen, m) {
       .def_property_readonly("source", [](const PyObjectModel& o) { return o.m->source; })
       .def_property_readonly("scale", [](const PyObjectModel& o) { return o.m->applied_scale; })
       .def_property_readonly("vertices", [](const PyObjectModel& o) { return points(o.m->mesh.vertices); }, "object frame (m)")
-      .def_property_readonly("triangles", [](const PyObjectModel& o) {
-        py::array_t<int> T({py::ssize_t(o.m->mesh.triangles.size()), py::ssize_t(3)});
-        auto r = T.mutable_unchecked<2>();
-        for (size_t i = 0; i < o.m->mesh.triangles.size(); ++i)
-          for (int k = 0; k < 3; ++k) r(py::ssize_t(i), k) = o.m->mesh.triangles[i][size_t(k)];
-        return T;
-      })
+      .def_property_readonly("triangles", [](const PyObjectModel& o) { return triangles(o.m->mesh.triangles); })
       .def_property_readonly("samples", [](const PyObjectModel& o) {
         std::vector<Vec3> p;
         for (const auto& s : o.m->samples) p.push_back(s.p);
@@ -567,11 +559,8 @@ PYBIND11_MODULE(_graspgen, m) {
           d["branch"] = s.branch;
           d["palm_pose"] = poseMatrix(s.X_WP);
           d["flange_pose"] = poseMatrix(s.X_WF);
-          py::dict arm, hand;
-          for (const auto& [k, v] : s.arm_joints) arm[py::str(k)] = v;
-          for (const auto& [k, v] : s.hand_joints) hand[py::str(k)] = v;
-          d["arm_joints"] = arm;
-          d["hand_joints"] = hand;
+          d["arm_joints"] = byName(s.arm_joints);
+          d["hand_joints"] = byName(s.hand_joints);
           sols.append(d);
         }
         const auto& S = r.result.summary;
