@@ -110,12 +110,10 @@ std::uint64_t mappedBytes() {
     const rlimit as_limit{as, as};
     ::setrlimit(RLIMIT_AS, &as_limit);
   }
-  std::string message;
+  std::string message, result;  // the tag (and an error's fields), then work()'s bytes uncopied
   try {
-    std::string r = work();
-    message.reserve(r.size() + 1);
+    result = work();
     message = "R";
-    message += r;
   } catch (const Error& e) {
     message = "E";
     putU64(message, e.kind() == ErrorKind::BadInput ? 0 : 1);
@@ -131,6 +129,7 @@ std::uint64_t mappedBytes() {
     message = "Xan exception of unknown type";
   }
   writeAll(fd, message);
+  writeAll(fd, result);
   ::close(fd);
   ::_exit(0);
 }
@@ -166,6 +165,9 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
   ::close(fds[1]);
 
   IsolatedResult result;
+  // the message's tag byte is kept apart, so that the rest becomes result.bytes without a copy
+  char tag = 0;
+  bool tagged = false;
   std::string received;
   bool timed_out = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.wall_seconds);
@@ -183,7 +185,13 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
     const ssize_t n = ::read(fds[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;  // EOF: the child wrote its message or died
-    received.append(buf, static_cast<std::size_t>(n));
+    std::size_t skip = 0;
+    if (!tagged) {
+      tag = buf[0];
+      tagged = true;
+      skip = 1;
+    }
+    received.append(buf + skip, static_cast<std::size_t>(n) - skip);
   }
   ::close(fds[0]);
   if (timed_out) ::kill(pid, SIGKILL);
@@ -196,16 +204,14 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
     return result;
   }
   const bool clean_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!clean_exit || received.empty()) {
+  if (!clean_exit || !tagged) {
     result.outcome = IsolatedOutcome::Crashed;
     result.detail = describeStatus(status);
     return result;
   }
-  const char tag = received[0];
   if (tag == 'R') {
     result.outcome = IsolatedOutcome::Ok;
     result.bytes = std::move(received);
-    result.bytes.erase(0, 1);
     return result;
   }
   if (tag == 'M') {
@@ -214,10 +220,10 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
   }
   if (tag == 'X') {
     result.outcome = IsolatedOutcome::Failed;
-    result.detail = received.substr(1);
+    result.detail = std::move(received);
     return result;
   }
-  std::size_t at = 1;
+  std::size_t at = 0;
   std::uint64_t kind = 0;
   std::string file, where, problem, fix;
   if (tag == 'E' && getU64(received, at, kind) && getString(received, at, file) && getString(received, at, where) &&
