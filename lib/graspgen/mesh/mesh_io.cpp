@@ -169,7 +169,9 @@ void checkScene(const aiScene& scene, const std::string& path) {
 
 // the child's side: assimp parses, we check its raw scene, assimp post-processes, the node tree is
 // flattened and exact duplicates welded; the mesh travels back as [nv, nt, skipped, welded]
-// (uint64), nv x 3 doubles, nt x 3 int32
+// (uint64), then the vertex and triangle arrays as they lie in memory (nv x 3 doubles, nt x 3 ints)
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(std::array<int, 3>) == 3 * sizeof(int),
+              "the mesh arrays are copied whole into and out of the child's answer");
 std::string parseWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   // drop nothing assimp would otherwise keep apart (normals, uvs) from the weld
@@ -192,20 +194,11 @@ std::string parseWithAssimp(const std::string& path) {
   importer.FreeScene();
   const std::uint64_t welded = static_cast<std::uint64_t>(weldExactVertices(mesh));
   const std::uint64_t head[4] = {mesh.vertices.size(), mesh.triangles.size(), skipped, welded};
-  std::string out;
-  out.resize(sizeof head + mesh.vertices.size() * 3 * sizeof(double) + mesh.triangles.size() * 3 * sizeof(std::int32_t));
-  char* at = out.data();
-  std::memcpy(at, head, sizeof head);
-  at += sizeof head;
-  for (const Vec3& v : mesh.vertices) {
-    std::memcpy(at, v.data(), 3 * sizeof(double));
-    at += 3 * sizeof(double);
-  }
-  for (const auto& t : mesh.triangles) {
-    const std::int32_t k[3] = {t[0], t[1], t[2]};
-    std::memcpy(at, k, sizeof k);
-    at += sizeof k;
-  }
+  const std::size_t vbytes = mesh.vertices.size() * sizeof(Vec3), tbytes = mesh.triangles.size() * sizeof(mesh.triangles[0]);
+  std::string out(sizeof head + vbytes + tbytes, '\0');
+  std::memcpy(out.data(), head, sizeof head);
+  if (vbytes) std::memcpy(out.data() + sizeof head, mesh.vertices.data(), vbytes);
+  if (tbytes) std::memcpy(out.data() + sizeof head + vbytes, mesh.triangles.data(), tbytes);
   return out;
 }
 
@@ -235,25 +228,17 @@ TriangleMesh decodeMesh(const std::string& bytes, const std::string& path, std::
   if (bytes.size() < sizeof head) throw damaged();
   std::memcpy(head, bytes.data(), sizeof head);
   if (head[0] > bytes.size() || head[1] > bytes.size() ||
-      bytes.size() != sizeof head + head[0] * 3 * sizeof(double) + head[1] * 3 * sizeof(std::int32_t))
+      bytes.size() != sizeof head + head[0] * sizeof(Vec3) + head[1] * sizeof(std::array<int, 3>))
     throw damaged();
   TriangleMesh mesh;
   mesh.vertices.resize(head[0]);
   mesh.triangles.resize(head[1]);
-  const char* at = bytes.data() + sizeof head;
-  for (Vec3& v : mesh.vertices) {
-    std::memcpy(v.data(), at, 3 * sizeof(double));
-    at += 3 * sizeof(double);
-  }
-  for (auto& t : mesh.triangles) {
-    std::int32_t k[3];
-    std::memcpy(k, at, sizeof k);
-    at += sizeof k;
-    for (int c = 0; c < 3; ++c) {
-      if (k[c] < 0 || static_cast<std::uint64_t>(k[c]) >= head[0]) throw damaged();
-      t[c] = k[c];
-    }
-  }
+  const std::size_t vbytes = head[0] * sizeof(Vec3), tbytes = head[1] * sizeof(std::array<int, 3>);
+  if (vbytes) std::memcpy(mesh.vertices.data(), bytes.data() + sizeof head, vbytes);
+  if (tbytes) std::memcpy(mesh.triangles.data(), bytes.data() + sizeof head + vbytes, tbytes);
+  for (const auto& t : mesh.triangles)
+    for (int k : t)
+      if (k < 0 || static_cast<std::uint64_t>(k) >= head[0]) throw damaged();
   skipped = head[2];
   welded = static_cast<int>(head[3]);
   return mesh;
