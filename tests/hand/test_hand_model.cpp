@@ -125,6 +125,34 @@ TEST(LoadHand, MeshCollisionGeometryWithScale) {
   expectError(yaml, {"sah.urdf", "link 'palm'", "cube.obj", "not found"});
 }
 
+TEST(LoadHand, OneMeshFileForSeveralShapes) {
+  // both palm boxes become the same unit-cube file, each at its own scale: the file is loaded
+  // once per URDF (urdf_reader.cpp), every shape keeps its own scale, and each use is listed
+  const std::string box1 = "<geometry><box size=\"0.03 0.11 0.11\"/></geometry>";
+  const std::string box2 = "<geometry><box size=\"0.016 0.11 0.0115\"/></geometry>";
+  const auto mesh = [](const std::string& scale) {
+    return "<geometry><mesh filename=\"meshes/cube.obj\" scale=\"" + scale + "\"/></geometry>";
+  };
+  const std::string yaml = variant("mesh_shared", "", "", box1, mesh("0.03 0.11 0.11"));
+  const fs::path dir = fs::path(yaml).parent_path();
+  std::string u = readFile(dir / "sah.urdf");
+  const size_t at = u.find(box2);
+  ASSERT_NE(at, std::string::npos);
+  u.replace(at, box2.size(), mesh("0.016 -0.11 0.0115"));  // mirrored: its triangles flip, not the first's
+  writeFileAtomic(dir / "sah.urdf", u);
+  fs::create_directories(dir / "meshes");
+  saveMesh((dir / "meshes/cube.obj").string(), makeBox(Vec3(1, 1, 1)));
+  const auto H = loadHand(yaml);
+  ASSERT_EQ(H->links[0].shapes.size(), 2u);
+  const TriangleMesh &a = H->links[0].shapes[0].mesh, &b = H->links[0].shapes[1].mesh;
+  EXPECT_LT((a.bounds().size() - Vec3(0.03, 0.11, 0.11)).norm(), 1e-9);
+  EXPECT_LT((b.bounds().size() - Vec3(0.016, 0.11, 0.0115)).norm(), 1e-9);
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  EXPECT_EQ(a.triangles[0][1], b.triangles[0][2]);
+  EXPECT_EQ(a.triangles[0][2], b.triangles[0][1]);
+  EXPECT_EQ(H->mesh_files.size(), 2u);
+}
+
 TEST(LoadHand, FingerJointSubset) {
   // planning the fore finger without its abduction: 2 joints, the numeric solver, abduction kept
   const auto H = loadHand(variant("subset", "    abduction_joint: fore_abduction", "    joints: [fore_proximal, fore_middle]"));

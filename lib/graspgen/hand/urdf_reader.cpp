@@ -216,8 +216,25 @@ std::string resolveMesh(const std::string& name, const fs::path& urdf_dir, const
               "put the mesh beside the URDF or give a path relative to it");
 }
 
+// the collision mesh files of one URDF: every use is listed, in order (the hand digest hashes
+// them so), and each file is loaded once (a hand's fingers often share their link meshes)
+class MeshFiles {
+ public:
+  explicit MeshFiles(std::vector<std::string>& used) : used_(used) {}
+  const TriangleMesh& load(const std::string& file) {
+    used_.push_back(file);
+    auto it = loaded_.find(file);
+    if (it == loaded_.end()) it = loaded_.emplace(file, loadMesh(file).mesh).first;
+    return it->second;
+  }
+
+ private:
+  std::vector<std::string>& used_;
+  std::map<std::string, TriangleMesh> loaded_;
+};
+
 LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& urdf_path,
-                    const std::string& where, std::vector<std::string>& mesh_files) {
+                    const std::string& where, MeshFiles& meshes) {
   LinkShape s;
   checkOrigin(c.origin, urdf_path, where);
   s.X_LS = toPose(c.origin);
@@ -250,8 +267,7 @@ LinkShape makeShape(const urdf::Collision& c, const fs::path& urdf_dir, const st
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
       const std::string file = resolveMesh(m.filename, urdf_dir, urdf_path, where);
-      mesh_files.push_back(file);
-      s.mesh = loadMesh(file).mesh;
+      s.mesh = meshes.load(file);
       const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
       if (!scale.allFinite() || !(scale.cwiseAbs().minCoeff() > 0) || scale.cwiseAbs().maxCoeff() > 1e6)
         throw Error(urdf_path, where, "expected a finite, non-zero <mesh scale>", "fix the scale (e.g. 0.001 for millimetres)");
@@ -340,12 +356,12 @@ HandJoint readJoint(const urdf::Joint& J, const std::string& urdf_path, std::str
   return hj;
 }
 
-HandLink readLink(const urdf::Link& L, const fs::path& dir, const std::string& urdf_path, std::vector<std::string>& mesh_files) {
+HandLink readLink(const urdf::Link& L, const fs::path& dir, const std::string& urdf_path, MeshFiles& meshes) {
   HandLink hl;
   hl.name = L.name;
   int ci = 0;
   for (const auto& c : L.collision_array) {
-    if (c) hl.shapes.push_back(makeShape(*c, dir, urdf_path, "link '" + L.name + "' collision " + std::to_string(ci), mesh_files));
+    if (c) hl.shapes.push_back(makeShape(*c, dir, urdf_path, "link '" + L.name + "' collision " + std::to_string(ci), meshes));
     ++ci;
   }
   return hl;
@@ -362,6 +378,7 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
   UrdfTree tree;
   tree.robot_name = model->getName();
   const fs::path dir = fs::path(urdf_path).parent_path();
+  MeshFiles meshes(tree.mesh_files);
   std::vector<urdf::LinkConstSharedPtr> order{root};
   std::map<std::string, int> link_index;
   for (size_t i = 0; i < order.size(); ++i) {  // breadth first: parents before children
@@ -373,7 +390,7 @@ UrdfTree readUrdfTree(const std::string& urdf_path, const std::string& root_link
                   "remove the joint that closes the cycle");
     if (order.size() > kMaxUrdfLinks)
       throw Error(urdf_path, "", "expected at most " + std::to_string(kMaxUrdfLinks) + " links below '" + root_link + "'", "split the model");
-    tree.links.push_back(readLink(*L, dir, urdf_path, tree.mesh_files));
+    tree.links.push_back(readLink(*L, dir, urdf_path, meshes));
     for (const auto& J : L->child_joints) {
       std::string mimic;
       HandJoint hj = readJoint(*J, urdf_path, mimic);
@@ -416,8 +433,9 @@ UrdfTree readUrdfChain(const std::string& urdf_path, const std::string& base_lin
   UrdfTree tree;
   tree.robot_name = model->getName();
   const fs::path dir = fs::path(urdf_path).parent_path();
+  MeshFiles meshes(tree.mesh_files);
   for (std::size_t i = 0; i < chain.size(); ++i) {
-    tree.links.push_back(readLink(*chain[i], dir, urdf_path, tree.mesh_files));
+    tree.links.push_back(readLink(*chain[i], dir, urdf_path, meshes));
     if (i == 0) continue;
     std::string mimic;
     HandJoint hj = readJoint(*chain[i]->parent_joint, urdf_path, mimic);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/urdf_reader.hpp"
@@ -29,14 +30,14 @@ bool ArmModel::withinLimits(const VecX& q, double tol) const {
 std::shared_ptr<const ArmModel> loadArm(const std::string& urdf_path, const std::string& base_link,
                                         const std::string& flange_link) {
   // the hands' reader: the same parse, checks and mesh resolution (package://, file://)
-  const UrdfTree tree = readUrdfChain(urdf_path, base_link, flange_link, urdf_path, "base_link, flange_link");
+  UrdfTree tree = readUrdfChain(urdf_path, base_link, flange_link, urdf_path, "base_link, flange_link");
   auto model = std::make_shared<ArmModel>();
   model->urdf_path = urdf_path;
   model->robot_name = tree.robot_name;
   for (std::size_t i = 0; i < tree.links.size(); ++i) {
     ArmLink link;
     link.name = tree.links[i].name;
-    for (const LinkShape& sh : tree.links[i].shapes) link.shapes.push_back(ArmShape{sh.geometry, sh.X_LS, sh.mesh});
+    for (LinkShape& sh : tree.links[i].shapes) link.shapes.push_back(ArmShape{std::move(sh.geometry), sh.X_LS, std::move(sh.mesh)});
     if (i > 0) {
       const HandJoint& j = tree.joints[i - 1];
       const std::string where = "joint '" + j.name + "'";
