@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 
 #include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
@@ -16,6 +17,19 @@ using namespace graspgen;
 namespace {
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+// loadMesh(path) must fail with a BadInput Error naming path; returns it (nothing if none came)
+std::optional<Error> loadMeshError(const std::string& path, const char* if_accepted) {
+  try {
+    loadMesh(path);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(e.file(), path);
+    return e;
+  }
+  ADD_FAILURE() << if_accepted;
+  return std::nullopt;
 }
 }  // namespace
 
@@ -28,14 +42,9 @@ TEST(MeshIsolation, ObjWhoseMaterialFileIsAFifoIsRefusedWithinTheBudget) {
   const std::string obj = (d / "tri.obj").string();
   writeText(obj, "mtllib pipe.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const auto t0 = std::chrono::steady_clock::now();
-  try {
-    loadMesh(obj);
-    FAIL() << "a blocked assimp was not stopped";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
-    EXPECT_EQ(e.file(), obj);
-    EXPECT_NE(e.problem().find("assimp exceeded its wall-time budget"), std::string::npos) << e.what();
-  }
+  const auto e = loadMeshError(obj, "a blocked assimp was not stopped");
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->problem().find("assimp exceeded its wall-time budget"), std::string::npos) << e->what();
   // budget: 2 x (1 s + 2 s/MiB) + 2 s of wall time
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
   ::unsetenv("GRASPGEN_MESH_CPU_SECONDS");
@@ -51,13 +60,8 @@ TEST(MeshIsolation, ErrorsRaisedInTheChildKeepTheirMessage) {
   const auto d = test::scratchDir("mesh_junk");
   const std::string path = (d / "junk.3ds").string();
   writeText(path, "this is no 3DS file at all, just text\n");
-  try {
-    loadMesh(path);
-    FAIL() << "junk was accepted";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
-    EXPECT_EQ(e.file(), path);
-    EXPECT_NE(e.problem().find("expected a mesh file assimp can read"), std::string::npos) << e.what();
-    EXPECT_NE(e.fix().find("convert it to"), std::string::npos) << e.what();
-  }
+  const auto e = loadMeshError(path, "junk was accepted");
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->problem().find("expected a mesh file assimp can read"), std::string::npos) << e->what();
+  EXPECT_NE(e->fix().find("convert it to"), std::string::npos) << e->what();
 }
