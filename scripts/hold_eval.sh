@@ -26,13 +26,14 @@ for p in box cyl capsule; do printf 'mesh: %s.obj\nscale: 1.0\n' "$p" > "$out/ob
 objects=("mug:$src/objects/mug.yaml")
 for o in cat asteroid_low asteroid_high cube odd_box odd_cyl odd_capsule; do objects+=("$o:$out/objects/$o.yaml"); done
 TIMEFORMAT='%U %S'
+# the hand's workspace once, into the cache, so that no plan_s below includes building it
+"$bin" hand-info "$src/hands/$hand/hand.yaml" > /dev/null 2>&1 || true
 printf '%-14s %6s %6s %8s %8s %8s\n' object grasps top50 hold% plan_s shake_s
 for e in "${objects[@]}"; do
   name=${e%%:*}; obj=${e#*:}
   d="$out/${hand}_${contacts}/$name"; mkdir -p "$d"
   { printf 'hand: %s\nobject: %s\ncontacts: %s\nseed: 1\nthreads: 1\noutput: {dir: %s, name: %s, scenes: 0}\n' \
       "$src/hands/$hand/hand.yaml" "$obj" "$contacts" "$d" "$name"; for l in "$@"; do echo "$l"; done; } > "$d/job.yaml"
-  "$bin" hand-info "$src/hands/$hand/hand.yaml" > /dev/null 2>&1 || true
   tp=$( { time "$bin" "$d/job.yaml" --quiet > /dev/null 2>&1; } 2>&1 ) || { echo "$name: graspgen failed"; continue; }
   n=$(grep -c '^  - rank:' "$d/$name.yaml" || true)
   ts=$( { time "$bin" shake "$d/$name.yaml" --out "$d/$name.top50.yaml" --first 50 --threads 1 --quiet > /dev/null 2>&1; } 2>&1 ) || { echo "$name: shake failed"; continue; }
