@@ -399,8 +399,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
     stamp_ = 1;
   }
   bool have_fallback = false;
-  auto tryOrdered = [&]() {
-    std::sort(ordered_.begin(), ordered_.end());
+  auto tryOrdered = [&]() {  // ordered_ comes sorted, nearest first
     for (const auto& [d2, s] : ordered_) {
       visited_[s] = stamp_;
       ++st.candidates;
@@ -418,6 +417,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       const auto& sm = object_.samples[s];
       ordered_.emplace_back((sm.p + F.tip_radius * sm.n - c_O).squaredNorm(), int(s));
     }
+    std::sort(ordered_.begin(), ordered_.end());
     return tryOrdered() || takeFallback(finger, have_fallback, st);
   }
   if (targets_) {
@@ -441,7 +441,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
         ordered_.emplace_back((sm.p - target).squaredNorm(), s);
       }
       std::sort(ordered_.begin(), ordered_.end());
-      size_t kept = 0;
+      size_t kept = 0;  // compacted in place: stays sorted
       for (const auto& [d2, s] : ordered_) {
         if (cap > 0 && kept == size_t(cap)) break;
         const auto& sm = object_.samples[s];
@@ -473,6 +473,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
         if (d2 <= r2) ordered_.emplace_back(d2, s);
       }
     }
+    std::sort(ordered_.begin(), ordered_.end());
     if (tryOrdered()) return true;
   }
   return takeFallback(finger, have_fallback, st);
