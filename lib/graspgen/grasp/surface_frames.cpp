@@ -69,7 +69,7 @@ std::uint64_t SurfaceFrameSampler::size() const {
 Pose SurfaceFrameSampler::palmPose(std::uint64_t f) const {
   ensure(f < size(), "surface frame index out of range");
   const std::uint64_t ns = options_.standoffs.size(), nr = std::uint64_t(options_.rolls);
-  const Chord& c = chords_[f / (nr * ns)];
+  const Chord& c = chordOf(f);
   const std::uint64_t j = (f / ns) % nr;
   const double standoff = options_.standoffs[f % ns];
   const double roll = 2.0 * M_PI * (double(j) + c.phase) / double(nr);
@@ -90,7 +90,7 @@ Pose SurfaceFrameSampler::palmPose(std::uint64_t f) const {
 
 bool SurfaceFrameSampler::contactTargets(std::uint64_t f, Vec3& p_O, Vec3& q_O) const {
   if (!options_.thumb_at_surface || f >= size()) return false;
-  const Chord& c = chords_[f / (std::uint64_t(options_.rolls) * options_.standoffs.size())];
+  const Chord& c = chordOf(f);
   p_O = c.p;
   q_O = c.q;
   return true;

@@ -54,6 +54,8 @@ class SurfaceFrameSampler : public GraspFrameSampler {
   std::vector<Chord> chords_;   // [points] in farthest-point order
   std::uint64_t candidates_ = 0;          // chords of all samples (reported by describe)
   double tip_thumb_ = 0, tip_fingers_ = 0;  // fingertip radii: thumb, mean of the others
+  // frame f = (chord, roll, standoff), standoff fastest: f's chord
+  const Chord& chordOf(std::uint64_t f) const { return chords_[f / (std::uint64_t(options_.rolls) * options_.standoffs.size())]; }
 };
 
 }  // namespace graspgen
