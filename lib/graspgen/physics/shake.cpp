@@ -226,10 +226,11 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
       return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
     };
     bool left = false;
-    for (int s = 0; s < squeeze_steps && !left; ++s) {
+    auto step = [&](int s) {  // one step of either phase; the drift is checked every 10th
       world.step();
       if (s % 10 == 9) left = drift();
-    }
+    };
+    for (int s = 0; s < squeeze_steps && !left; ++s) step(s);
     t.contacts = world.contactCount();
     auto speeds = [&] {
       t.speed_mm_s = 1000.0 * world.objectVelocity().norm();
@@ -240,8 +241,7 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
     for (int s = 0; s < load_steps && !left && !t.settled; ++s) {
       const double ramp = ramp_steps > 0 ? std::min(1.0, double(s + 1) / ramp_steps) : 1.0;
       world.setGravity(o.acceleration * ramp * dir);
-      world.step();
-      if (s % 10 == 9) left = drift();
+      step(s);
       if (s + 1 >= ramp_steps && s % 5 == 4) {
         calm = speeds() ? calm + 1 : 0;
         t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
@@ -281,26 +281,22 @@ std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector
 ShakeSummary applyShake(GraspList& list, const std::vector<ShakeOutcome>& outcomes, bool keep, bool holding_first) {
   ensure(outcomes.size() <= list.grasps.size(), "at most one shake outcome per grasp");
   ShakeSummary s = summarizeShake(outcomes);
-  std::vector<Grasp> held, unshaken, failed;
+  // the shaken grasps are the list's first ones: held (all shaken ones unless holding_first),
+  // then the unshaken, then the failed; keep writes only grasps known to hold
+  std::vector<Grasp> held, failed;
   for (size_t i = 0; i < list.grasps.size(); ++i) {
     Grasp& g = list.grasps[i];
     if (i >= outcomes.size()) {
-      unshaken.push_back(std::move(g));
+      if (!keep) held.push_back(std::move(g));
       continue;
     }
     g.holding.shaken = true;
     g.holding.shake_pass = outcomes[i].pass;
     g.holding.shake_drift_mm = outcomes[i].drift_mm;
     g.holding.shake_drift_deg = outcomes[i].drift_deg;
-    if (g.holding.shake_pass || !holding_first) held.push_back(std::move(g));
-    else failed.push_back(std::move(g));
+    if (g.holding.shake_pass || (!holding_first && !keep)) held.push_back(std::move(g));
+    else if (!keep) failed.push_back(std::move(g));
   }
-  if (keep) {  // only grasps known to hold: the unshaken go too
-    held.erase(std::remove_if(held.begin(), held.end(), [](const Grasp& g) { return !g.holding.shake_pass; }), held.end());
-    failed.clear();
-    unshaken.clear();
-  }
-  for (Grasp& g : unshaken) held.push_back(std::move(g));
   for (Grasp& g : failed) held.push_back(std::move(g));
   list.grasps.swap(held);
   if (keep || holding_first)
