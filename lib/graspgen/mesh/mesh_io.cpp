@@ -234,7 +234,8 @@ TriangleMesh decodeMesh(const std::string& bytes, const std::string& path, std::
   mesh.vertices.resize(head[0]);
   mesh.triangles.resize(head[1]);
   const std::size_t vbytes = head[0] * sizeof(Vec3), tbytes = head[1] * sizeof(std::array<int, 3>);
-  if (vbytes) std::memcpy(mesh.vertices.data(), bytes.data() + sizeof head, vbytes);
+  if (vbytes) std::memcpy(static_cast<void*>(mesh.vertices.data()),  // Vec3 is three doubles (static_assert above)
+                           bytes.data() + sizeof head, vbytes);
   if (tbytes) std::memcpy(mesh.triangles.data(), bytes.data() + sizeof head + vbytes, tbytes);
   for (const auto& t : mesh.triangles)
     for (int k : t)
