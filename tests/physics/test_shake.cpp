@@ -211,6 +211,63 @@ TEST_F(ShakePinch, SameResultForAnyThreadCount) {
     }
 }
 
+TEST_F(ShakePinch, EndingAtRestGivesTheVerdictOfTheFullRun) {
+  // the fast path (squeeze and load end once at rest) against the brute force (every phase to its
+  // end): the same verdict per direction, and the drifts within a fraction of a millimetre
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  for (double mu : {1.0, 0.05}) {
+    ShakeOptions fast = options(mu), full = options(mu);
+    fast.all_directions = full.all_directions = true;
+    full.settle_checks = 0;
+    const ShakeOutcome a = shakeGrasp(*model, scratch, pinch(), fast), b = shakeGrasp(*model, scratch, pinch(), full);
+    int settled = 0;
+    for (size_t d = 0; d < 6; ++d) {
+      EXPECT_FALSE(b.trials[d].settled) << "settle_checks 0 runs to the end";
+      settled += a.trials[d].settled;
+      EXPECT_EQ(a.trials[d].pass, b.trials[d].pass) << "mu " << mu << " " << kShakeDirections[d];
+      if (b.trials[d].pass) {
+        EXPECT_NEAR(a.trials[d].drift_mm, b.trials[d].drift_mm, 0.3) << kShakeDirections[d];
+      }
+    }
+    if (mu == 1.0) {
+      EXPECT_GE(settled, 4) << "precondition: the holding pinch comes to rest before the end";
+    }
+  }
+}
+
+TEST(ShakeWorld, RestoredWorldGoesOnFromTheState) {
+  // a world stepped 30 times, and a fresh one restored to its state: both then step alike (only
+  // the solver's warm start differs), and far from a world that was not restored
+  const auto hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml");
+  const auto object = buildObjectModel(makeBox(Vec3(0.04, 0.04, 0.04)), "box", ObjectModelOptions{});
+  const auto model = makeShakeModel(hand, *object, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  VecX q = hand->q_rest;
+  for (int i = 0; i < hand->nq(); ++i) q[i] = hand->q_lower[i] + 0.4 * (hand->q_upper[i] - hand->q_lower[i]);
+  Pose far = Pose::Identity();
+  far.translation() = Vec3(1, 0, 0);  // no contact: the object falls freely, the fingers swing
+  std::vector<double> tau(size_t(hand->nq()), 0.05);
+  WorldOptions wo;
+  ShakeWorld a(*model, scratch, wo, q, tau, far);
+  a.setGravity(Vec3(0, 0, -9.81));
+  for (int s = 0; s < 30; ++s) a.step();
+  const ShakeWorld::State st = a.state();
+  ShakeWorld b(*model, scratch, wo, q, tau, far), c(*model, scratch, wo, q, tau, far);
+  b.restore(st);
+  b.setGravity(Vec3(0, 0, -9.81));
+  c.setGravity(Vec3(0, 0, -9.81));
+  for (int s = 0; s < 10; ++s) {
+    a.step();
+    b.step();
+    c.step();
+  }
+  EXPECT_LT((a.objectPose().translation() - b.objectPose().translation()).norm(), 1e-9);
+  EXPECT_LT((a.jointPositions() - b.jointPositions()).norm(), 1e-9);
+  EXPECT_GT((a.objectPose().translation() - c.objectPose().translation()).norm(), 1e-3);
+  EXPECT_GT((a.jointPositions() - c.jointPositions()).norm(), 1e-3);
+}
+
 TEST(ApplyShake, HoldingFirstThenUnshakenThenSlipping) {
   // five grasps, the first three shaken: rank 1 slips, 2 holds, 3 slips; 4 and 5 not shaken
   GraspList list;

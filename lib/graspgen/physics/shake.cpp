@@ -196,6 +196,33 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
           {"settle_checks", std::to_string(o.settle_checks)}};
 }
 
+namespace {
+
+constexpr int kRestCheckSteps = 5;  // steps between two rest checks
+
+// the object's mean speed and spin since the previous check: the mean over the interval, not the
+// instantaneous velocity, since a body held by stiff contacts jitters about a pose it keeps
+struct RestCheck {
+  Pose last;             // object pose at the previous check
+  Vec3 com_O;            // its centre of mass
+  double interval;       // s between checks
+  double speed_mm_s = 0, spin_deg_s = 0;  // over the last interval
+  void measure(const Pose& X) {
+    speed_mm_s = 1000.0 * (X * com_O - last * com_O).norm() / interval;
+    spin_deg_s = rotationDeg(X.linear() * last.linear().transpose()) / interval;
+    last = X;
+  }
+  bool below(double mm_s, double deg_s) const { return speed_mm_s < mm_s && spin_deg_s < deg_s; }
+};
+
+double maxJointSpeed(const ShakeWorld& w) {  // rad/s (m/s for a prismatic joint)
+  double m = 0;
+  for (double v : w.state().qd) m = std::max(m, std::abs(v));
+  return m;
+}
+
+}  // namespace
+
 ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
   const HandModel& hand = *model.hand;
   const VecX q = graspJoints(hand, g);
@@ -212,46 +239,93 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
   const int squeeze_steps = int(std::lround(o.squeeze_time / o.time_step));
   const int load_steps = int(std::lround(o.load_time / o.time_step));
   const int ramp_steps = int(std::lround(o.ramp_time / o.time_step));
+  // the drift of the object in world w from its planned pose into t; true once it has left the hand
+  auto drift = [&](const ShakeWorld& w, ShakeTrial& t) {
+    const Pose X = w.objectPose();
+    t.drift_mm = 1000.0 * (X * model.mass.com_O - com_P).norm();
+    t.drift_deg = rotationDeg(X.linear() * X_PO.linear().transpose());
+    return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
+  };
+  // the squeeze has no load, so it is the same for the six directions: it runs once, and every
+  // trial starts from its end state in a world of its own
+  ShakeTrial squeezed;
+  ShakeWorld::State after_squeeze;
+  Pose after_squeeze_pose = X_PO;
+  bool left = false;
+  {
+    ShakeWorld world(model, scratch, wo, q, tau, X_PO);
+    RestCheck rest{X_PO, model.mass.com_O, kRestCheckSteps * o.time_step};
+    int calm = 0;
+    bool gripped = false;  // hand and object at rest: the grip is made before squeeze_time
+    for (int s = 0; s < squeeze_steps && !left && !gripped; ++s) {
+      world.step();
+      if (s % 10 == 9) left = drift(world, squeezed);  // checked every 10th step
+      if (s % kRestCheckSteps == kRestCheckSteps - 1) {
+        rest.measure(world.objectPose());
+        const bool still = rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s) &&
+                           maxJointSpeed(world) < o.settle_spin_deg_s * M_PI / 180.0;
+        calm = still ? calm + 1 : 0;
+        gripped = o.settle_checks > 0 && calm >= o.settle_checks;
+      }
+    }
+    if (!left) drift(world, squeezed);
+    squeezed.contacts = world.contactCount();
+    after_squeeze_pose = world.objectPose();
+    squeezed.speed_mm_s = 1000.0 * world.objectVelocity().norm();
+    squeezed.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
+    after_squeeze = world.state();
+  }
   ShakeOutcome out;
   out.pass = true;
   for (size_t d = 0; d < kShakeDirections.size() && (out.pass || o.all_directions); ++d) {
+    ShakeTrial& t = out.trials[d];
+    t = squeezed;
+    t.run = true;
+    if (left) {  // the object left the hand before any load: every direction fails alike
+      t.left = true;
+      t.pass = false;
+      out.pass = false;
+      out.drift_mm = std::max(out.drift_mm, t.drift_mm);
+      out.drift_deg = std::max(out.drift_deg, t.drift_deg);
+      continue;
+    }
     Vec3 dir = Vec3::Zero();
     dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
     ShakeWorld world(model, scratch, wo, q, tau, X_PO);
-    ShakeTrial& t = out.trials[d];
-    auto drift = [&] {
-      const Pose X = world.objectPose();
-      t.drift_mm = 1000.0 * (X * model.mass.com_O - com_P).norm();
-      t.drift_deg = rotationDeg(X.linear() * X_PO.linear().transpose());
-      return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
-    };
-    bool left = false;
-    auto step = [&](int s) {  // one step of either phase; the drift is checked every 10th
-      world.step();
-      if (s % 10 == 9) left = drift();
-    };
-    for (int s = 0; s < squeeze_steps && !left; ++s) step(s);
-    t.contacts = world.contactCount();
-    auto speeds = [&] {
+    world.restore(after_squeeze);
+    auto speeds = [&] {  // at the end: the instantaneous speeds, reported
       t.speed_mm_s = 1000.0 * world.objectVelocity().norm();
       t.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
-      return t.speed_mm_s < o.settle_speed_mm_s && t.spin_deg_s < o.settle_spin_deg_s;
     };
+    RestCheck rest{after_squeeze_pose, model.mass.com_O, kRestCheckSteps * o.time_step};
+    bool gone = false;
     int calm = 0;
-    for (int s = 0; s < load_steps && !left && !t.settled; ++s) {
+    for (int s = 0; s < load_steps && !gone && !t.settled; ++s) {
       const double ramp = ramp_steps > 0 ? std::min(1.0, double(s + 1) / ramp_steps) : 1.0;
       world.setGravity(o.acceleration * ramp * dir);
-      step(s);
-      if (s + 1 >= ramp_steps && s % 5 == 4) {
-        calm = speeds() ? calm + 1 : 0;
-        t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
+      world.step();
+      if (s % 10 == 9) gone = drift(world, t);
+      if (s % kRestCheckSteps != kRestCheckSteps - 1) continue;
+      rest.measure(world.objectPose());
+      // past a threshold and still moving under the load: it will not come back, the trial fails
+      const bool moving = !rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s);
+      if (drift(world, t) || (moving && (t.drift_mm >= o.max_drift_mm || t.drift_deg >= o.max_drift_deg))) {
+        gone = true;
+        continue;
       }
+      if (s + 1 < ramp_steps) continue;  // at rest only counts under the full load
+      // settled: at rest, and the verdict could not change if the object kept its speed to the end
+      const double left_s = (load_steps - 1 - s) * o.time_step;
+      const auto side = [](double x, double limit) { return x < limit; };
+      const bool verdict_kept = side(t.drift_mm, o.max_drift_mm) == side(t.drift_mm + rest.speed_mm_s * left_s, o.max_drift_mm) &&
+                                side(t.drift_deg, o.max_drift_deg) == side(t.drift_deg + rest.spin_deg_s * left_s, o.max_drift_deg);
+      calm = !moving && verdict_kept ? calm + 1 : 0;
+      t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
     }
-    drift();
+    drift(world, t);
     speeds();
-    t.left = left;
-    t.run = true;
-    t.pass = !left && t.drift_mm < o.max_drift_mm && t.drift_deg < o.max_drift_deg;
+    t.left = gone;
+    t.pass = !gone && t.drift_mm < o.max_drift_mm && t.drift_deg < o.max_drift_deg;
     out.pass = out.pass && t.pass;
     out.drift_mm = std::max(out.drift_mm, t.drift_mm);
     out.drift_deg = std::max(out.drift_deg, t.drift_deg);

@@ -3,12 +3,13 @@
 // the object is pulled in each of six directions?
 // Protocol, per grasp and per direction +x, -x, +y, -y, +z, -z of the palm frame, each in a fresh
 // world (shake_world.hpp):
-//   1. squeeze: the hand stands at the grasp joints. Every finger that touches the object
-//      (status "contact" or "filtered") adds a constant joint torque J^T f: f are the balanced
+//   1. squeeze (run once: it carries no load, so it is the same for every direction; each
+//      trial starts from its end state in a fresh world): the hand stands at the grasp joints.
+//      Every finger that touches the object (status "contact" or "filtered") adds a constant joint torque J^T f: f are the balanced
 //      internal forces (zero net force and torque on the object) closest to squeeze_force along
 //      each inward contact normal. Every joint is also held at its grasp value by a spring: a
 //      Bullet position motor whose torque is bounded by stiffness x |q_grasp - q|, never above
-//      max_torque (recomputed every step). No load for squeeze_time.
+//      max_torque (recomputed every step). No load for squeeze_time (or until at rest).
 //   2. load: an acceleration of the object (gravity-like, on the object only) along the
 //      direction, ramped from 0 to `acceleration` over ramp_time, then held to the end of
 //      load_time.
@@ -45,11 +46,16 @@ struct ShakeOptions {
   double max_drift_mm = 20.0;         // pass thresholds
   double max_drift_deg = 15.0;
   double link_mass = 0.03;            // kg per hand link
-  // a trial under its full load ends once the object has been at rest (below both speeds) at
-  // settle_checks checks in a row, 5 steps apart (0 = run to the end of load_time)
-  double settle_speed_mm_s = 5.0;
-  double settle_spin_deg_s = 5.0;
-  int settle_checks = 3;
+  // at rest: the object's mean speed and spin over the 5 steps since the previous check below
+  // both settle speeds. The squeeze ends once the object and the joints (below the settle spin)
+  // have been at rest at settle_checks checks in a row; a trial under its full load ends so too,
+  // when moreover its verdict would not change were the object to keep that speed to the end of
+  // load_time (0 checks = run both phases to their end). 10 mm/s over 5 steps: the jitter of a
+  // held body in the stiff contacts averages out (5 mm/s let a quarter of holding trials run to
+  // the end)
+  double settle_speed_mm_s = 10.0;
+  double settle_spin_deg_s = 10.0;
+  int settle_checks = 2;
   bool all_directions = false;        // run all six trials even after one failed (--details)
   int threads = 1;                    // 0 = all cores
 };

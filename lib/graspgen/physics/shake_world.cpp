@@ -345,6 +345,41 @@ VecX ShakeWorld::jointPositions() const {
   return q;
 }
 
+ShakeWorld::State ShakeWorld::state() const {
+  const Impl& I = *impl_;
+  State s;
+  const int n = I.hand->getNumLinks();
+  s.q.resize(size_t(n));
+  s.qd.resize(size_t(n));
+  for (int i = 0; i < n; ++i) {
+    s.q[size_t(i)] = I.hand->getJointPos(i);
+    s.qd[size_t(i)] = I.hand->getJointVel(i);
+  }
+  s.X_WB = fromBt(I.object->getWorldTransform());
+  const btVector3 v = I.object->getLinearVelocity(), w = I.object->getAngularVelocity();
+  s.v = Vec3(v.x(), v.y(), v.z());
+  s.w = Vec3(w.x(), w.y(), w.z());
+  return s;
+}
+
+void ShakeWorld::restore(const State& s) {
+  Impl& I = *impl_;
+  const int n = I.hand->getNumLinks();
+  ensure(s.q.size() == size_t(n) && s.qd.size() == size_t(n), "shake world state of another hand");
+  for (int i = 0; i < n; ++i) {
+    if (!I.model->links[size_t(i)].driven) continue;  // rigid links carry no joint state
+    I.hand->setJointPos(i, s.q[size_t(i)]);
+    I.hand->setJointVel(i, s.qd[size_t(i)]);
+  }
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> lo;
+  I.hand->forwardKinematics(w2l, lo);
+  I.hand->updateCollisionObjectWorldTransforms(w2l, lo);
+  I.object->setCenterOfMassTransform(bt(s.X_WB));
+  I.object->setLinearVelocity(bt(s.v));
+  I.object->setAngularVelocity(bt(s.w));
+}
+
 int ShakeWorld::contactCount() const {
   int c = 0;
   btDispatcher* d = impl_->world->getDispatcher();

@@ -96,6 +96,17 @@ class ShakeWorld {
   Pose linkPose(int urdf_link) const;  // X_PL of a hand link now (its URDF frame in the palm frame)
   VecX jointPositions() const;       // [multibody links] joint values now (0 for rigid links)
 
+  // the moving state of a world: joint values and rates of the driven joints, the object's pose
+  // and velocities (a fresh world of the same model, options, q and tau, restored to it, goes on
+  // from there; only the solver's warm start of the contact impulses is not carried over)
+  struct State {
+    std::vector<double> q, qd;                  // [multibody links]
+    Pose X_WB = Pose::Identity();               // object's principal frame in the palm frame
+    Vec3 v = Vec3::Zero(), w = Vec3::Zero();    // its linear and angular velocity
+  };
+  State state() const;
+  void restore(const State& s);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
