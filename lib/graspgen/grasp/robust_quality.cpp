@@ -85,7 +85,10 @@ std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon) {
 // Chosen from the shake study (scripts/shake_study.sh, 728 SAH grasps on 9 objects, README):
 // within-object Spearman correlation of the order with survival: robustness first then
 // epsilon_fine +0.32, epsilon_fine alone +0.31, epsilon_fine x curvature_quality^0.1 +0.37 (the
-// best tried). So: that score, then robustness, then frame index.
+// best tried). So: that score, then robustness, then frame index. (Re-run after the finger
+// candidate order changed, 1351 SAH grasps on 15 objects: within-object epsilon_fine +0.15, the
+// robust rank +0.15; no geometric order separates holding grasps well within an object, hence the
+// shake in the job.)
 double robustScore(const Grasp& g) {
   return g.holding.epsilon_fine * std::pow(std::max(g.curvature_quality, 1e-9), 0.1);
 }
