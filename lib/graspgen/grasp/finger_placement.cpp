@@ -440,10 +440,22 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
         if (!opposesThumb(finger, sm.n)) continue;
         ordered_.emplace_back((sm.p - target).squaredNorm(), s);
       }
-      std::sort(ordered_.begin(), ordered_.end());
+      // only the nearest few are ever looked at (at most cap pass the sphere test): sorted in
+      // growing prefixes (partial_sort) rather than whole; (d2, index) pairs are distinct, so the
+      // order of the prefix is that of a full sort
+      size_t sorted = 0;
+      if (cap <= 0) {
+        std::sort(ordered_.begin(), ordered_.end());
+        sorted = ordered_.size();
+      }
       size_t kept = 0;  // compacted in place: stays sorted
-      for (const auto& [d2, s] : ordered_) {
+      for (size_t i = 0; i < ordered_.size(); ++i) {
         if (cap > 0 && kept == size_t(cap)) break;
+        if (i == sorted) {
+          sorted = std::min(ordered_.size(), std::max(2 * sorted, sorted + 4 * size_t(cap)));
+          std::partial_sort(ordered_.begin() + i, ordered_.begin() + sorted, ordered_.end());
+        }
+        const auto [d2, s] = ordered_[i];
         const auto& sm = object_.samples[s];
         const Vec3 tip_P = X_PO_ * (sm.p + F.tip_radius * sm.n);
         bool inside = false;

@@ -156,6 +156,7 @@ void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Gr
   ro.cone_edges = job.cone_edges;
   ro.seed = job.seed;
   ro.threads = job.threads;
+  ro.min_epsilon = job.min_epsilon;  // grasps certainly below it are dropped unmeasured
   // each grasp's measures depend on that grasp alone (its perturbations come from its frame
   // index): the grasps of a merge were measured by their shards and are kept as they are (the
   // shards of one job digest all measure, or none does)

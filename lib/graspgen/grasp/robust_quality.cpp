@@ -26,14 +26,33 @@ WrenchOptions wrenchOptions(const ObjectModel& object, double mu, int edges) {
 }
 
 void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const WrenchOptions& fine,
-             const WrenchOptions& coarse) {
+             const WrenchOptions& coarse, const WrenchOptions& bound) {
   std::vector<ContactPoint> contacts;
   for (const FingerContact& f : g.fingers)
     if (f.in_contact) contacts.push_back({f.p_O, f.n_O});
   for (const FingerContact& f : g.link_contacts)  // contacts: links
     if (f.in_contact) contacts.push_back({f.p_O, f.n_O});
   g.holding.has_quality = true;
-  g.holding.epsilon_fine = contacts.empty() ? 0.0 : evaluateGrasp(contacts, fine).epsilon;
+  if (contacts.empty()) {
+    g.holding.epsilon_fine = 0.0;
+    g.holding.robustness = 0.0;
+    return;
+  }
+  if (o.min_epsilon > 0) {
+    // a cheap upper bound first: the 8-edge cone circumscribing the friction circle contains the
+    // 16-edge inscribed one, so its wrench hull contains the fine hull and its epsilon is >= the
+    // fine epsilon (from half the points: a fraction of the 6-D hull's cost). A grasp whose bound
+    // is already below min_epsilon is dropped by it anyway: its fine hull and perturbations are
+    // not computed (epsilon_fine holds the bound, robustness 0). The margin keeps qhull's
+    // rounding from deciding a grasp at the floor.
+    const GraspQuality b = ferrariCannyL1(wrenchMatrix(contactWrenches(contacts, bound)));
+    if (b.hull_ok && b.epsilon < o.min_epsilon - 1e-9) {
+      g.holding.epsilon_fine = b.epsilon;
+      g.holding.robustness = 0.0;
+      return;
+    }
+  }
+  g.holding.epsilon_fine = evaluateGrasp(contacts, fine).epsilon;
   Rng rng = Rng(o.seed).split(g.frame_index);
   int kept = 0;
   std::vector<ContactPoint> moved(contacts.size());
@@ -59,11 +78,13 @@ void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const 
 void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps, const RobustOptions& o) {
   const WrenchOptions fine = wrenchOptions(object, o.friction, o.fine_cone_edges);
   const WrenchOptions coarse = wrenchOptions(object, o.friction, o.cone_edges);
+  // the circumscribed 8-gon of the friction circle (inradius mu): see measure()
+  const WrenchOptions bound = wrenchOptions(object, o.friction / std::cos(M_PI / 8), 8);
   int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = int(std::min<size_t>(size_t(threads), std::max<size_t>(1, grasps.size())));
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i = next++; i < grasps.size(); i = next++) measure(object, grasps[i], o, fine, coarse);
+    for (size_t i = next++; i < grasps.size(); i = next++) measure(object, grasps[i], o, fine, coarse, bound);
   };
   if (threads == 1) {
     work();

@@ -26,6 +26,9 @@ struct RobustOptions {
   double slide = 0.003;       // m, radius of the per-contact slide
   std::uint64_t seed = 1;
   int threads = 1;            // 0 = all cores
+  // > 0: a grasp whose epsilon_fine is certainly below this (an upper bound from a cheaper hull)
+  // gets that bound as epsilon_fine and robustness 0, unmeasured: removeBelowEpsilon drops it
+  double min_epsilon = 0.0;
 };
 
 // sets g.holding.{has_quality, epsilon_fine, robustness} of every grasp (in parallel)
