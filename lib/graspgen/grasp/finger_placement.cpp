@@ -441,8 +441,8 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
         ordered_.emplace_back((sm.p - target).squaredNorm(), s);
       }
       // only the nearest few are ever looked at (at most cap pass the sphere test): sorted in
-      // growing prefixes (partial_sort) rather than whole; (d2, index) pairs are distinct, so the
-      // order of the prefix is that of a full sort
+      // growing prefixes (nth_element, then sort of the prefix) rather than whole; (d2, index)
+      // pairs are distinct, so the order of the prefix is that of a full sort
       size_t sorted = 0;
       if (cap <= 0) {
         std::sort(ordered_.begin(), ordered_.end());
@@ -453,7 +453,8 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
         if (cap > 0 && kept == size_t(cap)) break;
         if (i == sorted) {
           sorted = std::min(ordered_.size(), std::max(2 * sorted, sorted + 4 * size_t(cap)));
-          std::partial_sort(ordered_.begin() + i, ordered_.begin() + sorted, ordered_.end());
+          if (sorted < ordered_.size()) std::nth_element(ordered_.begin() + i, ordered_.begin() + sorted, ordered_.end());
+          std::sort(ordered_.begin() + i, ordered_.begin() + sorted);
         }
         const auto [d2, s] = ordered_[i];
         const auto& sm = object_.samples[s];

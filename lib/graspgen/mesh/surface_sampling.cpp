@@ -136,6 +136,7 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
                                        std::to_string(area) + " m^2 needs about " + std::to_string(static_cast<long long>(std::min(estimate, 1e18))),
                 "use a larger step or check the mesh scale (units)");
   std::vector<Candidate> cand;
+  cand.reserve(static_cast<std::size_t>(std::min(estimate, 4e6)));  // the estimate is an upper bound
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
     splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t]);
     ensure(double(cand.size()) <= 8.0 * kMaxCandidates, "sampling candidates beyond the estimate");
@@ -151,7 +152,25 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
                                        static_cast<std::int64_t>(std::floor(c.y())),
                                        static_cast<std::int64_t>(std::floor(c.z()))};
   };
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> grid;
+  // the samples of each grid cell of side step, as linked lists (head per cell, next per sample):
+  // a dense array over the bounding box when it has few enough cells (the usual case; a hash
+  // lookup per neighbour cell cost most of the sampling), else a hash map of the heads
+  const Vec3 extent = (mesh.bounds().hi - origin) / step;
+  const std::int64_t nx = static_cast<std::int64_t>(std::floor(extent.x())) + 1,
+                     ny = static_cast<std::int64_t>(std::floor(extent.y())) + 1,
+                     nz = static_cast<std::int64_t>(std::floor(extent.z())) + 1;
+  const bool dense = extent.allFinite() && double(nx) * double(ny) * double(nz) <= std::max(1e6, 4.0 * double(cand.size()));
+  std::vector<int> dense_head(dense ? std::size_t(nx * ny * nz) : 0, -1);
+  std::unordered_map<std::array<std::int64_t, 3>, int, CellHash> sparse_head;
+  auto headOf = [&](const std::array<std::int64_t, 3>& c) -> int {
+    if (dense) {
+      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= nx || c[1] >= ny || c[2] >= nz) return -1;
+      return dense_head[std::size_t((c[0] * ny + c[1]) * nz + c[2])];
+    }
+    const auto it = sparse_head.find(c);
+    return it == sparse_head.end() ? -1 : it->second;
+  };
+  std::vector<int> next;
   std::vector<SurfaceSample> out;
   const double h2 = step * step;
   for (const Candidate& c : cand) {
@@ -162,14 +181,23 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
     bool free = true;
     for (int dx = -1; dx <= 1 && free; ++dx)
       for (int dy = -1; dy <= 1 && free; ++dy)
-        for (int dz = -1; dz <= 1 && free; ++dz) {
-          auto it = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
-          if (it == grid.end()) continue;
-          for (int s : it->second)
+        for (int dz = -1; dz <= 1 && free; ++dz)
+          for (int s = headOf({cell[0] + dx, cell[1] + dy, cell[2] + dz}); s >= 0; s = next[std::size_t(s)])
             if ((out[s].p - p).squaredNorm() < h2 && out[s].n.dot(n) > kOppositeCos) { free = false; break; }
-        }
     if (!free) continue;
-    grid[cell].push_back(static_cast<int>(out.size()));
+    const int id = static_cast<int>(out.size());
+    if (dense) {
+      // a point on the mesh lies in its bounding box: its cell is in range (clamped for rounding)
+      const std::int64_t x = std::clamp<std::int64_t>(cell[0], 0, nx - 1), y = std::clamp<std::int64_t>(cell[1], 0, ny - 1),
+                         z = std::clamp<std::int64_t>(cell[2], 0, nz - 1);
+      int& head = dense_head[std::size_t((x * ny + y) * nz + z)];
+      next.push_back(head);
+      head = id;
+    } else {
+      const auto it = sparse_head.try_emplace(cell, -1).first;
+      next.push_back(it->second);
+      it->second = id;
+    }
     SurfaceSample s;
     s.p = p;
     s.n = n;
