@@ -6,6 +6,9 @@
 //   - the same numbers for any thread count; the robust order puts the good grasp first.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "graspgen/grasp/force_closure.hpp"
 #include "graspgen/grasp/grasp_quality.hpp"
 #include "graspgen/grasp/robust_quality.hpp"
@@ -64,4 +67,56 @@ TEST(RobustQuality, OpposedPairsOnABoxAreRobust) {
   EXPECT_EQ(grasps[0].rank, 1);
   // the floor drops what is below it
   EXPECT_EQ(removeBelowEpsilon(grasps, grasps[0].holding.epsilon_fine), grasps[1].holding.epsilon_fine < grasps[0].holding.epsilon_fine ? 1u : 0u);
+}
+
+// min_epsilon > 0 skips the fine hull of grasps whose circumscribed 8-edge bound is below it:
+// random 3- and 4-contact grasps on the box, with and without the floor. Grasps at or above the
+// floor get the very same measures; those below get a bound that is below the floor and not below
+// their true fine epsilon, so removeBelowEpsilon drops exactly the same grasps.
+TEST(RobustQuality, EpsilonBoundSkipsOnlyGraspsBelowTheFloor) {
+  const auto box = buildObjectModel(makeBox(Vec3(0.06, 0.06, 0.10)), "box", ObjectModelOptions{});
+  const Vec3 half(0.03, 0.03, 0.05);
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Grasp> exact;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<std::pair<Vec3, Vec3>> cs;
+    for (int c = 0; c < 3 + i % 2; ++c) {
+      const int axis = int(gen() % 3);
+      const double side = gen() % 2 ? 1.0 : -1.0;
+      Vec3 p(u(gen) * half.x(), u(gen) * half.y(), u(gen) * half.z());
+      p[axis] = side * half[axis];
+      cs.push_back({p, side * Vec3::Unit(axis)});
+    }
+    exact.push_back(graspOn(cs, std::uint64_t(i)));
+  }
+  std::vector<Grasp> floored = exact;
+  RobustOptions o;
+  computeRobustQuality(*box, exact, o);
+  std::vector<double> eps;
+  for (const Grasp& g : exact) eps.push_back(g.holding.epsilon_fine);
+  std::sort(eps.begin(), eps.end());
+  o.min_epsilon = eps[eps.size() / 2];
+  ASSERT_GT(o.min_epsilon, 0.0) << "precondition: half the random grasps are force closure";
+  computeRobustQuality(*box, floored, o);
+  int below = 0, above = 0;
+  for (size_t i = 0; i < exact.size(); ++i) {
+    const auto &e = exact[i].holding, &f = floored[i].holding;
+    EXPECT_TRUE(f.has_quality);
+    if (e.epsilon_fine >= o.min_epsilon) {
+      ++above;
+      EXPECT_EQ(f.epsilon_fine, e.epsilon_fine) << i;
+      EXPECT_EQ(f.robustness, e.robustness) << i;
+    } else {
+      ++below;
+      EXPECT_LT(f.epsilon_fine, o.min_epsilon) << i;
+      EXPECT_GE(f.epsilon_fine, e.epsilon_fine - 1e-12) << i;
+    }
+  }
+  ASSERT_GT(below, 0);
+  ASSERT_GT(above, 0);
+  std::vector<Grasp> a = exact, b = floored;
+  EXPECT_EQ(removeBelowEpsilon(a, o.min_epsilon), removeBelowEpsilon(b, o.min_epsilon));
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].frame_index, b[i].frame_index);
 }

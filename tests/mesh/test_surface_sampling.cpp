@@ -57,6 +57,18 @@ void checkPoissonProperties(const TriangleMesh& m, double h, std::uint64_t seed)
 
 TEST(SurfaceSampling, BoxPoissonProperties) { checkPoissonProperties(makeBox(Vec3(0.06, 0.06, 0.10)), 0.0065, 1); }
 
+// two small boxes at opposite corners of a 1 m cube: 1.25e8 cells of the step, so the cell grid
+// is the hash map rather than the dense array; the same properties hold
+TEST(SurfaceSampling, SparseCellGridPoissonProperties) {
+  TriangleMesh m;
+  Pose a = Pose::Identity(), b = Pose::Identity();
+  a.translation() = Vec3(-0.5, -0.5, -0.5);
+  b.translation() = Vec3(0.5, 0.5, 0.5);
+  m.append(makeBox(Vec3(0.03, 0.03, 0.03)).transformed(a));
+  m.append(makeBox(Vec3(0.03, 0.03, 0.03)).transformed(b));
+  checkPoissonProperties(m, 0.002, 3);
+}
+
 TEST(SurfaceSampling, SliverTrianglesOfACoarseCylinder) {
   // 8 segments: long thin side triangles (12 cm x 2.7 cm) and flat cap fans
   checkPoissonProperties(makeCylinder(0.035, 0.12, 8), 0.0065, 3);

@@ -68,6 +68,7 @@ class FramePlanner {
   bool retreatUntilFree(PlannerStats& st);
   const HandGraspAxis* axis_ = nullptr;        // the run's grasp axis (contacts: links)
   double retreat_max_ = 0.2;                   // how far the palm may move back (m)
+  int last_hit_link_ = -1;                     // the link handHitsObject found touching last
   std::vector<LinkTouch> touches_;             // this frame's link contacts, in finger order
   std::vector<std::vector<bool>> moves_link_;
   std::vector<std::vector<bool>> rest_overlap_;  // [links][links] the pair overlaps at rest  // [nq][links] actuated joint moves the link

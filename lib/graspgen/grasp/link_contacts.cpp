@@ -85,8 +85,24 @@ bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
 }
 
 bool FramePlanner::handHitsObject() {
-  for (size_t l = 0; l < hand_.links.size(); ++l)
-    if (coreCrossesSurface(int(l)) || linkCollides(collision_, int(l), *object_co_) || linkBuried(int(l))) return true;
+  // the same OR over every link and test, in a cheaper order: the link that touched last first
+  // (the retreat moves the hand by a step between calls), then the ray test of every link (a
+  // certain collision), then FCL and the inside test
+  auto hits = [&](int l) {
+    return coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l);
+  };
+  const int links = int(hand_.links.size());
+  if (last_hit_link_ >= 0 && last_hit_link_ < links && hits(last_hit_link_)) return true;
+  for (int l = 0; l < links; ++l)
+    if (l != last_hit_link_ && coreCrossesSurface(l)) {
+      last_hit_link_ = l;
+      return true;
+    }
+  for (int l = 0; l < links; ++l)
+    if (l != last_hit_link_ && (linkCollides(collision_, l, *object_co_) || linkBuried(l))) {
+      last_hit_link_ = l;
+      return true;
+    }
   return false;
 }
 
