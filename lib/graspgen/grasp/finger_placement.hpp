@@ -52,8 +52,9 @@ class FramePlanner {
   // stops when a link it moves touches the object; q_ ends at the last free configuration
   void closeFingerLinks(int finger, PlannerStats& st);
   // a link moved by the joints in `moving` touches or overlaps the object; the first one (base to
-  // tip) in touched when given
-  bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched);
+  // tip) in touched when given. first >= 0: that link is tested before the others (same answer,
+  // cheaper when it is the one touching; touched is then the first found, not base to tip)
+  bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched, int first = -1);
   // a link of the finger collides with the palm, another finger or its own non-adjacent links
   bool fingerHitsHand(int finger);
   // the contact of a link that just touches the object at the current configuration (it overlaps

@@ -29,16 +29,21 @@ constexpr double kBackoff = 1e-4;
 
 }  // namespace
 
-bool FramePlanner::movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched) {
+bool FramePlanner::movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched, int first) {
   const Finger& F = hand_.fingers[finger];
-  for (int l : F.links) {
+  auto hits = [&](int l) {
     bool moved = false;
     for (int j : moving) moved |= moves_link_[j][l];
-    if (!moved) continue;
-    if (coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l)) {
-      if (touched) *touched = l;
-      return true;
-    }
+    return moved && (coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l));
+  };
+  if (first >= 0 && hits(first)) {
+    if (touched) *touched = first;
+    return true;
+  }
+  for (int l : F.links) {
+    if (l == first || !hits(l)) continue;
+    if (touched) *touched = l;
+    return true;
   }
   return false;
 }
@@ -173,14 +178,14 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     for (int j : moving) travel += std::abs(q1[j] - q0[j]) * (prismatic_q_[j] ? 1.0 : reach);
     const int n = std::clamp(int(std::ceil(travel / F.tip_radius)), 1, 1000);
     double lo = 0;
-    int touched = -1;
+    int touched = -1, hit_link = -1;
     bool hit_hand = false;
     {
       StageTimer timer(st.t_collision);
       int k = 1;
       for (; k <= n; ++k) {
         at(double(k) / n);
-        if (movingLinksHitObject(finger, moving, nullptr)) break;
+        if (movingLinksHitObject(finger, moving, &hit_link)) break;
         if (fingerHitsHand(finger)) { hit_hand = true; break; }
         lo = double(k) / n;
       }
@@ -190,7 +195,8 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
         for (int it = 0; it < kBisections; ++it) {
           const double mid = 0.5 * (lo + hi);
           at(mid);
-          (movingLinksHitObject(finger, moving, nullptr) ? hi : lo) = mid;
+          // the link that stopped the step (or the last bisection) first: it usually touches again
+          (movingLinksHitObject(finger, moving, &hit_link, hit_link) ? hi : lo) = mid;
         }
         at(hi);
         LinkTouch c;
