@@ -94,10 +94,11 @@ TEST(RobustQuality, EpsilonBoundSkipsOnlyGraspsBelowTheFloor) {
   RobustOptions o;
   computeRobustQuality(*box, exact, o);
   std::vector<double> eps;
-  for (const Grasp& g : exact) eps.push_back(g.holding.epsilon_fine);
+  for (const Grasp& g : exact)
+    if (g.holding.epsilon_fine > 0) eps.push_back(g.holding.epsilon_fine);
+  ASSERT_GE(eps.size(), 4u) << "precondition: some random grasps are force closure";
   std::sort(eps.begin(), eps.end());
-  o.min_epsilon = eps[eps.size() / 2];
-  ASSERT_GT(o.min_epsilon, 0.0) << "precondition: half the random grasps are force closure";
+  o.min_epsilon = eps[eps.size() / 2];  // the median of the force-closure ones
   computeRobustQuality(*box, floored, o);
   int below = 0, above = 0;
   for (size_t i = 0; i < exact.size(); ++i) {
