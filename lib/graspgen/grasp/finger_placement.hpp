@@ -52,8 +52,9 @@ class FramePlanner {
   // stops when a link it moves touches the object; q_ ends at the last free configuration
   void closeFingerLinks(int finger, PlannerStats& st);
   // a link moved by the joints in `moving` touches or overlaps the object; the first one (base to
-  // tip) in touched when given
-  bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched);
+  // tip) in touched when given. first >= 0: that link is tested before the others (same answer,
+  // cheaper when it is the one touching; touched is then the first found, not base to tip)
+  bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched, int first = -1);
   // a link of the finger collides with the palm, another finger or its own non-adjacent links
   bool fingerHitsHand(int finger);
   // the contact of a link that just touches the object at the current configuration (it overlaps
@@ -68,6 +69,7 @@ class FramePlanner {
   bool retreatUntilFree(PlannerStats& st);
   const HandGraspAxis* axis_ = nullptr;        // the run's grasp axis (contacts: links)
   double retreat_max_ = 0.2;                   // how far the palm may move back (m)
+  int last_hit_link_ = -1;                     // the link handHitsObject found touching last
   std::vector<LinkTouch> touches_;             // this frame's link contacts, in finger order
   std::vector<std::vector<bool>> moves_link_;
   std::vector<std::vector<bool>> rest_overlap_;  // [links][links] the pair overlaps at rest  // [nq][links] actuated joint moves the link
