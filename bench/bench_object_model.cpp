@@ -11,6 +11,7 @@
 
 #include "graspgen/core/rng.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 
 using namespace graspgen;
 using Clock = std::chrono::steady_clock;

@@ -12,6 +12,7 @@
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/ply_writer.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 #include "graspgen/mesh/object_spec.hpp"
 
 namespace {
@@ -74,12 +75,12 @@ int inspect(const InspectArgs& a) {
   if (m->buried_samples_removed) std::printf(" (%d buried samples dropped)", m->buried_samples_removed);
   if (!m->buried_filter_applied) std::printf(" (no buried-sample filter: the surface is open)");
   std::printf("\n");
-  std::printf("contact point tree: %zu nodes, depth %d, leaf size %d\n", m->tree.nodes().size(), m->tree.depth(),
-              m->tree.leafSize());
-  const auto& H = m->curvature.mean;
+  std::printf("contact point tree: %zu nodes, depth %d, leaf size %d\n", m->tree().nodes().size(), m->tree().depth(),
+              m->tree().leafSize());
+  const auto& H = m->curvature().mean;
   const auto [hmin, hmax] = std::minmax_element(H.begin(), H.end());
   std::printf("mean curvature H: min %.6g, max %.6g 1/m (|H| normalised over [%.6g, %.6g]; %d boundary/non-manifold vertices filled)\n",
-              *hmin, *hmax, m->curvature.abs_lo, m->curvature.abs_hi, m->curvature.irregular_vertices);
+              *hmin, *hmax, m->curvature().abs_lo, m->curvature().abs_hi, m->curvature().irregular_vertices);
   double smin = 1.0, smax = 0.0, emin = std::numeric_limits<double>::infinity();
   for (const auto& s : m->samples) {
     smin = std::min(smin, s.curvature_score);
@@ -88,7 +89,7 @@ int inspect(const InspectArgs& a) {
   }
   if (m->samples.empty()) smin = smax = 0.0;
   std::printf("curvature score (1 - curv) of samples: min %.4f, max %.4f\n", smin, smax);
-  const auto& se = m->sharp_edges;
+  const auto& se = m->sharp_edges();
   std::printf("sharp edges (> %.4g deg): %d (%d dihedral, %d boundary, %d non-manifold)\n", a.sharp_deg, se.size(),
               se.count(SharpEdgeKind::Dihedral), se.count(SharpEdgeKind::Boundary), se.count(SharpEdgeKind::NonManifold));
   if (std::isfinite(emin)) std::printf("nearest sample to a sharp edge: %.6g m\n", emin);

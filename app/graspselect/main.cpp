@@ -45,9 +45,10 @@ int main(int argc, char** argv) {
                 << " (" << S.joint_limits << " outside limits), configurations checked " << S.configurations
                 << ", collision-free " << S.valid << "\n";
       if (S.seconds_to_first >= 0)
-        std::fprintf(stderr, "  %.3f s total, first solution after %.3f s\n", S.seconds_total, S.seconds_to_first);
+        std::fprintf(stderr, "  %.3f s total (%.3f s CPU), first solution after %.3f s (%.3f s CPU)\n", S.seconds_total,
+                     S.cpu_seconds_total, S.seconds_to_first, S.cpu_seconds_to_first);
       else
-        std::fprintf(stderr, "  %.3f s total, no solution\n", S.seconds_total);
+        std::fprintf(stderr, "  %.3f s total (%.3f s CPU), no solution\n", S.seconds_total, S.cpu_seconds_total);
       for (const auto& f : r.outputs) std::cerr << "  wrote " << f << "\n";
     }
     if (r.result.solutions.empty())

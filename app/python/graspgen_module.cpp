@@ -2,14 +2,17 @@
 // layer over the library's own entry points (readJob, runJob, readGraspList, graspListYaml,
 // runSelection), so a Python run gives the CLI's bytes and the CLI's messages. Arrays are numpy
 // copies; the GIL is released while planning and selecting (the library's worker threads never
-// call back into Python).
+// call back into Python), and Ctrl-C stops a plan or a selection (interruptible below).
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +54,32 @@ void translateError(const Error& e) {
   inst.attr("problem") = e.problem();
   inst.attr("fix") = e.fix();
   PyErr_SetObject(type->ptr(), inst.ptr());
+}
+
+// f(cancel) on a worker thread, the GIL released. Python runs signal handlers only in the main
+// thread and only when it holds the GIL, so the calling thread takes the GIL every 50 ms and runs
+// them: when one raises (KeyboardInterrupt on Ctrl-C) the library's cancel flag is set, the worker
+// stops within a frame, grasp or base (throwing Cancelled, outputs left as they were) and the
+// Python exception is raised here. Called from another Python thread, the check is a no-op.
+template <typename F>
+auto interruptible(F f) -> decltype(f(static_cast<const std::atomic<bool>*>(nullptr))) {
+  std::atomic<bool> cancel{false};
+  auto result = std::async(std::launch::async, [&] { return f(&cancel); });
+  for (;;) {
+    {
+      py::gil_scoped_release nogil;
+      if (result.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready) break;
+    }
+    if (PyErr_CheckSignals() != 0) {
+      cancel = true;
+      {
+        py::gil_scoped_release nogil;
+        result.wait();  // its Cancelled (or a result that came first) is dropped for the signal's exception
+      }
+      throw py::error_already_set();
+    }
+  }
+  return result.get();
 }
 
 // ---- jobs -------------------------------------------------------------------------------------
@@ -336,11 +365,7 @@ PYBIND11_MODULE(_graspgen, m) {
           j.write_csv = j.write_yaml = false;
           j.scene_exports = 0;
         }
-        JobReport r;
-        {
-          py::gil_scoped_release nogil;
-          r = runJob(j);
-        }
+        JobReport r = interruptible([&](const std::atomic<bool>* cancel) { return runJob(j, {}, cancel); });
         PyList l;
         l.summary = py::str(runSummaryJson(j, r));
         l.list = std::make_shared<const GraspList>(std::move(r.list));
@@ -544,11 +569,7 @@ PYBIND11_MODULE(_graspgen, m) {
         if (!threads.is_none()) ov.threads = threads.cast<int>();
         if (!seed.is_none()) ov.seed = seed.cast<std::uint64_t>();
         if (!out.is_none()) ov.out_dir = fs::absolute(py::str(out).cast<std::string>()).lexically_normal().string();
-        SelectRunReport r;
-        {
-          py::gil_scoped_release nogil;
-          r = runSelection(path, ov);
-        }
+        SelectRunReport r = interruptible([&](const std::atomic<bool>* cancel) { return runSelection(path, ov, cancel); });
         py::list sols;
         for (const auto& s : r.result.solutions) {
           py::dict d;
@@ -577,6 +598,8 @@ PYBIND11_MODULE(_graspgen, m) {
         summary["reasons"] = S.reasons;
         summary["seconds_total"] = S.seconds_total;
         summary["seconds_to_first"] = S.seconds_to_first;
+        summary["cpu_seconds_total"] = S.cpu_seconds_total;
+        summary["cpu_seconds_to_first"] = S.cpu_seconds_to_first;
         py::dict res;
         res["solutions"] = sols;
         res["summary"] = summary;

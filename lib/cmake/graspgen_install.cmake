@@ -5,39 +5,51 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # What a user of the library includes: models (hand, object, workspace spheres), the job, the
-# planner, the grasp list and the selection. Installed with the headers they include (computed
-# below, so a new include is followed); every other header stays private to the source tree.
-set(GRASPGEN_PUBLIC_HEADERS
-  core/error.hpp core/types.hpp
-  hand/hand_model.hpp hand/finger_workspace.hpp mesh/object_model.hpp
-  io/job.hpp grasp/grasp_job.hpp grasp/grasp_planner.hpp io/grasp_list.hpp
-  select/select_job.hpp select/selector.hpp select/select_run.hpp)
-
-function(graspgen_header_closure out)
-  set(todo ${ARGN})
-  set(seen)
-  while(todo)
-    list(POP_FRONT todo h)
-    if(h IN_LIST seen)
-      continue()
-    endif()
-    set(file ${PROJECT_SOURCE_DIR}/lib/graspgen/${h})
-    if(NOT EXISTS ${file})
-      message(FATAL_ERROR "public header graspgen/${h} is missing")
-    endif()
-    list(APPEND seen ${h})
-    set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
-    file(STRINGS ${file} lines REGEX "^#include \"graspgen/")
-    foreach(l ${lines})
-      string(REGEX REPLACE "^#include \"graspgen/([^\"]+)\".*" "\\1" inc "${l}")
-      list(APPEND todo ${inc})
-    endforeach()
-  endwhile()
-  list(SORT seen)
-  set(${out} ${seen} PARENT_SCOPE)
-endfunction()
-graspgen_header_closure(GRASPGEN_INSTALLED_HEADERS ${GRASPGEN_PUBLIC_HEADERS})
+# planner, the grasp list and the selection (runSelection and its result), and the few headers
+# these need for their members' types. Every other header stays private to the source tree: the
+# search structures behind them are forward-declared (ObjectModel's are in mesh/object_queries.hpp,
+# the selector's robot and scene in select/selector.hpp). The list is explicit; configuring fails
+# when a listed header includes one that is not listed, and tests/consumer compiles every
+# installed header on its own against the install prefix (ctest package_consumer).
+set(GRASPGEN_INSTALLED_HEADERS
+  # the entry points
+  core/error.hpp            # Error (file, place, problem, fix) and Cancelled, thrown by every call
+  core/types.hpp            # Vec3, Pose, VecX: the types of every pose and joint vector
+  hand/hand_model.hpp       # HandModel, loadHand
+  hand/finger_workspace.hpp # HandWorkspace, buildHandWorkspace (the planner's third model)
+  mesh/object_model.hpp     # ObjectModel, loadObjectModel, buildObjectModel
+  io/job.hpp                # Job, readJob
+  grasp/grasp_job.hpp       # runJob, loadJobModels, JobReport
+  grasp/grasp_planner.hpp   # planGrasps, PlannerOptions, PlannerResult
+  io/grasp_list.hpp         # Grasp, GraspList, read / write
+  select/select_job.hpp     # SelectJob, readSelectJob
+  select/select_run.hpp     # runSelection
+  select/select_result.hpp  # SelectSolution, SelectSummary, SelectResult
+  # held by value in the entry points' structs
+  mesh/triangle_mesh.hpp    # HandModel link shapes, ObjectModel::mesh
+  mesh/mesh_io.hpp          # MeshLoadOptions (loadObjectModel)
+  mesh/mesh_validation.hpp  # MeshReport (ObjectModel::report)
+  mesh/surface_sampling.hpp # SurfaceSample (ObjectModel::samples)
+  grasp/surface_frames.hpp  # SurfaceFrameOptions (PlannerOptions::surface)
+  grasp/frame_sampler.hpp   # GraspFrameSampler (PlannerResult::frames: the pose of each frame)
+  physics/shake_result.hpp  # ShakeSummary (JobReport::shake)
+  select/base_ring.hpp      # BasePose (SelectSolution::base)
+)
 foreach(h ${GRASPGEN_INSTALLED_HEADERS})
+  set(file ${PROJECT_SOURCE_DIR}/lib/graspgen/${h})
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "installed header graspgen/${h} (lib/cmake/graspgen_install.cmake) is missing")
+  endif()
+  set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} lines REGEX "^#include \"graspgen/")
+  foreach(l ${lines})
+    string(REGEX REPLACE "^#include \"graspgen/([^\"]+)\".*" "\\1" inc "${l}")
+    if(NOT inc IN_LIST GRASPGEN_INSTALLED_HEADERS)
+      message(FATAL_ERROR "installed header graspgen/${h} includes graspgen/${inc}, which is not installed: "
+                          "forward-declare what it needs, or add graspgen/${inc} to GRASPGEN_INSTALLED_HEADERS "
+                          "in lib/cmake/graspgen_install.cmake")
+    endif()
+  endforeach()
   get_filename_component(dir ${h} DIRECTORY)
   install(FILES lib/graspgen/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspgen/${dir})
 endforeach()

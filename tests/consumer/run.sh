@@ -14,11 +14,23 @@ for f in bin/graspgen bin/graspselect lib/libgraspgen_grasp.a include/graspgen/i
          share/graspgen/hands/sah/hand.yaml share/graspgen/hands/barrett/hand.yaml share/graspgen/hands/allegro/hand.yaml; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
-# private headers stay private; nothing installed points into the source or build tree
-[ -e "$prefix/include/graspgen/grasp/finger_placement.hpp" ] && fail "a private header is installed"
+# private headers stay private (the list: lib/cmake/graspgen_install.cmake); every graspgen
+# include of an installed header is installed too (each also compiles alone: headers_alone below)
+for h in grasp/finger_placement.hpp mesh/object_queries.hpp select/selector.hpp select/robot.hpp; do
+  [ -e "$prefix/include/graspgen/$h" ] && fail "a private header is installed: graspgen/$h"
+done
+n_headers=0
+while IFS= read -r h; do
+  n_headers=$((n_headers + 1))
+  for inc in $(sed -n 's|^#include "\(graspgen/[^"]*\)".*|\1|p' "$h"); do
+    [ -e "$prefix/include/$inc" ] || fail "installed ${h#$prefix/include/} includes $inc, which is not installed"
+  done
+done < <(find "$prefix/include/graspgen" -name '*.hpp' | sort)
+[ "$n_headers" -gt 0 ] || fail "no header installed"
+echo "installed headers: $n_headers of $(find "$src/lib/graspgen" -name '*.hpp' | wc -l)"
 grep -rlF -e "$src/" -e "$build/" "$prefix/lib/cmake" > "$tmp/leaks" && fail "installed CMake files name the source or build tree: $(cat "$tmp/leaks")"
 cmake -S "$src/tests/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > "$tmp/configure.log" 2>&1 || fail "configure: $(tail -20 "$tmp/configure.log")"
+  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DGRASPGEN_HEADER_DIR="$prefix/include" > "$tmp/configure.log" 2>&1 || fail "configure: $(tail -20 "$tmp/configure.log")"
 grep -qF "$src/lib" "$tmp/consumer/compile_commands.json" && fail "the consumer's include paths point into the source tree"
 cmake --build "$tmp/consumer" > "$tmp/build.log" 2>&1 || fail "build: $(tail -30 "$tmp/build.log")"
 t1=$(date +%s.%N)

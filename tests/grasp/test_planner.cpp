@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "../test_temp.hpp"
+#include "graspgen/core/error.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
@@ -90,6 +91,26 @@ TEST(Planner, CylinderGraspsAreValidAndIdenticalForOneAndTwoThreads) {
     EXPECT_EQ(g.fingers.size(), m.hand->fingers.size());
   }
   for (size_t i = 0; i < r1.grasps.size(); ++i) EXPECT_EQ(r1.grasps[i].rank, int(i + 1));
+}
+
+// the flag is set from the first progress report (after a chunk of 16 frames): each thread stops
+// at its next frame, long before the 864 frames are planned
+TEST(Planner, CancelFlagStopsThePlanWithinAFrame) {
+  const Models m = models(makeCylinder(0.03, 0.12, 48));
+  for (int threads : {1, 2}) {
+    PlannerOptions o = options(threads);
+    std::atomic<bool> cancel{false};
+    std::uint64_t done = 0, all = 0;
+    o.cancel = &cancel;
+    o.progress = [&](std::uint64_t d, std::uint64_t n, std::uint64_t) {
+      done = d;
+      all = n;
+      cancel = true;
+    };
+    EXPECT_THROW(planGrasps(*m.object, *m.hand, *m.workspace, o), Cancelled);
+    EXPECT_EQ(all, 864u);  // the grid's frames in the cylinder
+    EXPECT_LE(done, 16u * std::uint64_t(threads)) << threads << " threads";
+  }
 }
 
 TEST(Planner, FramesDeepInsideABigBoxAreRejectedEarly) {

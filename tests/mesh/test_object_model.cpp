@@ -10,6 +10,7 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 #include "graspgen/mesh/object_spec.hpp"
 #include "graspgen/mesh/primitives.hpp"
 #include "mesh_test_util.hpp"
@@ -31,9 +32,9 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
   const double side = 0.06;
   auto m = buildObjectModel(makeBox(Vec3(side, side, 0.10)), "box", ObjectModelOptions{});
   EXPECT_TRUE(m->report.closed);
-  EXPECT_EQ(m->sharp_edges.size(), 12);
+  EXPECT_EQ(m->sharp_edges().size(), 12);
   ASSERT_GT(m->samples.size(), 100u);
-  EXPECT_EQ(m->tree.points().size(), m->samples.size());
+  EXPECT_EQ(m->tree().points().size(), m->samples.size());
   EXPECT_EQ(m->buried_samples_removed, 0);
   EXPECT_TRUE(m->buried_filter_applied);
   ASSERT_TRUE(m->collision);
@@ -41,7 +42,7 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
   EXPECT_EQ(m->collision->num_vertices, 8);
   for (std::size_t i = 0; i < m->samples.size(); ++i) {
     const SurfaceSample& s = m->samples[i];
-    EXPECT_EQ(m->tree.points()[i], s.p);
+    EXPECT_EQ(m->tree().points()[i], s.p);
     EXPECT_GE(s.curvature, 0.0);
     EXPECT_LE(s.curvature, 1.0);
     EXPECT_DOUBLE_EQ(s.curvature_score, 1.0 - s.curvature);
@@ -58,8 +59,8 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
     else EXPECT_EQ(s.sharp_edge_distance, std::numeric_limits<double>::infinity());
   }
   // all 8 vertices are alike (corners): one curvature value up to rounding, so curv = 0
-  EXPECT_NEAR(m->curvature.abs_hi, m->curvature.abs_lo, 1e-9 * m->curvature.abs_hi);
-  for (double c : m->curvature.normalized) EXPECT_EQ(c, 0.0);
+  EXPECT_NEAR(m->curvature().abs_hi, m->curvature().abs_lo, 1e-9 * m->curvature().abs_hi);
+  for (double c : m->curvature().normalized) EXPECT_EQ(c, 0.0);
 }
 
 TEST(ObjectModel, DeterministicAndSeedDependent) {
@@ -94,7 +95,7 @@ TEST(ObjectModel, MugBuriedSamplesAreExactlyTheOverlap) {
   EXPECT_GT(buried, 0);
   EXPECT_EQ(kept->buried_samples_removed, buried);
   EXPECT_EQ(kept->samples.size() + buried, all->samples.size());
-  for (const auto& s : kept->samples) EXPECT_FALSE(kept->surface.inside(s.p + probe * s.n));
+  for (const auto& s : kept->samples) EXPECT_FALSE(kept->surface().inside(s.p + probe * s.n));
 }
 
 TEST(ObjectModel, OpenSurfaceKeepsAllSamples) {
@@ -114,7 +115,7 @@ TEST(ObjectModel, OpenSurfaceKeepsAllSamples) {
   EXPECT_EQ(a->samples.size(), b->samples.size());
   EXPECT_EQ(a->report.boundary_edges, 4);
   int probes_inside = 0;
-  for (const auto& x : b->samples) probes_inside += b->surface.inside(x.p + off.buried_probe * off.sample_step * x.n);
+  for (const auto& x : b->samples) probes_inside += b->surface().inside(x.p + off.buried_probe * off.sample_step * x.n);
   EXPECT_GT(probes_inside, static_cast<int>(b->samples.size()) / 2);  // what the filter would have done
 }
 

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "graspgen/core/error.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
@@ -209,6 +210,20 @@ TEST_F(ShakePinch, SameResultForAnyThreadCount) {
       EXPECT_EQ(a[i].trials[d].drift_mm, b[i].trials[d].drift_mm) << "grasp " << i << " " << kShakeDirections[d];
       EXPECT_EQ(a[i].trials[d].drift_deg, b[i].trials[d].drift_deg) << "grasp " << i << " " << kShakeDirections[d];
     }
+}
+
+TEST_F(ShakePinch, CancelFlagStopsTheShake) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  const std::vector<Grasp> grasps(3, pinch(false));
+  ShakeOptions o = options(1.0);
+  std::atomic<bool> cancel{true};
+  o.cancel = &cancel;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    EXPECT_THROW(shakeGrasps(*model, grasps, o), Cancelled);
+  }
+  cancel = false;  // a flag that stays false changes nothing
+  EXPECT_EQ(shakeGrasps(*model, grasps, o).size(), grasps.size());
 }
 
 TEST(ApplyShake, HoldingFirstThenUnshakenThenSlipping) {

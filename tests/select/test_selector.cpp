@@ -15,6 +15,7 @@
 #include "graspgen/select/robot_collision.hpp"
 #include "graspgen/select/select_output.hpp"
 #include "graspgen/select/select_run.hpp"
+#include "graspgen/select/selector.hpp"
 
 using namespace graspgen;
 namespace fs = std::filesystem;
@@ -274,6 +275,16 @@ TEST(Selector, SameResultForOneAndTwoThreads) {
 }
 
 // the numeric IK front end finds valid solutions too (same re-check)
+TEST(Selector, CancelFlagStopsTheSelection) {
+  const Fixture& F = fixture();
+  std::atomic<bool> cancel{true};
+  for (int threads : {1, 2}) {
+    SelectOptions O = F.options(threads);
+    O.cancel = &cancel;
+    EXPECT_THROW(selectGrasps(F.problem(), O), Cancelled);
+  }
+}
+
 TEST(Selector, NumericIkAlsoWorks) {
   const Fixture& F = fixture();
   auto robot = std::make_shared<RobotModel>(*F.robot);

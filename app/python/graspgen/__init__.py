@@ -11,7 +11,8 @@
 
 Bad input raises graspgen.InputError (a ValueError) with the message the command line prints
 (file, place, fix; also as .file, .where, .problem, .fix); a broken invariant InternalError.
-The GIL is released while planning and selecting.
+The GIL is released while planning and selecting, and Ctrl-C stops them (KeyboardInterrupt, the
+previous outputs left as they were).
 """
 import json
 import tempfile

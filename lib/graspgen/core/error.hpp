@@ -1,6 +1,7 @@
 #pragma once
 // One error type for the whole library: which file, where in it, what is wrong, how to fix it.
 // Apps print what() and exit 2 for BadInput, 1 for Internal.
+#include <atomic>
 #include <stdexcept>
 #include <string>
 
@@ -28,5 +29,18 @@ class Error : public std::runtime_error {
 
 // throws Error(kind Internal) when cond is false: for broken invariants, never for user input
 void ensure(bool cond, const std::string& what);
+
+// A long computation (planning, robust quality, shake, selection) stops with Cancelled when its
+// caller's cancel flag (PlannerOptions::cancel and the like) becomes true: a caller that is told
+// to stop (the Python module on Ctrl-C) sets it from another thread. Checked once per frame,
+// grasp or base, so the stop takes milliseconds; nothing is written (outputs are staged).
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+inline bool cancelRequested(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
+inline void throwIfCancelled(const std::atomic<bool>* cancel) {
+  if (cancelRequested(cancel)) throw Cancelled();
+}
 
 }  // namespace graspgen

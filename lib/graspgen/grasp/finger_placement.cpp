@@ -18,6 +18,7 @@
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 
 namespace graspgen {
 namespace {
@@ -111,7 +112,7 @@ bool FramePlanner::linkBuried(int link) const {
   // a shape that does not touch the surface is wholly in or out: its centre tells which
   for (const LinkShape& s : hand_.links[link].shapes) {
     const Vec3 c_O = X_OP_ * (data_.X_PL[link] * s.X_LS).translation();
-    if (object_.surface.inside(c_O)) return true;
+    if (object_.surface().inside(c_O)) return true;
   }
   return false;
 }
@@ -120,15 +121,15 @@ bool FramePlanner::tipLinkCollides(int finger) {
   const Finger& F = hand_.fingers[finger];
   const Vec3 tip_O = X_OP_ * fingertipCentre(hand_, data_, finger);
   // the fingertip sphere must touch, not sink: exact distance to the mesh, and outside it
-  if (object_.surface.surfaceDistance(tip_O) < F.tip_radius - options_.contact_tolerance) return true;
-  if (object_.surface.inside(tip_O)) return true;
+  if (object_.surface().surfaceDistance(tip_O) < F.tip_radius - options_.contact_tolerance) return true;
+  if (object_.surface().inside(tip_O)) return true;
   // other geometry of the tip link: its core segments outside the fingertip ball must not cross the
   // surface (a cheap certain collision), then FCL, whose contacts inside the ball are the contact
   const double ball = F.tip_radius + options_.contact_tolerance;
   const Pose X_OL = X_OP_ * data_.X_PL[F.tip_link];
   for (const auto& [a_L, b_L] : cores_[F.tip_link]) {
     Vec3 a = X_OL * a_L, b = X_OL * b_L;
-    if (clipOutsideBall(a, b, tip_O, ball) && object_.surface.segmentCrosses(a, b)) return true;
+    if (clipOutsideBall(a, b, tip_O, ball) && object_.surface().segmentCrosses(a, b)) return true;
   }
   fcl::CollisionRequestd req(16, true);
   const auto& objects = collision_.objects[F.tip_link];
@@ -152,7 +153,7 @@ bool FramePlanner::tipLinkCollides(int finger) {
 bool FramePlanner::coreCrossesSurface(int link) const {
   for (const auto& [a_L, b_L] : cores_[link]) {
     const Pose X_OL = X_OP_ * data_.X_PL[link];
-    if (object_.surface.segmentCrosses(X_OL * a_L, X_OL * b_L)) return true;
+    if (object_.surface().segmentCrosses(X_OL * a_L, X_OL * b_L)) return true;
   }
   return false;
 }
@@ -258,7 +259,7 @@ bool FramePlanner::takeFallback(int finger, bool have_fallback, PlannerStats& st
 bool FramePlanner::workspaceHoldsSample(int finger) const {
   const double r = hand_.fingers[finger].tip_radius;
   for (const WorkspaceSphere& s : workspace_.fingers[finger].spheres)
-    if (object_.tree.anyInSphere(X_OP_ * s.centre_P, s.radius + r)) return true;
+    if (object_.tree().anyInSphere(X_OP_ * s.centre_P, s.radius + r)) return true;
   return false;
 }
 
@@ -269,9 +270,9 @@ double FramePlanner::tipGap(int finger, Vec3& closest, int& triangle) const {
   // every surface point lies within about one step of a sample: no sample that near, no touch
   // (and, the sweep moving the tip less than its radius a step, it cannot have sunk deep unseen)
   const double reach = F.tip_radius + 1.5 * object_.options.sample_step;
-  if (!object_.tree.anyInSphere(tip_O, reach)) return reach - F.tip_radius;
-  const double d = object_.surface.surfaceDistance(tip_O, &closest, &triangle);
-  return object_.surface.inside(tip_O) ? -d - F.tip_radius : d - F.tip_radius;
+  if (!object_.tree().anyInSphere(tip_O, reach)) return reach - F.tip_radius;
+  const double d = object_.surface().surfaceDistance(tip_O, &closest, &triangle);
+  return object_.surface().inside(tip_O) ? -d - F.tip_radius : d - F.tip_radius;
 }
 
 FramePlanner::SurfaceContact FramePlanner::touchingContact(int finger, const Vec3& closest, int tri) const {
@@ -289,7 +290,7 @@ void FramePlanner::surfaceProperties(const Vec3& p, int tri, double& curvature_s
   const auto& t = object_.mesh.triangles[tri];
   const Vec3 bary = barycentricWeights(p, object_.mesh.vertices[t[0]], object_.mesh.vertices[t[1]], object_.mesh.vertices[t[2]]);
   curvature_score = object_.curvatureScore(tri, bary);
-  sharp_edge_distance = object_.sharp_edges.patchDistance(p, tri, options_.sharp_edge_distance);
+  sharp_edge_distance = object_.sharp_edges().patchDistance(p, tri, options_.sharp_edge_distance);
 }
 
 FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<int>& closing, bool want_fallback,
@@ -433,7 +434,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       // one tree query over the sphere set's bounding ball, then membership per sphere
       const auto& [b_P, b_r] = sphere_bounds_[finger];
       query_.clear();
-      object_.tree.querySphere(X_OP_ * b_P, b_r + F.tip_radius, query_);
+      object_.tree().querySphere(X_OP_ * b_P, b_r + F.tip_radius, query_);
       ordered_.clear();
       for (int s : query_) {
         const auto& sm = object_.samples[s];
@@ -462,7 +463,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       query_.clear();
       // a surface point p is a candidate when the fingertip centre p + r n lies in the sphere,
       // so p itself lies within radius + r of the centre
-      object_.tree.querySphere(c_O, sphere.radius + F.tip_radius, query_);
+      object_.tree().querySphere(c_O, sphere.radius + F.tip_radius, query_);
       ordered_.clear();
       const double r2 = sphere.radius * sphere.radius;
       for (int s : query_) {

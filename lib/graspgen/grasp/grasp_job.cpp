@@ -134,28 +134,32 @@ GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Gra
   return list;
 }
 
-JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress) {
+JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress,
+                 const std::atomic<bool>* cancel) {
   const auto t_start = Clock::now();
   JobReport r;
   // the output folder is checked (and an interrupted commit of this name finished) before any
   // heavy work; everything is staged beside it and replaces the previous set at the end
   OutputSet outputs(job.out_dir, job.name, isJobOutputSuffix);
   r.models = loadJobModels(job);
+  throwIfCancelled(cancel);
   PlannerOptions po = plannerOptions(job, r.models);
   po.progress = progress;
+  po.cancel = cancel;
   r.result = planGrasps(*r.models.object, *r.models.hand, *r.models.workspace, po);
   r.job_digest = jobDigest(job, r.models.hand->digest);
-  finishJob(job, r, outputs, t_start);
+  finishJob(job, r, outputs, t_start, cancel);
   return r;
 }
 
-void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps) {
+void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps, const std::atomic<bool>* cancel) {
   if (job.ranking != "robust" && job.min_epsilon <= 0) return;
   RobustOptions ro;
   ro.friction = job.friction;
   ro.cone_edges = job.cone_edges;
   ro.seed = job.seed;
   ro.threads = job.threads;
+  ro.cancel = cancel;
   // each grasp's measures depend on that grasp alone (its perturbations come from its frame
   // index): the grasps of a merge were measured by their shards and are kept as they are (the
   // shards of one job digest all measure, or none does)
@@ -163,13 +167,14 @@ void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Gr
   computeRobustQuality(object, grasps, ro);
 }
 
-void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start) {
+void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start,
+               const std::atomic<bool>* cancel) {
   std::vector<Grasp> grasps = r.result.grasps;
   // issue 9: the measures of the robust ranking, the quality floor, and the robust order (the
   // planner's list comes in the paper's order)
   if (job.ranking == "robust" || job.min_epsilon > 0) {
     const auto t_quality = Clock::now();
-    computeJobQuality(job, *r.models.object, grasps);
+    computeJobQuality(job, *r.models.object, grasps, cancel);
     r.below_min_epsilon = removeBelowEpsilon(grasps, job.min_epsilon);
     if (job.ranking == "robust") rankGraspsRobust(grasps);
     for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);
@@ -200,6 +205,7 @@ void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::st
     so.max_drift_mm = job.shake_max_drift_mm;
     so.max_drift_deg = job.shake_max_drift_deg;
     so.threads = job.threads;
+    so.cancel = cancel;
     checkShakeOptions(so, job.path);
     const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
     // the best candidates only (shake.candidates); the grasps that hold then come first
@@ -212,6 +218,7 @@ void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::st
     for (const auto& kv : shakeOptionList(so)) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
   }
 
+  throwIfCancelled(cancel);  // the last check: writing and the commit take milliseconds
   const auto t_write = Clock::now();
   if (job.write_csv) { writeFileAtomic(outputs.stage(".csv"), graspListCsv(r.list)); r.outputs.push_back(outputs.final(".csv")); }
   if (job.write_yaml) { writeFileAtomic(outputs.stage(".yaml"), graspListYaml(r.list)); r.outputs.push_back(outputs.final(".yaml")); }

@@ -2,6 +2,7 @@
 // A whole graspgen job: load the hand and the object, build (or load) the workspace spheres, plan,
 // rank, and write the grasp list (CSV, YAML), the run summary (JSON) and scenes (PLY).
 // Everything that can fail on bad input fails before the first output is written.
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -57,21 +58,27 @@ struct JobReport {
 bool isJobOutputSuffix(const std::string& suffix);
 
 // runs the job and writes its outputs into job.out_dir, as a set (core/output_set.hpp): the
-// folder is checked before planning; the previous run's files of the name are replaced at the end
-JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {});
+// folder is checked before planning; the previous run's files of the name are replaced at the end.
+// Once *cancel becomes true (another thread sets it) the run throws Cancelled within a frame or a
+// grasp of the stage it is in, leaving the previous outputs as they were (the hand, object and
+// workspace spheres are loaded or computed before the first check).
+JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {},
+                 const std::atomic<bool>* cancel = nullptr);
 
 class OutputSet;
 
 // the per-grasp measures of the robust ranking (robust_quality.hpp), when the job ranks robustly
 // or has a min_epsilon floor and some grasp lacks them: a shard measures its own grasps (they
 // depend on each grasp alone), so a merge only ranks
-void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps);
+void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps,
+                       const std::atomic<bool>* cancel = nullptr);
 
 // the stages after planning, on r.result (the planner's ranked list): robust quality, min_epsilon,
 // robust order, duplicates, thinning, cap, shake; then writes the outputs into the staged set and
 // commits it. runJob and a merge of shards (grasp_part.hpp) both end here, so a merge writes the
 // bytes the unsharded run writes.
-void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start);
+void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start,
+               const std::atomic<bool>* cancel = nullptr);
 
 // 16 hex digits over every input that shapes a job's outputs: the job as read (path, name,
 // parameters, seed, formats), the hand's files (hand_digest: HandModel::digest) and the object's

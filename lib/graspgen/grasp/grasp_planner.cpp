@@ -10,6 +10,7 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
+#include "graspgen/grasp/grasp_frames.hpp"
 #include "graspgen/grasp/ranking.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -126,6 +127,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         if (begin >= n) break;
         const std::uint64_t end = std::min(n, begin + kChunk);
         for (std::uint64_t j = begin; j < end; ++j) {
+          throwIfCancelled(options.cancel);
           const std::uint64_t f = options.shard + j * options.shards;
           Grasp g;
           Vec3 target[2];  // the chord ends, when the frame has them

@@ -3,13 +3,13 @@
 // (thumb first) on surface points found by intersecting workspace spheres with the contact point
 // tree, then contact filters, force closure and ranking.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "graspgen/grasp/grasp_frames.hpp"
 #include "graspgen/grasp/surface_frames.hpp"
 #include "graspgen/io/grasp_list.hpp"
 
@@ -48,6 +48,8 @@ struct PlannerOptions {
   std::uint64_t shard = 0, shards = 1;
   // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
+  // set by another thread: planGrasps throws Cancelled within a frame (core/error.hpp)
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // how one finger fared over the frames that reached it (Alg. 2 runs finger by finger)

@@ -13,6 +13,7 @@
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 
 namespace graspgen {
 
@@ -51,14 +52,14 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
     const FingerContact& fc = g.fingers[f];
     const Finger& F = hand.fingers[f];
     const Vec3 tip_O = g.X_OP * fingertipCentre(hand, data, int(f));
-    const double d = object.surface.surfaceDistance(tip_O);
+    const double d = object.surface().surfaceDistance(tip_O);
     if (d < F.tip_radius - o.contact_tolerance) fail(F.name + ": fingertip sinks into the object");
-    if (object.surface.inside(tip_O)) fail(F.name + ": fingertip centre inside the object");
+    if (object.surface().inside(tip_O)) fail(F.name + ": fingertip centre inside the object");
     if (fc.status == "rest") continue;
     if (!fc.link.empty()) continue;  // a link contact: checked with the others below
     if (std::abs((tip_O - fc.p_O).norm() - F.tip_radius) > o.contact_tolerance)
       fail(F.name + ": fingertip does not touch the recorded contact");
-    if (object.surface.surfaceDistance(fc.p_O) > 1e-6) fail(F.name + ": contact point is not on the surface");
+    if (object.surface().surfaceDistance(fc.p_O) > 1e-6) fail(F.name + ": contact point is not on the surface");
     if ((tip_O - fc.p_O).normalized().dot(fc.n_O) < 0.99) fail(F.name + ": fingertip is not on the normal's side");
     if (fc.in_contact) contacts.push_back({fc.p_O, fc.n_O});
   }
@@ -68,7 +69,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
     if (fc.status == "rest" || fc.link.empty()) return;
     const int l = hand.linkIndex(fc.link);
     if (l < 0) { fail(fc.finger + ": unknown link " + fc.link); return; }
-    if (object.surface.surfaceDistance(fc.p_O) > 1e-6) fail(fc.link + ": contact point is not on the surface");
+    if (object.surface().surfaceDistance(fc.p_O) > 1e-6) fail(fc.link + ": contact point is not on the surface");
     // a tiny box, not a sphere: FCL 0.7's special sphere-cylinder distance ignores the cylinder's rotation
     auto probe = std::make_shared<fcl::Boxd>(1e-9, 1e-9, 1e-9);
     fcl::CollisionObjectd point(probe, fcl::Transform3d(Eigen::Translation3d(fc.p_O)));
@@ -96,7 +97,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
         if (!at_tip) { fail("link " + hand.links[l].name + " collides with the object"); break; }
       }
       const Vec3 centre = g.X_OP * (data.X_PL[l] * hand.links[l].shapes[s].X_LS).translation();
-      if (object.surface.inside(centre)) fail("link " + hand.links[l].name + " is buried in the object");
+      if (object.surface().inside(centre)) fail("link " + hand.links[l].name + " is buried in the object");
     }
     for (size_t m = l + 1; m < hand.links.size(); ++m)
       if (linksCollide(hand, hcd, int(l), int(m))) fail("links " + hand.links[l].name + " and " + hand.links[m].name + " collide");

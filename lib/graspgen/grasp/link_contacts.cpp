@@ -18,6 +18,7 @@
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 
 namespace graspgen {
 namespace {
@@ -72,7 +73,7 @@ bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
   if (!found) return false;
   Vec3 closest;
   int tri = -1;
-  if (object_.surface.surfaceDistance(p_link, &closest, &tri) > options_.contact_tolerance || tri < 0) return false;
+  if (object_.surface().surfaceDistance(p_link, &closest, &tri) > options_.contact_tolerance || tri < 0) return false;
   out.finger = finger;
   out.link = link;
   out.p = closest;

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <thread>
 
+#include "graspgen/core/error.hpp"
 #include "graspgen/core/rng.hpp"
 #include "graspgen/grasp/force_closure.hpp"
 #include "graspgen/grasp/grasp_quality.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 
 namespace graspgen {
 namespace {
@@ -45,7 +47,7 @@ void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const 
       const Vec3 p = contacts[c].p + r * (std::cos(a) * t1 + std::sin(a) * t2);
       Vec3 closest = p;
       int tri = -1;
-      object.surface.surfaceDistance(p, &closest, &tri);
+      object.surface().surfaceDistance(p, &closest, &tri);
       const Vec3 n = tri >= 0 ? object.mesh.faceNormal(tri) : contacts[c].n;
       moved[c] = {closest, n.squaredNorm() > 0 ? n : contacts[c].n};
     }
@@ -63,15 +65,16 @@ void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps,
   threads = int(std::min<size_t>(size_t(threads), std::max<size_t>(1, grasps.size())));
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i = next++; i < grasps.size(); i = next++) measure(object, grasps[i], o, fine, coarse);
+    for (size_t i = next++; i < grasps.size() && !cancelRequested(o.cancel); i = next++) measure(object, grasps[i], o, fine, coarse);
   };
   if (threads == 1) {
     work();
-    return;
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
   }
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
+  throwIfCancelled(o.cancel);  // the measures are incomplete
 }
 
 std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon) {

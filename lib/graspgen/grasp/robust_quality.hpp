@@ -9,6 +9,7 @@
 //     what a finger landing a few mm off its planned point does. (A rigid motion of all contacts
 //     together does not change force closure, so it is not used.)
 // Deterministic: each grasp's perturbations come from Rng(seed).split(frame index).
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct RobustOptions {
   double slide = 0.003;       // m, radius of the per-contact slide
   std::uint64_t seed = 1;
   int threads = 1;            // 0 = all cores
+  const std::atomic<bool>* cancel = nullptr;  // set: Cancelled within a grasp (core/error.hpp)
 };
 
 // sets g.holding.{has_quality, epsilon_fine, robustness} of every grasp (in parallel)

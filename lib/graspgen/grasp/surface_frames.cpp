@@ -9,6 +9,7 @@
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 
 namespace graspgen {
 namespace {
@@ -33,10 +34,10 @@ SurfaceFrameSampler::SurfaceFrameSampler(const ObjectModel& object, const HandMo
     // one: the whole width (a body wider than its walls, across a cavity)
     double t = 0, t_last = 0;
     int tri = -1;
-    if (!object.surface.firstHit(s.p, u, kMinThickness, t, tri)) continue;
+    if (!object.surface().firstHit(s.p, u, kMinThickness, t, tri)) continue;
     all.push_back({s.p, s.p + t * u, u, 0.0});
     t_last = t;
-    for (double t_next; object.surface.firstHit(s.p, u, t_last + kMinThickness, t_next, tri);) t_last = t_next;
+    for (double t_next; object.surface().firstHit(s.p, u, t_last + kMinThickness, t_next, tri);) t_last = t_next;
     if (t_last > t + object.options.sample_step) all.push_back({s.p, s.p + t_last * u, u, 0.0});
   }
   candidates_ = all.size();

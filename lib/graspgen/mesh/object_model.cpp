@@ -4,6 +4,7 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/mesh/mesh_topology.hpp"
+#include "graspgen/mesh/object_queries.hpp"
 #include "graspgen/mesh/object_spec.hpp"
 
 namespace graspgen {
@@ -32,9 +33,10 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   m->report = std::move(report);
   m->bounds = m->mesh.bounds();
   const EdgeTopology topo = buildEdgeTopology(m->mesh);
-  m->curvature = computeMeanCurvature(m->mesh, topo);
-  m->sharp_edges = SharpEdges(m->mesh, topo, opt.sharp_edge_angle);
-  m->surface = SurfaceQuery(m->mesh);
+  auto q = std::make_shared<ObjectQueries>();
+  q->curvature = computeMeanCurvature(m->mesh, topo);
+  q->sharp_edges = SharpEdges(m->mesh, topo, opt.sharp_edge_angle);
+  q->surface = SurfaceQuery(m->mesh);
   if (opt.collision_geometry) m->collision = makeCollisionMesh(m->mesh);
 
   std::vector<SurfaceSample> samples = sampleSurface(m->mesh, opt.sample_step, opt.seed);
@@ -45,23 +47,32 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
     kept.reserve(samples.size());
     const double probe = opt.buried_probe * opt.sample_step;
     for (const SurfaceSample& s : samples)
-      if (!m->surface.inside(s.p + probe * s.n)) kept.push_back(s);
+      if (!q->surface.inside(s.p + probe * s.n)) kept.push_back(s);
     m->buried_samples_removed = static_cast<int>(samples.size() - kept.size());
     samples = std::move(kept);
   }
   for (SurfaceSample& s : samples) {
-    s.curvature = interpolateCurvature(m->curvature, m->mesh, s.triangle, s.bary);
+    s.curvature = interpolateCurvature(q->curvature, m->mesh, s.triangle, s.bary);
     s.curvature_score = 1.0 - s.curvature;
-    s.sharp_edge_distance = m->sharp_edges.patchDistance(s.p, s.triangle, opt.sharp_edge_reach);
+    s.sharp_edge_distance = q->sharp_edges.patchDistance(s.p, s.triangle, opt.sharp_edge_reach);
   }
   std::vector<Vec3> points(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) points[i] = samples[i].p;
   m->samples = std::move(samples);
-  m->tree = ContactPointTree(std::move(points), opt.leaf_size);
+  q->tree = ContactPointTree(std::move(points), opt.leaf_size);
+  m->queries = std::move(q);
   return m;
 }
 
 }  // namespace
+
+const ContactPointTree& ObjectModel::tree() const { return queries->tree; }
+const VertexCurvature& ObjectModel::curvature() const { return queries->curvature; }
+const SharpEdges& ObjectModel::sharp_edges() const { return queries->sharp_edges; }
+const SurfaceQuery& ObjectModel::surface() const { return queries->surface; }
+double ObjectModel::curvatureScore(int t, const Vec3& bary) const {
+  return 1.0 - interpolateCurvature(queries->curvature, mesh, t, bary);
+}
 
 std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
   auto bvh = std::make_shared<CollisionMesh>();

@@ -12,15 +12,18 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 
-#include "graspgen/mesh/contact_point_tree.hpp"
-#include "graspgen/mesh/curvature.hpp"
 #include "graspgen/mesh/mesh_io.hpp"
 #include "graspgen/mesh/mesh_validation.hpp"
-#include "graspgen/mesh/sharp_edges.hpp"
-#include "graspgen/mesh/surface_query.hpp"
 #include "graspgen/mesh/surface_sampling.hpp"
 
 namespace graspgen {
+
+// the search structures, defined in mesh/object_queries.hpp (not installed)
+class ContactPointTree;
+struct VertexCurvature;
+class SharpEdges;
+class SurfaceQuery;
+struct ObjectQueries;
 
 struct ObjectModelOptions {
   double sample_step = 0.0065;                              // h (m): half the SAH fingertip radius
@@ -53,18 +56,20 @@ struct ObjectModel {
   MeshReport report;                   // what validation found and fixed
   Aabb bounds;                         // of the mesh
   std::vector<SurfaceSample> samples;  // [ns] the contact point set
-  ContactPointTree tree;               // over samples[i].p
-  VertexCurvature curvature;           // per vertex of mesh
-  SharpEdges sharp_edges;              // edges of mesh
-  SurfaceQuery surface;                // inside test and closest points
+  std::shared_ptr<const ObjectQueries> queries;    // the search structures (accessors below)
   std::shared_ptr<const CollisionMesh> collision;  // FCL geometry of mesh (object frame); null without options.collision_geometry
   ObjectModelOptions options;          // as used
   double applied_scale = 1.0;          // scale applied when loading (1 if built from a mesh)
   int buried_samples_removed = 0;      // by drop_buried_samples
   bool buried_filter_applied = false;  // drop_buried_samples and no boundary edge
 
+  const ContactPointTree& tree() const;    // over samples[i].p
+  const VertexCurvature& curvature() const;  // per vertex of mesh
+  const SharpEdges& sharp_edges() const;     // edges of mesh
+  const SurfaceQuery& surface() const;       // inside test and closest points
+
   // curvature score c = 1 - curv at any point of triangle t (barycentric weights bary)
-  double curvatureScore(int t, const Vec3& bary) const { return 1.0 - interpolateCurvature(curvature, mesh, t, bary); }
+  double curvatureScore(int t, const Vec3& bary) const;
 };
 
 // mesh must have been through validateAndRepair, whose report is kept; throws Error on bad options

@@ -266,7 +266,7 @@ std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector
   std::atomic<size_t> next{0};
   auto work = [&] {
     ShakeScratch scratch = makeShakeScratch(model);
-    for (size_t i = next++; i < grasps.size(); i = next++) out[i] = shakeGrasp(model, scratch, grasps[i], o);
+    for (size_t i = next++; i < grasps.size() && !cancelRequested(o.cancel); i = next++) out[i] = shakeGrasp(model, scratch, grasps[i], o);
   };
   if (threads == 1) {
     work();
@@ -275,6 +275,7 @@ std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector
     for (int t = 0; t < threads; ++t) pool.emplace_back(work);
     for (auto& t : pool) t.join();
   }
+  throwIfCancelled(o.cancel);  // some outcomes are missing
   return out;
 }
 

@@ -18,6 +18,7 @@
 // The grasp passes when all six trials pass; it stops at its first failed trial (the verdict is
 // known) unless all_directions asks for every trial. Fixed time step, no clock, no randomness: the same
 // grasp gives the same result in any thread and order.
+#include <atomic>
 #include <memory>
 #include <string>
 #include <utility>
@@ -52,6 +53,7 @@ struct ShakeOptions {
   int settle_checks = 3;
   bool all_directions = false;        // run all six trials even after one failed (--details)
   int threads = 1;                    // 0 = all cores
+  const std::atomic<bool>* cancel = nullptr;  // set: shakeGrasps throws Cancelled within a grasp (core/error.hpp)
 };
 
 // throws Error (bad input) naming the option when a value is out of range

@@ -165,7 +165,8 @@ std::string summaryJson(const SelectResult& r, const SelectOutputInfo& info) {
   j["collisions_by_link"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : S.links) j["collisions_by_link"][k] = v;
   j["timing"] = {{"threads", S.threads}, {"seconds_total", S.seconds_total},
-                 {"seconds_to_first_solution", S.seconds_to_first}};
+                 {"seconds_to_first_solution", S.seconds_to_first}, {"cpu_seconds_total", S.cpu_seconds_total},
+                 {"cpu_seconds_to_first_solution", S.cpu_seconds_to_first}};
   return j.dump(2) + "\n";
 }
 

@@ -1,5 +1,7 @@
 #include "graspgen/select/select_run.hpp"
 
+#include "graspgen/select/selector.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <thread>
@@ -51,7 +53,7 @@ double ringReachGap(const RobotModel& robot, const RingSpec& ring, const Vec3& p
   return best - rho - grid_error;
 }
 
-SelectRunReport runSelection(const std::string& selection_path, const SelectOverrides& ov) {
+SelectRunReport runSelection(const std::string& selection_path, const SelectOverrides& ov, const std::atomic<bool>* cancel) {
   SelectRunReport rep;
   SelectJob& job = rep.job;
   job = readSelectJob(selection_path);
@@ -111,6 +113,7 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   O.solutions_per_base = job.solutions_per_base;
   O.clearance = job.clearance;
   O.threads = job.threads;
+  O.cancel = cancel;
   rep.result = selectGrasps(P, O);
   rep.message = verdict(rep.result);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -116,7 +117,7 @@ Pose basePoseWorld(const BasePose& b, double height) {
 }
 
 void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM,
-             const std::vector<PreparedGrasp>& grasps, Worker& w, int b, BaseOutcome& out, Clock::time_point t0) {
+             const std::vector<PreparedGrasp>& grasps, Worker& w, int b, BaseOutcome& out, Clock::time_point t0, std::clock_t c0) {
   const RobotModel& R = *P.robot;
   const ArmModel& A = *R.arm;
   out.base = sampleBasePose(O.ring, P.X_WO.translation(), O.seed, std::uint64_t(b));
@@ -138,6 +139,7 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
   }();
   const VecX ref = VecX::Zero(A.nq());
   for (const PreparedGrasp& g : grasps) {
+    throwIfCancelled(O.cancel);
     if (!g.hand.free) continue;
     ++out.counts.candidates;
     const Pose X_AF = X_AW * g.X_WF;
@@ -222,6 +224,7 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
       s.limit_margin = jointLimitMargin(A, q);
       s.ipopt_refined = refined;
       s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      s.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
       out.solutions.push_back(std::move(s));
       if (int(out.solutions.size()) >= O.solutions_per_base) return;
     }
@@ -240,6 +243,7 @@ std::vector<Pose> armLinkPoses(const RobotModel& robot, const SelectSolution& s)
 
 SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   ensure(P.robot && P.scene && P.grasps, "selectGrasps: incomplete problem");
   const RobotModel& R = *P.robot;
   const RobotCollisionModel CM = makeRobotCollisionModel(P.robot, *P.scene, P.object, P.X_WO);
@@ -285,6 +289,7 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
     std::atomic<int> next{0};
     auto prep = guard([&](Worker& w) {
       for (int i = next++; i < n_grasps && !failed; i = next++) {
+        throwIfCancelled(O.cancel);
         PreparedGrasp& g = grasps[std::size_t(i)];
         g.X_WP = P.X_WO * P.grasps->grasps[std::size_t(i)].X_OP;
         g.X_WF = g.X_WP * X_PF;
@@ -311,7 +316,7 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
     for (;;) {
       const int b = next++;
       if (b >= N || b >= cutoff.load() || failed) return;
-      runBase(P, O, CM, grasps, w, b, outcomes[std::size_t(b)], t0);
+      runBase(P, O, CM, grasps, w, b, outcomes[std::size_t(b)], t0, c0);
       std::lock_guard<std::mutex> lock(mutex);
       done[std::size_t(b)] = 1;
       while (prefix_end < cutoff.load() && done[std::size_t(prefix_end)]) {
@@ -346,7 +351,11 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
       if (int(result.solutions.size()) < O.solutions) result.solutions.push_back(std::move(s));
   }
   S.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (!result.solutions.empty()) S.seconds_to_first = result.solutions.front().seconds;
+  S.cpu_seconds_total = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  if (!result.solutions.empty()) {
+    S.seconds_to_first = result.solutions.front().seconds;
+    S.cpu_seconds_to_first = result.solutions.front().cpu_seconds;
+  }
   return result;
 }
 

@@ -4,6 +4,7 @@
 // X_WF = X_WP X_PF, arm IK (every branch), then joint limits and collisions. Parallel over bases;
 // the result is merged in a fixed order (base index, grasp rank, IK branch), so it does not
 // depend on the thread count.
+#include <atomic>
 #include <map>
 #include <memory>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "graspgen/io/grasp_list.hpp"
 #include "graspgen/select/base_ring.hpp"
+#include "graspgen/select/select_result.hpp"
 #include "graspgen/select/robot.hpp"
 #include "graspgen/select/scene.hpp"
 
@@ -36,57 +38,8 @@ struct SelectOptions {
   // vs scene, object and itself; FCL distance queries) is at least this (m)
   double clearance = 0.002;
   int threads = 1;              // >= 1
-};
-
-struct SelectSolution {
-  int base_index = 0;
-  BasePose base;
-  Pose X_WM = Pose::Identity();  // mobile base frame in the world
-  Pose X_WA = Pose::Identity();  // arm base_link in the world
-  int grasp_index = 0;           // position in the list (0 = best)
-  int grasp_rank = 0;
-  std::uint64_t frame_index = 0;
-  int branch = 0;                // IK branch index
-  Pose X_WP = Pose::Identity();  // palm in the world
-  Pose X_WF = Pose::Identity();  // flange in the world
-  VecX q_arm;                    // [arm nq]
-  VecX q_hand;                   // [hand nq] actuated
-  std::vector<std::pair<std::string, double>> arm_joints;   // by URDF name
-  std::vector<std::pair<std::string, double>> hand_joints;  // every movable hand joint by name
-  double clearance = 0;          // m, smallest gap (robotClearance) and the pair that has it
-  std::string clearance_between;
-  double limit_margin = 0;       // normalised joint-limit margin of q_arm (jointLimitMargin)
-  bool ipopt_refined = false;    // ik: ipopt moved the DLS solution away from the limits
-  double seconds = 0;            // when it was found, since the start of the search
-};
-
-// what was tried and why candidates failed
-struct SelectSummary {
-  long bases_sampled = 0;       // bases examined (in merge order up to the last one needed)
-  long bases_in_collision = 0;  // mobile base hits the scene or the object
-  long grasps_in_list = 0, grasps_tried = 0;
-  long grasps_hand_in_collision = 0;  // hand at the grasp hits the scene or the object (base-independent)
-  long candidates = 0;          // (base, grasp) pairs tried
-  long unreachable = 0;         // no IK branch at all
-  long hand_vs_mobile_base = 0;
-  long ik_branches = 0;         // IK solutions before limits
-  long joint_limits = 0;        // branches outside the limits
-  long configurations = 0;      // in-limit configurations checked for collision
-  long clearance = 0;           // collision-free configurations closer than the clearance
-  long valid = 0;               // collision-free configurations found (before the solutions cut)
-  long ipopt_refined = 0;       // valid configurations improved by the Ipopt refinement
-  long ipopt_no_gain = 0;       // Ipopt found no solution with a lower limit cost: DLS kept
-  long ipopt_blocked = 0;       // the refined configuration collided or came too close: DLS kept
-  std::map<std::string, long> reasons;    // failure reason -> count
-  std::map<std::string, long> obstacles;  // obstacle name ("object", "mobile_base" too) -> collisions
-  std::map<std::string, long> links;      // robot link or link pair -> collisions
-  int threads = 1;
-  double seconds_total = 0, seconds_to_first = -1;  // timing (not part of the deterministic output)
-};
-
-struct SelectResult {
-  std::vector<SelectSolution> solutions;  // merge order, at most options.solutions
-  SelectSummary summary;
+  // set by another thread: selectGrasps throws Cancelled within a (base, grasp) pair (core/error.hpp)
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // runs the selection; throws Error when a grasp lacks a hand joint of the robot's hand
