@@ -32,7 +32,7 @@ grep -rlF -e "$src/" -e "$build/" "$prefix/lib/cmake" > "$tmp/leaks" && fail "in
 cmake -S "$src/tests/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DGRASPGEN_HEADER_DIR="$prefix/include" > "$tmp/configure.log" 2>&1 || fail "configure: $(tail -20 "$tmp/configure.log")"
 grep -qF "$src/lib" "$tmp/consumer/compile_commands.json" && fail "the consumer's include paths point into the source tree"
-cmake --build "$tmp/consumer" > "$tmp/build.log" 2>&1 || fail "build: $(tail -30 "$tmp/build.log")"
+cmake --build "$tmp/consumer" -j 2 > "$tmp/build.log" 2>&1 || fail "build: $(tail -30 "$tmp/build.log")"
 t1=$(date +%s.%N)
 mkdir -p "$tmp/work"
 "$tmp/consumer/consumer" "$tmp/work" || fail "the consumer failed"
