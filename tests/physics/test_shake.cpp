@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "graspgen/core/error.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
@@ -266,6 +267,20 @@ TEST(ShakeWorld, RestoredWorldGoesOnFromTheState) {
   EXPECT_LT((a.jointPositions() - b.jointPositions()).norm(), 1e-9);
   EXPECT_GT((a.objectPose().translation() - c.objectPose().translation()).norm(), 1e-3);
   EXPECT_GT((a.jointPositions() - c.jointPositions()).norm(), 1e-3);
+}
+
+TEST_F(ShakePinch, CancelFlagStopsTheShake) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  const std::vector<Grasp> grasps(3, pinch(false));
+  ShakeOptions o = options(1.0);
+  std::atomic<bool> cancel{true};
+  o.cancel = &cancel;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    EXPECT_THROW(shakeGrasps(*model, grasps, o), Cancelled);
+  }
+  cancel = false;  // a flag that stays false changes nothing
+  EXPECT_EQ(shakeGrasps(*model, grasps, o).size(), grasps.size());
 }
 
 TEST(ApplyShake, HoldingFirstThenUnshakenThenSlipping) {

@@ -9,6 +9,7 @@
 //     what a finger landing a few mm off its planned point does. (A rigid motion of all contacts
 //     together does not change force closure, so it is not used.)
 // Deterministic: each grasp's perturbations come from Rng(seed).split(frame index).
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct RobustOptions {
   // > 0: a grasp whose epsilon_fine is certainly below this (an upper bound from a cheaper hull)
   // gets that bound as epsilon_fine and robustness 0, unmeasured: removeBelowEpsilon drops it
   double min_epsilon = 0.0;
+  const std::atomic<bool>* cancel = nullptr;  // set: Cancelled within a grasp (core/error.hpp)
 };
 
 // sets g.holding.{has_quality, epsilon_fine, robustness} of every grasp (in parallel)
