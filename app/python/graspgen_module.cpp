@@ -223,7 +223,7 @@ std::vector<std::string> jointNames(const GraspList& l) {
 py::dict contactDict(const FingerContact& f) {
   py::dict d;
   d["finger"] = f.finger;
-  d["status"] = f.status;
+  d["status"] = contactStatusName(f.status);
   d["in_contact"] = f.in_contact;
   d["link"] = f.link;
   d["position"] = Eigen::Vector3d(f.p_O);

@@ -22,6 +22,7 @@ set(GRASPGEN_INSTALLED_HEADERS
   grasp/grasp_job.hpp       # runJob, loadJobModels, JobReport
   grasp/grasp_planner.hpp   # planGrasps, PlannerOptions, PlannerResult
   io/grasp_list.hpp         # Grasp, GraspList, read / write
+  io/contact_status.hpp     # ContactStatus of a finger, its written name
   select/select_job.hpp     # SelectJob, readSelectJob
   select/select_run.hpp     # runSelection
   select/select_result.hpp  # SelectSolution, SelectSummary, SelectResult

@@ -27,6 +27,10 @@ sed -E '0,/palm_position: \[/s//palm_position: [0.5, /' "$tmp/t1/cylinder_sah.ya
 "$bin/graspgen" verify "$tmp/tampered.yaml" > /dev/null 2> "$tmp/tampered.err"; [ $? -eq 2 ] || fail "verify of a tampered list: expected exit 2 (digest)"
 grep -q "does not match its digest" "$tmp/tampered.err" || fail "tampered list: no digest message"
 "$bin/graspgen" verify --unsealed "$tmp/tampered.yaml" > /dev/null; [ $? -eq 3 ] || fail "verify --unsealed of a tampered list: expected exit 3"
+# an unknown finger status is bad input (exit 2) naming the file, the grasp and the status
+sed '0,/status: contact/s//status: touching/' "$tmp/t1/cylinder_sah.yaml" > "$tmp/bad_status.yaml"
+"$bin/graspgen" verify --unsealed "$tmp/bad_status.yaml" > /dev/null 2> "$tmp/bad_status.err"; [ $? -eq 2 ] || fail "verify of a list with an unknown status: expected exit 2"
+grep "bad_status.yaml" "$tmp/bad_status.err" | grep "grasp 1," | grep -q "unknown status 'touching'" || fail "unknown status: message $(cat "$tmp/bad_status.err")"
 # a list cut at a grasp boundary is not a shorter list
 sed '/^  - rank: 2$/,$d' "$tmp/t1/cylinder_sah.yaml" > "$tmp/cut.yaml"
 "$bin/graspgen" verify "$tmp/cut.yaml" > /dev/null 2> "$tmp/cut.err"; [ $? -eq 2 ] || fail "verify of a cut list: expected exit 2"

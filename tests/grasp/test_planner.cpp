@@ -160,7 +160,7 @@ TEST(Planner, BarrettFingersCloseAroundARodAcrossTheirClosingPlane) {
   const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, {});
   EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
   for (const FingerContact& fc : g.fingers) {
-    ASSERT_TRUE(fc.in_contact) << fc.finger << ": " << fc.status;
+    ASSERT_TRUE(fc.in_contact) << fc.finger << ": " << contactStatusName(fc.status);
     // on the rod's surface, normal radial
     const Eigen::Vector2d radial(fc.p_O.x(), fc.p_O.y());
     EXPECT_NEAR(radial.norm(), 0.008, 5e-4) << fc.finger;

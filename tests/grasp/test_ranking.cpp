@@ -17,13 +17,13 @@ Grasp grasp(std::vector<double> scores, std::uint64_t frame, double eps = 0.1) {
   for (double s : scores) {
     FingerContact c;
     c.in_contact = true;
-    c.status = "contact";
+    c.status = ContactStatus::Contact;
     c.curvature_score = s;
     c.p_O = Vec3(s, frame, 0);
     g.fingers.push_back(c);
   }
   FingerContact rest;
-  rest.status = "rest";
+  rest.status = ContactStatus::Rest;
   g.fingers.push_back(rest);
   return g;
 }

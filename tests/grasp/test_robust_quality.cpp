@@ -22,7 +22,7 @@ namespace {
 Grasp graspOn(const std::vector<std::pair<Vec3, Vec3>>& contacts, std::uint64_t frame) {
   Grasp g;
   g.frame_index = frame;
-  for (const auto& [p, n] : contacts) g.fingers.push_back({"f", true, "contact", p, n, 0, 1.0, ""});
+  for (const auto& [p, n] : contacts) g.fingers.push_back({"f", true, ContactStatus::Contact, p, n, 0, 1.0, ""});
   g.contact_count = int(contacts.size());
   return g;
 }

@@ -6,6 +6,7 @@
 
 #include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
+#include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/grasp_list.hpp"
 #include "graspgen/io/number_format.hpp"
@@ -40,8 +41,8 @@ GraspList sampleList() {
     for (const char* f : {"thumb", "fore", "middle", "ring"}) {
       FingerContact c;
       c.finger = f;
-      c.status = std::string(f) == "ring" ? "rest" : "contact";
-      c.in_contact = c.status == "contact";
+      c.status = std::string(f) == "ring" ? ContactStatus::Rest : ContactStatus::Contact;
+      c.in_contact = c.status == ContactStatus::Contact;
       if (c.in_contact) {
         c.p_O = Vec3(0.01, 0.02, 0.03);
         c.n_O = Vec3(0, 0, 1);
@@ -76,7 +77,7 @@ TEST(GraspList, YamlRoundTripIsExact) {
     EXPECT_LT((b.grasps[i].X_OP.matrix() - a.grasps[i].X_OP.matrix()).norm(), 1e-15);
     EXPECT_EQ(b.grasps[i].joints, a.grasps[i].joints);
     EXPECT_EQ(b.grasps[i].epsilon, a.grasps[i].epsilon);
-    EXPECT_EQ(b.grasps[i].fingers[3].status, "rest");
+    EXPECT_EQ(b.grasps[i].fingers[3].status, ContactStatus::Rest);
     EXPECT_TRUE(b.grasps[i].fingers[0].in_contact);
     EXPECT_EQ(b.grasps[i].fingers[0].triangle, 42);
   }
@@ -173,4 +174,92 @@ TEST(GraspList, ReadsMajorVersionTwoWithAnyMinorAndRefusesOtherMajors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("format major version 4"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// a list whose one grasp has a finger of every status
+GraspList everyStatusList() {
+  GraspList l = sampleList();
+  l.grasps.resize(1);
+  std::vector<FingerContact>& fingers = l.grasps[0].fingers;
+  fingers.clear();
+  for (ContactStatus s : kContactStatuses) {
+    FingerContact c;
+    c.finger = std::string("f_") + contactStatusName(s);
+    c.status = s;
+    c.in_contact = s == ContactStatus::Contact;
+    if (s != ContactStatus::Rest) {
+      c.p_O = Vec3(0.01, 0.02, 0.03);
+      c.n_O = Vec3(0, 0, 1);
+      c.triangle = 7;
+      c.curvature_score = 0.5;
+    }
+    fingers.push_back(c);
+  }
+  return l;
+}
+
+// replaces the closing line of a list's text by a valid one (the list was edited on purpose)
+std::string reseal(std::string text) {
+  text.resize(text.rfind("\ncheck: {grasps: ") + 1);
+  std::size_t n = 0;
+  for (std::size_t k = text.find("\n  - rank:"); k != std::string::npos; k = text.find("\n  - rank:", k + 1)) ++n;
+  return text + "check: {grasps: " + std::to_string(n) + ", digest: \"" + hex16(fnv1a64(text)) + "\"}\n";
+}
+
+}  // namespace
+
+TEST(ContactStatus, EveryNameParsesBackAndOthersDoNot) {
+  const std::vector<std::string> written{"contact", "rest", "filtered:force_ellipsoid", "filtered:sharp_edge"};
+  ASSERT_EQ(std::size(kContactStatuses), written.size());
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    EXPECT_EQ(contactStatusName(kContactStatuses[i]), written[i]);  // the bytes of the lists never change
+    EXPECT_EQ(parseContactStatus(written[i]), kContactStatuses[i]);
+  }
+  for (const char* bad : {"", "Contact", "filtered", "filtered:", "rest ", "resting"}) EXPECT_FALSE(parseContactStatus(bad)) << bad;
+}
+
+TEST(GraspList, EveryContactStatusRoundTrips) {
+  const fs::path dir = graspgen::test::scratchDir("list_status");
+  const GraspList a = everyStatusList();
+  const std::string text = graspListYaml(a);
+  for (ContactStatus s : kContactStatuses)
+    EXPECT_NE(text.find(std::string("status: ") + contactStatusName(s)), std::string::npos) << contactStatusName(s);
+  writeFileAtomic(dir / "s.yaml", text);
+  const GraspList b = readGraspList((dir / "s.yaml").string());
+  ASSERT_EQ(b.grasps.size(), 1u);
+  ASSERT_EQ(b.grasps[0].fingers.size(), std::size(kContactStatuses));
+  for (std::size_t i = 0; i < b.grasps[0].fingers.size(); ++i) {
+    const FingerContact& f = b.grasps[0].fingers[i];
+    EXPECT_EQ(f.status, kContactStatuses[i]) << f.finger;
+    EXPECT_EQ(f.in_contact, kContactStatuses[i] == ContactStatus::Contact) << f.finger;
+    EXPECT_EQ(f.triangle, kContactStatuses[i] == ContactStatus::Rest ? -1 : 7) << f.finger;
+  }
+  EXPECT_EQ(graspListYaml(b), text);  // written again byte for byte
+  fs::remove_all(dir);
+}
+
+TEST(GraspList, AnUnknownStatusIsRefusedByFileGraspAndName) {
+  const fs::path dir = graspgen::test::scratchDir("list_bad_status");
+  const std::string text = graspListYaml(everyStatusList());
+  const std::string from = "status: filtered:sharp_edge";
+  ASSERT_NE(text.find(from), std::string::npos);
+  std::string bad = text;
+  bad.replace(bad.find(from), from.size(), "status: filtered:too_sharp");
+  const fs::path p = dir / "bad_status.yaml";
+  writeFileAtomic(p, reseal(bad));
+  try {
+    readGraspList(p.string());
+    ADD_FAILURE() << "a list with an unknown finger status was read";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    for (const std::string& part : {p.string(), std::string("grasp 1"), std::string("f_filtered:sharp_edge"), std::string("'filtered:too_sharp'")})
+      EXPECT_NE(m.find(part), std::string::npos) << "'" << part << "' not in: " << m;
+  }
+  // the same list resealed without the edit reads: the refusal is the status, not the reseal
+  writeFileAtomic(p, reseal(text));
+  EXPECT_NO_THROW(readGraspList(p.string()));
+  fs::remove_all(dir);
 }

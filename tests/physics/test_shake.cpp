@@ -71,9 +71,9 @@ class ShakePinch : public ::testing::Test {
     g.X_OP = Pose::Identity();
     g.X_OP.translation() = Vec3(0, 0, -0.1);  // palm 10 cm below the box centre
     g.joints = {{"left", 0.02}, {"right", one_sided ? 0.0 : 0.02}};
-    FingerContact l{"left", true, "contact", Vec3(-0.02, 0, 0), Vec3(-1, 0, 0), 0, 1.0, ""};
-    FingerContact r{"right", true, "contact", Vec3(0.02, 0, 0), Vec3(1, 0, 0), 0, 1.0, ""};
-    if (one_sided) r = FingerContact{"right", false, "rest", Vec3::Zero(), Vec3::Zero(), -1, 0.0, ""};
+    FingerContact l{"left", true, ContactStatus::Contact, Vec3(-0.02, 0, 0), Vec3(-1, 0, 0), 0, 1.0, ""};
+    FingerContact r{"right", true, ContactStatus::Contact, Vec3(0.02, 0, 0), Vec3(1, 0, 0), 0, 1.0, ""};
+    if (one_sided) r = FingerContact{"right", false, ContactStatus::Rest, Vec3::Zero(), Vec3::Zero(), -1, 0.0, ""};
     g.fingers = {l, r};
     g.contact_count = one_sided ? 1 : 2;
     return g;

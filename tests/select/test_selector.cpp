@@ -55,7 +55,7 @@ Grasp restGrasp(const HandModel& H, const Pose& X_OP, int rank) {
   for (const Finger& f : H.fingers) {
     FingerContact c;
     c.finger = f.name;
-    c.status = "rest";
+    c.status = ContactStatus::Rest;
     g.fingers.push_back(c);
   }
   return g;
@@ -332,12 +332,12 @@ TEST(Selector, FingertipTouchesOnlyAtItsContact) {
   EXPECT_EQ(v.links, H.links[finger.tip_link].name);
   // recorded at the touching point: allowed
   for (FingerContact& c : g.fingers)
-    if (c.finger == finger.name) { c.in_contact = true; c.status = "contact"; c.p_O = p_contact; c.n_O = Vec3::UnitZ(); }
+    if (c.finger == finger.name) { c.in_contact = true; c.status = ContactStatus::Contact; c.p_O = p_contact; c.n_O = Vec3::UnitZ(); }
   v = checkHandStatic(model, data, X_OP, H.q_rest, g, X_WS);
   EXPECT_TRUE(v.free) << v.reason << " " << v.links;
   // a contact dropped by a filter still has the fingertip on the surface there: allowed too
   for (FingerContact& c : g.fingers)
-    if (c.finger == finger.name) { c.in_contact = false; c.status = "filtered:force_ellipsoid"; }
+    if (c.finger == finger.name) { c.in_contact = false; c.status = ContactStatus::FilteredForceEllipsoid; }
   v = checkHandStatic(model, data, X_OP, H.q_rest, g, X_WS);
   EXPECT_TRUE(v.free) << v.reason << " " << v.links;
   // recorded 2 cm away: not the grasp's contact

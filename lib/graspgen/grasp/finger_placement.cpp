@@ -181,13 +181,13 @@ bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   return false;
 }
 
-const char* FramePlanner::filterVerdict(int finger, const SurfaceContact& sm) const {
+ContactStatus FramePlanner::filterVerdict(int finger, const SurfaceContact& sm) const {
   const Finger& F = hand_.fingers[finger];
   const auto col = std::find(F.joints.begin(), F.joints.end(), F.abduction) - F.joints.begin();
   const Eigen::Matrix3Xd J = withoutColumn(fingertipJacobian(hand_, data_, finger), F.abduction >= 0 ? int(col) : -1);
-  if (forceEllipsoidAngle(J, X_PO_.linear() * sm.n) > options_.force_ellipsoid_angle) return "filtered:force_ellipsoid";
-  if (sm.sharp_edge_distance < options_.sharp_edge_distance) return "filtered:sharp_edge";
-  return nullptr;
+  if (forceEllipsoidAngle(J, X_PO_.linear() * sm.n) > options_.force_ellipsoid_angle) return ContactStatus::FilteredForceEllipsoid;
+  if (sm.sharp_edge_distance < options_.sharp_edge_distance) return ContactStatus::FilteredSharpEdge;
+  return ContactStatus::Contact;
 }
 
 void FramePlanner::restoreFinger(int finger) {
@@ -223,7 +223,7 @@ FramePlanner::Candidate FramePlanner::judgeCandidate(int finger, SurfaceContact 
     StageTimer timer(st.t_filters);
     contact.verdict = filterVerdict(finger, contact);
   }
-  const bool passes = contact.verdict == nullptr;
+  const bool passes = contact.verdict == ContactStatus::Contact;
   if (!passes && !want_fallback) {
     q_ = q_saved_;  // poses are refreshed by whoever uses this finger next
     return Candidate::Rejected;
@@ -249,8 +249,7 @@ bool FramePlanner::takeFallback(int finger, bool have_fallback, PlannerStats& st
   if (!have_fallback) return false;
   q_ = fallback_q_;
   contacts_[finger] = fallback_contact_;
-  ++(std::strcmp(fallback_contact_.verdict, "filtered:force_ellipsoid") == 0 ? st.filtered_force_ellipsoid
-                                                                                : st.filtered_sharp_edge);
+  ++(fallback_contact_.verdict == ContactStatus::FilteredForceEllipsoid ? st.filtered_force_ellipsoid : st.filtered_sharp_edge);
   fingerForwardKinematics(hand_, data_, q_, finger);
   poseFinger(hand_, data_, X_OP_, finger, collision_);
   return true;
@@ -384,7 +383,7 @@ bool FramePlanner::closeFinger(int finger, PlannerStats& st) {
 bool FramePlanner::opposesThumb(int finger, const Vec3& n_O) const {
   // a finger pushing the same way as the thumb can only add to a grasp that other fingers hold;
   // contact sets whose forces do not oppose through the object almost never reach force closure
-  if (finger == 0 || !options_.require_opposition || contacts_[0].triangle < 0 || contacts_[0].verdict) return true;
+  if (finger == 0 || !options_.require_opposition || contacts_[0].triangle < 0 || contacts_[0].verdict != ContactStatus::Contact) return true;
   return n_O.dot(contacts_[0].n) <= 0.0;
 }
 
@@ -569,17 +568,15 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
       const Finger& F = hand_.fingers[fi];
       FingerContact fc;
       fc.finger = F.name;
-      fc.status = "rest";
+      fc.status = ContactStatus::Rest;
       const SurfaceContact& sm = contacts_[fi];
       if (sm.triangle >= 0) {
         fc.p_O = sm.p;
         fc.n_O = sm.n;
         fc.triangle = sm.triangle;
         fc.curvature_score = sm.curvature_score;
-        if (sm.verdict) {
-          fc.status = sm.verdict;
-        } else {
-          fc.status = "contact";
+        fc.status = sm.verdict;
+        if (sm.verdict == ContactStatus::Contact) {
           fc.in_contact = true;
           contacts.push_back({sm.p, sm.n});
         }

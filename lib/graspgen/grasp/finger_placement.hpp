@@ -10,6 +10,7 @@
 #include "graspgen/grasp/grasp_quality.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
 #include "graspgen/hand/kinematics.hpp"
+#include "graspgen/io/contact_status.hpp"
 #include "graspgen/mesh/surface_sampling.hpp"
 
 namespace fcl {
@@ -87,14 +88,14 @@ class FramePlanner {
     Vec3 p = Vec3::Zero(), n = Vec3::Zero();  // point and outward normal, object frame
     int triangle = -1;                        // -1: no contact
     double curvature_score = 0, sharp_edge_distance = 0;
-    const char* verdict = nullptr;            // the filter that drops it, nullptr if none
+    ContactStatus verdict = ContactStatus::Contact;  // the filter that drops it, Contact if none
   };
   // the filters, then collision, for the finger at a candidate configuration (q_, FK done; q_saved_
   // the one before it): Accepted keeps q_; otherwise q_ returns to q_saved_ (a Filtered
   // collision-free candidate is kept in fallback_q_ when want_fallback)
   Candidate judgeCandidate(int finger, SurfaceContact contact, bool want_fallback, PlannerStats& stats);
-  // nullptr when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
-  const char* filterVerdict(int finger, const SurfaceContact& contact) const;
+  // Contact when the contact passes the 3.6.1 filters (finger FK done), else the filter's status
+  ContactStatus filterVerdict(int finger, const SurfaceContact& contact) const;
   // A finger with fewer than 3 free joints reaches a curve or a surface, almost never a given
   // point, so Alg. 2's point IK does not apply: it closes instead (GraspIt!'s auto-grasp), its
   // abduction, when free, tried at its rest value then across its range. Same choice rule as

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -41,7 +42,7 @@ std::string q(const std::string& s) {
 }
 
 void writeContact(std::ostringstream& o, const FingerContact& c) {
-  o << q(c.finger) << " " << c.in_contact << " " << q(c.status);
+  o << q(c.finger) << " " << c.in_contact << " " << q(contactStatusName(c.status));
   for (int i = 0; i < 3; ++i) o << " " << hx(c.p_O[i]);
   for (int i = 0; i < 3; ++i) o << " " << hx(c.n_O[i]);
   o << " " << c.triangle << " " << hx(c.curvature_score) << " " << q(c.link) << "\n";
@@ -92,7 +93,10 @@ class Reader {
     FingerContact c;
     c.finger = word();
     c.in_contact = flag();
-    c.status = word();
+    const std::string status = word();
+    const std::optional<ContactStatus> st = parseContactStatus(status);
+    if (!st) fail("unknown finger status '" + status + "'");
+    c.status = *st;
     for (int i = 0; i < 3; ++i) c.p_O[i] = dbl();
     for (int i = 0; i < 3; ++i) c.n_O[i] = dbl();
     c.triangle = int(i64());

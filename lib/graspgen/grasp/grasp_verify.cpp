@@ -55,7 +55,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
     const double d = object.surface().surfaceDistance(tip_O);
     if (d < F.tip_radius - o.contact_tolerance) fail(F.name + ": fingertip sinks into the object");
     if (object.surface().inside(tip_O)) fail(F.name + ": fingertip centre inside the object");
-    if (fc.status == "rest") continue;
+    if (fc.status == ContactStatus::Rest) continue;
     if (!fc.link.empty()) continue;  // a link contact: checked with the others below
     if (std::abs((tip_O - fc.p_O).norm() - F.tip_radius) > o.contact_tolerance)
       fail(F.name + ": fingertip does not touch the recorded contact");
@@ -66,7 +66,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
   // link contacts (contacts: links): the named link's shapes reach the recorded point, which lies
   // on the surface; a finger's entry in `fingers` may be one too
   auto checkLinkContact = [&](const FingerContact& fc) {
-    if (fc.status == "rest" || fc.link.empty()) return;
+    if (fc.status == ContactStatus::Rest || fc.link.empty()) return;
     const int l = hand.linkIndex(fc.link);
     if (l < 0) { fail(fc.finger + ": unknown link " + fc.link); return; }
     if (object.surface().surfaceDistance(fc.p_O) > 1e-6) fail(fc.link + ": contact point is not on the surface");

@@ -285,7 +285,7 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
   for (int fi = 0; fi < nf; ++fi) {
     FingerContact fc;
     fc.finger = hand_.fingers[fi].name;
-    fc.status = "rest";
+    fc.status = ContactStatus::Rest;
     int last = -1;
     for (size_t i = 0; i < touches_.size(); ++i)
       if (touches_[i].finger == fi) last = int(i);
@@ -313,7 +313,7 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
 FingerContact FramePlanner::linkFingerContact(const LinkTouch& t, const std::string& finger) const {
   FingerContact c;
   c.finger = finger;
-  c.status = t.passes ? "contact" : "filtered:sharp_edge";
+  c.status = t.passes ? ContactStatus::Contact : ContactStatus::FilteredSharpEdge;
   c.in_contact = t.passes;
   c.link = hand_.links[t.link].name;
   c.p_O = t.p;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "graspgen/core/digest.hpp"
@@ -122,9 +123,9 @@ std::string graspListYaml(const GraspList& list) {
       s << (i ? ", " : "") << g.joints[i].first << ": " << num(g.joints[i].second);
     s << "}\n";
     auto contact = [&](const FingerContact& f) {
-      s << "      - {finger: " << f.finger << ", status: " << f.status;
+      s << "      - {finger: " << f.finger << ", status: " << contactStatusName(f.status);
       if (!f.link.empty()) s << ", link: " << f.link;
-      if (f.status != "rest")
+      if (f.status != ContactStatus::Rest)
         s << ", position: " << flow(f.p_O) << ", normal: " << flow(f.n_O) << ", triangle: " << f.triangle
           << ", curvature_score: " << num(f.curvature_score);
       s << "}\n";
@@ -279,10 +280,15 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
       auto contact = [&](const YAML::Node& fn) {
         FingerContact f;
         f.finger = fn["finger"].as<std::string>();
-        f.status = fn["status"].as<std::string>();
-        f.in_contact = f.status == "contact";
+        const std::string status = fn["status"].as<std::string>();
+        const std::optional<ContactStatus> st = parseContactStatus(status);
+        if (!st)
+          throw Error(path, lineOf(fn), "grasp " + std::to_string(g.rank) + ", finger " + f.finger + ": unknown status '" + status +
+                      "' (expected contact, rest, filtered:force_ellipsoid or filtered:sharp_edge)", "regenerate the list with graspgen");
+        f.status = *st;
+        f.in_contact = f.status == ContactStatus::Contact;
         if (fn["link"]) f.link = fn["link"].as<std::string>();
-        if (f.status != "rest") {
+        if (f.status != ContactStatus::Rest) {
           f.p_O = readVec3(fn, path, "position");
           f.n_O = readVec3(fn, path, "normal");
           f.triangle = fn["triangle"].as<int>();

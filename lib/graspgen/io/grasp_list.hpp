@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "graspgen/core/types.hpp"
+#include "graspgen/io/contact_status.hpp"
 
 namespace graspgen {
 
@@ -14,7 +15,7 @@ namespace graspgen {
 struct FingerContact {
   std::string finger;             // finger name from hand.yaml
   bool in_contact = false;        // false: the finger is at rest or its contact was filtered out
-  std::string status;             // "contact", "rest", "filtered:force_ellipsoid", "filtered:sharp_edge"
+  ContactStatus status = ContactStatus::Rest;  // written by its name (contactStatusName)
   Vec3 p_O = Vec3::Zero();        // contact point on the surface, object frame
   Vec3 n_O = Vec3::Zero();        // outward surface normal at p_O, object frame
   int triangle = -1;              // mesh triangle of p_O

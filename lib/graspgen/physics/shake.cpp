@@ -101,7 +101,7 @@ std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const 
   std::vector<Vec3> p, f0;
   for (size_t f = 0; f < hand.fingers.size() && f < g.fingers.size(); ++f) {
     const FingerContact& c = g.fingers[f];
-    if (c.status == "rest") continue;
+    if (c.status == ContactStatus::Rest) continue;
     fingers.push_back(int(f));
     p.push_back(X_PO * c.p_O);
     f0.push_back(-force * (R_PO * c.n_O).normalized());

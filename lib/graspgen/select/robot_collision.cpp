@@ -175,7 +175,7 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
   std::vector<Vec3> tip_contact(H.links.size(), Vec3::Zero());
   for (const FingerContact& c : grasp.fingers) {
     // a filtered contact is not counted for stability, but the fingertip still touches there
-    if (!c.in_contact && (c.status.empty() || c.status == "rest")) continue;
+    if (!c.in_contact && c.status == ContactStatus::Rest) continue;
     for (std::size_t f = 0; f < H.fingers.size(); ++f)
       if (H.fingers[f].name == c.finger) {
         tip_finger[H.fingers[f].tip_link] = int(f);
