@@ -16,7 +16,7 @@ bash scripts/build.sh sanitize graspgen_tests
 bash scripts/build.sh tsan grasp_test_planner select_test_selector
 (cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
    ctest --output-on-failure -j "$jobs" --timeout 900 -R '^(Planner|Selector|Select)')
-# each fuzz harness for a bounded time under ASan+UBSan (clang); any crash, sanitizer report,
-# hang (> 10 s) or memory blow-up (> 2 GB) fails. assimp reads meshes in a child process, so its
+# each fuzz harness for a bounded time (30 s: the last CI run took 34 of its 35 minutes) under
+# ASan+UBSan (clang); any crash, sanitizer report, hang (> 10 s) or memory blow-up (> 2 GB) fails. assimp reads meshes in a child process, so its
 # own crashes are answers there; the corpus and regression inputs also run in ctest above
-bash scripts/fuzz.sh "${GRASPGEN_FUZZ_SECONDS:-45}"
+bash scripts/fuzz.sh "${GRASPGEN_FUZZ_SECONDS:-30}"
