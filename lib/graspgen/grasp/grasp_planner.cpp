@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/parallel.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
 #include "graspgen/grasp/grasp_frames.hpp"
 #include "graspgen/grasp/ranking.hpp"
@@ -97,8 +98,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   ensure(options.shards >= 1 && options.shard < options.shards, "shard outside 0..shards-1");
   // this shard's frames: the j-th is frame shard + j * shards
   const std::uint64_t n = all > options.shard ? (all - options.shard + options.shards - 1) / options.shards : 0;
-  int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(1, n)));
+  const int threads = workerCount(options.threads, std::size_t(n));
   result.threads = threads;
 
   // frames are handed out in small chunks; each result lands in its frame's slot, so the merged

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/parallel.hpp"
 #include "graspgen/core/rng.hpp"
 #include "graspgen/grasp/force_closure.hpp"
 #include "graspgen/grasp/grasp_quality.hpp"
@@ -82,20 +83,8 @@ void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps,
   const WrenchOptions coarse = wrenchOptions(object, o.friction, o.cone_edges);
   // the circumscribed 8-gon of the friction circle (inradius mu): see measure()
   const WrenchOptions bound = wrenchOptions(object, o.friction / std::cos(M_PI / 8), 8);
-  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::min<size_t>(size_t(threads), std::max<size_t>(1, grasps.size())));
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next++; i < grasps.size() && !cancelRequested(o.cancel); i = next++) measure(object, grasps[i], o, fine, coarse, bound);
-  };
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
-  }
-  throwIfCancelled(o.cancel);  // the measures are incomplete
+  parallelFor(grasps.size(), o.threads, o.cancel, [] { return 0; },
+              [&](int, size_t i) { measure(object, grasps[i], o, fine, coarse, bound); });
 }
 
 std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon) {

@@ -9,6 +9,7 @@
 #include <glpk.h>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/parallel.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/number_format.hpp"
@@ -215,11 +216,6 @@ struct RestCheck {
   bool below(double mm_s, double deg_s) const { return speed_mm_s < mm_s && spin_deg_s < deg_s; }
 };
 
-double maxJointSpeed(const ShakeWorld& w) {  // rad/s (m/s for a prismatic joint)
-  double m = 0;
-  for (double v : w.state().qd) m = std::max(m, std::abs(v));
-  return m;
-}
 
 }  // namespace
 
@@ -263,7 +259,7 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
       if (s % kRestCheckSteps == kRestCheckSteps - 1) {
         rest.measure(world.objectPose());
         const bool still = rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s) &&
-                           maxJointSpeed(world) < o.settle_spin_deg_s * M_PI / 180.0;
+                           world.maxJointSpeed() < o.settle_spin_deg_s * M_PI / 180.0;
         calm = still ? calm + 1 : 0;
         gripped = o.settle_checks > 0 && calm >= o.settle_checks;
       }
@@ -335,21 +331,8 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
 
 std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o) {
   std::vector<ShakeOutcome> out(grasps.size());
-  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::min<size_t>(size_t(threads), std::max<size_t>(1, grasps.size())));
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    ShakeScratch scratch = makeShakeScratch(model);
-    for (size_t i = next++; i < grasps.size() && !cancelRequested(o.cancel); i = next++) out[i] = shakeGrasp(model, scratch, grasps[i], o);
-  };
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
-  }
-  throwIfCancelled(o.cancel);  // some outcomes are missing
+  parallelFor(grasps.size(), o.threads, o.cancel, [&] { return makeShakeScratch(model); },
+              [&](ShakeScratch& scratch, size_t i) { out[i] = shakeGrasp(model, scratch, grasps[i], o); });
   return out;
 }
 

@@ -345,6 +345,13 @@ VecX ShakeWorld::jointPositions() const {
   return q;
 }
 
+double ShakeWorld::maxJointSpeed() const {
+  double m = 0;
+  for (int i = 0; i < impl_->hand->getNumLinks(); ++i)
+    if (impl_->model->links[size_t(i)].driven) m = std::max(m, std::abs(impl_->hand->getJointVel(i)));
+  return m;
+}
+
 ShakeWorld::State ShakeWorld::state() const {
   const Impl& I = *impl_;
   State s;

@@ -95,6 +95,7 @@ class ShakeWorld {
   int contactCount() const;          // hand-object contact points in the last step
   Pose linkPose(int urdf_link) const;  // X_PL of a hand link now (its URDF frame in the palm frame)
   VecX jointPositions() const;       // [multibody links] joint values now (0 for rigid links)
+  double maxJointSpeed() const;      // largest |joint rate| of the driven joints now (rad/s or m/s)
 
   // the moving state of a world: joint values and rates of the driven joints, the object's pose
   // and velocities (a fresh world of the same model, options, q and tau, restored to it, goes on
