@@ -300,7 +300,6 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
       const double ramp = ramp_steps > 0 ? std::min(1.0, double(s + 1) / ramp_steps) : 1.0;
       world.setGravity(o.acceleration * ramp * dir);
       world.step();
-      if (s % 10 == 9) gone = drift(world, t);
       if (s % kRestCheckSteps != kRestCheckSteps - 1) continue;
       rest.measure(world.objectPose());
       // past a threshold and still moving under the load: it will not come back, the trial fails
