@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "graspgen/grasp/planner_options.hpp"
 #include "graspgen/grasp/surface_frames.hpp"
 #include "graspgen/io/grasp_list.hpp"
 
@@ -18,39 +19,6 @@ namespace graspgen {
 struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
-
-enum class FrameKind { Grid, Surface };
-enum class ContactKind { Fingertips, Links };
-
-struct PlannerOptions {
-  FrameKind frames = FrameKind::Surface;
-  std::uint64_t positions = 64, orientations = 72;  // FrameKind::Grid
-  SurfaceFrameOptions surface;                       // FrameKind::Surface
-  ContactKind contacts = ContactKind::Fingertips;
-  double force_ellipsoid_angle = 70.0 * M_PI / 180.0;  // contacts beyond it are filtered
-  double sharp_edge_distance = 0.0036;                  // contacts closer to a sharp edge (on their patch) are filtered
-  double friction = 0.5;
-  int cone_edges = 8;
-  int min_contacts = 3;
-  // fingers after the thumb only try surface points whose normal faces away from the thumb's
-  // contact (n . n_thumb <= 0): a cheap pre-test for forces that oppose through the object
-  bool require_opposition = true;
-  // a frame whose thumb (planning order 0) gets no contact passing the filters is dropped (3.5)
-  bool require_thumb = true;
-  // frames with chord targets (surface frames, fingertip contacts): candidates tried per finger,
-  // nearest the target first (0: every candidate in the spheres)
-  int thumb_candidates = 8, finger_candidates = 16;
-  bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
-  double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
-  int threads = 1;
-  // shards (issue 11): plan only the frames f with f % shards == shard (a fixed split by frame
-  // index, so the shards' grasps together are exactly the unsharded run's)
-  std::uint64_t shard = 0, shards = 1;
-  // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
-  std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
-  // set by another thread: planGrasps throws Cancelled within a frame (core/error.hpp)
-  const std::atomic<bool>* cancel = nullptr;
-};
 
 // how one finger fared over the frames that reached it (Alg. 2 runs finger by finger)
 struct FingerStats {

@@ -18,18 +18,9 @@
 #include <vector>
 
 #include "graspgen/grasp/frame_sampler.hpp"
+#include "graspgen/grasp/planner_options.hpp"
 
 namespace graspgen {
-
-struct SurfaceFrameOptions {
-  std::uint64_t points = 640;          // chords used (fewer if the object has fewer)
-  int rolls = 8;                       // rotations about the thumb-to-fingers axis
-  std::vector<double> standoffs{0.0};  // palm moved back along its approach (m)
-  std::uint64_t seed = 1;              // start of the farthest-point order
-  // true: the thumb's fingertip just outside p at HandGraspAxis::thumbTip (fingertip contacts);
-  // false: the hand's centre at the chord's midpoint (link contacts, whose palm then retreats)
-  bool thumb_at_surface = true;
-};
 
 class SurfaceFrameSampler : public GraspFrameSampler {
  public:

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "graspgen/hand/hand_model.hpp"
+#include "graspgen/hand/workspace_options.hpp"
 
 namespace graspgen {
 
@@ -50,15 +51,6 @@ struct HandWorkspace {
   bool from_cache = false;        // loaded from the cache file
   std::string cache_file;         // "" when no cache
   std::string cache_warning;      // why the cache could not be written ("" when it was, or no cache)
-};
-
-struct WorkspaceOptions {
-  int k_max = 40;
-  double r_min = 0.004;
-  int samples_per_joint = 0;  // 0: auto (about 64,000 interior points per finger)
-  std::string cache_dir;      // "" = no cache
-  int soundness_samples = 1000;
-  std::uint64_t seed = 1;     // soundness sampling
 };
 
 // the sampled workspace of one finger (W and E), for Algorithm 1 and for export

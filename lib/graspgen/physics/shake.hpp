@@ -26,41 +26,11 @@
 #include <vector>
 
 #include "graspgen/io/grasp_list.hpp"
+#include "graspgen/physics/shake_options.hpp"
 #include "graspgen/physics/shake_result.hpp"
 #include "graspgen/physics/shake_world.hpp"
 
 namespace graspgen {
-
-struct ShakeOptions {
-  double mass = 0.2;                  // object mass (kg)
-  double friction = 0.5;              // hand-object Coulomb friction (the list's friction by default)
-  double acceleration = 9.81;         // load (m/s^2), one g
-  double squeeze_force = 5.0;         // N per touching finger (before balancing)
-  double stiffness = 10.0;            // N m/rad: joint spring of every revolute finger joint
-  double stiffness_linear = 1000.0;   // N/m: the same for a prismatic joint
-  double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
-  double squeeze_time = 0.15;         // s
-  double ramp_time = 0.1;             // s
-  double load_time = 0.35;            // s, ramp included
-  double time_step = 1.0 / 240;       // s
-  int solver_iterations = 40;         // fewer do not converge: at 10, 1 of 20 sphere grasps held, at 40 and 80 all
-  double max_drift_mm = 20.0;         // pass thresholds
-  double max_drift_deg = 15.0;
-  double link_mass = 0.03;            // kg per hand link
-  // at rest: the object's mean speed and spin over the 5 steps since the previous check below
-  // both settle speeds. The squeeze ends once the object and the joints (below the settle spin)
-  // have been at rest at settle_checks checks in a row; a trial under its full load ends so too,
-  // when moreover its verdict would not change were the object to keep that speed to the end of
-  // load_time (0 checks = run both phases to their end). 10 mm/s over 5 steps: the jitter of a
-  // held body in the stiff contacts averages out (5 mm/s let a quarter of holding trials run to
-  // the end)
-  double settle_speed_mm_s = 10.0;
-  double settle_spin_deg_s = 10.0;
-  int settle_checks = 2;
-  bool all_directions = false;        // run all six trials even after one failed (--details)
-  int threads = 1;                    // 0 = all cores
-  const std::atomic<bool>* cancel = nullptr;  // set: shakeGrasps throws Cancelled within a grasp (core/error.hpp)
-};
 
 // throws Error (bad input) naming the option when a value is out of range
 void checkShakeOptions(const ShakeOptions& o, const std::string& file = {});

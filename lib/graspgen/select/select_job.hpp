@@ -5,31 +5,23 @@
 #include <string>
 
 #include "graspgen/core/types.hpp"
+#include "graspgen/select/select_options.hpp"
 
 namespace graspgen {
-
-enum class YawPolicy { FaceObject, Random };
-
-// base poses (x, y, yaw of the mobile base frame) sampled in an annulus around the object
-struct RingSpec {
-  double inner_radius = 0.5, outer_radius = 1.1;  // m, around the object position (x, y)
-  double base_height = 0.0;                       // z of the mobile base frame (floor)
-  YawPolicy yaw = YawPolicy::FaceObject;          // face_object: base x axis towards the object
-  double yaw_jitter = 0.0;                        // rad, face_object: yaw + uniform[-j, j]
-};
 
 struct SelectJob {
   std::string path;                 // the selection file
   std::string grasps, robot, scene; // resolved paths
   Pose X_WO = Pose::Identity();     // object frame in the world
+  // the selection's keys: defaults of the selector (SelectOptions, select_options.hpp)
   RingSpec ring;
-  int base_samples = 50;
-  int max_grasps = 0;               // grasps tried per base, best first (0 = all)
-  std::uint64_t seed = 1;
-  int solutions = 5;                // solutions wanted in total
-  int solutions_per_base = 1;       // at most this many from one base pose
-  double clearance = 0.002;         // m: smallest gap robot vs scene, object and itself
-  int threads = 0;                  // 0 = every core
+  int base_samples = SelectOptions{}.base_samples;
+  int max_grasps = SelectOptions{}.max_grasps;  // grasps tried per base, best first (0 = all)
+  std::uint64_t seed = SelectOptions{}.seed;
+  int solutions = SelectOptions{}.solutions;    // solutions wanted in total
+  int solutions_per_base = SelectOptions{}.solutions_per_base;  // at most this many from one base pose
+  double clearance = SelectOptions{}.clearance;  // m: smallest gap robot vs scene, object and itself
+  int threads = 0;                  // the file's own: 0 = every core (SelectOptions needs >= 1)
   std::string out_dir;              // resolved
   std::string out_name = "selection";  // NAME.yaml, NAME.csv, NAME.summary.json, NAME.scene.ply
 };

@@ -12,6 +12,7 @@
 
 #include "graspgen/io/grasp_list.hpp"
 #include "graspgen/select/base_ring.hpp"
+#include "graspgen/select/select_options.hpp"
 #include "graspgen/select/select_result.hpp"
 #include "graspgen/select/robot.hpp"
 #include "graspgen/select/scene.hpp"
@@ -25,21 +26,6 @@ struct SelectProblem {
   std::string grasps_path;       // for messages
   ShapeGeometry object;          // object frame (the grasp list's frame)
   Pose X_WO = Pose::Identity();  // object in the world
-};
-
-struct SelectOptions {
-  RingSpec ring;
-  int base_samples = 50;
-  int max_grasps = 0;           // 0 = all
-  std::uint64_t seed = 1;
-  int solutions = 5;
-  int solutions_per_base = 1;
-  // a collision-free configuration is kept only when its exact clearance (robotClearance: robot
-  // vs scene, object and itself; FCL distance queries) is at least this (m)
-  double clearance = 0.002;
-  int threads = 1;              // >= 1
-  // set by another thread: selectGrasps throws Cancelled within a (base, grasp) pair (core/error.hpp)
-  const std::atomic<bool>* cancel = nullptr;
 };
 
 // runs the selection; throws Error when a grasp lacks a hand joint of the robot's hand
