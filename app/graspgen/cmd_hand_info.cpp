@@ -16,10 +16,11 @@
 
 namespace {
 
+// the workspace defaults are Algorithm 1's (WorkspaceOptions), as a job's are
 struct HandInfoArgs {
   std::string path, spheres_ply, workspace_ply, cache_dir;
-  int k_max = 40, samples = 0, ik_targets = 2000;
-  double r_min = 0.004;
+  int k_max = graspgen::WorkspaceOptions{}.k_max, samples = graspgen::WorkspaceOptions{}.samples_per_joint, ik_targets = 2000;
+  double r_min = graspgen::WorkspaceOptions{}.r_min;
 };
 
 // finger colours in planning order (paper Fig. 5: red, green, blue, magenta)
@@ -139,11 +140,11 @@ const graspgen::app::Register reg{{"hand-info", "hand model, finger IK figures, 
                                    [](CLI::App& app) {
                                      auto a = std::make_shared<HandInfoArgs>();
                                      app.add_option("HAND", a->path, "hand.yaml")->required();
-                                     app.add_option("--k-max", a->k_max, "maximum spheres per finger, default 40")->check(CLI::Range(1, 100000));
-                                     app.add_option("--r-min", a->r_min, "minimum sphere radius (m), default 0.004")->check(CLI::Range(0.0, 1.0));
+                                     app.add_option("--k-max", a->k_max, "maximum spheres per finger")->capture_default_str()->check(CLI::Range(1, 100000));
+                                     app.add_option("--r-min", a->r_min, "minimum sphere radius (m)")->capture_default_str()->check(CLI::Range(0.0, 1.0));
                                      app.add_option("--samples", a->samples, "grid samples per joint (0: auto)")->check(CLI::Range(0, 1000));
                                      app.add_option("--cache-dir", a->cache_dir, "workspace cache folder (default: none)");
-                                     app.add_option("--ik-targets", a->ik_targets, "FK targets per finger for the IK figures, default 2000")->check(CLI::Range(0, 10000000));
+                                     app.add_option("--ik-targets", a->ik_targets, "FK targets per finger for the IK figures")->capture_default_str()->check(CLI::Range(0, 10000000));
                                      app.add_option("--spheres-ply", a->spheres_ply, "write the spheres (tessellated, coloured by finger)");
                                      app.add_option("--workspace-ply", a->workspace_ply, "write the sampled workspace points (W and E)");
                                      return [a] { return handInfo(*a); };

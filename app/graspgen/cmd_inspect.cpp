@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "common/command.hpp"
 #include "graspgen/core/error.hpp"
@@ -19,11 +20,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// the sampling defaults are the object model's (ObjectModelOptions); the sharp-edge angle stays
+// in radians unless --sharp-angle is given (no degree round trip)
 struct InspectArgs {
   std::string path, samples_ply;
-  double scale = 0.0, target_size = 0.0, step = 0.0065, sharp_deg = 80.0;
-  std::string seed = "1";
-  int leaf_size = 1;
+  double scale = 0.0, target_size = 0.0, step = graspgen::ObjectModelOptions{}.sample_step;
+  std::optional<double> sharp_deg;
+  std::string seed = std::to_string(graspgen::ObjectModelOptions{}.seed);
+  int leaf_size = graspgen::ObjectModelOptions{}.leaf_size;
 };
 
 // blue (low curvature, good contact) to red (high)
@@ -42,7 +46,7 @@ int inspect(const InspectArgs& a) {
   if (a.target_size != 0.0) load.target_size = a.target_size;
   ObjectModelOptions opt;
   opt.sample_step = a.step;
-  opt.sharp_edge_angle = a.sharp_deg * kPi / 180.0;
+  if (a.sharp_deg) opt.sharp_edge_angle = *a.sharp_deg * kPi / 180.0;
   opt.seed = static_cast<std::uint64_t>(app::flagInteger("--seed", a.seed, 0, 1LL << 62));
   opt.leaf_size = a.leaf_size;
   opt.collision_geometry = false;  // nothing here collides: skip the FCL tree (most of the model's time and memory)
@@ -90,7 +94,7 @@ int inspect(const InspectArgs& a) {
   if (m->samples.empty()) smin = smax = 0.0;
   std::printf("curvature score (1 - curv) of samples: min %.4f, max %.4f\n", smin, smax);
   const auto& se = m->sharp_edges();
-  std::printf("sharp edges (> %.4g deg): %d (%d dihedral, %d boundary, %d non-manifold)\n", a.sharp_deg, se.size(),
+  std::printf("sharp edges (> %.4g deg): %d (%d dihedral, %d boundary, %d non-manifold)\n", a.sharp_deg.value_or(opt.sharp_edge_angle * 180.0 / kPi), se.size(),
               se.count(SharpEdgeKind::Dihedral), se.count(SharpEdgeKind::Boundary), se.count(SharpEdgeKind::NonManifold));
   if (std::isfinite(emin)) std::printf("nearest sample to a sharp edge: %.6g m\n", emin);
   std::printf("model built in %.3f s\n", seconds);
@@ -121,11 +125,13 @@ const graspgen::app::Register reg{{"inspect", "object surface model: validation,
                                      app.add_option("--target-size", a->target_size, "scale so the largest box side is L (m)")
                                          ->check(CLI::PositiveNumber)
                                          ->excludes(s);
-                                     app.add_option("--step", a->step, "sampling step h (m), default 0.0065")->check(CLI::PositiveNumber);
-                                     app.add_option("--sharp-angle", a->sharp_deg, "sharp-edge dihedral threshold (deg), default 80")
-                                         ->check(CLI::Range(0.0, 180.0));
-                                     app.add_option("--seed", a->seed, "sampling seed, default 1");
-                                     app.add_option("--leaf-size", a->leaf_size, "contact point tree leaf size, default 1")->check(CLI::PositiveNumber);
+                                     app.add_option("--step", a->step, "sampling step h (m)")->capture_default_str()->check(CLI::PositiveNumber);
+                                     char sharp_help[96];
+                                     std::snprintf(sharp_help, sizeof sharp_help, "sharp-edge dihedral threshold (deg), default %g",
+                                                   graspgen::ObjectModelOptions{}.sharp_edge_angle * 180.0 / kPi);
+                                     app.add_option("--sharp-angle", a->sharp_deg, sharp_help)->check(CLI::Range(0.0, 180.0));
+                                     app.add_option("--seed", a->seed, "sampling seed")->capture_default_str();
+                                     app.add_option("--leaf-size", a->leaf_size, "contact point tree leaf size")->capture_default_str()->check(CLI::PositiveNumber);
                                      app.add_option("--samples-ply", a->samples_ply, "write the samples (normals, curvature score, colour)");
                                      return [a] { return inspect(*a); };
                                    }}};

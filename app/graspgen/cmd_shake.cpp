@@ -18,11 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// the defaults are the shake test's (ShakeOptions), as a job's are; friction < 0, time_step 0,
+// iterations 0 and settle < 0 leave the list's friction and ShakeOptions' own values
 struct ShakeArgs {
   std::string list, out;
   bool keep = false, quiet = false, no_csv = false, details = false;
-  int threads = 1, first = 0;
-  double mass = 0.2, friction = -1, torque = 1.0, stiffness = 10, squeeze = 5, acceleration = 9.81, time_step = 0;
+  int threads = graspgen::ShakeOptions{}.threads, first = 0;
+  double mass = graspgen::ShakeOptions{}.mass, friction = -1, torque = graspgen::ShakeOptions{}.max_torque,
+         stiffness = graspgen::ShakeOptions{}.stiffness, squeeze = graspgen::ShakeOptions{}.squeeze_force,
+         acceleration = graspgen::ShakeOptions{}.acceleration, time_step = 0;
   int iterations = 0, settle = -1;
 };
 
@@ -91,13 +95,13 @@ graspgen::app::Register reg({"shake", "physics test of every grasp of a list: do
   app.add_option("list", a->list, "grasp list (YAML written by graspgen)")->required();
   app.add_option("--out", a->out, "output list (YAML; CSV and .shake.json beside it); default LIST.shaken.yaml");
   app.add_flag("--keep", a->keep, "write only the grasps that hold (ranks renumbered)");
-  app.add_option("--threads", a->threads, "worker threads (0 = all cores)");
-  app.add_option("--mass", a->mass, "object mass in kg (default 0.2)");
+  app.add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
+  app.add_option("--mass", a->mass, "object mass in kg")->capture_default_str();
   app.add_option("--friction", a->friction, "friction coefficient (default: the list's)");
-  app.add_option("--torque", a->torque, "torque limit of the joint springs in N m (default 1)");
-  app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad (default 10)");
-  app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N (default 5)");
-  app.add_option("--acceleration", a->acceleration, "load in m/s^2 (default 9.81)");
+  app.add_option("--torque", a->torque, "torque limit of the joint springs in N m")->capture_default_str();
+  app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad")->capture_default_str();
+  app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N")->capture_default_str();
+  app.add_option("--acceleration", a->acceleration, "load in m/s^2")->capture_default_str();
   app.add_option("--time-step", a->time_step, "simulation time step in s (default: ShakeOptions)");
   app.add_option("--iterations", a->iterations, "constraint solver iterations per step (default: ShakeOptions)");
   app.add_option("--settle", a->settle, "end a trial after N calm checks in a row under the full load (0 = never)");

@@ -8,6 +8,7 @@
 #include "graspgen/grasp/grasp_verify.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/io/grasp_list.hpp"
+#include "graspgen/io/number_format.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
 namespace {
@@ -32,10 +33,11 @@ int run(const VerifyArgs& a) {
                           "the list was made for other hand files than " + list.header.hand_yaml + " holds now",
                           "regenerate the list with graspgen");
   const auto object = graspgen::loadObjectModel(list.header.object_mesh, {list.header.object_scale, 0.0}, {});
+  // the list's stability parameters; a list without them was planned with the planner's defaults
   graspgen::VerifyOptions o;
-  o.friction = std::stod(parameter(list, "friction", "0.5"));
-  o.cone_edges = std::stoi(parameter(list, "cone_edges", "8"));
-  o.min_contacts = std::stoi(parameter(list, "min_contacts", "3"));
+  o.friction = std::stod(parameter(list, "friction", graspgen::formatDouble(o.friction)));
+  o.cone_edges = std::stoi(parameter(list, "cone_edges", std::to_string(o.cone_edges)));
+  o.min_contacts = std::stoi(parameter(list, "min_contacts", std::to_string(o.min_contacts)));
   int bad = 0;
   for (const auto& g : list.grasps) {
     const graspgen::GraspCheck c = graspgen::verifyGrasp(*object, *hand, g, o);

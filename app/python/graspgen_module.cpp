@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -547,13 +548,14 @@ PYBIND11_MODULE(_graspgen, m) {
       .def("__repr__", [](const PyObjectModel& o) {
         return "<graspgen.Object " + o.m->source + ", " + std::to_string(o.m->mesh.triangles.size()) + " triangles>";
       });
-  m.def("load_object", [](const std::string& path, double scale, double target_size, double sample_step, std::uint64_t seed) {
+  m.def("load_object", [](const std::string& path, double scale, double target_size, double sample_step,
+                          std::optional<std::uint64_t> seed) {
         MeshLoadOptions load;
         if (scale > 0) load = MeshLoadOptions{scale, 0.0};
         if (target_size > 0) load = MeshLoadOptions{1.0, target_size};
         ObjectModelOptions oo;
         if (sample_step > 0) oo.sample_step = sample_step;
-        oo.seed = seed;
+        if (seed) oo.seed = *seed;
         std::shared_ptr<const ObjectModel> o;
         {
           py::gil_scoped_release nogil;
@@ -561,7 +563,7 @@ PYBIND11_MODULE(_graspgen, m) {
         }
         return PyObjectModel{o};
       }, py::arg("path"), py::arg("scale") = 0.0, py::arg("target_size") = 0.0, py::arg("sample_step") = 0.0,
-      py::arg("seed") = 1, "loads an object descriptor (objects/NAME.yaml) or a mesh file; scale/target_size override the descriptor's");
+      py::arg("seed") = py::none(), "loads an object descriptor (objects/NAME.yaml) or a mesh file; scale/target_size override the descriptor's");
 
   // ---- select: runSelection (writes its outputs like graspselect)
   m.def("_select", [](const std::string& path, py::object threads, py::object seed, py::object out) {

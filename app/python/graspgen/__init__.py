@@ -68,10 +68,11 @@ def load_hand(path):
     return _graspgen.load_hand(os.fspath(path))
 
 
-def load_object(path, scale=0.0, target_size=0.0, sample_step=0.0, seed=1):
+def load_object(path, scale=0.0, target_size=0.0, sample_step=0.0, seed=None):
     """Loads an object descriptor (objects/NAME.yaml) or a mesh file: an Object (vertices,
     triangles, contact point samples, bounds; object frame, m). scale or target_size (the
-    largest bounding-box side, m) override the descriptor's."""
+    largest bounding-box side, m) override the descriptor's; sample_step 0 and seed None are the
+    object model's defaults (ObjectModelOptions)."""
     return _graspgen.load_object(os.fspath(path), scale, target_size, sample_step, seed)
 
 

@@ -57,37 +57,84 @@ JobModels loadJobModels(const Job& job, std::shared_ptr<const HandModel> hand) {
   MeshLoadOptions load;
   if (job.object_scale > 0) load = MeshLoadOptions{job.object_scale, 0.0};
   if (job.object_target_size > 0) load = MeshLoadOptions{1.0, job.object_target_size};
-  double min_tip = std::numeric_limits<double>::infinity();
-  for (const Finger& f : m.hand->fingers) min_tip = std::min(min_tip, f.tip_radius);
-  // the paper derives the sampling step from the fingertip radius; half of it by default
-  m.sample_step = job.sample_step > 0 ? job.sample_step : 0.5 * min_tip;
-  // the sharp-edge distance: by default the radius of the patch a fingertip touches when pressed
-  // as deep as the contact tolerance allows (sqrt(2 r d - d^2), 3.6 mm for a 13 mm fingertip);
-  // the paper's fingertip width (26 mm) removes most contacts on low-poly meshes
-  const double sink = PlannerOptions{}.contact_tolerance;
-  m.sharp_edge_distance = job.sharp_edge_distance >= 0 ? job.sharp_edge_distance : std::sqrt(2 * min_tip * sink - sink * sink);
-  ObjectModelOptions oo;
-  oo.sample_step = m.sample_step;
-  oo.sharp_edge_reach = m.sharp_edge_distance;
-  oo.sharp_edge_angle = job.sharp_edge_angle;
-  oo.seed = job.seed;
+  const ObjectModelOptions oo = objectModelOptions(job, *m.hand);
+  m.sample_step = oo.sample_step;
+  m.sharp_edge_distance = oo.sharp_edge_reach;
   m.object = loadObjectModel(job.object, load, oo);
   m.object_mesh = m.object->source;
   m.object_scale = m.object->applied_scale;
   m.seconds_object = since(t0);
 
   t0 = Clock::now();
-  WorkspaceOptions wo;
-  wo.k_max = job.k_max;
-  wo.r_min = job.r_min;
-  wo.cache_dir = job.cache_dir;
-  m.workspace = buildHandWorkspace(*m.hand, wo);
+  m.workspace = buildHandWorkspace(*m.hand, workspaceOptions(job));
   m.seconds_workspace = since(t0);
   for (size_t f = 0; f < m.workspace->fingers.size(); ++f)
     if (m.workspace->fingers[f].spheres.empty())
       throw Error(job.path, "k_max/r_min", "finger '" + m.hand->fingers[f].name + "' got no workspace sphere",
                   "lower r_min or raise k_max");
   return m;
+}
+
+double contactPatchRadius(double tip_radius, double sink) { return std::sqrt(2 * tip_radius * sink - sink * sink); }
+
+namespace {
+double smallestTipRadius(const HandModel& hand) {
+  double min_tip = std::numeric_limits<double>::infinity();
+  for (const Finger& f : hand.fingers) min_tip = std::min(min_tip, f.tip_radius);
+  return min_tip;
+}
+}  // namespace
+
+double jobSampleStep(const Job& job, const HandModel& hand) {
+  // the paper derives the sampling step from the fingertip radius; half of it by default
+  return job.sample_step > 0 ? job.sample_step : 0.5 * smallestTipRadius(hand);
+}
+
+double jobSharpEdgeDistance(const Job& job, const HandModel& hand) {
+  // by default the radius of the patch a fingertip touches when pressed as deep as the contact
+  // tolerance allows (3.6 mm for a 13 mm fingertip); the paper's fingertip width (26 mm) removes
+  // most contacts on low-poly meshes
+  return job.sharp_edge_distance >= 0 ? job.sharp_edge_distance
+                                      : contactPatchRadius(smallestTipRadius(hand), PlannerOptions{}.contact_tolerance);
+}
+
+ObjectModelOptions objectModelOptions(const Job& job, const HandModel& hand) {
+  ObjectModelOptions oo;
+  oo.sample_step = jobSampleStep(job, hand);
+  oo.sharp_edge_reach = jobSharpEdgeDistance(job, hand);
+  oo.sharp_edge_angle = job.sharp_edge_angle;
+  oo.seed = job.seed;
+  return oo;
+}
+
+WorkspaceOptions workspaceOptions(const Job& job) {
+  WorkspaceOptions wo;
+  wo.k_max = job.k_max;
+  wo.r_min = job.r_min;
+  wo.cache_dir = job.cache_dir;
+  return wo;
+}
+
+RobustOptions robustOptions(const Job& job) {
+  RobustOptions ro;
+  ro.friction = job.friction;
+  ro.cone_edges = job.cone_edges;
+  ro.seed = job.seed;
+  ro.threads = job.threads;
+  ro.min_epsilon = job.min_epsilon;  // grasps certainly below it are dropped unmeasured
+  return ro;
+}
+
+ShakeOptions shakeOptions(const Job& job) {
+  ShakeOptions so;
+  so.mass = job.shake_mass;
+  so.friction = job.friction;
+  so.max_torque = job.shake_max_torque;
+  so.squeeze_force = job.shake_squeeze_force;
+  so.max_drift_mm = job.shake_max_drift_mm;
+  so.max_drift_deg = job.shake_max_drift_deg;
+  so.threads = job.threads;
+  return so;
 }
 
 PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
@@ -154,12 +201,7 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
 
 void computeJobQuality(const Job& job, const ObjectModel& object, std::vector<Grasp>& grasps, const std::atomic<bool>* cancel) {
   if (job.ranking != "robust" && job.min_epsilon <= 0) return;
-  RobustOptions ro;
-  ro.friction = job.friction;
-  ro.cone_edges = job.cone_edges;
-  ro.seed = job.seed;
-  ro.threads = job.threads;
-  ro.min_epsilon = job.min_epsilon;  // grasps certainly below it are dropped unmeasured
+  RobustOptions ro = robustOptions(job);
   ro.cancel = cancel;
   // each grasp's measures depend on that grasp alone (its perturbations come from its frame
   // index): the grasps of a merge were measured by their shards and are kept as they are (the
@@ -198,14 +240,7 @@ void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::st
   r.list = makeGraspList(job, r.models, std::move(grasps));
   if (job.shake) {  // the physics check of the list as it will be written
     const auto t_shake = Clock::now();
-    ShakeOptions so;
-    so.mass = job.shake_mass;
-    so.friction = job.friction;
-    so.max_torque = job.shake_max_torque;
-    so.squeeze_force = job.shake_squeeze_force;
-    so.max_drift_mm = job.shake_max_drift_mm;
-    so.max_drift_deg = job.shake_max_drift_deg;
-    so.threads = job.threads;
+    ShakeOptions so = shakeOptions(job);
     so.cancel = cancel;
     checkShakeOptions(so, job.path);
     const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);

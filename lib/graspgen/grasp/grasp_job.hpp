@@ -18,6 +18,7 @@ namespace graspgen {
 struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
+struct RobustOptions;
 
 struct JobModels {
   std::shared_ptr<const HandModel> hand;
@@ -34,8 +35,21 @@ struct JobModels {
 // spheres of a job
 JobModels loadJobModels(const Job& job, std::shared_ptr<const HandModel> hand = nullptr);
 
-// the planner options of a job
+// The options of each stage of a job: the stage's defaults (its option struct) where the job left
+// a key out, with the job's seed and threads. Two keys default to a value derived from the hand:
+// the sampling step (half the smallest fingertip radius) and the sharp-edge distance (the contact
+// patch radius of the smallest fingertip at PlannerOptions::contact_tolerance).
+ObjectModelOptions objectModelOptions(const Job& job, const HandModel& hand);
+WorkspaceOptions workspaceOptions(const Job& job);
 PlannerOptions plannerOptions(const Job& job, const JobModels& models);
+RobustOptions robustOptions(const Job& job);
+ShakeOptions shakeOptions(const Job& job);
+// the derived defaults (Job::sample_step 0, Job::sharp_edge_distance < 0), or the job's values
+double jobSampleStep(const Job& job, const HandModel& hand);
+double jobSharpEdgeDistance(const Job& job, const HandModel& hand);
+// the radius of the patch a sphere of tip_radius touches when pressed sink deep into a plane:
+// sqrt(2 r d - d^2)
+double contactPatchRadius(double tip_radius, double sink);
 
 // the ranked list of a finished run as written to disk (header + grasps after dedupe and cap)
 GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Grasp> grasps);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "graspgen/grasp/planner_options.hpp"
 #include "graspgen/io/grasp_list.hpp"
 
 namespace graspgen {
@@ -13,9 +14,10 @@ struct HandModel;
 
 struct VerifyOptions {
   double contact_tolerance = 1e-3;  // |fingertip centre - contact| may differ from the radius by this (m)
-  double friction = 0.5;
-  int cone_edges = 8;
-  int min_contacts = 3;
+  // the stability test's parameters: the list's, by default the planner's
+  double friction = PlannerOptions{}.friction;
+  int cone_edges = PlannerOptions{}.cone_edges;
+  int min_contacts = PlannerOptions{}.min_contacts;
 };
 
 struct GraspCheck {

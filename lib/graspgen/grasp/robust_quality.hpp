@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "graspgen/grasp/planner_options.hpp"
 #include "graspgen/io/grasp_list.hpp"
 
 namespace graspgen {
@@ -20,8 +21,10 @@ namespace graspgen {
 struct ObjectModel;
 
 struct RobustOptions {
-  double friction = 0.5;      // Coulomb coefficient (the job's)
-  int cone_edges = 8;         // of the force-closure test of the perturbed contacts
+  // Coulomb coefficient and the edges of the force-closure test of the perturbed contacts: the
+  // planner's (a job passes its own)
+  double friction = PlannerOptions{}.friction;
+  int cone_edges = PlannerOptions{}.cone_edges;
   int fine_cone_edges = 16;   // of epsilon_fine
   int perturbations = 16;     // K
   double slide = 0.003;       // m, radius of the per-contact slide

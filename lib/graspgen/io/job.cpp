@@ -54,10 +54,10 @@ static Job readJobMap(YamlMap m, const std::string& path) {
   j.path = path;
   j.hand_yaml = resolve(path, m.requiredText("hand"));
   j.object = resolve(path, m.requiredText("object"));
-  j.object_scale = m.number("object_scale", 0.0, 0.0, 1e6);
+  j.object_scale = m.number("object_scale", j.object_scale, 0.0, 1e6);
   if (m.has("object_scale") && !(j.object_scale > 0))  // 0 is not "the descriptor's scale"
     throw Error(path, m.where("object_scale"), "expected a scale > 0, got " + formatDouble(j.object_scale), "write e.g. object_scale: 0.001, or leave the key out");
-  j.object_target_size = m.number("object_target_size", 0.0, 0.0, 100.0);
+  j.object_target_size = m.number("object_target_size", j.object_target_size, 0.0, 100.0);
   if (j.object_scale > 0 && j.object_target_size > 0)
     throw Error(path, m.where("object_target_size"), "both object_scale and object_target_size are given", "keep one of them");
   j.frames = m.choice("frames", j.frames, {"surface", "grid"});
@@ -117,13 +117,16 @@ static Job readJobMap(YamlMap m, const std::string& path) {
   j.shake_max_drift_mm = shake.number("max_drift_mm", j.shake_max_drift_mm, 0.1, 1000.0);
   j.shake_max_drift_deg = shake.number("max_drift_deg", j.shake_max_drift_deg, 0.1, 180.0);
   shake.rejectUnknown();
-  j.seed = std::uint64_t(m.integer("seed", 1, 0, (1LL << 62)));
-  j.threads = int(m.integer("threads", 1, 0, 1024));
+  j.seed = std::uint64_t(m.integer("seed", static_cast<long long>(j.seed), 0, (1LL << 62)));
+  j.threads = int(m.integer("threads", j.threads, 0, 1024));
   YamlMap out = m.map("output");
   j.out_dir = resolve(path, out.text("dir", "out"));
   j.name = out.text("name", fs::path(path).stem().string());
   checkOutputName(j.name, path, out.where("name"));
-  const auto formats = out.textList("formats", {"csv", "yaml"});
+  std::vector<std::string> default_formats;
+  if (j.write_csv) default_formats.push_back("csv");
+  if (j.write_yaml) default_formats.push_back("yaml");
+  const auto formats = out.textList("formats", default_formats);
   j.write_csv = j.write_yaml = false;
   for (const auto& f : formats) {
     if (f == "csv") j.write_csv = true;
