@@ -188,3 +188,21 @@ TEST(BaseRing, ReachGapBoundsTheDistance) {
   ring.outer_radius = 1.1;
   EXPECT_LT(ringReachGap(*r, ring, c, {c}), r->reach);
 }
+
+// a selection file with only its required keys gives the selector its own defaults
+TEST(SelectJob, MinimalFileGivesTheSelectorItsDefaults) {
+  const SelectJob j = readSelectJob(writeTemp("minimal.yaml", "grasps: g.yaml\nrobot: r.yaml\nscene: s.yaml\nobject: {}\n"
+                                                              "ring: {inner_radius: 0.5, outer_radius: 1.1}\n"));
+  const SelectOptions d;
+  EXPECT_EQ(j.base_samples, d.base_samples);
+  EXPECT_EQ(j.max_grasps, d.max_grasps);
+  EXPECT_EQ(j.seed, d.seed);
+  EXPECT_EQ(j.solutions, d.solutions);
+  EXPECT_EQ(j.solutions_per_base, d.solutions_per_base);
+  EXPECT_EQ(j.clearance, d.clearance);
+  EXPECT_EQ(j.ring.base_height, d.ring.base_height);
+  EXPECT_EQ(j.ring.yaw, d.ring.yaw);
+  EXPECT_EQ(j.ring.yaw_jitter, d.ring.yaw_jitter);
+  EXPECT_EQ(j.threads, 0);  // the file's own: every core
+  EXPECT_EQ(j.out_name, "selection");
+}
