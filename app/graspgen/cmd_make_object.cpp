@@ -60,14 +60,14 @@ const graspgen::app::Register reg{{"make-object", "write a primitive object mesh
                                      app.add_option("--size", a->size, "box: full side lengths X Y Z (m)")->expected(3);
                                      app.add_option("--radius", a->radius, "cylinder 0.035, sphere 0.04, capsule 0.02, mug 0.04 (m)");
                                      app.add_option("--height", a->height, "cylinder 0.12, capsule length 0.08, mug 0.10 (m)");
-                                     app.add_option("--segments", a->segments, "cylinder/capsule segments around (default 64)");
-                                     app.add_option("--subdivisions", a->subdivisions, "sphere: icosphere subdivisions (default 4)");
-                                     app.add_option("--wall", a->mug.wall, "mug wall thickness (default 0.006)");
-                                     app.add_option("--bottom", a->mug.bottom, "mug bottom thickness (default 0.008)");
-                                     app.add_option("--handle-radius", a->mug.handle_radius, "mug handle arc radius (default 0.028)");
-                                     app.add_option("--handle-thickness", a->mug.handle_thickness, "mug handle tube radius (default 0.008)");
-                                     app.add_option("--handle-offset", a->mug.handle_offset, "mug handle arm length (default 0.014)");
-                                     app.add_option("--mug-segments", a->mug.segments, "mug segments around (default 48)");
+                                     app.add_option("--segments", a->segments, "cylinder/capsule segments around")->capture_default_str();
+                                     app.add_option("--subdivisions", a->subdivisions, "sphere: icosphere subdivisions")->capture_default_str();
+                                     app.add_option("--wall", a->mug.wall, "mug wall thickness")->capture_default_str();
+                                     app.add_option("--bottom", a->mug.bottom, "mug bottom thickness")->capture_default_str();
+                                     app.add_option("--handle-radius", a->mug.handle_radius, "mug handle arc radius")->capture_default_str();
+                                     app.add_option("--handle-thickness", a->mug.handle_thickness, "mug handle tube radius")->capture_default_str();
+                                     app.add_option("--handle-offset", a->mug.handle_offset, "mug handle arm length")->capture_default_str();
+                                     app.add_option("--mug-segments", a->mug.segments, "mug segments around")->capture_default_str();
                                      return [a] { return makeObject(*a); };
                                    }}};
 
