@@ -450,3 +450,47 @@ TEST(ForceClosure, VerdictIsIndependentOfTorqueOriginAndLambda) {
   }
   EXPECT_GT(closure, 100);
 }
+
+TEST(ForceClosure, GrownHullGivesTheWholeHullsEpsilon) {
+  // random grasps (2..5 contacts, 8 or 16 edges, any friction): the hull grown from every other
+  // edge gives the whole hull's value, closure verdict and all; and its early stop returns an
+  // upper bound that is below the stop and at least the value
+  Rng rng(99);
+  int closure = 0, open = 0, stopped = 0, grew = 0;
+  for (int t = 0; t < 400; ++t) {
+    WrenchOptions o;
+    o.mu = rng.uniform(0, 1);
+    o.cone_edges = rng.below(2) ? 16 : 8;
+    o.lambda = 0.05;
+    const MatX W = wrenchMatrix(contactWrenches(randomGrasp(rng, 2 + static_cast<int>(rng.below(4)), 0.05, 0.6), o));
+    std::vector<Eigen::Index> half;
+    for (Eigen::Index k = 0; k < W.cols(); k += 2) half.push_back(k);
+    const GraspQuality whole = ferrariCannyL1(W);
+    const GraspQuality grown = ferrariCannyL1Grown(W, half);
+    EXPECT_FALSE(grown.upper_bound);
+    EXPECT_EQ(grown.force_closure, whole.force_closure) << t;
+    EXPECT_NEAR(grown.epsilon, whole.epsilon, 1e-11) << t;
+    (whole.force_closure ? closure : open)++;
+    grew += whole.force_closure && ferrariCannyL1(W(Eigen::all, half)).epsilon < whole.epsilon - 1e-9;
+    if (whole.force_closure) {
+      const double stop = 2 * whole.epsilon;
+      const GraspQuality b = ferrariCannyL1Grown(W, half, stop);
+      if (b.upper_bound) {
+        ++stopped;
+        EXPECT_LT(b.epsilon, stop) << t;
+        EXPECT_GE(b.epsilon, whole.epsilon - 1e-12) << t;
+        EXPECT_FALSE(b.force_closure);
+      } else {
+        EXPECT_NEAR(b.epsilon, whole.epsilon, 1e-11) << t;
+      }
+    }
+  }
+  EXPECT_GT(closure, 50);
+  EXPECT_GT(open, 50);
+  EXPECT_GT(grew, 20);    // the start alone was not the answer: the growth was tested
+  EXPECT_GT(stopped, 5);  // and the early stop
+  // degenerate input and an empty start: no crash, the whole hull's verdict
+  EXPECT_FALSE(ferrariCannyL1Grown(MatX::Ones(6, 20), {}).force_closure);
+  const MatX cross = (MatX(6, 12) << MatX::Identity(6, 6), -MatX::Identity(6, 6)).finished();
+  EXPECT_NEAR(ferrariCannyL1Grown(cross, {0, 1}).epsilon, 1 / std::sqrt(6.0), 1e-12);
+}

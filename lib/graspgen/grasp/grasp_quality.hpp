@@ -15,6 +15,8 @@ struct GraspQuality {
   int rank = 0;            // rank of the wrench matrix (evaluateGrasp only)
   double lp_value = 0;     // Liu LP optimum, < 1 for closure (evaluateGrasp only)
   bool hull_ok = false;    // qhull built a full-dimensional hull
+  bool upper_bound = false;  // ferrariCannyL1Grown stopped early: epsilon only bounds the value
+                             // from above, force_closure is not decided (false)
 };
 
 // epsilon below this (relative to the largest wrench norm) counts as "origin on the boundary"
@@ -26,6 +28,18 @@ inline constexpr double kHullClosureTolerance = 1e-10;
 // contacts, mu = 0) -> not force closure, never a crash. Throws Error on non-finite input.
 GraspQuality ferrariCannyL1(const MatX& W);
 GraspQuality ferrariCannyL1(const std::vector<Vec6>& wrenches);
+
+// the same value as ferrariCannyL1(W) (to 1e-12 of the largest wrench), from hulls of a growing
+// set of W's columns: first the hull of `subset`, then, while columns of W lie beyond that hull's
+// facet nearest the origin, those columns join the set and its hull is rebuilt. When none lies
+// beyond, the facet's plane supports all of W, so the ball it bounds is W's too, while the set's
+// hull, inside W's, bounds it from below: the value is exact. Cheaper than the whole hull when few
+// columns shape the facets near the origin: a subset of 8 of each contact's 16 cone edges ends
+// at ~35 of 64 columns after ~3 hulls, 2-3x faster in 6-D.
+// stop_below > 0: stops as soon as the value is certainly below it (W's support along the
+// nearest facet's normal bounds it from above); the result then has upper_bound set and that
+// bound as epsilon.
+GraspQuality ferrariCannyL1Grown(const MatX& W, std::vector<Eigen::Index> subset, double stop_below = 0.0);
 
 // both tests on the contact wrenches: force_closure is the LP verdict (exact); epsilon is the
 // hull measure when the LP finds closure (0 otherwise, and the hull is not built; if qhull still

@@ -29,7 +29,7 @@ WrenchOptions wrenchOptions(const ObjectModel& object, double mu, int edges) {
 }
 
 void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const WrenchOptions& fine,
-             const WrenchOptions& coarse, const WrenchOptions& bound) {
+             const WrenchOptions& coarse) {
   std::vector<ContactPoint> contacts;
   for (const FingerContact& f : g.fingers)
     if (f.in_contact) contacts.push_back({f.p_O, f.n_O});
@@ -41,21 +41,18 @@ void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const 
     g.holding.robustness = 0.0;
     return;
   }
-  if (o.min_epsilon > 0) {
-    // a cheap upper bound first: the 8-edge cone circumscribing the friction circle contains the
-    // 16-edge inscribed one, so its wrench hull contains the fine hull and its epsilon is >= the
-    // fine epsilon (from half the points: a fraction of the 6-D hull's cost). A grasp whose bound
-    // is already below min_epsilon is dropped by it anyway: its fine hull and perturbations are
-    // not computed (epsilon_fine holds the bound, robustness 0). The margin keeps qhull's
-    // rounding from deciding a grasp at the floor.
-    const GraspQuality b = ferrariCannyL1(wrenchMatrix(contactWrenches(contacts, bound)));
-    if (b.hull_ok && b.epsilon < o.min_epsilon - 1e-9) {
-      g.holding.epsilon_fine = b.epsilon;
-      g.holding.robustness = 0.0;
-      return;
-    }
-  }
-  g.holding.epsilon_fine = evaluateGrasp(contacts, fine).epsilon;
+  // the fine hull grown from the 8 inscribed edges of each contact's cone (its even edges): the
+  // 16-edge hull itself costs ~10x the 8-edge one in 6-D. A grasp certainly below min_epsilon is
+  // dropped by removeBelowEpsilon anyway: the growth stops there (epsilon_fine holds the bound,
+  // robustness 0), and so do the perturbations of a grasp whose exact value is below it. The
+  // margin keeps qhull's rounding from deciding a grasp at the floor.
+  const MatX W = wrenchMatrix(contactWrenches(contacts, fine));
+  std::vector<Eigen::Index> inscribed;
+  for (Eigen::Index k = 0; k < W.cols(); k += 2) inscribed.push_back(k);
+  const GraspQuality q = ferrariCannyL1Grown(W, std::move(inscribed), o.min_epsilon > 0 ? o.min_epsilon - 1e-9 : 0.0);
+  g.holding.epsilon_fine = q.upper_bound || q.force_closure ? q.epsilon : 0.0;
+  g.holding.robustness = 0.0;
+  if (o.min_epsilon > 0 && g.holding.epsilon_fine < o.min_epsilon - 1e-9) return;
   Rng rng = Rng(o.seed).split(g.frame_index);
   int kept = 0;
   std::vector<ContactPoint> moved(contacts.size());
@@ -81,10 +78,8 @@ void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const 
 void computeRobustQuality(const ObjectModel& object, std::vector<Grasp>& grasps, const RobustOptions& o) {
   const WrenchOptions fine = wrenchOptions(object, o.friction, o.fine_cone_edges);
   const WrenchOptions coarse = wrenchOptions(object, o.friction, o.cone_edges);
-  // the circumscribed 8-gon of the friction circle (inradius mu): see measure()
-  const WrenchOptions bound = wrenchOptions(object, o.friction / std::cos(M_PI / 8), 8);
   parallelFor(grasps.size(), o.threads, o.cancel, [] { return 0; },
-              [&](int, size_t i) { measure(object, grasps[i], o, fine, coarse, bound); });
+              [&](int, size_t i) { measure(object, grasps[i], o, fine, coarse); });
 }
 
 std::size_t removeBelowEpsilon(std::vector<Grasp>& grasps, double min_epsilon) {
