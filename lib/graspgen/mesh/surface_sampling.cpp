@@ -54,17 +54,24 @@ void stripTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Ca
   }
 }
 
-// longest-edge bisection of triangle t (corners given as barycentric points) down to pieces
-// whose longest edge is <= max_edge; appends the pieces' centroids. On a sliver bisection makes
-// about (length / max_edge)^1.6 pieces: beyond budget pieces the triangle is cut in strips
-// instead (stripTriangle), so the work stays linear in its size.
-void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out, double budget) {
+// a corner of a piece: barycentric point w and its position pos(w), computed once per corner
+struct Corner {
+  Vec3 w, p;
+};
+struct Piece {
+  Corner c[3];
+};
+
+// longest-edge bisection of triangle t down to pieces whose longest edge is <= max_edge; appends
+// the pieces' centroids (barycentric). On a sliver bisection makes about (length / max_edge)^1.6
+// pieces: beyond budget pieces the triangle is cut in strips instead (stripTriangle), so the work
+// stays linear in its size. stack: the caller's scratch (no allocation per triangle).
+void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out, double budget,
+                   std::vector<Piece>& stack) {
   const std::size_t first = out.size();
   const auto& f = m.triangles[t];
   const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
-  auto pos = [&](const Vec3& w) { return Vec3(w[0] * a + w[1] * b + w[2] * c); };
-  struct Piece { Vec3 w[3]; };
-  std::vector<Piece> stack{{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}}};
+  auto corner = [&](const Vec3& w) { return Corner{w, Vec3(w[0] * a + w[1] * b + w[2] * c)}; };
   const double max2 = max_edge * max_edge;
   // a sliver (longest edge^2 over twice the area above kSliverAspect) goes to strips at once
   const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
@@ -72,6 +79,8 @@ void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Ca
     stripTriangle(m, t, max_edge, out);
     return;
   }
+  stack.clear();
+  stack.push_back({{corner(Vec3::UnitX()), corner(Vec3::UnitY()), corner(Vec3::UnitZ())}});
   while (!stack.empty()) {
     if (double(out.size() - first) > budget) {
       out.resize(first);
@@ -80,21 +89,20 @@ void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Ca
     }
     const Piece q = stack.back();
     stack.pop_back();
-    const Vec3 p[3] = {pos(q.w[0]), pos(q.w[1]), pos(q.w[2])};
     int longest = 0;  // edge k joins corners k and k+1
     double l2 = -1.0;
     for (int k = 0; k < 3; ++k) {
-      const double e2 = (p[(k + 1) % 3] - p[k]).squaredNorm();
+      const double e2 = (q.c[(k + 1) % 3].p - q.c[k].p).squaredNorm();
       if (e2 > l2) { l2 = e2; longest = k; }
     }
     if (l2 <= max2) {
-      out.push_back({t, (q.w[0] + q.w[1] + q.w[2]) / 3.0});
+      out.push_back({t, (q.c[0].w + q.c[1].w + q.c[2].w) / 3.0});
       continue;
     }
     const int i = longest, j = (longest + 1) % 3, k = (longest + 2) % 3;
-    const Vec3 mid = 0.5 * (q.w[i] + q.w[j]);
-    stack.push_back({{q.w[i], mid, q.w[k]}});
-    stack.push_back({{mid, q.w[j], q.w[k]}});
+    const Corner mid = corner(0.5 * (q.c[i].w + q.c[j].w));
+    stack.push_back({{q.c[i], mid, q.c[k]}});
+    stack.push_back({{mid, q.c[j], q.c[k]}});
   }
 }
 
@@ -136,9 +144,12 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
                                        std::to_string(area) + " m^2 needs about " + std::to_string(static_cast<long long>(std::min(estimate, 1e18))),
                 "use a larger step or check the mesh scale (units)");
   std::vector<Candidate> cand;
-  cand.reserve(static_cast<std::size_t>(std::min(estimate, 4e6)));  // the estimate is an upper bound
+  // bisection pieces may be smaller than the estimate assumes (up to 2.2x as many on the shipped
+  // objects): reserving 3x saves the copies of a growing vector, and untouched pages cost no memory
+  cand.reserve(static_cast<std::size_t>(std::min(3.0 * estimate, 8e6)));
+  std::vector<Piece> stack;
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
-    splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t]);
+    splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t], stack);
     ensure(double(cand.size()) <= 8.0 * kMaxCandidates, "sampling candidates beyond the estimate");
   }
 
@@ -178,12 +189,19 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
     const Vec3 p = c.bary[0] * mesh.vertices[f[0]] + c.bary[1] * mesh.vertices[f[1]] + c.bary[2] * mesh.vertices[f[2]];
     const Vec3 n = mesh.faceNormal(c.triangle);
     const auto cell = cellOf(p);
-    bool free = true;
+    // a sample too close in the 27 cells around: the candidate's own cell first, where the sample
+    // that rejects it usually is (most candidates are rejected once the surface is covered; the
+    // verdict does not depend on the order)
+    auto tooClose = [&](int dx, int dy, int dz) {
+      for (int s = headOf({cell[0] + dx, cell[1] + dy, cell[2] + dz}); s >= 0; s = next[std::size_t(s)])
+        if ((out[s].p - p).squaredNorm() < h2 && out[s].n.dot(n) > kOppositeCos) return true;
+      return false;
+    };
+    bool free = !tooClose(0, 0, 0);
     for (int dx = -1; dx <= 1 && free; ++dx)
       for (int dy = -1; dy <= 1 && free; ++dy)
         for (int dz = -1; dz <= 1 && free; ++dz)
-          for (int s = headOf({cell[0] + dx, cell[1] + dy, cell[2] + dz}); s >= 0; s = next[std::size_t(s)])
-            if ((out[s].p - p).squaredNorm() < h2 && out[s].n.dot(n) > kOppositeCos) { free = false; break; }
+          if ((dx || dy || dz) && tooClose(dx, dy, dz)) free = false;
     if (!free) continue;
     const int id = static_cast<int>(out.size());
     if (dense) {
