@@ -345,7 +345,7 @@ TEST(ForceClosure, LpAgreesWithHullOnRandomGrasps) {
     if (t % 8 == 0) {  // evaluateGrasp is the two combined
       const GraspQuality q = evaluateGrasp(c, o);
       EXPECT_EQ(q.force_closure, lp.force_closure);
-      EXPECT_EQ(q.epsilon, lp.force_closure ? h.epsilon : 0.0);
+      EXPECT_NEAR(q.epsilon, lp.force_closure && h.force_closure ? h.epsilon : 0.0, 1e-11);
     }
   }
   EXPECT_GT(closure, 300);
@@ -453,8 +453,8 @@ TEST(ForceClosure, VerdictIsIndependentOfTorqueOriginAndLambda) {
 
 TEST(ForceClosure, GrownHullGivesTheWholeHullsEpsilon) {
   // random grasps (2..5 contacts, 8 or 16 edges, any friction): the hull grown from every other
-  // edge gives the whole hull's value, closure verdict and all; and its early stop returns an
-  // upper bound that is below the stop and at least the value
+  // edge, or from 4 edges of each cone, gives the whole hull's value, closure verdict and all;
+  // and its early stop returns an upper bound that is below the stop and at least the value
   Rng rng(99);
   int closure = 0, open = 0, stopped = 0, grew = 0;
   for (int t = 0; t < 400; ++t) {
@@ -462,7 +462,8 @@ TEST(ForceClosure, GrownHullGivesTheWholeHullsEpsilon) {
     o.mu = rng.uniform(0, 1);
     o.cone_edges = rng.below(2) ? 16 : 8;
     o.lambda = 0.05;
-    const MatX W = wrenchMatrix(contactWrenches(randomGrasp(rng, 2 + static_cast<int>(rng.below(4)), 0.05, 0.6), o));
+    const int nc = 2 + static_cast<int>(rng.below(4));
+    const MatX W = wrenchMatrix(contactWrenches(randomGrasp(rng, nc, 0.05, 0.6), o));
     std::vector<Eigen::Index> half;
     for (Eigen::Index k = 0; k < W.cols(); k += 2) half.push_back(k);
     const GraspQuality whole = ferrariCannyL1(W);
@@ -470,6 +471,9 @@ TEST(ForceClosure, GrownHullGivesTheWholeHullsEpsilon) {
     EXPECT_FALSE(grown.upper_bound);
     EXPECT_EQ(grown.force_closure, whole.force_closure) << t;
     EXPECT_NEAR(grown.epsilon, whole.epsilon, 1e-11) << t;
+    const GraspQuality four = ferrariCannyL1Grown(W, coneStartColumns(std::size_t(nc), o.cone_edges));
+    EXPECT_EQ(four.force_closure, whole.force_closure) << t;
+    EXPECT_NEAR(four.epsilon, whole.epsilon, 1e-11) << t;
     (whole.force_closure ? closure : open)++;
     grew += whole.force_closure && ferrariCannyL1(W(Eigen::all, half)).epsilon < whole.epsilon - 1e-9;
     if (whole.force_closure) {

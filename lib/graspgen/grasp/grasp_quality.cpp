@@ -18,17 +18,22 @@
 namespace graspgen {
 namespace {
 
-// the facet plane nearest the origin from one qhull run: min over facets of -offset (origin
-// distance, positive inside) and that facet's outward unit normal; false when qhull fails (flat or
-// degenerate input). One Qhull object per call (reentrant qhull_r inside); its messages go to a
-// local string stream, never to the user's terminal. The C++ interface is used rather than qhT:
-// Debian's libqhullcpp.so overrides qh_fprintf for the whole process and exits on any message
-// from a plain qhT once it is loaded.
-bool nearestFacet(const MatX& W, const char* options, double& min_dist, VecX& normal) {
+// a facet plane of a hull: outward unit normal, and the origin's signed distance to it
+// (positive inside)
+struct FacetPlane {
+  double dist = std::numeric_limits<double>::infinity();
+  VecX normal;
+};
+
+// the `count` facet planes nearest the origin from one qhull run, nearest first; false when qhull
+// fails (flat or degenerate input). One Qhull object per call (reentrant qhull_r inside); its
+// messages go to a local string stream, never to the user's terminal. The C++ interface is used
+// rather than qhT: Debian's libqhullcpp.so overrides qh_fprintf for the whole process and exits
+// on any message from a plain qhT once it is loaded.
+bool nearestFacets(const MatX& W, const char* options, std::size_t count, std::vector<FacetPlane>& out) {
   const int d = static_cast<int>(W.rows());
   const int N = static_cast<int>(W.cols());
-  min_dist = std::numeric_limits<double>::infinity();
-  normal = VecX::Zero(d);
+  out.clear();
   std::ostringstream sink;
   try {
     orgQhull::Qhull qh;
@@ -40,21 +45,25 @@ bool nearestFacet(const MatX& W, const char* options, double& min_dist, VecX& no
       // facet plane: normal . x + offset = 0 with an outward unit normal, so the origin lies at
       // signed distance offset (negative inside)
       const orgQhull::QhullHyperplane h = f.hyperplane();
-      if (-h.offset() < min_dist) {
-        min_dist = -h.offset();
-        normal = Eigen::Map<const VecX>(h.coordinates(), d);
-      }
+      const double dist = -h.offset();
+      if (out.size() == count && !(dist < out.back().dist)) continue;
+      if (out.size() < count) out.emplace_back();
+      // insertion into the short sorted list (count is 1 to 3)
+      std::size_t i = out.size() - 1;
+      for (; i > 0 && dist < out[i - 1].dist; --i) out[i] = std::move(out[i - 1]);
+      out[i].dist = dist;
+      out[i].normal = Eigen::Map<const VecX>(h.coordinates(), d);
     }
   } catch (const orgQhull::QhullError&) {
     return false;
   }
-  return std::isfinite(min_dist);
+  return !out.empty() && std::isfinite(out.front().dist);
 }
 
 // unmerged hull first (Q0: 3-4x faster in 6-D, equal offsets to 1e-15 on random grasps); when it
 // hits a precision error (symmetric, coplanar input) the default merged hull (Qx)
-bool nearestFacet(const MatX& W, double& min_dist, VecX& normal) {
-  return nearestFacet(W, "Q0", min_dist, normal) || nearestFacet(W, "", min_dist, normal);
+bool nearestFacets(const MatX& W, std::size_t count, std::vector<FacetPlane>& out) {
+  return nearestFacets(W, "Q0", count, out) || nearestFacets(W, "", count, out);
 }
 
 void checkFinite(const MatX& W) {
@@ -79,10 +88,9 @@ GraspQuality hullQuality(const MatX& W) {
   checkFinite(W);
   const int d = static_cast<int>(W.rows());
   if (d < 2 || W.cols() < d + 1) return {};  // qhull needs d + 1 points in d >= 2 dimensions
-  double min_dist = 0;
-  VecX normal;
-  if (!nearestFacet(W, min_dist, normal)) return {};
-  return fromNearestFacet(W, min_dist);
+  std::vector<FacetPlane> nearest;
+  if (!nearestFacets(W, 1, nearest)) return {};
+  return fromNearestFacet(W, nearest.front().dist);
 }
 
 }  // namespace
@@ -101,32 +109,29 @@ GraspQuality ferrariCannyL1Grown(const MatX& W, std::vector<Eigen::Index> subset
   // a column this far beyond the nearest plane (relative to the largest wrench) is not added:
   // the epsilon returned is then within that of the whole hull's (qhull's own rounding is ~1e-15)
   const double tolerance = 1e-12 * W.colwise().norm().maxCoeff();
+  // each round adds the columns beyond the 3 facets nearest the origin, not just the nearest's:
+  // fewer rounds (the next nearest facets are usually the next round's nearest)
+  constexpr std::size_t kPlanes = 3;
   MatX S;
-  VecX normal;
+  std::vector<FacetPlane> planes;
   while (true) {
-    double min_dist = 0;
     bool ok = Eigen::Index(subset.size()) >= d + 1;
     if (ok) {
       S.resize(d, Eigen::Index(subset.size()));
       for (std::size_t i = 0; i < subset.size(); ++i) S.col(Eigen::Index(i)) = W.col(subset[i]);
-      ok = nearestFacet(S, min_dist, normal);
+      ok = nearestFacets(S, kPlanes, planes);
     }
     // a flat subset (or one qhull cannot build): the whole hull decides
     if (!ok) return Eigen::Index(subset.size()) == N ? GraspQuality{} : hullQuality(W);
-    // conv(subset) lies inside conv(W): min_dist is a lower bound of W's value; the support of W
-    // along the facet's normal is an upper bound (the ball cannot reach past W's extent that way)
-    double support = -std::numeric_limits<double>::infinity();
-    std::size_t beyond = 0;
-    for (Eigen::Index k = 0; k < N; ++k) {
-      const double h = normal.dot(W.col(k));
-      support = std::max(support, h);
-      if (!in[std::size_t(k)] && h > min_dist + tolerance) {
-        in[std::size_t(k)] = true;
-        subset.push_back(k);
-        ++beyond;
-      }
-    }
-    if (beyond == 0) return fromNearestFacet(W, min_dist);  // the plane supports all of W: exact
+    // conv(subset) lies inside conv(W): the nearest plane's distance is a lower bound of W's
+    // value; the support of W along its normal is an upper bound (the ball cannot reach past W's
+    // extent that way)
+    const FacetPlane& nearest = planes.front();
+    const VecX h = W.transpose() * nearest.normal;
+    bool beyond = false;
+    for (Eigen::Index k = 0; k < N; ++k) beyond |= !in[std::size_t(k)] && h[k] > nearest.dist + tolerance;
+    if (!beyond) return fromNearestFacet(W, nearest.dist);  // the plane supports all of W: exact
+    const double support = h.maxCoeff();
     if (stop_below > 0 && support < stop_below) {
       GraspQuality q;  // certainly below stop_below: the bound, not the value
       q.hull_ok = true;
@@ -134,6 +139,12 @@ GraspQuality ferrariCannyL1Grown(const MatX& W, std::vector<Eigen::Index> subset
       q.epsilon = std::max(0.0, support);
       return q;
     }
+    for (const FacetPlane& plane : planes)
+      for (Eigen::Index k = 0; k < N; ++k)
+        if (!in[std::size_t(k)] && plane.normal.dot(W.col(k)) > plane.dist + tolerance) {
+          in[std::size_t(k)] = true;
+          subset.push_back(k);
+        }
     std::sort(subset.begin(), subset.end());
   }
 }
@@ -144,6 +155,14 @@ GraspQuality ferrariCannyL1(const std::vector<Vec6>& wrenches) {
   return ferrariCannyL1(wrenchMatrix(wrenches));
 }
 
+std::vector<Eigen::Index> coneStartColumns(std::size_t contacts, int edges) {
+  const int stride = std::max(1, edges / 4);
+  std::vector<Eigen::Index> start;
+  for (std::size_t c = 0; c < contacts; ++c)
+    for (int j = 0; j < edges; j += stride) start.push_back(Eigen::Index(c) * edges + j);
+  return start;
+}
+
 GraspQuality evaluateGrasp(const std::vector<ContactPoint>& contacts, const WrenchOptions& options) {
   const MatX W = wrenchMatrix(contactWrenches(contacts, options));
   const ForceClosureResult lp = forceClosureLP(W);
@@ -152,7 +171,7 @@ GraspQuality evaluateGrasp(const std::vector<ContactPoint>& contacts, const Wren
   q.lp_value = lp.lp_value;
   q.force_closure = lp.force_closure;
   if (!lp.force_closure) return q;
-  const GraspQuality h = hullQuality(W);
+  const GraspQuality h = ferrariCannyL1Grown(W, coneStartColumns(contacts.size(), options.cone_edges));
   q.hull_ok = h.hull_ok;
   q.epsilon = h.force_closure ? h.epsilon : 0.0;
   return q;

@@ -1,6 +1,7 @@
 #pragma once
 // Grasp quality: the Ferrari-Canny L1 measure (largest ball around the origin inside the convex
 // hull of the primitive wrenches) next to the exact LP force-closure verdict.
+#include <cstddef>
 #include <vector>
 
 #include "graspgen/core/types.hpp"
@@ -35,14 +36,19 @@ GraspQuality ferrariCannyL1(const std::vector<Vec6>& wrenches);
 // beyond, the facet's plane supports all of W, so the ball it bounds is W's too, while the set's
 // hull, inside W's, bounds it from below: the value is exact. Cheaper than the whole hull when few
 // columns shape the facets near the origin: a subset of 8 of each contact's 16 cone edges ends
-// at ~35 of 64 columns after ~3 hulls, 2-3x faster in 6-D.
+// at ~35 of 64 columns after ~3 hulls, 3-5x faster in 6-D (from 4 edges of each: see
+// coneStartColumns).
 // stop_below > 0: stops as soon as the value is certainly below it (W's support along the
 // nearest facet's normal bounds it from above); the result then has upper_bound set and that
 // bound as epsilon.
 GraspQuality ferrariCannyL1Grown(const MatX& W, std::vector<Eigen::Index> subset, double stop_below = 0.0);
 
+// the start of ferrariCannyL1Grown for the wrenches of contactWrenches: 4 evenly spaced edges of
+// each contact's cone (all of them when it has fewer)
+std::vector<Eigen::Index> coneStartColumns(std::size_t contacts, int edges);
+
 // both tests on the contact wrenches: force_closure is the LP verdict (exact); epsilon is the
-// hull measure when the LP finds closure (0 otherwise, and the hull is not built; if qhull still
+// hull measure (ferrariCannyL1Grown from coneStartColumns) when the LP finds closure (0 otherwise, and the hull is not built; if qhull still
 // fails on a grasp the LP accepts, epsilon is 0 and hull_ok false).
 // Thread-safe; called concurrently on different data.
 GraspQuality evaluateGrasp(const std::vector<ContactPoint>& contacts, const WrenchOptions& options);

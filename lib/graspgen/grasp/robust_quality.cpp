@@ -41,15 +41,14 @@ void measure(const ObjectModel& object, Grasp& g, const RobustOptions& o, const 
     g.holding.robustness = 0.0;
     return;
   }
-  // the fine hull grown from the 8 inscribed edges of each contact's cone (its even edges): the
-  // 16-edge hull itself costs ~10x the 8-edge one in 6-D. A grasp certainly below min_epsilon is
+  // the fine hull grown from 4 edges of each contact's cone: the 16-edge hull itself costs ~10x
+  // the 8-edge one in 6-D. A grasp certainly below min_epsilon is
   // dropped by removeBelowEpsilon anyway: the growth stops there (epsilon_fine holds the bound,
   // robustness 0), and so do the perturbations of a grasp whose exact value is below it. The
   // margin keeps qhull's rounding from deciding a grasp at the floor.
   const MatX W = wrenchMatrix(contactWrenches(contacts, fine));
-  std::vector<Eigen::Index> inscribed;
-  for (Eigen::Index k = 0; k < W.cols(); k += 2) inscribed.push_back(k);
-  const GraspQuality q = ferrariCannyL1Grown(W, std::move(inscribed), o.min_epsilon > 0 ? o.min_epsilon - 1e-9 : 0.0);
+  const GraspQuality q = ferrariCannyL1Grown(W, coneStartColumns(contacts.size(), fine.cone_edges),
+                                             o.min_epsilon > 0 ? o.min_epsilon - 1e-9 : 0.0);
   g.holding.epsilon_fine = q.upper_bound || q.force_closure ? q.epsilon : 0.0;
   g.holding.robustness = 0.0;
   if (o.min_epsilon > 0 && g.holding.epsilon_fine < o.min_epsilon - 1e-9) return;
