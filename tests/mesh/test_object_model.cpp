@@ -38,8 +38,7 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
   EXPECT_EQ(m->buried_samples_removed, 0);
   EXPECT_TRUE(m->buried_filter_applied);
   ASSERT_TRUE(m->collision);
-  EXPECT_EQ(m->collision->num_tris, 12);
-  EXPECT_EQ(m->collision->num_vertices, 8);
+  EXPECT_EQ(m->collision->fclOrder().size(), 12u);
   for (std::size_t i = 0; i < m->samples.size(); ++i) {
     const SurfaceSample& s = m->samples[i];
     EXPECT_EQ(m->tree().points()[i], s.p);

@@ -47,6 +47,17 @@ bool linkCollides(HandCollisionData& cd, int link, const fcl::CollisionObjectd& 
   return false;
 }
 
+bool linkCollides(HandCollisionData& cd, int link, const ObjectCollision& object) {
+  for (const auto& o : cd.objects[static_cast<size_t>(link)]) {
+    if (!o->getAABB().overlap(object.aabb())) continue;
+    fcl::CollisionRequestd req;  // boolean: one contact is enough
+    fcl::CollisionResultd res;
+    object.collide(*o, req, res);
+    if (res.isCollision()) return true;
+  }
+  return false;
+}
+
 bool linksCollide(const HandModel& model, HandCollisionData& cd, int a, int b) {
   if (a == b || model.adjacent(a, b)) return false;
   for (const auto& oa : cd.objects[static_cast<size_t>(a)])

@@ -8,6 +8,7 @@
 
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
+#include "graspgen/mesh/object_collision.hpp"
 
 namespace graspgen {
 
@@ -23,6 +24,8 @@ void poseHand(const HandModel& model, const HandData& data, const Pose& X_WP, Ha
 void poseFinger(const HandModel& model, const HandData& data, const Pose& X_WP, int finger, HandCollisionData& cd);
 // any shape of the link touches or overlaps other (FCL boolean collision; hollow meshes: see FACTS)
 bool linkCollides(HandCollisionData& cd, int link, const fcl::CollisionObjectd& other);
+// the same against the object mesh
+bool linkCollides(HandCollisionData& cd, int link, const ObjectCollision& object);
 // any shape pair of the two links collides; false if they are adjacent (parent/child) or equal
 bool linksCollide(const HandModel& model, HandCollisionData& cd, int link_a, int link_b);
 // the posed hand as one triangle mesh (shapes tessellated), for scene export

@@ -23,6 +23,11 @@
 namespace graspgen {
 namespace {
 
+const ObjectCollision& objectCollision(const ObjectModel& object) {
+  ensure(object.collision != nullptr, "planning needs the object's collision geometry (ObjectModelOptions::collision_geometry)");
+  return *object.collision;
+}
+
 }  // namespace
 
 // barycentric coordinates of p (on the triangle's plane) in triangle (a, b, c)
@@ -64,7 +69,7 @@ FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, con
       options_(options),
       data_(makeHandData(hand)),
       collision_(makeHandCollisionData(hand)),
-      object_co_(std::make_unique<fcl::CollisionObjectd>(std::const_pointer_cast<CollisionMesh>(object.collision))),
+      object_collision_(objectCollision(object)),
       visited_(object.samples.size(), 0),
       contacts_(hand.fingers.size()),
       link_finger_order_(hand.links.size(), -1) {
@@ -136,14 +141,14 @@ bool FramePlanner::tipLinkCollides(int finger) {
   for (size_t i = 0; i < objects.size(); ++i) {
     if (int(i) == tip_sphere_shape_[finger]) continue;  // the exact distance test above covers it
     const auto& co = objects[i];
-    if (!co->getAABB().overlap(object_co_->getAABB())) continue;
+    if (!co->getAABB().overlap(object_collision_.aabb())) continue;
     {
       fcl::CollisionResultd hit;  // boolean first: most tip shapes touch nothing
-      fcl::collide(co.get(), object_co_.get(), fcl::CollisionRequestd(), hit);
+      object_collision_.collide(*co, fcl::CollisionRequestd(), hit);
       if (!hit.isCollision()) continue;
     }
     fcl::CollisionResultd res;
-    fcl::collide(co.get(), object_co_.get(), req, res);
+    object_collision_.collide(*co, req, res);
     for (size_t i = 0; i < res.numContacts(); ++i)
       if ((res.getContact(i).pos - tip_O).norm() > F.tip_radius + options_.contact_tolerance) return true;
   }
@@ -165,7 +170,7 @@ bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   for (int l : F.links)
     if (l != F.tip_link && coreCrossesSurface(l)) { ++st.finger_object_collisions; return true; }
   for (int l : F.links) {
-    const bool hit = l == F.tip_link ? tipLinkCollides(finger) : linkCollides(collision_, l, *object_co_);
+    const bool hit = l == F.tip_link ? tipLinkCollides(finger) : linkCollides(collision_, l, object_collision_);
     if (hit) { ++st.finger_object_collisions; return true; }
   }
   for (int l : F.links)
@@ -525,7 +530,7 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
     // the palm and every link no finger moves (e.g. the SAH thumb's opposition link)
     for (size_t l = 0; l < hand_.links.size(); ++l) {
       if (link_finger_order_[l] >= 0) continue;
-      if (linkCollides(collision_, int(l), *object_co_) || linkBuried(int(l))) {
+      if (linkCollides(collision_, int(l), object_collision_) || linkBuried(int(l))) {
         ++st.palm_collisions;
         return false;
       }

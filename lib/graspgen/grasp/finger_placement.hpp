@@ -138,7 +138,7 @@ class FramePlanner {
   const PlannerOptions& options_;
   HandData data_;
   HandCollisionData collision_;
-  std::unique_ptr<fcl::CollisionObject<double>> object_co_;
+  const ObjectCollision& object_collision_;  // object.collision
   Pose X_OP_, X_PO_;
   double torque_scale_ = 1e-9;         // lambda of the wrench space
   VecX q_, q_saved_;

@@ -43,7 +43,6 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
   HandCollisionData hcd = makeHandCollisionData(hand);
   poseHand(hand, data, g.X_OP, hcd);
   ensure(object.collision != nullptr, "verify needs the object's collision geometry (ObjectModelOptions::collision_geometry)");
-  fcl::CollisionObjectd obj(std::const_pointer_cast<CollisionMesh>(object.collision));
 
   std::vector<ContactPoint> contacts;
   std::vector<int> tip_of_link(hand.links.size(), -1);
@@ -89,7 +88,7 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
   for (size_t l = 0; l < hand.links.size(); ++l) {
     for (size_t s = 0; s < hcd.objects[l].size(); ++s) {
       fcl::CollisionResultd res;
-      fcl::collide(hcd.objects[l][s].get(), &obj, req, res);
+      object.collision->collide(*hcd.objects[l][s], req, res);
       for (size_t k = 0; k < res.numContacts(); ++k) {
         const int f = tip_of_link[l];
         const bool at_tip = f >= 0 && (res.getContact(k).pos - g.X_OP * fingertipCentre(hand, data, f)).norm() <=

@@ -35,7 +35,7 @@ bool FramePlanner::movingLinksHitObject(int finger, const std::vector<int>& movi
   auto hits = [&](int l) {
     bool moved = false;
     for (int j : moving) moved |= moves_link_[j][l];
-    return moved && (coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l));
+    return moved && (coreCrossesSurface(l) || linkCollides(collision_, l, object_collision_) || linkBuried(l));
   };
   if (first >= 0 && hits(first)) {
     if (touched) *touched = first;
@@ -70,7 +70,7 @@ bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
   int n = 0;
   for (const auto& co : collision_.objects[link]) {
     fcl::CollisionResultd res;
-    fcl::collide(co.get(), object_co_.get(), req, res);
+    object_collision_.collide(*co, req, res);
     for (size_t i = 0; i < res.numContacts(); ++i, ++n) sum += res.getContact(i).pos;
   }
   const bool found = n > 0;
@@ -95,7 +95,7 @@ bool FramePlanner::handHitsObject() {
   // (the retreat moves the hand by a step between calls), then the ray test of every link (a
   // certain collision), then FCL and the inside test
   auto hits = [&](int l) {
-    return coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l);
+    return coreCrossesSurface(l) || linkCollides(collision_, l, object_collision_) || linkBuried(l);
   };
   const int links = int(hand_.links.size());
   if (last_hit_link_ >= 0 && last_hit_link_ < links && hits(last_hit_link_)) return true;
@@ -105,7 +105,7 @@ bool FramePlanner::handHitsObject() {
       return true;
     }
   for (int l = 0; l < links; ++l)
-    if (l != last_hit_link_ && (linkCollides(collision_, l, *object_co_) || linkBuried(l))) {
+    if (l != last_hit_link_ && (linkCollides(collision_, l, object_collision_) || linkBuried(l))) {
       last_hit_link_ = l;
       return true;
     }
@@ -144,7 +144,7 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
     at(lo);
     for (size_t l = 0; l < hand_.links.size(); ++l) {
       LinkTouch c;
-      if (link_finger_order_[l] < 0 && linkCollides(collision_, int(l), *object_co_) && linkContact(-1, int(l), c))
+      if (link_finger_order_[l] < 0 && linkCollides(collision_, int(l), object_collision_) && linkContact(-1, int(l), c))
         touches_.push_back(c);
     }
   }

@@ -4,6 +4,7 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/mesh/mesh_topology.hpp"
+#include "graspgen/mesh/object_collision.hpp"
 #include "graspgen/mesh/object_queries.hpp"
 #include "graspgen/mesh/object_spec.hpp"
 
@@ -37,7 +38,7 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   q->curvature = computeMeanCurvature(m->mesh, topo);
   q->sharp_edges = SharpEdges(m->mesh, topo, opt.sharp_edge_angle);
   q->surface = SurfaceQuery(m->mesh);
-  if (opt.collision_geometry) m->collision = makeCollisionMesh(m->mesh);
+  if (opt.collision_geometry) m->collision = std::make_shared<const ObjectCollision>(m->mesh);
 
   std::vector<SurfaceSample> samples = sampleSurface(m->mesh, opt.sample_step, opt.seed);
   // an open surface (boundary edges) has no inside to be buried in

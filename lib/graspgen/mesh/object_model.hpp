@@ -24,6 +24,7 @@ struct VertexCurvature;
 class SharpEdges;
 class SurfaceQuery;
 struct ObjectQueries;
+class ObjectCollision;  // mesh/object_collision.hpp
 
 struct ObjectModelOptions {
   double sample_step = 0.0065;                              // h (m): half the SAH fingertip radius
@@ -39,9 +40,8 @@ struct ObjectModelOptions {
   // with boundary edges (an open surface has no inside)
   bool drop_buried_samples = true;
   double buried_probe = 0.01;
-  // build the FCL collision geometry (ObjectModel::collision), which planning, verify and select
-  // need; inspect does without it: its OBBRSS tree is the largest part of the model (a
-  // 1.3M-triangle mesh: 2.6M nodes of 256 bytes, 670 MB, and 6-7 s of CPU to fit)
+  // build the collision geometry (ObjectModel::collision), which planning and verify need;
+  // inspect does without it
   bool collision_geometry = true;
 };
 
@@ -50,14 +50,21 @@ using CollisionMesh = fcl::BVHModel<fcl::OBBRSSd>;
 // the FCL triangle BVH of a mesh (its frame)
 std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh);
 
+// built once by the functions below and shared: the queries and collision read its mesh in place,
+// so it is neither copied nor moved
 struct ObjectModel {
+  ObjectModel() = default;
+  ObjectModel(const ObjectModel&) = delete;
+  ObjectModel& operator=(const ObjectModel&) = delete;
+
   std::string source;                  // the file it came from (may be empty)
   TriangleMesh mesh;                   // validated and repaired, object frame
   MeshReport report;                   // what validation found and fixed
   Aabb bounds;                         // of the mesh
   std::vector<SurfaceSample> samples;  // [ns] the contact point set
   std::shared_ptr<const ObjectQueries> queries;    // the search structures (accessors below)
-  std::shared_ptr<const CollisionMesh> collision;  // FCL geometry of mesh (object frame); null without options.collision_geometry
+  // hand shapes against mesh (object frame), reading mesh; null without options.collision_geometry
+  std::shared_ptr<const ObjectCollision> collision;
   ObjectModelOptions options;          // as used
   double applied_scale = 1.0;          // scale applied when loading (1 if built from a mesh)
   int buried_samples_removed = 0;      // by drop_buried_samples

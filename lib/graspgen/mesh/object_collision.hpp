@@ -1,0 +1,67 @@
+#pragma once
+// Collision of the hand's shapes with the object mesh: the answers of fcl::collide(shape, FCL's
+// BVHModel<OBBRSS> of the mesh), contacts and their order included, without FCL's tree. That
+// tree has a node of 256 bytes per triangle and another per split (a 1.3M-triangle mesh: 670 MB
+// and 6-7 s of CPU to fit); this one keeps FCL's triangle order (the order its traversal meets
+// them, which decides the contacts kept under a contact cap) in a box tree of a few triangles
+// per leaf, and runs FCL's own leaf test and narrow phase on each triangle it reaches:
+//  - order: FCL's build is replayed (its covariance, axes and mean split), without fitting and
+//    storing a bounding volume per node;
+//  - pruning: a node is skipped when FCL's oriented box of the shape misses a box that contains
+//    the oriented box FCL fits to each of its triangles, so every triangle FCL's leaf test would
+//    pass is reached;
+//  - leaf: FCL's box of the single triangle, FCL's overlap test, then the solver's
+//    shapeTriangleIntersect, as FCL's mesh-shape traversal does.
+// Shapes this does not cover (meshes, planes, cost requests, the GJK solver of FCL's own) go to
+// FCL's BVHModel, built on first use.
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "graspgen/mesh/object_model.hpp"
+
+namespace graspgen {
+
+class ObjectCollision {
+ public:
+  // reads mesh on every query: mesh must outlive this and stay where it is
+  explicit ObjectCollision(const TriangleMesh& mesh);
+  ObjectCollision(const ObjectCollision&) = delete;
+  ObjectCollision& operator=(const ObjectCollision&) = delete;
+
+  // the mesh's box, as FCL's CollisionObject of the mesh has it (object frame)
+  const fcl::AABBd& aabb() const { return aabb_; }
+  // fcl::collide(&shape, mesh at the identity, request, result): the same contacts in the same
+  // order (each contact's o1, the mesh, is null). Thread-safe.
+  std::size_t collide(const fcl::CollisionObjectd& shape, const fcl::CollisionRequestd& request,
+                      fcl::CollisionResultd& result) const;
+  // FCL's triangle order (FCL's primitive_indices after its build), for tests
+  const std::vector<unsigned>& fclOrder() const { return order_; }
+
+ private:
+  struct Node {
+    Vec3 lo, hi;         // contains the FCL box of every triangle below
+    int right = -1;      // the left child is the next node; -1: a leaf
+    int begin = 0, end = 0;  // leaf: order_[begin .. end)
+  };
+  int buildNode(const std::vector<fcl::Triangle>& tris, int begin, int end, bool ours, int depth);
+  template <class Shape>
+  std::size_t collideShape(const Shape& s, const fcl::Transform3d& X_OS, const fcl::CollisionRequestd& request,
+                           fcl::CollisionResultd& result) const;
+  std::size_t collideFcl(const fcl::CollisionObjectd& shape, const fcl::CollisionRequestd& request,
+                         fcl::CollisionResultd& result) const;
+
+  const TriangleMesh& mesh_;
+  fcl::AABBd aabb_;
+  std::vector<unsigned> order_;  // [nt] triangles in FCL's order
+  std::vector<Node> nodes_;      // depth first, node 0 the root
+  int depth_ = 0;                // of nodes_
+  mutable std::once_flag fcl_once_;
+  mutable std::shared_ptr<CollisionMesh> fcl_mesh_;  // for what collide() hands to FCL
+};
+
+}  // namespace graspgen
