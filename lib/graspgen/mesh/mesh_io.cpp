@@ -44,14 +44,60 @@ Pose toPose(const aiMatrix4x4& m) {
   return X;
 }
 
-// appends the meshes of node and its children, transformed into the scene root frame
+// a vertex position as assimp's JoinIdenticalVertices compares it: the float bits, -0 as +0
+struct FloatPosition {
+  std::uint32_t bits[3];
+  bool operator==(const FloatPosition& o) const { return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2]; }
+};
+struct FloatPositionHash {
+  std::size_t operator()(const FloatPosition& p) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint32_t b : p.bits) h = (h ^ b) * 1099511628211ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+// what aiProcess_JoinIdenticalVertices makes of a mesh whose normals, uvs and colours are removed:
+// the vertices some face uses, the first of each position kept, in vertex order. Returns the new
+// index of each vertex (-1: unused) and sets `unique`. Done here because assimp's step keeps a
+// record of about 270 bytes per vertex (all the attributes it could compare): 524 MB on a
+// 1.3M-triangle STL (3.9M unshared vertices), the largest part of loading. Not NaN positions: assimp
+// may join one with any vertex in its hash bucket; they stay apart here (validation refuses them).
+std::vector<int> joinIdenticalVertices(const aiMesh& mesh, int& unique) {
+  std::vector<int> index(mesh.mNumVertices, -1);
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f)
+    for (unsigned k = 0; k < mesh.mFaces[f].mNumIndices; ++k) index[mesh.mFaces[f].mIndices[k]] = 0;  // used
+  std::unordered_map<FloatPosition, int, FloatPositionHash> first;
+  first.reserve(mesh.mNumVertices / 4);
+  unique = 0;
+  for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+    if (index[i] < 0) continue;
+    const aiVector3D& v = mesh.mVertices[i];
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) { index[i] = unique++; continue; }
+    FloatPosition key;
+    const float c[3] = {v.x == 0.0f ? 0.0f : v.x, v.y == 0.0f ? 0.0f : v.y, v.z == 0.0f ? 0.0f : v.z};
+    std::memcpy(key.bits, c, sizeof key.bits);
+    const auto [it, inserted] = first.emplace(key, unique);
+    index[i] = it->second;
+    if (inserted) ++unique;
+  }
+  return index;
+}
+
+// appends the meshes of node and its children, transformed into the scene root frame, their
+// identical vertices joined as assimp would
 void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent, TriangleMesh& out,
              std::size_t& skipped_primitives) {
   const Eigen::Matrix4d M = parent * toPose(node.mTransformation).matrix();
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
     const int offset = static_cast<int>(out.vertices.size());
+    int unique = 0;
+    const std::vector<int> index = joinIdenticalVertices(mesh, unique);
+    out.vertices.reserve(out.vertices.size() + static_cast<std::size_t>(unique));
     for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+      // new indices count up in vertex order: the first vertex of a position meets its own
+      if (index[i] != static_cast<int>(out.vertices.size()) - offset) continue;
       const aiVector3D& v = mesh.mVertices[i];
       const Eigen::Vector4d p = M * Eigen::Vector4d(v.x, v.y, v.z, 1.0);
       out.vertices.emplace_back(p.x(), p.y(), p.z());
@@ -60,8 +106,7 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) { ++skipped_primitives; continue; }
-      std::array<int, 3> t{offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
-                           offset + static_cast<int>(face.mIndices[2])};
+      std::array<int, 3> t{offset + index[face.mIndices[0]], offset + index[face.mIndices[1]], offset + index[face.mIndices[2]]};
       if (mirror) std::swap(t[1], t[2]);
       out.triangles.push_back(t);
     }
@@ -184,7 +229,7 @@ std::string parseWithAssimp(const std::string& path) {
                 "convert it to STL, OBJ, PLY, OFF, 3DS, DAE or glTF");
   checkScene(*raw, path);
   const aiScene* scene =
-      importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+      importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate);  // the join: collect()
   if (!scene || !scene->mRootNode)
     throw Error(path, "", std::string("assimp could not triangulate the mesh: ") + importer.GetErrorString(),
                 "convert it to STL, OBJ, PLY, OFF, 3DS, DAE or glTF");
