@@ -33,11 +33,13 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   m->mesh = std::move(mesh);
   m->report = std::move(report);
   m->bounds = m->mesh.bounds();
-  const EdgeTopology topo = buildEdgeTopology(m->mesh);
+  // the structures read the model's mesh in place (m is not moved: ObjectModel is not copyable),
+  // and the sharp edges take over the topology: no copies of a big mesh
+  EdgeTopology topo = buildEdgeTopology(m->mesh);
   auto q = std::make_shared<ObjectQueries>();
   q->curvature = computeMeanCurvature(m->mesh, topo);
-  q->sharp_edges = SharpEdges(m->mesh, topo, opt.sharp_edge_angle);
-  q->surface = SurfaceQuery(m->mesh);
+  q->sharp_edges = SharpEdges(m->mesh, std::move(topo), opt.sharp_edge_angle, BorrowMesh{});
+  q->surface = SurfaceQuery(m->mesh, BorrowMesh{});
   if (opt.collision_geometry) m->collision = std::make_shared<const ObjectCollision>(m->mesh);
 
   std::vector<SurfaceSample> samples = sampleSurface(m->mesh, opt.sample_step, opt.seed);

@@ -17,12 +17,21 @@ double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
 }
 
 SharpEdges::SharpEdges(const TriangleMesh& mesh, const EdgeTopology& topo, double angle)
-    : vertices_(mesh.vertices),
-      triangles_(mesh.triangles),
-      face_edges_(topo.face_edges),
-      edge_face_begin_(topo.face_begin),
-      edge_faces_(topo.faces),
-      sharp_index_(topo.edges.size(), -1) {
+    : mesh_(mesh), face_edges_(topo.face_edges), edge_face_begin_(topo.face_begin), edge_faces_(topo.faces) {
+  findSharp(topo, angle);
+}
+
+SharpEdges::SharpEdges(const TriangleMesh& mesh, EdgeTopology&& topo, double angle, BorrowMesh) : mesh_(mesh, BorrowMesh{}) {
+  findSharp(topo, angle);
+  face_edges_ = std::move(topo.face_edges);
+  edge_face_begin_ = std::move(topo.face_begin);
+  edge_faces_ = std::move(topo.faces);
+  topo.edges = {};  // not needed here
+}
+
+void SharpEdges::findSharp(const EdgeTopology& topo, double angle) {
+  const TriangleMesh& mesh = *mesh_;
+  sharp_index_.assign(topo.edges.size(), -1);
   if (!(angle >= 0.0 && angle <= 3.14159265358979323846))
     throw Error("", "sharp_edge_angle", "expected an angle in [0, 180] deg, got " + std::to_string(angle) + " rad",
                 "pass the threshold in radians");
@@ -67,7 +76,7 @@ double SharpEdges::distance(const Vec3& p) const {
 
 double SharpEdges::patchDistance(const Vec3& p, int triangle, double radius) const {
   double best = std::numeric_limits<double>::infinity();
-  if (edges_.empty() || triangle < 0 || triangle >= static_cast<int>(triangles_.size())) return best;
+  if (edges_.empty() || triangle < 0 || triangle >= static_cast<int>(mesh_->triangles.size())) return best;
   // flood fill over faces within radius of p; patches are small (a contact's size), so a flat
   // list of visited faces is enough, capped so a huge radius on a dense mesh stays bounded
   constexpr std::size_t kMaxFaces = 4096;
@@ -84,8 +93,9 @@ double SharpEdges::patchDistance(const Vec3& p, int triangle, double radius) con
       for (int i = edge_face_begin_[e]; i < edge_face_begin_[e + 1]; ++i) {
         const int g = edge_faces_[i];
         if (std::find(visited.begin(), visited.end(), g) != visited.end()) continue;
-        const auto& t = triangles_[g];
-        if ((closestPointOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]) - p).norm() > radius) continue;
+        const auto& t = mesh_->triangles[g];
+        const auto& v = mesh_->vertices;
+        if ((closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]) - p).norm() > radius) continue;
         visited.push_back(g);
         todo.push_back(g);
       }

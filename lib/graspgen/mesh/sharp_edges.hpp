@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "graspgen/mesh/aabb_tree.hpp"
+#include "graspgen/mesh/mesh_ref.hpp"
 #include "graspgen/mesh/mesh_topology.hpp"
 #include "graspgen/mesh/triangle_mesh.hpp"
 
@@ -19,6 +20,8 @@ class SharpEdges {
   SharpEdges() = default;
   // edges of topo that are sharp at threshold angle (rad, in [0, pi])
   SharpEdges(const TriangleMesh& mesh, const EdgeTopology& topo, double angle);
+  // the same, reading mesh in place and taking over topo's face lists
+  SharpEdges(const TriangleMesh& mesh, EdgeTopology&& topo, double angle, BorrowMesh);
 
   int size() const { return static_cast<int>(edges_.size()); }
   const std::vector<std::array<int, 2>>& edges() const { return edges_; }  // [n] vertex pairs
@@ -39,9 +42,9 @@ class SharpEdges {
   std::vector<SharpEdgeKind> kinds_;
   std::vector<std::array<Vec3, 2>> segments_;
   AabbTree tree_;
+  void findSharp(const EdgeTopology& topo, double angle);
   // surface adjacency for patchDistance
-  std::vector<Vec3> vertices_;
-  std::vector<std::array<int, 3>> triangles_;
+  MeshRef mesh_;
   std::vector<std::array<int, 3>> face_edges_;  // [nt] topology edge of each side
   std::vector<int> edge_face_begin_, edge_faces_;  // faces around each topology edge
   std::vector<int> sharp_index_;                // [ne] index into edges_, -1 when not sharp

@@ -25,10 +25,14 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh) : vertices_(mesh.vertices), triangles_(mesh.triangles) {
-  std::vector<Aabb> boxes(triangles_.size());
-  for (std::size_t t = 0; t < triangles_.size(); ++t)
-    for (int i : triangles_[t]) boxes[t].extend(vertices_[i]);
+SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh) : mesh_(mesh) { buildTree(); }
+SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh, BorrowMesh) : mesh_(mesh, BorrowMesh{}) { buildTree(); }
+
+void SurfaceQuery::buildTree() {
+  const auto& triangles = mesh_->triangles;
+  std::vector<Aabb> boxes(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int i : triangles[t]) boxes[t].extend(mesh_->vertices[i]);
   tree_.build(boxes, 4);
 }
 
@@ -54,8 +58,8 @@ double SurfaceQuery::surfaceDistance(const Vec3& p, Vec3* closest, int* triangle
   int best_triangle = -1;
   tree_.minimize([&](const Aabb& box) { return box.squaredDistance(p); },
                  [&](int t, double current) {
-                   const auto& f = triangles_[t];
-                   const Vec3 q = closestPointOnTriangle(p, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]]);
+                   const auto& f = mesh_->triangles[t];
+                   const Vec3 q = closestPointOnTriangle(p, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
                    const double d2 = (q - p).squaredNorm();
                    if (d2 < current) { best_point = q; best_triangle = t; }
                    return d2;
@@ -102,9 +106,9 @@ int SurfaceQuery::signedCrossings(const Vec3& p, const Vec3& d) const {
   int sum = 0;
   tree_.visit([&](const Aabb& box) { return slabHits(box, p, inv, 0.0, std::numeric_limits<double>::infinity()); },
               [&](int t) {
-                const auto& f = triangles_[t];
+                const auto& f = mesh_->triangles[t];
                 double tt, det;
-                if (rayTriangle(p, d, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], tt, det) && tt > 0.0)
+                if (rayTriangle(p, d, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]], tt, det) && tt > 0.0)
                   sum += det < 0.0 ? 1 : -1;
                 return false;
               });
@@ -125,9 +129,9 @@ bool SurfaceQuery::firstHit(const Vec3& p, const Vec3& d, double t_min, double& 
   int best_tri = -1;
   tree_.visit([&](const Aabb& box) { return slabHits(box, p, inv, t_min, best); },  // pruned by the nearest hit
               [&](int t) {
-                const auto& f = triangles_[t];
+                const auto& f = mesh_->triangles[t];
                 double tt, det;
-                if (rayTriangle(p, d, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], tt, det) && tt > t_min && tt < best) {
+                if (rayTriangle(p, d, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]], tt, det) && tt > t_min && tt < best) {
                   best = tt;
                   best_tri = t;
                 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "graspgen/mesh/aabb_tree.hpp"
+#include "graspgen/mesh/mesh_ref.hpp"
 #include "graspgen/mesh/triangle_mesh.hpp"
 
 namespace graspgen {
@@ -21,8 +22,10 @@ namespace graspgen {
 class SurfaceQuery {
  public:
   SurfaceQuery() = default;
-  // keeps its own copy of the mesh positions and faces
+  // keeps its own copy of the mesh
   explicit SurfaceQuery(const TriangleMesh& mesh);
+  // reads mesh in place
+  SurfaceQuery(const TriangleMesh& mesh, BorrowMesh);
 
   // unsigned distance from p to the surface; optionally the closest point and its triangle
   double surfaceDistance(const Vec3& p, Vec3* closest = nullptr, int* triangle = nullptr) const;
@@ -43,8 +46,8 @@ class SurfaceQuery {
   static const std::array<Vec3, kRays>& rayDirections();
 
  private:
-  std::vector<Vec3> vertices_;
-  std::vector<std::array<int, 3>> triangles_;
+  void buildTree();
+  MeshRef mesh_;
   AabbTree tree_;
 };
 
