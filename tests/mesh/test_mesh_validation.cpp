@@ -179,3 +179,25 @@ TEST(Validation, RefusesWhatCannotBeUsed) {
     EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos);
   }
 }
+
+// the topology validation hands back is the repaired mesh's, flips and removals included
+TEST(Validation, ReturnsTheRepairedMeshTopology) {
+  TriangleMesh flipped = makeBox(Vec3::Ones());
+  std::swap(flipped.triangles[2][1], flipped.triangles[2][2]);  // one face reversed
+  TriangleMesh inward = makeBox(Vec3::Constant(2.0));
+  for (auto& t : inward.triangles) std::swap(t[1], t[2]);  // the whole patch reversed
+  inward.append(makeBox(Vec3::Ones()));                     // and a cavity wall
+  TriangleMesh dropped = makeBox(Vec3::Ones());
+  dropped.triangles.push_back(dropped.triangles[0]);        // a duplicate face
+  dropped.vertices.push_back(Vec3(5, 5, 5));                // an unused vertex
+  for (TriangleMesh m : {flipped, inward, dropped}) {
+    EdgeTopology topo;
+    const MeshReport r = validateAndRepair(m, "box", &topo);
+    EXPECT_GT(r.flipped_triangles + r.inward_patches_flipped + r.duplicate_triangles, 0);
+    const EdgeTopology want = buildEdgeTopology(m);
+    EXPECT_EQ(topo.edges, want.edges);
+    EXPECT_EQ(topo.face_begin, want.face_begin);
+    EXPECT_EQ(topo.faces, want.faces);
+    EXPECT_EQ(topo.face_edges, want.face_edges);
+  }
+}

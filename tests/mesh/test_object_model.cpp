@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/mesh/object_collision.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/object_queries.hpp"
 #include "graspgen/mesh/object_spec.hpp"

@@ -49,7 +49,7 @@ bool insideByParity(const TriangleMesh& m, const std::vector<int>& faces, const 
 
 }  // namespace
 
-MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path) {
+MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTopology* topology) {
   MeshReport rep;
   rep.input_vertices = static_cast<int>(mesh.vertices.size());
   rep.input_triangles = static_cast<int>(mesh.triangles.size());
@@ -118,7 +118,9 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path) {
   if (rep.unused_vertices) rep.notes.push_back("removed " + plural(rep.unused_vertices, "unused vertex"));
   mesh.vertices = std::move(used);
 
-  const EdgeTopology topo = buildEdgeTopology(mesh);
+  // kept up to date through the flips below (a flip swaps a face's first and last edge), so the
+  // caller gets the repaired mesh's topology without building it again
+  EdgeTopology topo = buildEdgeTopology(mesh);
   const int nt = static_cast<int>(mesh.triangles.size());
   for (int e = 0; e < topo.edgeCount(); ++e) {
     const int n = topo.faceCount(e);
@@ -187,7 +189,11 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path) {
       for (int t : patches[p]) flip[t] ^= 1;
   }
   for (int t = 0; t < nt; ++t)
-    if (flip[t]) { std::swap(mesh.triangles[t][1], mesh.triangles[t][2]); ++rep.flipped_triangles; }
+    if (flip[t]) {
+      std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+      std::swap(topo.face_edges[t][0], topo.face_edges[t][2]);
+      ++rep.flipped_triangles;
+    }
   if (rep.flipped_triangles)
     rep.notes.push_back("flipped " + plural(rep.flipped_triangles, "triangle") + " to make the winding consistent");
   if (rep.non_orientable_patches)
@@ -224,7 +230,10 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path) {
       vol += (mesh.vertices[f[0]] - o).dot((mesh.vertices[f[1]] - o).cross(mesh.vertices[f[2]] - o));
     }
     if ((vol < 0.0) != (depth % 2 == 1)) {
-      for (int t : patches[p]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+      for (int t : patches[p]) {
+        std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+        std::swap(topo.face_edges[t][0], topo.face_edges[t][2]);
+      }
       ++rep.inward_patches_flipped;
     }
   }
@@ -237,6 +246,7 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path) {
   rep.signed_volume = mesh.signedVolume();
   if (rep.closed && !(rep.signed_volume > 0.0))
     rep.notes.push_back("closed but encloses no positive volume");
+  if (topology) *topology = std::move(topo);
   return rep;
 }
 

@@ -13,6 +13,10 @@
 #include "graspgen/mesh/triangle_mesh.hpp"
 
 namespace graspgen {
+struct EdgeTopology;  // mesh/mesh_topology.hpp
+}
+
+namespace graspgen {
 
 struct MeshReport {
   int input_vertices = 0, input_triangles = 0;
@@ -36,6 +40,6 @@ struct MeshReport {
 };
 
 // validates and repairs mesh in place; path names the file in errors and notes
-MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path);
+MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTopology* topology = nullptr);
 
 }  // namespace graspgen

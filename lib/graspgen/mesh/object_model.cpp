@@ -25,7 +25,8 @@ void checkOptions(const ObjectModelOptions& o) {
 }
 
 
-std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
+// topo: the mesh's edge topology when validation made it (else built here)
+std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt, EdgeTopology* topo_in) {
   checkOptions(opt);
   ensure(!mesh.triangles.empty(), "buildObjectModel needs a validated, non-empty mesh");
   auto m = std::make_shared<ObjectModel>();
@@ -35,7 +36,7 @@ std::shared_ptr<ObjectModel> build(TriangleMesh mesh, MeshReport report, const O
   m->bounds = m->mesh.bounds();
   // the structures read the model's mesh in place (m is not moved: ObjectModel is not copyable),
   // and the sharp edges take over the topology: no copies of a big mesh
-  EdgeTopology topo = buildEdgeTopology(m->mesh);
+  EdgeTopology topo = topo_in ? std::move(*topo_in) : buildEdgeTopology(m->mesh);
   auto q = std::make_shared<ObjectQueries>();
   q->curvature = computeMeanCurvature(m->mesh, topo);
   q->sharp_edges = SharpEdges(m->mesh, std::move(topo), opt.sharp_edge_angle, BorrowMesh{});
@@ -91,13 +92,14 @@ std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
 }
 
 std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
-  return build(std::move(mesh), std::move(report), opt);
+  return build(std::move(mesh), std::move(report), opt, nullptr);
 }
 
 std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, const std::string& name,
                                                     const ObjectModelOptions& opt) {
-  MeshReport report = validateAndRepair(mesh, name);
-  auto m = build(std::move(mesh), std::move(report), opt);
+  EdgeTopology topo;
+  MeshReport report = validateAndRepair(mesh, name, &topo);
+  auto m = build(std::move(mesh), std::move(report), opt, &topo);
   m->source = name;
   return m;
 }
@@ -112,9 +114,10 @@ std::shared_ptr<const ObjectModel> loadObjectModel(const std::string& path, cons
     if (load.scale == 1.0 && load.target_size == 0.0) lo = spec.load;
   }
   LoadedMesh l = loadMesh(mesh_path, lo);
-  MeshReport report = validateAndRepair(l.mesh, mesh_path);
+  EdgeTopology topo;
+  MeshReport report = validateAndRepair(l.mesh, mesh_path, &topo);
   report.welded_vertices = l.welded_vertices;
-  auto m = build(std::move(l.mesh), std::move(report), opt);
+  auto m = build(std::move(l.mesh), std::move(report), opt, &topo);
   m->source = mesh_path;
   m->applied_scale = l.applied_scale;
   return m;

@@ -23,6 +23,8 @@ struct Candidate {
   Vec3 bary;
 };
 
+struct Piece { Vec3 w[3]; };  // a sub-triangle, its corners as barycentric points
+
 // strips of a sliver: cells in (s, u) with P = a + s ((b - a) + u (c - b)), a the corner facing
 // the shortest edge; rows of s-length <= L/2 along the long sides, each row cut into cells of
 // width <= L/2 (the row's cross-section grows with s): every cell's diameter is <= L and the
@@ -57,14 +59,15 @@ void stripTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Ca
 // longest-edge bisection of triangle t (corners given as barycentric points) down to pieces
 // whose longest edge is <= max_edge; appends the pieces' centroids. On a sliver bisection makes
 // about (length / max_edge)^1.6 pieces: beyond budget pieces the triangle is cut in strips
-// instead (stripTriangle), so the work stays linear in its size.
-void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out, double budget) {
+// instead (stripTriangle), so the work stays linear in its size. stack: scratch, reused across
+// triangles (one allocation per triangle was a tenth of the sampling time on a million faces)
+void splitTriangle(const TriangleMesh& m, int t, double max_edge, std::vector<Candidate>& out, double budget,
+                   std::vector<Piece>& stack) {
   const std::size_t first = out.size();
   const auto& f = m.triangles[t];
   const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
   auto pos = [&](const Vec3& w) { return Vec3(w[0] * a + w[1] * b + w[2] * c); };
-  struct Piece { Vec3 w[3]; };
-  std::vector<Piece> stack{{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}}};
+  stack.assign(1, Piece{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}});
   const double max2 = max_edge * max_edge;
   // a sliver (longest edge^2 over twice the area above kSliverAspect) goes to strips at once
   const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
@@ -137,8 +140,9 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
                 "use a larger step or check the mesh scale (units)");
   std::vector<Candidate> cand;
   cand.reserve(static_cast<std::size_t>(std::min(estimate, 4e6)));  // the estimate is an upper bound
+  std::vector<Piece> stack;
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
-    splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t]);
+    splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t], stack);
     ensure(double(cand.size()) <= 8.0 * kMaxCandidates, "sampling candidates beyond the estimate");
   }
 
