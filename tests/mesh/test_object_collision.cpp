@@ -103,3 +103,29 @@ TEST(ObjectCollision, AabbIsFcls) {
   EXPECT_EQ(oc.aabb().min_, object.getAABB().min_);
   EXPECT_EQ(oc.aabb().max_, object.getAABB().max_);
 }
+
+// a mesh shape goes to FCL's own tree of the object: FCL's answers too
+TEST(ObjectCollision, MeshShapesUseFclsTree) {
+  const TriangleMesh mesh = bumpy(2, 5);
+  const ObjectCollision oc(mesh);
+  const fcl::CollisionObjectd object(makeCollisionMesh(mesh));
+  const auto link = makeCollisionMesh(makeBox(Vec3(0.02, 0.01, 0.05)));
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int collisions = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    fcl::Transform3d X = fcl::Transform3d::Identity();
+    X.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    X.translation() = 0.05 * Vec3(u(rng), u(rng), u(rng));
+    const fcl::CollisionObjectd co(link, X);
+    const fcl::CollisionRequestd req(8, true);
+    fcl::CollisionResultd want, got;
+    fcl::collide(&co, &object, req, want);
+    oc.collide(co, req, got);
+    ASSERT_EQ(got.numContacts(), want.numContacts());
+    for (std::size_t i = 0; i < want.numContacts(); ++i) EXPECT_EQ(got.getContact(i).pos, want.getContact(i).pos);
+    collisions += want.isCollision();
+  }
+  EXPECT_GT(collisions, 10);
+  EXPECT_LT(collisions, 90);
+}

@@ -55,7 +55,7 @@ ObjectCollision::ObjectCollision(const TriangleMesh& mesh) : mesh_(mesh) {
   for (const auto& f : mesh.triangles) tris.emplace_back(f[0], f[1], f[2]);
   order_.resize(mesh.triangles.size());
   for (int t = 0; t < nt; ++t) order_[t] = static_cast<unsigned>(t);
-  nodes_.reserve(mesh.triangles.size() / 2 + 1);
+  nodes_.reserve(mesh.triangles.size());  // about 0.7 per triangle; the pages not used cost no memory
   buildNode(tris, 0, nt, true, 0);
 }
 
@@ -70,7 +70,7 @@ int ObjectCollision::buildNode(const std::vector<fcl::Triangle>& tris, int begin
   if (ours) {
     depth_ = std::max(depth_, depth);
     id = static_cast<int>(nodes_.size());
-    nodes_.push_back({});
+    nodes_.emplace_back();
     nodes_[id].begin = begin;
     nodes_[id].end = end;
   }
@@ -123,9 +123,10 @@ int ObjectCollision::buildNode(const std::vector<fcl::Triangle>& tris, int begin
 
 std::size_t ObjectCollision::collideFcl(const fcl::CollisionObjectd& shape, const fcl::CollisionRequestd& request,
                                         fcl::CollisionResultd& result) const {
-  std::call_once(fcl_once_, [&] { fcl_mesh_ = makeCollisionMesh(mesh_); });
-  const fcl::CollisionObjectd object(fcl_mesh_);
-  return fcl::collide(&shape, &object, request, result);
+  // made once: a CollisionObject's constructor writes its geometry's bounding data, which
+  // other threads' queries read
+  std::call_once(fcl_once_, [&] { fcl_object_ = std::make_unique<const fcl::CollisionObjectd>(makeCollisionMesh(mesh_)); });
+  return fcl::collide(&shape, fcl_object_.get(), request, result);
 }
 
 // orientedBVHShapeCollide with MeshShapeCollisionTraversalNodeOBBRSS (FCL 0.7), over our tree

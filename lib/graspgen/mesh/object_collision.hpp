@@ -61,7 +61,7 @@ class ObjectCollision {
   std::vector<Node> nodes_;      // depth first, node 0 the root
   int depth_ = 0;                // of nodes_
   mutable std::once_flag fcl_once_;
-  mutable std::shared_ptr<CollisionMesh> fcl_mesh_;  // for what collide() hands to FCL
+  mutable std::unique_ptr<const fcl::CollisionObjectd> fcl_object_;  // FCL's tree, for what collide() hands to FCL
 };
 
 }  // namespace graspgen
