@@ -45,7 +45,7 @@ int inspect(const InspectArgs& a) {
   opt.sharp_edge_angle = a.sharp_deg * kPi / 180.0;
   opt.seed = static_cast<std::uint64_t>(app::flagInteger("--seed", a.seed, 0, 1LL << 62));
   opt.leaf_size = a.leaf_size;
-  opt.collision_geometry = false;  // nothing here collides: skip the FCL tree (most of the model's time and memory)
+  opt.collision_geometry = false;  // nothing here collides: skip the collision tree
   if (isObjectSpecPath(a.path)) {
     const ObjectSpec spec = readObjectSpec(a.path);
     std::printf("descriptor: %s\n", a.path.c_str());
