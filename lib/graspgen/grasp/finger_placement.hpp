@@ -55,7 +55,8 @@ class FramePlanner {
   // a link moved by the joints in `moving` touches or overlaps the object; the first one (base to
   // tip) in touched when given. first >= 0: that link is tested before the others (same answer,
   // cheaper when it is the one touching; touched is then the first found, not base to tip)
-  bool movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched, int first = -1);
+  // t: the sweep parameter of the current configuration (the links' clearance certificates)
+  bool movingLinksHitObject(int finger, const std::vector<int>& moving, double t, int* touched, int first = -1);
   // a link of the finger collides with the palm, another finger or its own non-adjacent links
   bool fingerHitsHand(int finger);
   // the contact of a link that just touches the object at the current configuration (it overlaps
@@ -64,7 +65,24 @@ class FramePlanner {
   // the list entry of a link contact (finger: the finger's name, or "palm")
   FingerContact linkFingerContact(const LinkTouch& t, const std::string& finger) const;
   // the whole hand at its current configuration touches the object (core, FCL and inside tests)
-  bool handHitsObject();
+  // s: the retreat offset of the current pose (the links' clearance certificates)
+  bool handHitsObject(double s);
+  // Clearance certificates: a shape whose bounding ball clears the surface by c is, as long as
+  // none of its points moves by more than c, free (its origin outside) or buried (inside), so the
+  // sweeps answer for its link at once over that stretch of their parameter (the same answers as
+  // the full tests, fewer of them). The parameter's scale: speed, the most a link point moves per unit.
+  // the link's full object test (core, FCL, buried) at parameter t, with its certificates
+  bool linkHitsObject(int link, double t, double speed, bool core_tested);
+  bool certifiedFree(int link, double t) const { return free_lo_[link] <= t && t <= free_hi_[link]; }
+  void clearCertificates();
+  // a bound on how far link l's points move when the finger's closing joints go from q0 to q1
+  double linkSpeed(int link, const std::vector<int>& moving, const VecX& q0, const VecX& q1) const;
+  std::vector<std::vector<std::pair<Vec3, double>>> link_balls_;  // [links] shapes' bounding balls, link frame
+  std::vector<std::vector<double>> link_reach_;  // [nq][links] sum of |multiplier| x distance bound to the axes it drives
+  std::vector<double> free_lo_, free_hi_;        // [links] parameter interval where the link is certified free
+  std::vector<double> hit_lo_, hit_hi_;          // [links] ... certified buried
+  std::vector<double> link_speed_;               // [links] this sweep's linkSpeed of the finger's links
+  double sweep_step_ = 0;                        // this sweep's grid step (a certificate ending sooner is renewed)
   // moves the palm back along its approach until the pre-shape is free of the object (GraspIt!'s
   // approach, from the other side): the palm ends close to the object; false when it never frees
   bool retreatUntilFree(PlannerStats& st);

@@ -4,11 +4,14 @@
 // beyond it go on (so a proximal contact lets the distal phalanges wrap), until every joint has
 // stopped or reached its limit. Every touching link is a point contact with friction, its point
 // and normal from the exact nearest points of link and object; force closure over them all.
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/core/error.hpp"
@@ -27,15 +30,89 @@ namespace {
 constexpr int kBisections = 14;
 // a touching link stops this far (m, at most: travel bounds every point's motion) from the surface
 constexpr double kBackoff = 1e-4;
+// a certificate keeps this much (m) in hand against rounding in FCL's tests and the distance query
+constexpr double kClearanceMargin = 1e-5;
+
+// a ball around the shape's origin (link frame) holding the shape: exact for spheres and
+// cylinders, from the local AABB otherwise. Centred on the origin because linkBuried's inside test
+// is on the shape origins: a ball clear of the surface is wholly in or out, as its centre is.
+std::pair<Vec3, double> boundingBall(const LinkShape& s) {
+  const fcl::CollisionGeometryd& g = *s.geometry;
+  if (g.getNodeType() == fcl::GEOM_SPHERE) return {s.X_LS.translation(), static_cast<const fcl::Sphered&>(g).radius};
+  if (g.getNodeType() == fcl::GEOM_CYLINDER) {
+    const auto& c = static_cast<const fcl::Cylinderd&>(g);
+    return {s.X_LS.translation(), std::hypot(c.radius, 0.5 * c.lz)};
+  }
+  return {s.X_LS.translation(), g.aabb_center.norm() + g.aabb_radius};
+}
 
 }  // namespace
 
-bool FramePlanner::movingLinksHitObject(int finger, const std::vector<int>& moving, int* touched, int first) {
+void FramePlanner::clearCertificates() {
+  std::fill(free_lo_.begin(), free_lo_.end(), 1.0);
+  std::fill(free_hi_.begin(), free_hi_.end(), 0.0);
+  std::fill(hit_lo_.begin(), hit_lo_.end(), 1.0);
+  std::fill(hit_hi_.begin(), hit_hi_.end(), 0.0);
+}
+
+double FramePlanner::linkSpeed(int link, const std::vector<int>& moving, const VecX& q0, const VecX& q1) const {
+  double v = 0;
+  for (int j : moving) v += std::abs(q1[j] - q0[j]) * link_reach_[j][link];
+  return v;
+}
+
+bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_tested) {
+  if (certifiedFree(l, t)) {
+    // free here: renew the certificate from here when it would not reach the next step
+    if (t + sweep_step_ > free_hi_[l]) {
+      const Pose X_OL = X_OP_ * data_.X_PL[l];
+      double clear = std::numeric_limits<double>::infinity();
+      for (const auto& [c_L, r] : link_balls_[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + kClearanceMargin) - r - kClearanceMargin);
+      if (clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
+    }
+    return false;
+  }
+  if (hit_lo_[l] <= t && t <= hit_hi_[l]) return true;
+  if (!core_tested && coreCrossesSurface(l)) return true;
+  // the same answer as FCL's test and linkBuried, shape by shape: a shape whose ball clears the
+  // surface cannot touch it, and is buried when its origin is inside
+  const Pose X_OL = X_OP_ * data_.X_PL[l];
+  const auto& shapes = collision_.objects[l];
+  double clear = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const Vec3 c_O = X_OL * link_balls_[l][i].first;
+    const double r = link_balls_[l][i].second + kClearanceMargin;
+    const double c = object_.surface().distanceBeyond(c_O, r) - r;
+    if (c > 0) {
+      clear = std::min(clear, c);
+      continue;
+    }
+    clear = -1;
+    const fcl::CollisionObjectd& o = *shapes[i];
+    if (!o.getAABB().overlap(object_co_->getAABB())) continue;
+    fcl::CollisionResultd res;
+    fcl::collide(&o, object_co_.get(), fcl::CollisionRequestd(), res);
+    if (res.isCollision()) return true;
+  }
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const Vec3 c_O = X_OL * link_balls_[l][i].first;
+    if (!object_.surface().inside(c_O)) continue;
+    // buried: for as long as its ball stays clear of the surface, when it was
+    const double r = link_balls_[l][i].second + kClearanceMargin;
+    const double c = object_.surface().distanceBeyond(c_O, r) - r;
+    if (c > 0 && speed > 0) hit_lo_[l] = t - c / speed, hit_hi_[l] = t + c / speed;
+    return true;
+  }
+  if (clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
+  return false;
+}
+
+bool FramePlanner::movingLinksHitObject(int finger, const std::vector<int>& moving, double t, int* touched, int first) {
   const Finger& F = hand_.fingers[finger];
   auto hits = [&](int l) {
     bool moved = false;
     for (int j : moving) moved |= moves_link_[j][l];
-    return moved && (coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l));
+    return moved && linkHitsObject(l, t, link_speed_[l], false);
   };
   if (first >= 0 && hits(first)) {
     if (touched) *touched = first;
@@ -90,22 +167,21 @@ bool FramePlanner::linkContact(int finger, int link, LinkTouch& out) const {
   return true;
 }
 
-bool FramePlanner::handHitsObject() {
+bool FramePlanner::handHitsObject(double s) {
   // the same OR over every link and test, in a cheaper order: the link that touched last first
   // (the retreat moves the hand by a step between calls), then the ray test of every link (a
-  // certain collision), then FCL and the inside test
-  auto hits = [&](int l) {
-    return coreCrossesSurface(l) || linkCollides(collision_, l, *object_co_) || linkBuried(l);
-  };
+  // certain collision), then the rest (links certified at s answer at once: every point moves by
+  // |ds| along the retreat)
   const int links = int(hand_.links.size());
-  if (last_hit_link_ >= 0 && last_hit_link_ < links && hits(last_hit_link_)) return true;
+  const int last = last_hit_link_ >= 0 && last_hit_link_ < links ? last_hit_link_ : -1;
+  if (last >= 0 && linkHitsObject(last, s, 1.0, false)) return true;
   for (int l = 0; l < links; ++l)
-    if (l != last_hit_link_ && coreCrossesSurface(l)) {
+    if (l != last && !certifiedFree(l, s) && coreCrossesSurface(l)) {
       last_hit_link_ = l;
       return true;
     }
   for (int l = 0; l < links; ++l)
-    if (l != last_hit_link_ && (linkCollides(collision_, l, *object_co_) || linkBuried(l))) {
+    if (l != last && linkHitsObject(l, s, 1.0, true)) {
       last_hit_link_ = l;
       return true;
     }
@@ -123,20 +199,21 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
     poseHand(hand_, data_, X_OP_, collision_);
   };
   touches_.clear();
-  if (!handHitsObject()) return true;  // already free: the frame's stand-off stands
+  clearCertificates();
+  if (!handHitsObject(0.0)) return true;  // already free: the frame's stand-off stands
   // 1 cm steps back, then bisection to 0.3 mm of the first free offset (within contact tolerance)
   constexpr double kStep = 0.01;
   double lo = 0, hi = -1;
   for (double s = kStep; s <= retreat_max_ + 1e-12; s += kStep) {
     at(s);
-    if (!handHitsObject()) { hi = s; break; }
+    if (!handHitsObject(s)) { hi = s; break; }
     lo = s;
   }
   if (hi < 0) return false;
   for (int it = 0; it < 5; ++it) {
     const double mid = 0.5 * (lo + hi);
     at(mid);
-    (handHitsObject() ? lo : hi) = mid;
+    (handHitsObject(mid) ? lo : hi) = mid;
   }
   // the palm (and every link no finger moves) touching just before the hand came free holds a
   // contact: where it overlaps the surface at the last colliding offset, 0.3 mm from the free one
@@ -178,6 +255,9 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     double travel = 0;
     for (int j : moving) travel += std::abs(q1[j] - q0[j]) * (prismatic_q_[j] ? 1.0 : reach);
     const int n = std::clamp(int(std::ceil(travel / F.tip_radius)), 1, 1000);
+    clearCertificates();
+    for (int l : F.links) link_speed_[l] = linkSpeed(l, moving, q0, q1);
+    sweep_step_ = 1.0 / n;
     double lo = 0;
     int touched = -1, hit_link = -1;
     bool hit_hand = false;
@@ -186,7 +266,7 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
       int k = 1;
       for (; k <= n; ++k) {
         at(double(k) / n);
-        if (movingLinksHitObject(finger, moving, &hit_link)) break;
+        if (movingLinksHitObject(finger, moving, double(k) / n, &hit_link)) break;
         if (fingerHitsHand(finger)) { hit_hand = true; break; }
         lo = double(k) / n;
       }
@@ -197,11 +277,11 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
           const double mid = 0.5 * (lo + hi);
           at(mid);
           // the link that stopped the step (or the last bisection) first: it usually touches again
-          (movingLinksHitObject(finger, moving, &hit_link, hit_link) ? hi : lo) = mid;
+          (movingLinksHitObject(finger, moving, mid, &hit_link, hit_link) ? hi : lo) = mid;
         }
         at(hi);
         LinkTouch c;
-        if (movingLinksHitObject(finger, moving, &touched) && linkContact(finger, touched, c)) touches_.push_back(c);
+        if (movingLinksHitObject(finger, moving, hi, &touched) && linkContact(finger, touched, c)) touches_.push_back(c);
       }
       // the last free configuration, backed off by kBackoff: a gap of a micrometre passes FCL's
       // boolean test but not every penetration test (a re-check must find the link free too)
@@ -243,6 +323,31 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
         const int src = J.actuated >= 0 ? J.actuated : J.mimic_source;
         if (src >= 0) moves_link_[src][l] = true;
       }
+    // clearance certificates: each link's bounding balls, and how far its points are from the axes
+    // that move it (the chain of joint offsets up from the link: any configuration)
+    const size_t links = hand_.links.size();
+    link_balls_.assign(links, {});
+    for (size_t l = 0; l < links; ++l)
+      for (const LinkShape& s : hand_.links[l].shapes) link_balls_[l].push_back(boundingBall(s));
+    link_reach_.assign(hand_.nq(), std::vector<double>(links, 0.0));
+    for (size_t l = 0; l < links; ++l) {
+      double len = 0;
+      for (const auto& [c, r] : link_balls_[l]) len = std::max(len, c.norm() + r);
+      for (int j = hand_.links[l].parent_joint; j >= 0; j = hand_.links[hand_.joints[j].parent_link].parent_joint) {
+        const HandJoint& J = hand_.joints[j];
+        const int src = J.actuated >= 0 ? J.actuated : J.mimic_source;
+        const double m = J.actuated >= 0 ? 1.0 : std::abs(J.mimic_multiplier);
+        const bool slides = J.type == JointType::Prismatic;
+        // a sliding joint moves every point by |dq| but stretches the chain: no useful certificate
+        if (src >= 0) link_reach_[src][l] += m * (slides ? 1e9 : len);
+        len += J.X_parent_joint.translation().norm() + (slides ? std::max(std::abs(J.lower), std::abs(J.upper)) : 0.0);
+      }
+    }
+    free_lo_.assign(links, 1.0);
+    free_hi_.assign(links, 0.0);
+    hit_lo_.assign(links, 1.0);
+    hit_hi_.assign(links, 0.0);
+    link_speed_.assign(links, 0.0);
   }
   if (st.fingers.size() < size_t(nf)) st.fingers.resize(nf);
   if (!retreatUntilFree(st)) { ++st.palm_collisions; return false; }

@@ -66,6 +66,20 @@ double SurfaceQuery::surfaceDistance(const Vec3& p, Vec3* closest, int* triangle
   return std::sqrt(best);
 }
 
+double SurfaceQuery::distanceBeyond(const Vec3& p, double floor) const {
+  const double floor2 = floor > 0 ? floor * floor : 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  // a triangle within floor ends the search: its value below every box's bound empties the stack
+  tree_.minimize([&](const Aabb& box) { return box.squaredDistance(p); },
+                 [&](int t, double) {
+                   const auto& f = triangles_[t];
+                   const double d2 = (closestPointOnTriangle(p, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]]) - p).squaredNorm();
+                   return d2 <= floor2 ? -1.0 : d2;
+                 },
+                 best);
+  return best < 0 ? std::min(floor, 0.0) : std::sqrt(best);
+}
+
 namespace {
 
 // the ray p + t inv^-1 (inv: componentwise inverse of the direction) meets the box for some t in [t0, t1]

@@ -26,6 +26,9 @@ class SurfaceQuery {
 
   // unsigned distance from p to the surface; optionally the closest point and its triangle
   double surfaceDistance(const Vec3& p, Vec3* closest = nullptr, int* triangle = nullptr) const;
+  // the distance from p to the surface when it exceeds floor, otherwise some value <= floor (the
+  // search stops at the first triangle within floor: a clearance test that fails cheaply)
+  double distanceBeyond(const Vec3& p, double floor) const;
   // majority of the five ray votes
   bool inside(const Vec3& p) const;
   // -distance inside, +distance outside
