@@ -85,7 +85,15 @@ class FramePlanner {
   double sweep_step_ = 0;                        // this sweep's grid step (a certificate ending sooner is renewed)
   // moves the palm back along its approach until the pre-shape is free of the object (GraspIt!'s
   // approach, from the other side): the palm ends close to the object; false when it never frees
-  bool retreatUntilFree(PlannerStats& st);
+  // ThumbMisses: free, but the thumb's first closing sweep cannot touch the object from wherever
+  // the bisection would end (require_thumb: the frame is lost; the bisection is skipped)
+  enum class Retreat { Stuck, Free, ThumbMisses };
+  Retreat retreatUntilFree(PlannerStats& st);
+  // the thumb's first closing sweep from q_ touches nothing with the palm anywhere within slack
+  // (m) of its current pose (a conservative test on the links' balls; q_ and FK restored)
+  bool thumbSurelyMisses(double slack);
+  // the joints of the finger that close from q_ (not locked, not its abduction) and their far limits
+  void closingRange(int finger, std::vector<int>& moving, VecX& q1) const;
   const HandGraspAxis* axis_ = nullptr;        // the run's grasp axis (contacts: links)
   double retreat_max_ = 0.2;                   // how far the palm may move back (m)
   int last_hit_link_ = -1;                     // the link handHitsObject found touching last

@@ -188,7 +188,49 @@ bool FramePlanner::handHitsObject(double s) {
   return false;
 }
 
-bool FramePlanner::retreatUntilFree(PlannerStats& st) {
+void FramePlanner::closingRange(int finger, std::vector<int>& moving, VecX& q1) const {
+  const Finger& F = hand_.fingers[finger];
+  moving.clear();
+  for (int j : F.joints)
+    if (!locked_[j] && j != F.abduction) moving.push_back(j);
+  q1 = q_;
+  for (int j : moving)
+    q1[j] = std::abs(hand_.q_upper[j] - q_[j]) >= std::abs(q_[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
+}
+
+bool FramePlanner::thumbSurelyMisses(double slack) {
+  // conservative advancement along the thumb's first closing sweep: while every moving link's
+  // balls clear the surface by more than slack, the link moves that far (less slack) untouched
+  const Finger& F = hand_.fingers[0];
+  std::vector<int>& moving = closing_;
+  closingRange(0, moving, q_close_);
+  q_start_ = q_;
+  const double floor = slack + kClearanceMargin;
+  bool misses = false;
+  double t = 0;
+  for (int it = 0; it < 64; ++it) {
+    for (int j : moving) q_[j] = q_start_[j] + t * (q_close_[j] - q_start_[j]);
+    fingerForwardKinematics(hand_, data_, q_, 0);
+    double step = std::numeric_limits<double>::infinity();
+    for (int l : F.links) {
+      const double speed = linkSpeed(l, moving, q_start_, q_close_);
+      if (!(speed > 0)) continue;
+      const Pose X_OL = X_OP_ * data_.X_PL[l];
+      double clear = std::numeric_limits<double>::infinity();
+      for (const auto& [c_L, r] : link_balls_[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor) - r - floor);
+      step = std::min(step, clear / speed);
+      if (!(step > 0)) break;
+    }
+    if (!(step > 0)) break;
+    t += step;
+    if (t >= 1) { misses = true; break; }
+  }
+  q_ = q_start_;
+  fingerForwardKinematics(hand_, data_, q_, 0);
+  return misses;
+}
+
+FramePlanner::Retreat FramePlanner::retreatUntilFree(PlannerStats& st) {
   StageTimer timer(st.t_collision);
   const Vec3 back_O = -(X_OP_.linear() * axis_->approach_P);
   const Pose X0 = X_OP_;
@@ -200,7 +242,8 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
   };
   touches_.clear();
   clearCertificates();
-  if (!handHitsObject(0.0)) return true;  // already free: the frame's stand-off stands
+  // already free: the frame's stand-off stands
+  if (!handHitsObject(0.0)) return options_.require_thumb && thumbSurelyMisses(0.0) ? Retreat::ThumbMisses : Retreat::Free;
   // 1 cm steps back, then bisection to 0.3 mm of the first free offset (within contact tolerance)
   constexpr double kStep = 0.01;
   double lo = 0, hi = -1;
@@ -209,7 +252,10 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
     if (!handHitsObject(s)) { hi = s; break; }
     lo = s;
   }
-  if (hi < 0) return false;
+  if (hi < 0) return Retreat::Stuck;
+  // the bisection ends within [lo, hi + kBackoff]: when the thumb's first sweep cannot touch the
+  // object from anywhere there, the frame is lost (no thumb contact) whatever the other fingers do
+  if (options_.require_thumb && thumbSurelyMisses(hi - lo)) return Retreat::ThumbMisses;
   for (int it = 0; it < 5; ++it) {
     const double mid = 0.5 * (lo + hi);
     at(mid);
@@ -226,16 +272,14 @@ bool FramePlanner::retreatUntilFree(PlannerStats& st) {
     }
   }
   at(hi + kBackoff);
-  return true;
+  return Retreat::Free;
 }
 
 void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
   // per-thread scratch, no allocation per sweep: the closing joints, start and far configurations
   std::vector<int>& moving = closing_;
-  moving.clear();
-  for (int j : F.joints)
-    if (!locked_[j] && j != F.abduction) moving.push_back(j);
+  closingRange(finger, moving, q_close_);
   while (!moving.empty()) {
     ++st.closing_sweeps;
     VecX& q0 = q_start_;
@@ -350,7 +394,17 @@ bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
     link_speed_.assign(links, 0.0);
   }
   if (st.fingers.size() < size_t(nf)) st.fingers.resize(nf);
-  if (!retreatUntilFree(st)) { ++st.palm_collisions; return false; }
+  const Retreat retreat = retreatUntilFree(st);
+  if (retreat == Retreat::Stuck) { ++st.palm_collisions; return false; }
+  if (retreat == Retreat::ThumbMisses) {
+    // what closing the thumb would have counted: one sweep, the thumb at rest, the frame dropped
+    if (!closing_.empty()) ++st.closing_sweeps;
+    ++st.fingers[0].searched;
+    ++st.fingers[0].at_rest;
+    ++st.fingers_at_rest;
+    ++st.too_few_contacts;
+    return false;
+  }
   // touches_ holds the palm's contacts from the retreat
   for (int fi = 0; fi < nf; ++fi) {
     const size_t before = touches_.size();
