@@ -119,6 +119,34 @@ TEST(SurfaceQuery, ClosestPointMatchesBruteForce) {
   }
 }
 
+TEST(SurfaceQuery, DistanceBeyondIsExactAboveItsFloorAndAtMostTheFloorBelow) {
+  // the clearance test of the link planner: above the floor the exact distance, else <= floor
+  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
+  MeshLoadOptions o;
+  o.target_size = 0.2;
+  LoadedMesh l = loadMesh(test::horsePath(), o);
+  validateAndRepair(l.mesh, test::horsePath());
+  const SurfaceQuery q(l.mesh);
+  const Aabb b = l.mesh.bounds();
+  Rng rng(5);
+  int above = 0, below = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p(rng.uniform(b.lo.x() - 0.03, b.hi.x() + 0.03), rng.uniform(b.lo.y() - 0.03, b.hi.y() + 0.03),
+                 rng.uniform(b.lo.z() - 0.03, b.hi.z() + 0.03));
+    const double floor = rng.uniform(0.0, 0.02);
+    const double d = q.surfaceDistance(p), got = q.distanceBeyond(p, floor);
+    if (d > floor) {
+      ++above;
+      ASSERT_EQ(got, d);
+    } else {
+      ++below;
+      ASSERT_LE(got, floor);
+    }
+  }
+  EXPECT_GT(above, 100);
+  EXPECT_GT(below, 100);
+}
+
 TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
   // the horse has 24 non-manifold edges; points 0.3 mm off the surface along the face normal
   // must be outside, 0.3 mm inside must be inside (legs and ears are several mm thick)
