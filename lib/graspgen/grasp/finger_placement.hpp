@@ -92,8 +92,10 @@ class FramePlanner {
   // the thumb's first closing sweep from q_ touches nothing with the palm anywhere within slack
   // (m) of its current pose (a conservative test on the links' balls; q_ and FK restored)
   bool thumbSurelyMisses(double slack);
-  // the joints of the finger that close from q_ (not locked, not its abduction) and their far limits
-  void closingRange(int finger, std::vector<int>& moving, VecX& q1) const;
+  // the joints of the finger that close (not locked, not its abduction)
+  void closingJoints(int finger, std::vector<int>& moving) const;
+  // q0 with each moving joint at its limit farther from q0 (where closing heads)
+  void farLimits(const std::vector<int>& moving, const VecX& q0, VecX& q1) const;
   const HandGraspAxis* axis_ = nullptr;        // the run's grasp axis (contacts: links)
   double retreat_max_ = 0.2;                   // how far the palm may move back (m)
   int last_hit_link_ = -1;                     // the link handHitsObject found touching last

@@ -188,14 +188,17 @@ bool FramePlanner::handHitsObject(double s) {
   return false;
 }
 
-void FramePlanner::closingRange(int finger, std::vector<int>& moving, VecX& q1) const {
+void FramePlanner::closingJoints(int finger, std::vector<int>& moving) const {
   const Finger& F = hand_.fingers[finger];
   moving.clear();
   for (int j : F.joints)
     if (!locked_[j] && j != F.abduction) moving.push_back(j);
-  q1 = q_;
+}
+
+void FramePlanner::farLimits(const std::vector<int>& moving, const VecX& q0, VecX& q1) const {
+  q1 = q0;
   for (int j : moving)
-    q1[j] = std::abs(hand_.q_upper[j] - q_[j]) >= std::abs(q_[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
+    q1[j] = std::abs(hand_.q_upper[j] - q0[j]) >= std::abs(q0[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
 }
 
 bool FramePlanner::thumbSurelyMisses(double slack) {
@@ -203,8 +206,9 @@ bool FramePlanner::thumbSurelyMisses(double slack) {
   // balls clear the surface by more than slack, the link moves that far (less slack) untouched
   const Finger& F = hand_.fingers[0];
   std::vector<int>& moving = closing_;
-  closingRange(0, moving, q_close_);
+  closingJoints(0, moving);
   q_start_ = q_;
+  farLimits(moving, q_start_, q_close_);
   const double floor = slack + kClearanceMargin;
   bool misses = false;
   double t = 0;
@@ -241,11 +245,12 @@ FramePlanner::Retreat FramePlanner::retreatUntilFree(PlannerStats& st) {
     poseHand(hand_, data_, X_OP_, collision_);
   };
   touches_.clear();
-  clearCertificates();
-  // already free: the frame's stand-off stands
-  if (!handHitsObject(0.0)) return options_.require_thumb && thumbSurelyMisses(0.0) ? Retreat::ThumbMisses : Retreat::Free;
   // 1 cm steps back, then bisection to 0.3 mm of the first free offset (within contact tolerance)
   constexpr double kStep = 0.01;
+  clearCertificates();
+  sweep_step_ = kStep;
+  // already free: the frame's stand-off stands
+  if (!handHitsObject(0.0)) return options_.require_thumb && thumbSurelyMisses(0.0) ? Retreat::ThumbMisses : Retreat::Free;
   double lo = 0, hi = -1;
   for (double s = kStep; s <= retreat_max_ + 1e-12; s += kStep) {
     at(s);
@@ -279,15 +284,13 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
   // per-thread scratch, no allocation per sweep: the closing joints, start and far configurations
   std::vector<int>& moving = closing_;
-  closingRange(finger, moving, q_close_);
+  closingJoints(finger, moving);
   while (!moving.empty()) {
     ++st.closing_sweeps;
     VecX& q0 = q_start_;
     VecX& q1 = q_close_;
     q0 = q_;
-    q1 = q0;
-    for (int j : moving)
-      q1[j] = std::abs(hand_.q_upper[j] - q0[j]) >= std::abs(q0[j] - hand_.q_lower[j]) ? hand_.q_upper[j] : hand_.q_lower[j];
+    farLimits(moving, q0, q1);
     auto at = [&](double t) {
       for (int j : moving) q_[j] = q0[j] + t * (q1[j] - q0[j]);
       fingerForwardKinematics(hand_, data_, q_, finger);
