@@ -243,16 +243,16 @@ FramePlanner::Candidate FramePlanner::judgeCandidate(int finger, SurfaceContact 
   return Candidate::Filtered;
 }
 
-bool FramePlanner::takeFallback(int finger, bool have_fallback, PlannerStats& st) {
+FramePlanner::Placement FramePlanner::takeFallback(int finger, bool have_fallback, PlannerStats& st) {
   // no candidate survives the filters: the first reachable, collision-free one is taken, as in the
   // paper (its finger configuration is kept, the contact is then filtered out)
-  if (!have_fallback) return false;
+  if (!have_fallback) return Placement::AtRest;
   q_ = fallback_q_;
   contacts_[finger] = fallback_contact_;
   ++(fallback_contact_.verdict == ContactStatus::FilteredForceEllipsoid ? st.filtered_force_ellipsoid : st.filtered_sharp_edge);
   fingerForwardKinematics(hand_, data_, q_, finger);
   poseFinger(hand_, data_, X_OP_, finger, collision_);
-  return true;
+  return Placement::Filtered;
 }
 
 bool FramePlanner::workspaceHoldsSample(int finger) const {
@@ -348,16 +348,16 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
   return judgeCandidate(finger, touchingContact(finger, closest, tri), want_fallback, st);
 }
 
-bool FramePlanner::closeFinger(int finger, PlannerStats& st) {
+FramePlanner::Placement FramePlanner::closeFinger(int finger, PlannerStats& st) {
   const Finger& F = hand_.fingers[finger];
   closing_.clear();
   for (int j : F.joints)
     if (!locked_[j] && j != F.abduction) closing_.push_back(j);
-  if (closing_.empty()) return false;
+  if (closing_.empty()) return Placement::AtRest;
   // the hierarchy still prunes: no surface point within the finger's workspace, nothing to touch
   if (options_.use_hierarchy) {
     StageTimer timer(st.t_search);
-    if (!workspaceHoldsSample(finger)) return false;
+    if (!workspaceHoldsSample(finger)) return Placement::AtRest;
   }
   // a free abduction: its current (rest) value, then kSpreads interior values evenly spaced
   constexpr int kSpreads = 4;
@@ -371,7 +371,7 @@ bool FramePlanner::closeFinger(int finger, PlannerStats& st) {
     if (spread_free) q_[F.abduction] = i == 0 ? a0 : lo + (hi - lo) * i / (kSpreads + 1);
     ++st.candidates;
     const Candidate c = sweepClosed(finger, closing_, !have_fallback, st);
-    if (c == Candidate::Accepted) return accepted_ = true;
+    if (c == Candidate::Accepted) return Placement::Accepted;
     have_fallback |= c == Candidate::Filtered;
   }
   q_ = q_start_;
@@ -387,9 +387,8 @@ bool FramePlanner::opposesThumb(int finger, const Vec3& n_O) const {
   return n_O.dot(contacts_[0].n) <= 0.0;
 }
 
-bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
+FramePlanner::Placement FramePlanner::placeFinger(int finger, PlannerStats& st) {
   contacts_[finger].triangle = -1;
-  accepted_ = false;
   const Finger& F = hand_.fingers[finger];
   int free_joints = 0;
   for (int j : F.joints) free_joints += !locked_[j];
@@ -404,7 +403,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       visited_[s] = stamp_;
       ++st.candidates;
       const Candidate c = tryContact(finger, s, !have_fallback, st);
-      if (c == Candidate::Accepted) return accepted_ = true;
+      if (c == Candidate::Accepted) return true;
       have_fallback |= c == Candidate::Filtered;
     }
     return false;
@@ -418,7 +417,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       ordered_.emplace_back((sm.p + F.tip_radius * sm.n - c_O).squaredNorm(), int(s));
     }
     std::sort(ordered_.begin(), ordered_.end());
-    return tryOrdered() || takeFallback(finger, have_fallback, st);
+    return tryOrdered() ? Placement::Accepted : takeFallback(finger, have_fallback, st);
   }
   if (targets_) {
     // a frame built from a chord (p, q): the thumb was put to touch p and the fingers to touch q.
@@ -466,7 +465,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       }
       ordered_.resize(kept);
     }
-    return tryOrdered() || takeFallback(finger, have_fallback, st);
+    return tryOrdered() ? Placement::Accepted : takeFallback(finger, have_fallback, st);
   }
   for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres) {
     const Vec3 c_O = X_OP_ * sphere.centre_P;
@@ -487,7 +486,7 @@ bool FramePlanner::placeFinger(int finger, PlannerStats& st) {
       }
     }
     std::sort(ordered_.begin(), ordered_.end());
-    if (tryOrdered()) return true;
+    if (tryOrdered()) return Placement::Accepted;
   }
   return takeFallback(finger, have_fallback, st);
 }
@@ -538,10 +537,11 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
     const Finger& F = hand_.fingers[fi];
     FingerStats& fs = st.fingers[fi];
     ++fs.searched;
-    if (placeFinger(fi, st)) {
+    const Placement placed = placeFinger(fi, st);
+    if (placed != Placement::AtRest) {
       ++st.fingers_placed;
-      good += accepted_;
-      ++(accepted_ ? fs.contact : fs.filtered);
+      good += placed == Placement::Accepted;
+      ++(placed == Placement::Accepted ? fs.contact : fs.filtered);
     } else {
       ++fs.at_rest;
       // no contact: the finger stays stretched, and must then be free of collision itself
@@ -555,7 +555,7 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
     // lost whatever the remaining fingers do, so stop here (same list, much less work)
     if (good + (nf - fi - 1) < options_.min_contacts) { ++st.too_few_contacts; return false; }
     // 3.5: "we start from the thumb as no stable grasp can be obtained without it"
-    if (fi == 0 && !accepted_ && options_.require_thumb) { ++st.too_few_contacts; return false; }
+    if (fi == 0 && placed != Placement::Accepted && options_.require_thumb) { ++st.too_few_contacts; return false; }
   }
 
   // the contacts that passed the filters (3.6.1)

@@ -35,6 +35,9 @@ class FramePlanner {
 
  private:
   enum class Candidate { Rejected, Filtered, Accepted };
+  // where a finger search ended: no contact (the finger stays at rest), only a contact the filters
+  // drop (the finger keeps its configuration), or a contact that passes them
+  enum class Placement { AtRest, Filtered, Accepted };
   // force closure and epsilon of the contacts (3.6.2)
   GraspQuality stability(const std::vector<ContactPoint>& contacts, PlannerStats& st) const;
 
@@ -78,8 +81,8 @@ class FramePlanner {
   // in a sphere the fingertip centre nearest the sphere's centre first (farthest from the joint
   // limits). The first one the finger reaches without collision AND that passes the contact
   // filters is chosen; failing that, the first reachable collision-free one (the filters then
-  // drop its contact but the finger keeps its configuration). -1 when none.
-  bool placeFinger(int finger, PlannerStats& stats);
+  // drop its contact but the finger keeps its configuration). AtRest when none.
+  Placement placeFinger(int finger, PlannerStats& stats);
   // IK, filters and collision for a fingertip contact at sample s; q_ changes only when Accepted
   // (a collision-free Filtered candidate is kept in fallback_q_ when want_fallback)
   Candidate tryContact(int finger, int s, bool want_fallback, PlannerStats& stats);
@@ -100,7 +103,7 @@ class FramePlanner {
   // point, so Alg. 2's point IK does not apply: it closes instead (GraspIt!'s auto-grasp), its
   // abduction, when free, tried at its rest value then across its range. Same choice rule as
   // placeFinger: the first contact passing the filters, else the first collision-free one.
-  bool closeFinger(int finger, PlannerStats& stats);
+  Placement closeFinger(int finger, PlannerStats& stats);
   // from the current q_, the finger's closing joints move linearly to their far limits; the
   // fingertip stops where its sphere first touches the surface; then filters and collision as in
   // tryContact (judgeCandidate). Rejected: it closes without touching, or another link is in the way.
@@ -121,8 +124,8 @@ class FramePlanner {
   // curvature score and patch sharp-edge distance (up to the filter's threshold) at p on triangle tri
   void surfaceProperties(const Vec3& p, int tri, double& curvature_score, double& sharp_edge_distance) const;
   // the first collision-free filtered candidate becomes the finger's contact (the filters drop it
-  // from the grasp, the finger keeps its configuration); false when there is none
-  bool takeFallback(int finger, bool have_fallback, PlannerStats& stats);
+  // from the grasp, the finger keeps its configuration): Filtered, or AtRest when there is none
+  Placement takeFallback(int finger, bool have_fallback, PlannerStats& stats);
   // back to q_saved_ for the finger, with its FK and collision poses
   void restoreFinger(int finger);
   // the finger's links (posed) against the object, the fingers before it and the palm
@@ -150,7 +153,6 @@ class FramePlanner {
   std::vector<SurfaceContact> contacts_;  // [fingers] chosen contact (triangle -1: none)
   SurfaceContact fallback_contact_;       // first collision-free filtered candidate of a search
   VecX fallback_q_;
-  bool accepted_ = false;                 // the last placeFinger found a contact passing the filters
   std::vector<bool> prismatic_q_;        // [nq] actuated joint is prismatic (moves the tip by |dq|)
   std::vector<int> closing_;             // closeFinger / closeFingerLinks scratch: the joints that close
   VecX q_start_, q_close_;               // closeFinger / sweepClosed / closeFingerLinks scratch: start, far limits
