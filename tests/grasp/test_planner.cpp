@@ -143,7 +143,8 @@ TEST(Planner, BarrettFingersCloseAroundARodAcrossTheirClosingPlane) {
   // plane: finger 3 on one side, fingers 1 and 2 on the other.
   const Models m = models(makeCylinder(0.008, 0.2, 48), "barrett");
   PlannerOptions o = options(1);
-  FramePlanner planner(*m.object, *m.hand, *m.workspace, o);
+  const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
+  FramePlanner planner(pm);
   Mat3 R_OP;
   R_OP.col(0) = Vec3::UnitZ();  // palm x along the rod
   R_OP.col(1) = Vec3::UnitX();

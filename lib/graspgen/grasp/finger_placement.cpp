@@ -60,55 +60,23 @@ bool clipOutsideBall(Vec3& a, Vec3& b, const Vec3& c, double r) {
 
 }  // namespace
 
-FramePlanner::FramePlanner(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
-                           const PlannerOptions& options, const HandGraspAxis* axis)
-    : axis_(axis),
-      object_(object),
-      hand_(hand),
-      workspace_(workspace),
-      options_(options),
-      data_(makeHandData(hand)),
-      collision_(makeHandCollisionData(hand)),
-      object_collision_(objectCollision(object)),
-      visited_(object.samples.size(), 0),
-      contacts_(hand.fingers.size()),
-      link_finger_order_(hand.links.size(), -1) {
-  for (size_t f = 0; f < hand.fingers.size(); ++f)
-    for (int l : hand.fingers[f].links) link_finger_order_[l] = int(f);
-  cores_.resize(hand.links.size());
-  for (size_t l = 0; l < hand.links.size(); ++l)
-    for (const LinkShape& shape : hand.links[l].shapes) {
-      const ShapeCore c = shapeCore(shape);
-      if (c.valid) cores_[l].emplace_back(shape.X_LS * c.a_S, shape.X_LS * c.b_S);
-    }
-  // the fingertip sphere among each tip link's shapes (its centre and radius are the finger's)
-  tip_sphere_shape_.assign(hand.fingers.size(), -1);
-  for (size_t f = 0; f < hand.fingers.size(); ++f) {
-    const Finger& F = hand.fingers[f];
-    const auto& shapes = hand.links[F.tip_link].shapes;
-    for (size_t i = 0; i < shapes.size(); ++i) {
-      const auto* g = shapes[i].geometry.get();
-      if (!g || g->getNodeType() != fcl::GEOM_SPHERE) continue;
-      const double r = static_cast<const fcl::Sphered*>(g)->radius;
-      if (std::abs(r - F.tip_radius) < 1e-9 && (shapes[i].X_LS.translation() - F.tip_offset).norm() < 1e-9)
-        tip_sphere_shape_[f] = int(i);
-    }
-  }
-  // each finger's sphere set in one ball (palm frame): one tree query for targeted candidates
-  for (const FingerWorkspace& fw : workspace.fingers) {
-    Vec3 c = Vec3::Zero();
-    for (const WorkspaceSphere& s : fw.spheres) c += s.centre_P / double(std::max<size_t>(1, fw.spheres.size()));
-    double r = 0;
-    for (const WorkspaceSphere& s : fw.spheres) r = std::max(r, (s.centre_P - c).norm() + s.radius);
-    sphere_bounds_.emplace_back(c, r);
-  }
-  prismatic_q_.assign(hand.nq(), false);
-  for (const HandJoint& J : hand.joints)
-    if (J.actuated >= 0 && J.type == JointType::Prismatic) prismatic_q_[J.actuated] = true;
-  // torques are divided by the largest distance from the torque origin to the surface, so that
-  // forces and torques weigh alike in the wrench space (Ferrari-Canny)
-  const Vec3 c = object.bounds.centre();
-  for (const Vec3& v : object.mesh.vertices) torque_scale_ = std::max(torque_scale_, (v - c).norm());
+FramePlanner::FramePlanner(const PlannerModel& model)
+    : model_(model),
+      object_(model.object),
+      hand_(model.hand),
+      workspace_(model.workspace),
+      options_(model.options),
+      object_collision_(objectCollision(model.object)),
+      data_(makeHandData(model.hand)),
+      collision_(makeHandCollisionData(model.hand)),
+      contacts_(model.hand.fingers.size()),
+      visited_(model.object.samples.size(), 0) {
+  const size_t links = model.hand.links.size();
+  free_lo_.assign(links, 1.0);
+  free_hi_.assign(links, 0.0);
+  hit_lo_.assign(links, 1.0);
+  hit_hi_.assign(links, 0.0);
+  link_speed_.assign(links, 0.0);
 }
 
 FramePlanner::~FramePlanner() = default;
@@ -132,14 +100,14 @@ bool FramePlanner::tipLinkCollides(int finger) {
   // surface (a cheap certain collision), then FCL, whose contacts inside the ball are the contact
   const double ball = F.tip_radius + options_.contact_tolerance;
   const Pose X_OL = X_OP_ * data_.X_PL[F.tip_link];
-  for (const auto& [a_L, b_L] : cores_[F.tip_link]) {
+  for (const auto& [a_L, b_L] : model_.cores[F.tip_link]) {
     Vec3 a = X_OL * a_L, b = X_OL * b_L;
     if (clipOutsideBall(a, b, tip_O, ball) && object_.surface().segmentCrosses(a, b)) return true;
   }
   fcl::CollisionRequestd req(16, true);
   const auto& objects = collision_.objects[F.tip_link];
   for (size_t i = 0; i < objects.size(); ++i) {
-    if (int(i) == tip_sphere_shape_[finger]) continue;  // the exact distance test above covers it
+    if (int(i) == model_.tip_sphere_shape[finger]) continue;  // the exact distance test above covers it
     const auto& co = objects[i];
     if (!co->getAABB().overlap(object_collision_.aabb())) continue;
     {
@@ -156,7 +124,7 @@ bool FramePlanner::tipLinkCollides(int finger) {
 }
 
 bool FramePlanner::coreCrossesSurface(int link) const {
-  for (const auto& [a_L, b_L] : cores_[link]) {
+  for (const auto& [a_L, b_L] : model_.cores[link]) {
     const Pose X_OL = X_OP_ * data_.X_PL[link];
     if (object_.surface().segmentCrosses(X_OL * a_L, X_OL * b_L)) return true;
   }
@@ -179,7 +147,7 @@ bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   // own non-adjacent links
   for (int l : F.links)
     for (size_t m = 0; m < hand_.links.size(); ++m) {
-      const int owner = link_finger_order_[m];
+      const int owner = model_.link_finger_order[m];
       if (owner > finger || (owner == finger && int(m) <= l)) continue;
       if (linksCollide(hand_, collision_, l, int(m))) { ++st.finger_finger_collisions; return true; }
     }
@@ -322,7 +290,7 @@ FramePlanner::Candidate FramePlanner::sweepClosed(int finger, const std::vector<
   const double reach = (tip0 - data_.X_PL[F.links.front()].translation()).norm() + F.tip_radius;
   double travel = 0;
   for (int j : closing)  // a prismatic joint moves the tip by |dq| itself
-    travel += std::abs(q1[j] - q0[j]) * (prismatic_q_[j] ? 1.0 : reach);
+    travel += std::abs(q1[j] - q0[j]) * (model_.prismatic_q[j] ? 1.0 : reach);
   const int n = std::clamp(int(std::ceil(travel / F.tip_radius)), 1, 1000);
   Vec3 closest;
   int tri = -1;
@@ -435,7 +403,7 @@ FramePlanner::Placement FramePlanner::placeFinger(int finger, PlannerStats& st) 
     {
       StageTimer timer(st.t_search);
       // one tree query over the sphere set's bounding ball, then membership per sphere
-      const auto& [b_P, b_r] = sphere_bounds_[finger];
+      const auto& [b_P, b_r] = model_.sphere_bounds[finger];
       query_.clear();
       object_.tree().querySphere(X_OP_ * b_P, b_r + F.tip_radius, query_);
       ordered_.clear();
@@ -502,7 +470,7 @@ GraspQuality FramePlanner::stability(const std::vector<ContactPoint>& contacts, 
   wo.mu = options_.friction;
   wo.cone_edges = options_.cone_edges;
   wo.torque_origin = object_.bounds.centre();
-  wo.lambda = torque_scale_;
+  wo.lambda = model_.torque_scale;
   return evaluateGrasp(contacts, wo);
 }
 
@@ -528,7 +496,7 @@ bool FramePlanner::plan(std::uint64_t f, const Pose& X_OP, Grasp& g, PlannerStat
     StageTimer timer(st.t_collision);
     // the palm and every link no finger moves (e.g. the SAH thumb's opposition link)
     for (size_t l = 0; l < hand_.links.size(); ++l) {
-      if (link_finger_order_[l] >= 0) continue;
+      if (model_.link_finger_order[l] >= 0) continue;
       if (linkCollides(collision_, int(l), object_collision_) || linkBuried(int(l))) {
         ++st.palm_collisions;
         return false;

@@ -9,6 +9,7 @@
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_quality.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
+#include "graspgen/grasp/planner_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/contact_status.hpp"
 #include "graspgen/mesh/surface_sampling.hpp"
@@ -24,9 +25,9 @@ Vec3 barycentricWeights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3&
 
 class FramePlanner {
  public:
-  // axis: the hand's grasp axis, computed once per run (contacts: links retreats along its approach)
-  FramePlanner(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
-               const PlannerOptions& options, const HandGraspAxis* axis = nullptr);
+  // a thread's planner over the run's shared model (which must outlive it); allocates the
+  // thread's scratch once
+  explicit FramePlanner(const PlannerModel& model);
   ~FramePlanner();
   // plans frame f with palm pose X_OP; true and g filled when it yields a force-closure grasp
   // targets_O: null, or the frame's chord ends [p, q] (GraspFrameSampler::contactTargets, object
@@ -80,12 +81,6 @@ class FramePlanner {
   void clearCertificates();
   // a bound on how far link l's points move when the finger's closing joints go from q0 to q1
   double linkSpeed(int link, const std::vector<int>& moving, const VecX& q0, const VecX& q1) const;
-  std::vector<std::vector<std::pair<Vec3, double>>> link_balls_;  // [links] shapes' bounding balls, link frame
-  std::vector<std::vector<double>> link_reach_;  // [nq][links] sum of |multiplier| x distance bound to the axes it drives
-  std::vector<double> free_lo_, free_hi_;        // [links] parameter interval where the link is certified free
-  std::vector<double> hit_lo_, hit_hi_;          // [links] ... certified buried
-  std::vector<double> link_speed_;               // [links] this sweep's linkSpeed of the finger's links
-  double sweep_step_ = 0;                        // this sweep's grid step (a certificate ending sooner is renewed)
   // moves the palm back along its approach until the pre-shape is free of the object (GraspIt!'s
   // approach, from the other side): the palm ends close to the object; false when it never frees
   // ThumbMisses: free, but the thumb's first closing sweep cannot touch the object from wherever
@@ -99,12 +94,6 @@ class FramePlanner {
   void closingJoints(int finger, std::vector<int>& moving) const;
   // q0 with each moving joint at its limit farther from q0 (where closing heads)
   void farLimits(const std::vector<int>& moving, const VecX& q0, VecX& q1) const;
-  const HandGraspAxis* axis_ = nullptr;        // the run's grasp axis (contacts: links)
-  double retreat_max_ = 0.2;                   // how far the palm may move back (m)
-  int last_hit_link_ = -1;                     // the link handHitsObject found touching last
-  std::vector<LinkTouch> touches_;             // this frame's link contacts, in finger order
-  std::vector<std::vector<bool>> moves_link_;
-  std::vector<std::vector<bool>> rest_overlap_;  // [links][links] the pair overlaps at rest  // [nq][links] actuated joint moves the link
   // Alg. 2 for one finger. Candidates in the paper's order: largest workspace sphere first, and
   // in a sphere the fingertip centre nearest the sphere's centre first (farthest from the joint
   // limits). The first one the finger reaches without collision AND that passes the contact
@@ -141,8 +130,6 @@ class FramePlanner {
   bool workspaceHoldsSample(int finger) const;
   // a candidate normal for a finger after the thumb faces away from the thumb's contact
   // (n . n_thumb <= 0), when the thumb holds one and PlannerOptions::require_opposition
-  const Vec3* targets_ = nullptr;  // this frame's chord ends [p, q] (object frame) or null
-  std::vector<std::pair<Vec3, double>> sphere_bounds_;  // [finger]: ball around its spheres, palm frame
   bool opposesThumb(int finger, const Vec3& n_O) const;
   // signed gap between the fingertip sphere and the surface at the current FK: < 0 when it sinks;
   // fills the closest surface point and its triangle when the sphere is near the surface
@@ -163,30 +150,43 @@ class FramePlanner {
   bool coreCrossesSurface(int link) const;
   bool linkBuried(int link) const;
 
-  const ObjectModel& object_;
+  // ---- the run: shared by every thread, read only
+  const PlannerModel& model_;
+  const ObjectModel& object_;                // model_.object, model_.hand, ...
   const HandModel& hand_;
   const HandWorkspace& workspace_;
   const PlannerOptions& options_;
-  HandData data_;
-  HandCollisionData collision_;
   const ObjectCollision& object_collision_;  // object.collision
-  Pose X_OP_, X_PO_;
-  double torque_scale_ = 1e-9;         // lambda of the wrench space
-  VecX q_, q_saved_;
-  std::vector<bool> locked_;            // [nq] actuated joints already set by placed fingers
-  std::vector<std::uint32_t> visited_;  // [samples] stamp of the last finger search that tried it
+
+  // ---- this frame: set by plan(), read and advanced by the stages
+  Pose X_OP_, X_PO_;                         // the palm pose and its inverse
+  const Vec3* targets_ = nullptr;            // the frame's chord ends [p, q] (object frame) or null
+  VecX q_;                                   // the hand's joints, finger by finger as they are placed
+  std::vector<bool> locked_;                 // [nq] actuated joints already set by placed fingers
+  HandData data_;                            // forward kinematics of q_
+  HandCollisionData collision_;              // the links' collision objects, posed at data_
+  std::vector<SurfaceContact> contacts_;     // fingertips: [fingers] chosen contact (triangle -1: none)
+  std::vector<LinkTouch> touches_;           // links: the frame's link contacts, in finger order
+
+  // ---- one finger's search (placeFinger, closeFinger, tryContact)
+  VecX q_saved_;                             // q_ before the candidate under test
+  std::vector<std::uint32_t> visited_;       // [samples] stamp of the last finger search that tried it
   std::uint32_t stamp_ = 0;
-  std::vector<int> query_;              // tree query output
-  std::vector<std::pair<double, int>> ordered_;
-  std::vector<SurfaceContact> contacts_;  // [fingers] chosen contact (triangle -1: none)
-  SurfaceContact fallback_contact_;       // first collision-free filtered candidate of a search
-  VecX fallback_q_;
-  std::vector<bool> prismatic_q_;        // [nq] actuated joint is prismatic (moves the tip by |dq|)
-  std::vector<int> closing_;             // closeFinger / closeFingerLinks scratch: the joints that close
-  VecX q_start_, q_close_;               // closeFinger / sweepClosed / closeFingerLinks scratch: start, far limits
-  std::vector<std::vector<std::pair<Vec3, Vec3>>> cores_;  // [links] core segments, link frame
-  std::vector<int> tip_sphere_shape_;   // [fingers] shape index of the fingertip sphere in its tip link, -1 none
-  std::vector<int> link_finger_order_;  // [links] planning position of the finger moving it (-1 palm)
+  std::vector<int> query_;                   // tree query output
+  std::vector<std::pair<double, int>> ordered_;  // candidates (squared distance, sample), nearest first
+  SurfaceContact fallback_contact_;          // first collision-free filtered candidate of the search
+  VecX fallback_q_;                          // ... and its configuration
+
+  // ---- closing sweeps (closeFinger, sweepClosed, closeFingerLinks)
+  std::vector<int> closing_;                 // the joints that close
+  VecX q_start_, q_close_;                   // start, and the far limits
+
+  // ---- contacts: links: the retreat's and the sweeps' clearance certificates
+  std::vector<double> free_lo_, free_hi_;    // [links] parameter interval where the link is certified free
+  std::vector<double> hit_lo_, hit_hi_;      // [links] ... certified buried
+  std::vector<double> link_speed_;           // [links] this sweep's linkSpeed of the finger's links
+  double sweep_step_ = 0;                    // this sweep's grid step (a certificate ending sooner is renewed)
+  int last_hit_link_ = -1;                   // the link handHitsObject found touching last
 };
 
 }  // namespace graspgen

@@ -11,6 +11,7 @@
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/parallel.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
+#include "graspgen/grasp/planner_model.hpp"
 #include "graspgen/grasp/grasp_frames.hpp"
 #include "graspgen/grasp/ranking.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
@@ -113,12 +114,10 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   // every thread's planner is built here, one after the other: FCL's CollisionObject constructor
   // writes the shared geometry's bounding data (computeLocalAABB), so no thread may build one
   // while another reads that geometry
-  // the grasp axis once for all threads (link contacts retreat along its approach)
-  std::optional<HandGraspAxis> axis;
-  if (options.contacts == ContactKind::Links) axis = handGraspAxis(hand, workspace);
+  // what all threads share, derived once (the grasp axis, link and shape data)
+  const PlannerModel model = makePlannerModel(object, hand, workspace, options);
   std::vector<std::unique_ptr<FramePlanner>> planners;
-  for (int t = 0; t < threads; ++t)
-    planners.push_back(std::make_unique<FramePlanner>(object, hand, workspace, options, axis ? &*axis : nullptr));
+  for (int t = 0; t < threads; ++t) planners.push_back(std::make_unique<FramePlanner>(model));
   auto work = [&](int t) {
     try {
       FramePlanner& planner = *planners[t];

@@ -33,19 +33,6 @@ constexpr double kBackoff = 1e-4;
 // a certificate keeps this much (m) in hand against rounding in FCL's tests and the distance query
 constexpr double kClearanceMargin = 1e-5;
 
-// a ball around the shape's origin (link frame) holding the shape: exact for spheres and
-// cylinders, from the local AABB otherwise. Centred on the origin because linkBuried's inside test
-// is on the shape origins: a ball clear of the surface is wholly in or out, as its centre is.
-std::pair<Vec3, double> boundingBall(const LinkShape& s) {
-  const fcl::CollisionGeometryd& g = *s.geometry;
-  if (g.getNodeType() == fcl::GEOM_SPHERE) return {s.X_LS.translation(), static_cast<const fcl::Sphered&>(g).radius};
-  if (g.getNodeType() == fcl::GEOM_CYLINDER) {
-    const auto& c = static_cast<const fcl::Cylinderd&>(g);
-    return {s.X_LS.translation(), std::hypot(c.radius, 0.5 * c.lz)};
-  }
-  return {s.X_LS.translation(), g.aabb_center.norm() + g.aabb_radius};
-}
-
 }  // namespace
 
 void FramePlanner::clearCertificates() {
@@ -57,7 +44,7 @@ void FramePlanner::clearCertificates() {
 
 double FramePlanner::linkSpeed(int link, const std::vector<int>& moving, const VecX& q0, const VecX& q1) const {
   double v = 0;
-  for (int j : moving) v += std::abs(q1[j] - q0[j]) * link_reach_[j][link];
+  for (int j : moving) v += std::abs(q1[j] - q0[j]) * model_.link_reach[j][link];
   return v;
 }
 
@@ -67,7 +54,7 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     if (t + sweep_step_ > free_hi_[l]) {
       const Pose X_OL = X_OP_ * data_.X_PL[l];
       double clear = std::numeric_limits<double>::infinity();
-      for (const auto& [c_L, r] : link_balls_[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + kClearanceMargin) - r - kClearanceMargin);
+      for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + kClearanceMargin) - r - kClearanceMargin);
       if (clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
     }
     return false;
@@ -80,8 +67,8 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
   const auto& shapes = collision_.objects[l];
   double clear = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < shapes.size(); ++i) {
-    const Vec3 c_O = X_OL * link_balls_[l][i].first;
-    const double r = link_balls_[l][i].second + kClearanceMargin;
+    const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
+    const double r = model_.link_balls[l][i].second + kClearanceMargin;
     const double c = object_.surface().distanceBeyond(c_O, r) - r;
     if (c > 0) {
       clear = std::min(clear, c);
@@ -95,10 +82,10 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     if (res.isCollision()) return true;
   }
   for (size_t i = 0; i < shapes.size(); ++i) {
-    const Vec3 c_O = X_OL * link_balls_[l][i].first;
+    const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
     if (!object_.surface().inside(c_O)) continue;
     // buried: for as long as its ball stays clear of the surface, when it was
-    const double r = link_balls_[l][i].second + kClearanceMargin;
+    const double r = model_.link_balls[l][i].second + kClearanceMargin;
     const double c = object_.surface().distanceBeyond(c_O, r) - r;
     if (c > 0 && speed > 0) hit_lo_[l] = t - c / speed, hit_hi_[l] = t + c / speed;
     return true;
@@ -111,7 +98,7 @@ bool FramePlanner::movingLinksHitObject(int finger, const std::vector<int>& movi
   const Finger& F = hand_.fingers[finger];
   auto hits = [&](int l) {
     bool moved = false;
-    for (int j : moving) moved |= moves_link_[j][l];
+    for (int j : moving) moved |= model_.moves_link[j][l];
     return moved && linkHitsObject(l, t, link_speed_[l], false);
   };
   if (first >= 0 && hits(first)) {
@@ -130,9 +117,9 @@ bool FramePlanner::fingerHitsHand(int finger) {
   const Finger& F = hand_.fingers[finger];
   for (int l : F.links)
     for (size_t m = 0; m < hand_.links.size(); ++m) {
-      const int owner = link_finger_order_[m];
+      const int owner = model_.link_finger_order[m];
       if (owner == finger && int(m) <= l) continue;  // own links: each pair once
-      if (rest_overlap_[l][m]) continue;  // touching in the model's own rest pose: not a stop
+      if (model_.rest_overlap[l][m]) continue;  // touching in the model's own rest pose: not a stop
       if (linksCollide(hand_, collision_, l, int(m))) return true;
     }
   return false;
@@ -221,7 +208,7 @@ bool FramePlanner::thumbSurelyMisses(double slack) {
       if (!(speed > 0)) continue;
       const Pose X_OL = X_OP_ * data_.X_PL[l];
       double clear = std::numeric_limits<double>::infinity();
-      for (const auto& [c_L, r] : link_balls_[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor) - r - floor);
+      for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor) - r - floor);
       step = std::min(step, clear / speed);
       if (!(step > 0)) break;
     }
@@ -236,7 +223,7 @@ bool FramePlanner::thumbSurelyMisses(double slack) {
 
 FramePlanner::Retreat FramePlanner::retreatUntilFree(PlannerStats& st) {
   StageTimer timer(st.t_collision);
-  const Vec3 back_O = -(X_OP_.linear() * axis_->approach_P);
+  const Vec3 back_O = -(X_OP_.linear() * model_.axis->approach_P);
   const Pose X0 = X_OP_;
   auto at = [&](double s) {
     X_OP_ = X0;
@@ -252,7 +239,7 @@ FramePlanner::Retreat FramePlanner::retreatUntilFree(PlannerStats& st) {
   // already free: the frame's stand-off stands
   if (!handHitsObject(0.0)) return options_.require_thumb && thumbSurelyMisses(0.0) ? Retreat::ThumbMisses : Retreat::Free;
   double lo = 0, hi = -1;
-  for (double s = kStep; s <= retreat_max_ + 1e-12; s += kStep) {
+  for (double s = kStep; s <= model_.retreat_max + 1e-12; s += kStep) {
     at(s);
     if (!handHitsObject(s)) { hi = s; break; }
     lo = s;
@@ -272,7 +259,7 @@ FramePlanner::Retreat FramePlanner::retreatUntilFree(PlannerStats& st) {
     at(lo);
     for (size_t l = 0; l < hand_.links.size(); ++l) {
       LinkTouch c;
-      if (link_finger_order_[l] < 0 && linkCollides(collision_, int(l), object_collision_) && linkContact(-1, int(l), c))
+      if (model_.link_finger_order[l] < 0 && linkCollides(collision_, int(l), object_collision_) && linkContact(-1, int(l), c))
         touches_.push_back(c);
     }
   }
@@ -300,7 +287,7 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     at(0.0);
     const double reach = (fingertipCentre(hand_, data_, finger) - data_.X_PL[F.links.front()].translation()).norm() + F.tip_radius;
     double travel = 0;
-    for (int j : moving) travel += std::abs(q1[j] - q0[j]) * (prismatic_q_[j] ? 1.0 : reach);
+    for (int j : moving) travel += std::abs(q1[j] - q0[j]) * (model_.prismatic_q[j] ? 1.0 : reach);
     const int n = std::clamp(int(std::ceil(travel / F.tip_radius)), 1, 1000);
     clearCertificates();
     for (int l : F.links) link_speed_[l] = linkSpeed(l, moving, q0, q1);
@@ -338,64 +325,14 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     if (hit_hand || touched < 0) return;  // stopped by the hand itself: no contact there
     // the joints that move the touching link stop; those beyond it go on closing
     const size_t before = moving.size();
-    moving.erase(std::remove_if(moving.begin(), moving.end(), [&](int j) { return moves_link_[j][touched]; }), moving.end());
+    moving.erase(std::remove_if(moving.begin(), moving.end(), [&](int j) { return model_.moves_link[j][touched]; }), moving.end());
     if (moving.size() == before) return;
   }
 }
 
 bool FramePlanner::planLinks(std::uint64_t f, Grasp& g, PlannerStats& st) {
   const int nf = int(hand_.fingers.size());
-  if (moves_link_.empty()) {
-    // link pairs that overlap already at rest (shapes of a URDF that meet at a joint) never stop a finger
-    rest_overlap_.assign(hand_.links.size(), std::vector<bool>(hand_.links.size(), false));
-    {
-      HandData rest = makeHandData(hand_);
-      forwardKinematics(hand_, rest, hand_.q_rest);
-      HandCollisionData cd = makeHandCollisionData(hand_);
-      poseHand(hand_, rest, Pose::Identity(), cd);
-      for (size_t a = 0; a < hand_.links.size(); ++a)
-        for (size_t b = 0; b < hand_.links.size(); ++b)
-          rest_overlap_[a][b] = a != b && linksCollide(hand_, cd, int(a), int(b));
-    }
-    ensure(axis_ != nullptr, "contacts: links needs the run's grasp axis");
-    // never farther back than the hand is long
-    retreat_max_ = 0;
-    for (const Pose& X : data_.X_PL) retreat_max_ = std::max(retreat_max_, X.translation().norm());
-    retreat_max_ += 0.05;
-    // which actuated joint moves which link (through the chain of parent joints, couplings too)
-    moves_link_.assign(hand_.nq(), std::vector<bool>(hand_.links.size(), false));
-    for (size_t l = 0; l < hand_.links.size(); ++l)
-      for (int j = hand_.links[l].parent_joint; j >= 0; j = hand_.links[hand_.joints[j].parent_link].parent_joint) {
-        const HandJoint& J = hand_.joints[j];
-        const int src = J.actuated >= 0 ? J.actuated : J.mimic_source;
-        if (src >= 0) moves_link_[src][l] = true;
-      }
-    // clearance certificates: each link's bounding balls, and how far its points are from the axes
-    // that move it (the chain of joint offsets up from the link: any configuration)
-    const size_t links = hand_.links.size();
-    link_balls_.assign(links, {});
-    for (size_t l = 0; l < links; ++l)
-      for (const LinkShape& s : hand_.links[l].shapes) link_balls_[l].push_back(boundingBall(s));
-    link_reach_.assign(hand_.nq(), std::vector<double>(links, 0.0));
-    for (size_t l = 0; l < links; ++l) {
-      double len = 0;
-      for (const auto& [c, r] : link_balls_[l]) len = std::max(len, c.norm() + r);
-      for (int j = hand_.links[l].parent_joint; j >= 0; j = hand_.links[hand_.joints[j].parent_link].parent_joint) {
-        const HandJoint& J = hand_.joints[j];
-        const int src = J.actuated >= 0 ? J.actuated : J.mimic_source;
-        const double m = J.actuated >= 0 ? 1.0 : std::abs(J.mimic_multiplier);
-        const bool slides = J.type == JointType::Prismatic;
-        // a sliding joint moves every point by |dq| but stretches the chain: no useful certificate
-        if (src >= 0) link_reach_[src][l] += m * (slides ? 1e9 : len);
-        len += J.X_parent_joint.translation().norm() + (slides ? std::max(std::abs(J.lower), std::abs(J.upper)) : 0.0);
-      }
-    }
-    free_lo_.assign(links, 1.0);
-    free_hi_.assign(links, 0.0);
-    hit_lo_.assign(links, 1.0);
-    hit_hi_.assign(links, 0.0);
-    link_speed_.assign(links, 0.0);
-  }
+  ensure(model_.axis.has_value(), "contacts: links needs a planner model built for them");
   if (st.fingers.size() < size_t(nf)) st.fingers.resize(nf);
   const Retreat retreat = retreatUntilFree(st);
   if (retreat == Retreat::Stuck) { ++st.palm_collisions; return false; }

@@ -1,0 +1,52 @@
+#pragma once
+// What every planning thread reads and none writes: the run's inputs and what is derived from them
+// once per run (Pinocchio's Model). Each thread's FramePlanner holds only its own scratch (the
+// Data) and a reference to this.
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "graspgen/core/types.hpp"
+#include "graspgen/grasp/frame_sampler.hpp"
+#include "graspgen/grasp/planner_options.hpp"
+
+namespace graspgen {
+
+struct ObjectModel;
+struct HandModel;
+struct HandWorkspace;
+
+struct PlannerModel {
+  PlannerModel(const ObjectModel& o, const HandModel& h, const HandWorkspace& w, const PlannerOptions& opt)
+      : object(o), hand(h), workspace(w), options(opt) {}
+  const ObjectModel& object;
+  const HandModel& hand;
+  const HandWorkspace& workspace;
+  const PlannerOptions& options;
+
+  // torques are divided by this (the largest distance from the torque origin, the box centre, to
+  // a vertex) so that forces and torques weigh alike in the wrench space (Ferrari-Canny)
+  double torque_scale = 1e-9;
+  std::vector<int> link_finger_order;  // [links] planning position of the finger moving it (-1: palm)
+  std::vector<bool> prismatic_q;       // [nq] actuated joint is prismatic (moves the tip by |dq|)
+  std::vector<std::vector<std::pair<Vec3, Vec3>>> cores;  // [links] core segments (shape_core.hpp), link frame
+  std::vector<int> tip_sphere_shape;   // [fingers] shape index of the fingertip sphere in its tip link, -1 none
+  std::vector<std::pair<Vec3, double>> sphere_bounds;  // [fingers] a ball around its workspace spheres, palm frame
+
+  // contacts: links (link_contacts.cpp); empty otherwise
+  std::optional<HandGraspAxis> axis;   // the hand's grasp axis: the palm retreats along its approach
+  double retreat_max = 0.0;            // how far the palm may move back (m): the hand's length + 5 cm
+  std::vector<std::vector<bool>> moves_link;    // [nq][links] the actuated joint moves the link (couplings too)
+  std::vector<std::vector<bool>> rest_overlap;  // [links][links] the pair overlaps in the rest pose
+  // clearance certificates: each shape's bounding ball (link frame), and per actuated joint how
+  // far the link's points can be from the axes it drives (a bound on their speed per radian)
+  std::vector<std::vector<std::pair<Vec3, double>>> link_balls;  // [links][shapes]
+  std::vector<std::vector<double>> link_reach;                   // [nq][links]
+};
+
+// builds it once, before the threads start (FCL's CollisionObject constructor writes the shared
+// geometry's bounding data, so the rest-pose overlap test must not run beside planning threads)
+PlannerModel makePlannerModel(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
+                              const PlannerOptions& options);
+
+}  // namespace graspgen
