@@ -41,7 +41,7 @@ std::vector<std::shared_ptr<fcl::CollisionGeometryd>> shapes() {
 
 TEST(ObjectCollision, TriangleOrderIsFcls) {
   for (const TriangleMesh& mesh : meshes()) {
-    const ObjectCollision oc(mesh);
+    const ObjectCollision oc(mesh, 0);  // the lean tree, not FCL's
     const auto bvh = makeCollisionMesh(mesh);
     ASSERT_EQ(oc.fclOrder().size(), static_cast<std::size_t>(bvh->num_tris));
     // FCL's leaves in depth-first order name the triangles in its primitive order
@@ -63,7 +63,7 @@ TEST(ObjectCollision, ContactsAreFcls) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int collisions = 0, capped = 0;
   for (const TriangleMesh& mesh : meshes()) {
-    const ObjectCollision oc(mesh);
+    const ObjectCollision oc(mesh, 0);  // the lean tree, not FCL's
     const fcl::CollisionObjectd object(makeCollisionMesh(mesh));
     for (const auto& shape : shapes())
       for (int trial = 0; trial < 150; ++trial) {
@@ -98,7 +98,7 @@ TEST(ObjectCollision, ContactsAreFcls) {
 
 TEST(ObjectCollision, AabbIsFcls) {
   const TriangleMesh mesh = bumpy(2, 11);
-  const ObjectCollision oc(mesh);
+  const ObjectCollision oc(mesh, 0);  // the lean tree, not FCL's
   const fcl::CollisionObjectd object(makeCollisionMesh(mesh));
   EXPECT_EQ(oc.aabb().min_, object.getAABB().min_);
   EXPECT_EQ(oc.aabb().max_, object.getAABB().max_);
@@ -107,7 +107,7 @@ TEST(ObjectCollision, AabbIsFcls) {
 // a mesh shape goes to FCL's own tree of the object: FCL's answers too
 TEST(ObjectCollision, MeshShapesUseFclsTree) {
   const TriangleMesh mesh = bumpy(2, 5);
-  const ObjectCollision oc(mesh);
+  const ObjectCollision oc(mesh, 0);  // the lean tree, not FCL's
   const fcl::CollisionObjectd object(makeCollisionMesh(mesh));
   const auto link = makeCollisionMesh(makeBox(Vec3(0.02, 0.01, 0.05)));
   std::mt19937 rng(9);

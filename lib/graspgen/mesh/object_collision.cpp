@@ -45,10 +45,15 @@ fcl::OBBd boxAsObb(const Vec3& lo, const Vec3& hi) {
 
 }  // namespace
 
-ObjectCollision::ObjectCollision(const TriangleMesh& mesh) : mesh_(mesh) {
+ObjectCollision::ObjectCollision(const TriangleMesh& mesh, int fcl_tree_triangles) : mesh_(mesh) {
   for (const Vec3& v : mesh.vertices) aabb_ += v;  // as BVHModel::computeLocalAABB
   const int nt = static_cast<int>(mesh.triangles.size());
   if (nt == 0) return;
+  if (nt <= fcl_tree_triangles) {
+    fcl_tree_ = true;
+    std::call_once(fcl_once_, [&] { fcl_object_ = std::make_unique<const fcl::CollisionObjectd>(makeCollisionMesh(mesh_)); });
+    return;
+  }
   // FCL's index triples (its functions read them), for the build only
   std::vector<fcl::Triangle> tris;
   tris.reserve(mesh.triangles.size());
@@ -186,6 +191,7 @@ std::size_t ObjectCollision::collideShape(const Shape& s, const fcl::Transform3d
 
 std::size_t ObjectCollision::collide(const fcl::CollisionObjectd& shape, const fcl::CollisionRequestd& request,
                                      fcl::CollisionResultd& result) const {
+  if (fcl_tree_) return collideFcl(shape, request, result);
   const fcl::CollisionGeometryd* g = shape.collisionGeometry().get();
   // what FCL's traversal would do differently (costs, the other solver, free space): FCL itself
   if (request.num_max_contacts == 0 || request.enable_cost || request.gjk_solver_type != fcl::GST_LIBCCD ||

@@ -14,6 +14,10 @@
 //    shapeTriangleIntersect, as FCL's mesh-shape traversal does.
 // Shapes this does not cover (meshes, planes, cost requests, the GJK solver of FCL's own) go to
 // FCL's BVHModel, built on first use.
+// The lean tree pays at query time what FCL's tree stores (an oriented box fitted to each triangle
+// it reaches, inside loose leaf boxes): the planner ran 4x slower on the 2k-triangle mug with it.
+// So a mesh of up to kFclTreeTriangles triangles (FCL's tree: at most ~100 MB) is queried through
+// FCL's own tree, built here; the lean tree is for the larger ones. Both give FCL's answers.
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
@@ -28,8 +32,11 @@ namespace graspgen {
 
 class ObjectCollision {
  public:
+  static constexpr int kFclTreeTriangles = 200'000;
   // reads mesh on every query: mesh must outlive this and stay where it is
-  explicit ObjectCollision(const TriangleMesh& mesh);
+  // fcl_tree_triangles: up to this many triangles, FCL's own tree answers (tests set 0 to query
+  // the lean tree on small meshes)
+  explicit ObjectCollision(const TriangleMesh& mesh, int fcl_tree_triangles = kFclTreeTriangles);
   ObjectCollision(const ObjectCollision&) = delete;
   ObjectCollision& operator=(const ObjectCollision&) = delete;
 
@@ -60,6 +67,7 @@ class ObjectCollision {
   std::vector<unsigned> order_;  // [nt] triangles in FCL's order
   std::vector<Node> nodes_;      // depth first, node 0 the root
   int depth_ = 0;                // of nodes_
+  bool fcl_tree_ = false;  // the mesh is small: every query goes to FCL's tree (built at construction)
   mutable std::once_flag fcl_once_;
   mutable std::unique_ptr<const fcl::CollisionObjectd> fcl_object_;  // FCL's tree, for what collide() hands to FCL
 };
