@@ -39,7 +39,9 @@ TEST(ObjectModel, BoxFieldsAreConsistent) {
   EXPECT_EQ(m->buried_samples_removed, 0);
   EXPECT_TRUE(m->buried_filter_applied);
   ASSERT_TRUE(m->collision);
-  EXPECT_EQ(m->collision->fclOrder().size(), 12u);
+  // a 12-triangle mesh is queried through FCL's own tree; its box is the mesh's
+  EXPECT_EQ(m->collision->aabb().min_, m->mesh.bounds().lo);
+  EXPECT_EQ(m->collision->aabb().max_, m->mesh.bounds().hi);
   for (std::size_t i = 0; i < m->samples.size(); ++i) {
     const SurfaceSample& s = m->samples[i];
     EXPECT_EQ(m->tree().points()[i], s.p);
