@@ -18,6 +18,20 @@
 
 using namespace graspgen;
 
+namespace {
+
+// glmark2's horse at 0.2 m, repaired: 24 non-manifold edges, 13 patches. glmark2-data is a set-up
+// dependency (scripts/setup.sh), so its absence fails the test (loadMesh throws) instead of skipping it
+TriangleMesh horseMesh() {
+  MeshLoadOptions o;
+  o.target_size = 0.2;
+  LoadedMesh l = loadMesh(test::horsePath(), o);
+  validateAndRepair(l.mesh, test::horsePath());
+  return l.mesh;
+}
+
+}  // namespace
+
 TEST(SurfaceQuery, BoxAnalytic) {
   const Vec3 h(0.03, 0.03, 0.05);
   const SurfaceQuery q(makeBox(2.0 * h));
@@ -95,12 +109,8 @@ TEST(SurfaceQuery, MugCupIsOutsideWallAndHandleInside) {
 }
 
 TEST(SurfaceQuery, ClosestPointMatchesBruteForce) {
-  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
-  MeshLoadOptions o;
-  o.target_size = 0.2;
-  LoadedMesh l = loadMesh(test::horsePath(), o);
-  validateAndRepair(l.mesh, test::horsePath());
-  const TriangleMesh& m = l.mesh;
+  const TriangleMesh horse = horseMesh();
+  const TriangleMesh& m = horse;
   const SurfaceQuery q(m);
   const Aabb b = m.bounds();
   Rng rng(3);
@@ -121,13 +131,9 @@ TEST(SurfaceQuery, ClosestPointMatchesBruteForce) {
 
 TEST(SurfaceQuery, DistanceBeyondIsExactAboveItsFloorAndAtMostTheFloorBelow) {
   // the clearance test of the link planner: above the floor the exact distance, else <= floor
-  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
-  MeshLoadOptions o;
-  o.target_size = 0.2;
-  LoadedMesh l = loadMesh(test::horsePath(), o);
-  validateAndRepair(l.mesh, test::horsePath());
-  const SurfaceQuery q(l.mesh);
-  const Aabb b = l.mesh.bounds();
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const Aabb b = horse.bounds();
   Rng rng(5);
   int above = 0, below = 0;
   for (int i = 0; i < 2000; ++i) {
@@ -150,20 +156,16 @@ TEST(SurfaceQuery, DistanceBeyondIsExactAboveItsFloorAndAtMostTheFloorBelow) {
 TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
   // the horse has 24 non-manifold edges; points 0.3 mm off the surface along the face normal
   // must be outside, 0.3 mm inside must be inside (legs and ears are several mm thick)
-  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
-  MeshLoadOptions o;
-  o.target_size = 0.2;
-  LoadedMesh l = loadMesh(test::horsePath(), o);
-  validateAndRepair(l.mesh, test::horsePath());
-  const SurfaceQuery q(l.mesh);
-  const auto samples = sampleSurface(l.mesh, 0.004, 1);
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const auto samples = sampleSurface(horse, 0.004, 1);
   int wrong = 0;
   for (const auto& s : samples) {
     wrong += q.inside(s.p + 3e-4 * s.n);
     wrong += !q.inside(s.p - 3e-4 * s.n);
   }
   EXPECT_LE(wrong, static_cast<int>(samples.size()) / 100) << "of " << 2 * samples.size();
-  EXPECT_FALSE(q.inside(l.mesh.bounds().hi + Vec3::Constant(0.01)));
+  EXPECT_FALSE(q.inside(horse.bounds().hi + Vec3::Constant(0.01)));
 }
 
 namespace {
@@ -198,12 +200,8 @@ TEST(SurfaceQuery, MugAgreesWithWindingNumber) { compareWithWindingNumber(makeMu
 
 TEST(SurfaceQuery, HorseAgreesWithWindingNumber) {
   // 24 non-manifold edges, 13 patches: the vote matches the defect-tolerant winding number
-  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
-  MeshLoadOptions o;
-  o.target_size = 0.2;
-  LoadedMesh l = loadMesh(test::horsePath(), o);
-  validateAndRepair(l.mesh, test::horsePath());
-  compareWithWindingNumber(l.mesh, 800, 9);
+  const TriangleMesh horse = horseMesh();
+  compareWithWindingNumber(horse, 800, 9);
 }
 
 TEST(SurfaceQuery, ThreadsAgreeWithSerial) {
