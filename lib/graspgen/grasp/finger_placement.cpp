@@ -77,6 +77,7 @@ FramePlanner::FramePlanner(const PlannerModel& model)
   hit_lo_.assign(links, 1.0);
   hit_hi_.assign(links, 0.0);
   link_speed_.assign(links, 0.0);
+  certify_ = model.object.report.closed;
 }
 
 FramePlanner::~FramePlanner() = default;

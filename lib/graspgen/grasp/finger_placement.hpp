@@ -187,6 +187,10 @@ class FramePlanner {
   std::vector<double> link_speed_;           // [links] this sweep's linkSpeed of the finger's links
   double sweep_step_ = 0;                    // this sweep's grid step (a certificate ending sooner is renewed)
   int last_hit_link_ = -1;                   // the link handHitsObject found touching last
+  // certificates hold only where a point's inside/outside vote cannot change without crossing the
+  // surface: on a closed mesh. On an open one (glmark2's cat) a certified-free fingertip was
+  // buried: every link is then tested at every step
+  bool certify_ = false;
 };
 
 }  // namespace graspgen

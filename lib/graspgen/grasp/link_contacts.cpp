@@ -55,7 +55,7 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
       const Pose X_OL = X_OP_ * data_.X_PL[l];
       double clear = std::numeric_limits<double>::infinity();
       for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + kClearanceMargin) - r - kClearanceMargin);
-      if (clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
+      if (certify_ && clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
     }
     return false;
   }
@@ -87,10 +87,10 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     // buried: for as long as its ball stays clear of the surface, when it was
     const double r = model_.link_balls[l][i].second + kClearanceMargin;
     const double c = object_.surface().distanceBeyond(c_O, r) - r;
-    if (c > 0 && speed > 0) hit_lo_[l] = t - c / speed, hit_hi_[l] = t + c / speed;
+    if (certify_ && c > 0 && speed > 0) hit_lo_[l] = t - c / speed, hit_hi_[l] = t + c / speed;
     return true;
   }
-  if (clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
+  if (certify_ && clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
   return false;
 }
 
