@@ -5,10 +5,12 @@
 #include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/finger_placement.hpp"
+#include "graspgen/grasp/grasp_job.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
+#include "graspgen/io/job.hpp"
 #include "graspgen/mesh/mesh_validation.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
@@ -170,4 +172,29 @@ TEST(Planner, BarrettFingersCloseAroundARodAcrossTheirClosingPlane) {
   // finger 3 alone on the -x side of the rod (palm -y), fingers 1 and 2 on the other
   EXPECT_LT(g.fingers[0].p_O.x() * g.fingers[1].p_O.x(), 0.0);
   EXPECT_GT(g.fingers[1].p_O.x() * g.fingers[2].p_O.x(), 0.0);
+}
+
+TEST(Planner, LinkContactsOnAnOpenMeshLeaveNoLinkBuried) {
+  // glmark2's cat is open (330 boundary edges): there a point's inside vote can change without it
+  // crossing the surface, so the link sweeps' clearance certificates do not hold. With them, frame
+  // 2452 of the default SAH links job gave a grasp whose fore fingertip was buried (verify failed).
+  // The job's own models and frame sampler, that one frame only (a shard of one frame).
+  const std::string cat = "/usr/share/glmark2/models/cat.3ds";
+  ASSERT_TRUE(std::filesystem::exists(cat)) << "glmark2-data not installed (scripts/setup.sh installs it)";
+  const std::string tmp = test::scratchDir("planner_open_mesh").string();
+  const std::string job_text = "hand: " + std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml\nobject: " + cat +
+                               "\nobject_target_size: 0.15\ncontacts: links\nmin_epsilon: 0\nseed: 1\nthreads: 1\ncache_dir: " +
+                               tmp + "\n";
+  const Job job = readJobText(job_text, tmp + "/job.yaml");
+  const JobModels models = loadJobModels(job);
+  ASSERT_FALSE(models.object->report.closed);
+  PlannerOptions o = plannerOptions(job, models);
+  o.shard = 2452;
+  o.shards = 5120;
+  const PlannerResult r = planGrasps(*models.object, *models.hand, *models.workspace, o);
+  ASSERT_EQ(r.stats.frames, 1u);
+  ASSERT_EQ(r.grasps.size(), 1u) << "the frame no longer gives a grasp: pick another one";
+  const GraspCheck c = verifyGrasp(*models.object, *models.hand, r.grasps[0], {});
+  EXPECT_TRUE(c.ok);
+  for (const std::string& p : c.problems) ADD_FAILURE() << p;
 }
