@@ -229,7 +229,7 @@ TEST(MeshIo, ColladaNodeTransformAndZUp) {
 
 TEST(MeshIo, ShippedGlmarkMeshesLoad) {
   const std::string horse = test::horsePath();
-  if (!std::filesystem::exists(horse)) GTEST_SKIP() << "glmark2-data not installed";
+  ASSERT_TRUE(std::filesystem::exists(horse)) << "glmark2-data not installed (scripts/setup.sh installs it)";
   MeshLoadOptions o;
   o.target_size = 0.2;
   const LoadedMesh h = loadMesh(horse, o);

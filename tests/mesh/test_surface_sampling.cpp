@@ -91,7 +91,7 @@ TEST(SurfaceSampling, ThinPlateBothSidesCovered) {
 TEST(SurfaceSampling, MugPoissonProperties) { checkPoissonProperties(makeMug(), 0.0065, 5); }
 
 TEST(SurfaceSampling, HorsePoissonProperties) {
-  if (!std::filesystem::exists(test::horsePath())) GTEST_SKIP() << "glmark2-data not installed";
+  ASSERT_TRUE(std::filesystem::exists(test::horsePath())) << "glmark2-data not installed (scripts/setup.sh installs it)";
   MeshLoadOptions o;
   o.target_size = 0.2;
   LoadedMesh l = loadMesh(test::horsePath(), o);
