@@ -72,12 +72,8 @@ FramePlanner::FramePlanner(const PlannerModel& model)
       contacts_(model.hand.fingers.size()),
       visited_(model.object.samples.size(), 0) {
   const size_t links = model.hand.links.size();
-  free_lo_.assign(links, 1.0);
-  free_hi_.assign(links, 0.0);
-  hit_lo_.assign(links, 1.0);
-  hit_hi_.assign(links, 0.0);
-  link_speed_.assign(links, 0.0);
-  certify_ = model.object.report.closed;
+  for (auto* v : {&free_lo_, &free_hi_, &hit_lo_, &hit_hi_, &link_speed_}) v->assign(links, 0.0);
+  clearCertificates();
 }
 
 FramePlanner::~FramePlanner() = default;

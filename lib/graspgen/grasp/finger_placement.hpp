@@ -79,6 +79,12 @@ class FramePlanner {
   bool linkHitsObject(int link, double t, double speed, bool core_tested);
   bool certifiedFree(int link, double t) const { return free_lo_[link] <= t && t <= free_hi_[link]; }
   void clearCertificates();
+  // the least clearance of the link's bounding balls (posed at data_) beyond floor: surface
+  // distance minus radius minus floor
+  double ballClearance(int link, double floor) const;
+  // certifies link l over [t - clear / speed, t + clear / speed] in (lo, hi), where the model
+  // allows certificates (closed meshes) and the clearance and speed are positive
+  void certify(std::vector<double>& lo, std::vector<double>& hi, int l, double t, double clear, double speed);
   // a bound on how far link l's points move when the finger's closing joints go from q0 to q1
   double linkSpeed(int link, const std::vector<int>& moving, const VecX& q0, const VecX& q1) const;
   // moves the palm back along its approach until the pre-shape is free of the object (GraspIt!'s
@@ -187,10 +193,6 @@ class FramePlanner {
   std::vector<double> link_speed_;           // [links] this sweep's linkSpeed of the finger's links
   double sweep_step_ = 0;                    // this sweep's grid step (a certificate ending sooner is renewed)
   int last_hit_link_ = -1;                   // the link handHitsObject found touching last
-  // certificates hold only where a point's inside/outside vote cannot change without crossing the
-  // surface: on a closed mesh. On an open one (glmark2's cat) a certified-free fingertip was
-  // buried: every link is then tested at every step
-  bool certify_ = false;
 };
 
 }  // namespace graspgen

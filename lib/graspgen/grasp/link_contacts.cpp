@@ -42,6 +42,19 @@ void FramePlanner::clearCertificates() {
   std::fill(hit_hi_.begin(), hit_hi_.end(), 0.0);
 }
 
+double FramePlanner::ballClearance(int l, double floor) const {
+  const Pose X_OL = X_OP_ * data_.X_PL[l];
+  double clear = std::numeric_limits<double>::infinity();
+  for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor) - r - floor);
+  return clear;
+}
+
+void FramePlanner::certify(std::vector<double>& lo, std::vector<double>& hi, int l, double t, double clear, double speed) {
+  if (!model_.certificates || !(clear > 0) || !(speed > 0)) return;
+  lo[l] = t - clear / speed;
+  hi[l] = t + clear / speed;
+}
+
 double FramePlanner::linkSpeed(int link, const std::vector<int>& moving, const VecX& q0, const VecX& q1) const {
   double v = 0;
   for (int j : moving) v += std::abs(q1[j] - q0[j]) * model_.link_reach[j][link];
@@ -51,12 +64,7 @@ double FramePlanner::linkSpeed(int link, const std::vector<int>& moving, const V
 bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_tested) {
   if (certifiedFree(l, t)) {
     // free here: renew the certificate from here when it would not reach the next step
-    if (t + sweep_step_ > free_hi_[l]) {
-      const Pose X_OL = X_OP_ * data_.X_PL[l];
-      double clear = std::numeric_limits<double>::infinity();
-      for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + kClearanceMargin) - r - kClearanceMargin);
-      if (certify_ && clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
-    }
+    if (t + sweep_step_ > free_hi_[l]) certify(free_lo_, free_hi_, l, t, ballClearance(l, kClearanceMargin), speed);
     return false;
   }
   if (hit_lo_[l] <= t && t <= hit_hi_[l]) return true;
@@ -87,10 +95,10 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     // buried: for as long as its ball stays clear of the surface, when it was
     const double r = model_.link_balls[l][i].second + kClearanceMargin;
     const double c = object_.surface().distanceBeyond(c_O, r) - r;
-    if (certify_ && c > 0 && speed > 0) hit_lo_[l] = t - c / speed, hit_hi_[l] = t + c / speed;
+    certify(hit_lo_, hit_hi_, l, t, c, speed);
     return true;
   }
-  if (certify_ && clear > 0 && speed > 0) free_lo_[l] = t - clear / speed, free_hi_[l] = t + clear / speed;
+  certify(free_lo_, free_hi_, l, t, clear, speed);
   return false;
 }
 
@@ -206,10 +214,7 @@ bool FramePlanner::thumbSurelyMisses(double slack) {
     for (int l : F.links) {
       const double speed = linkSpeed(l, moving, q_start_, q_close_);
       if (!(speed > 0)) continue;
-      const Pose X_OL = X_OP_ * data_.X_PL[l];
-      double clear = std::numeric_limits<double>::infinity();
-      for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor) - r - floor);
-      step = std::min(step, clear / speed);
+      step = std::min(step, ballClearance(l, floor) / speed);
       if (!(step > 0)) break;
     }
     if (!(step > 0)) break;

@@ -36,6 +36,7 @@ void addLinkContactData(PlannerModel& m) {
   const HandModel& hand = m.hand;
   const size_t links = hand.links.size();
   m.axis = handGraspAxis(hand, m.workspace);
+  m.certificates = m.object.report.closed;
   // link pairs that overlap already at rest (shapes of a URDF that meet at a joint) never stop a finger
   HandData rest = makeHandData(hand);
   forwardKinematics(hand, rest, hand.q_rest);

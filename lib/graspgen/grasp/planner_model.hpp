@@ -42,6 +42,10 @@ struct PlannerModel {
   // far the link's points can be from the axes it drives (a bound on their speed per radian)
   std::vector<std::vector<std::pair<Vec3, double>>> link_balls;  // [links][shapes]
   std::vector<std::vector<double>> link_reach;                   // [nq][links]
+  // certificates hold only where a point's inside/outside vote cannot change without crossing the
+  // surface: on a closed mesh. On an open one (glmark2's cat) a certified-free fingertip was
+  // buried: there every link is tested at every step
+  bool certificates = false;
 };
 
 // builds it once, before the threads start (FCL's CollisionObject constructor writes the shared
