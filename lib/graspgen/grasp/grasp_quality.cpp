@@ -73,10 +73,10 @@ void checkFinite(const MatX& W) {
 }
 
 // force closure and epsilon from the origin's distance to the nearest facet plane
-GraspQuality fromNearestFacet(const MatX& W, double min_dist) {
+// scale: the largest wrench norm of W
+GraspQuality fromNearestFacet(double scale, double min_dist) {
   GraspQuality q;
   q.hull_ok = true;
-  const double scale = W.colwise().norm().maxCoeff();
   if (min_dist > kHullClosureTolerance * scale) {
     q.force_closure = true;
     q.epsilon = min_dist;
@@ -90,7 +90,7 @@ GraspQuality hullQuality(const MatX& W) {
   if (d < 2 || W.cols() < d + 1) return {};  // qhull needs d + 1 points in d >= 2 dimensions
   std::vector<FacetPlane> nearest;
   if (!nearestFacets(W, 1, nearest)) return {};
-  return fromNearestFacet(W, nearest.front().dist);
+  return fromNearestFacet(W.colwise().norm().maxCoeff(), nearest.front().dist);
 }
 
 }  // namespace
@@ -108,7 +108,8 @@ GraspQuality ferrariCannyL1Grown(const MatX& W, std::vector<Eigen::Index> subset
   subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
   // a column this far beyond the nearest plane (relative to the largest wrench) is not added:
   // the epsilon returned is then within that of the whole hull's (qhull's own rounding is ~1e-15)
-  const double tolerance = 1e-12 * W.colwise().norm().maxCoeff();
+  const double scale = W.colwise().norm().maxCoeff();
+  const double tolerance = 1e-12 * scale;
   // each round adds the columns beyond the 3 facets nearest the origin, not just the nearest's:
   // fewer rounds (the next nearest facets are usually the next round's nearest)
   constexpr std::size_t kPlanes = 3;
@@ -130,7 +131,7 @@ GraspQuality ferrariCannyL1Grown(const MatX& W, std::vector<Eigen::Index> subset
     const VecX h = W.transpose() * nearest.normal;
     bool beyond = false;
     for (Eigen::Index k = 0; k < N; ++k) beyond |= !in[std::size_t(k)] && h[k] > nearest.dist + tolerance;
-    if (!beyond) return fromNearestFacet(W, nearest.dist);  // the plane supports all of W: exact
+    if (!beyond) return fromNearestFacet(scale, nearest.dist);  // the plane supports all of W: exact
     const double support = h.maxCoeff();
     if (stop_below > 0 && support < stop_below) {
       GraspQuality q;  // certainly below stop_below: the bound, not the value
