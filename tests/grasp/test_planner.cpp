@@ -198,3 +198,27 @@ TEST(Planner, LinkContactsOnAnOpenMeshLeaveNoLinkBuried) {
   EXPECT_TRUE(c.ok);
   for (const std::string& p : c.problems) ADD_FAILURE() << p;
 }
+
+TEST(Planner, LinkSweepsStopAtTheHandBeforeTheObject) {
+  // the closing sweep's bisection toward an object contact tested the object only: on frame 2631
+  // of the default Allegro links mug job the thumb tip, closing onto the mug, passed through the
+  // palm between two steps and the grasp was written (verify: palm and thumb_link_15 collide).
+  // The frame alone (a shard of one frame), the job's own models: whatever it gives must verify.
+  const std::string tmp = test::scratchDir("planner_hand_first").string();
+  const std::string src = GRASPGEN_SOURCE_DIR;
+  const std::string job_text = "hand: " + src + "/hands/allegro/hand.yaml\nobject: " + src +
+                               "/objects/mug.yaml\ncontacts: links\nmin_epsilon: 0\nseed: 1\nthreads: 1\ncache_dir: " + tmp + "\n";
+  const Job job = readJobText(job_text, tmp + "/job.yaml");
+  const JobModels models = loadJobModels(job);
+  PlannerOptions o = plannerOptions(job, models);
+  o.shard = 2631;
+  o.shards = 5120;
+  const PlannerResult r = planGrasps(*models.object, *models.hand, *models.workspace, o);
+  ASSERT_EQ(r.stats.frames, 1u);
+  for (const Grasp& g : r.grasps) {
+    const GraspCheck c = verifyGrasp(*models.object, *models.hand, g, {});
+    EXPECT_TRUE(c.ok);
+    for (const std::string& p : c.problems) ADD_FAILURE() << p;
+  }
+  EXPECT_GT(r.stats.closing_sweeps, 0u) << "the frame never closed a finger: pick another one";
+}

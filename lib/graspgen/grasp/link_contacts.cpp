@@ -299,7 +299,7 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     sweep_step_ = 1.0 / n;
     double lo = 0;
     int touched = -1, hit_link = -1;
-    bool hit_hand = false;
+    bool hit_hand = false, pushed = false;
     {
       StageTimer timer(st.t_collision);
       int k = 1;
@@ -310,6 +310,7 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
         lo = double(k) / n;
       }
       if (k > n) return;  // closed to the limits without touching: q_ at the far limits
+      const double last_step = lo;  // the last step checked free of the object and of the hand
       if (!hit_hand) {
         double hi = double(k) / n;
         for (int it = 0; it < kBisections; ++it) {
@@ -320,12 +321,24 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
         }
         at(hi);
         LinkTouch c;
-        if (movingLinksHitObject(finger, moving, hi, &touched) && linkContact(finger, touched, c)) touches_.push_back(c);
+        if (movingLinksHitObject(finger, moving, hi, &touched) && linkContact(finger, touched, c)) {
+          touches_.push_back(c);
+          pushed = true;
+        }
       }
       // the last free configuration, backed off by kBackoff: a gap of a micrometre passes FCL's
       // boolean test but not every penetration test (a re-check must find the link free too)
       if (!hit_hand) lo = std::max(0.0, lo - kBackoff / std::max(travel, 1e-9));
       at(lo);
+      // the bisection tests the object only: when the finger met the hand first (a thumb tip
+      // swinging into the palm on its way to the object), it stops at the last free step instead,
+      // as a step that hits the hand does, and the contact beyond is not reached
+      if (!hit_hand && fingerHitsHand(finger)) {
+        hit_hand = true;
+        if (pushed) touches_.pop_back();
+        touched = -1;
+        at(last_step);
+      }
     }
     if (hit_hand || touched < 0) return;  // stopped by the hand itself: no contact there
     // the joints that move the touching link stop; those beyond it go on closing
