@@ -153,6 +153,67 @@ TEST(SurfaceQuery, DistanceBeyondIsExactAboveItsFloorAndAtMostTheFloorBelow) {
   EXPECT_GT(below, 100);
 }
 
+TEST(SurfaceQuery, SegmentTriangleDistanceMatchesDenseSampling) {
+  // brute force: the segment sampled at 4001 points, each point's exact distance to the triangle;
+  // distance is 1-Lipschitz along the segment, so the sampled minimum is within L / 8000 above
+  Rng rng(11);
+  int crossing = 0, apart = 0;
+  for (int i = 0; i < 3000; ++i) {
+    auto pt = [&] { return Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)); };
+    const Vec3 a = pt(), b = pt(), c = pt();
+    Vec3 p = pt(), q = pt();
+    if (i % 3 == 0) q = p + 0.3 * (q - p);  // short segments too
+    if (i % 7 == 0) q = p;                  // and a point
+    const double got = std::sqrt(segmentTriangleDistance2(p, q, a, b, c));
+    double sampled = std::numeric_limits<double>::infinity();
+    constexpr int kN = 4000;
+    for (int k = 0; k <= kN; ++k) {
+      const Vec3 x = p + (double(k) / kN) * (q - p);
+      sampled = std::min(sampled, (closestPointOnTriangle(x, a, b, c) - x).norm());
+    }
+    const double L = (q - p).norm();
+    ASSERT_LE(got, sampled + 1e-12) << i;
+    ASSERT_GE(got, sampled - L / (2.0 * kN) - 1e-12) << i;
+    (got == 0 ? crossing : apart)++;
+  }
+  EXPECT_GT(crossing, 100);
+  EXPECT_GT(apart, 1000);
+  // the two segment-segment special cases: parallel, and a segment reduced to a point
+  EXPECT_NEAR(segmentSegmentDistance2(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 2, 0), Vec3(3, 2, 0)), 4.0, 1e-15);
+  EXPECT_NEAR(segmentSegmentDistance2(Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(-1, 1, 0), Vec3(1, 1, 0)), 1.0, 1e-15);
+}
+
+TEST(SurfaceQuery, SegmentWithinMatchesEveryTriangle) {
+  // against every triangle of the horse: a capsule meets the surface when some triangle is that near
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const Aabb b = horse.bounds();
+  Rng rng(6);
+  int within = 0, apart = 0;
+  for (int i = 0; i < 800; ++i) {
+    auto pt = [&] {
+      return Vec3(rng.uniform(b.lo.x() - 0.03, b.hi.x() + 0.03), rng.uniform(b.lo.y() - 0.03, b.hi.y() + 0.03),
+                  rng.uniform(b.lo.z() - 0.03, b.hi.z() + 0.03));
+    };
+    const Vec3 p = pt(), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
+    const double dist = rng.uniform(0.0, 0.01);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& f : horse.triangles)
+      brute = std::min(brute, segmentTriangleDistance2(p, e, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]));
+    const bool expect = brute <= dist * dist;
+    ASSERT_EQ(q.segmentWithin(p, e, dist), expect) << i;
+    (expect ? within : apart)++;
+    // either side of the segment's own distance: the pruning must not lose the nearest triangle
+    if (brute > 0) {
+      ASSERT_TRUE(q.segmentWithin(p, e, std::sqrt(brute) * (1 + 1e-9))) << i;
+      ASSERT_FALSE(q.segmentWithin(p, e, std::sqrt(brute) * (1 - 1e-9))) << i;
+    }
+  }
+  EXPECT_GT(within, 50);
+  EXPECT_GT(apart, 100);
+}
+
 TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
   // the horse has 24 non-manifold edges; points 0.3 mm off the surface along the face normal
   // must be outside, 0.3 mm inside must be inside (legs and ears are several mm thick)

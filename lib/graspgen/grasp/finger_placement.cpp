@@ -23,6 +23,10 @@
 namespace graspgen {
 namespace {
 
+// the distance queries decide a shape's collision only this far (m) from the boundary case: FCL's
+// tests, which decide the rest, would say the same there (its GJK tolerance is 1e-6)
+constexpr double kShapeMargin = 1e-5;
+
 const ObjectCollision& objectCollision(const ObjectModel& object) {
   ensure(object.collision != nullptr, "planning needs the object's collision geometry (ObjectModelOptions::collision_geometry)");
   return *object.collision;
@@ -70,7 +74,8 @@ FramePlanner::FramePlanner(const PlannerModel& model)
       data_(makeHandData(model.hand)),
       collision_(makeHandCollisionData(model.hand)),
       contacts_(model.hand.fingers.size()),
-      visited_(model.object.samples.size(), 0) {
+      visited_(model.object.samples.size(), 0),
+      core_hit_(model.hand.fingers.size(), -1) {
   const size_t links = model.hand.links.size();
   for (auto* v : {&free_lo_, &free_hi_, &hit_lo_, &hit_hi_, &link_speed_}) v->assign(links, 0.0);
   clearCertificates();
@@ -128,14 +133,57 @@ bool FramePlanner::coreCrossesSurface(int link) const {
   return false;
 }
 
+FramePlanner::ShapeVerdict FramePlanner::shapeVerdict(int l, size_t i, const Pose& X_OL, double margin, double& clear) const {
+  const ShapeBounds& sb = model_.shape_bounds[l][i];
+  const SurfaceQuery& surface = object_.surface();
+  clear = -1;
+  if (sb.kind == ShapeBounds::Kind::Other) return ShapeVerdict::Unknown;
+  const Vec3 a = X_OL * sb.a;
+  if (sb.kind == ShapeBounds::Kind::Sphere) {
+    const double d = surface.distanceBeyond(a, sb.r - margin);
+    if (d <= sb.r - margin) return ShapeVerdict::Touches;
+    if (d <= sb.r + margin) return ShapeVerdict::Unknown;
+    clear = d - sb.r - margin;
+    return ShapeVerdict::Free;
+  }
+  // a cylinder: free when its outer capsule is, touching when a surface point lies in its inner one
+  if (!surface.segmentWithin(a, X_OL * sb.b, sb.r + margin)) return ShapeVerdict::Free;
+  const double inner = sb.ir - margin;
+  if (inner > 0 && surface.segmentWithin(X_OL * sb.ia, X_OL * sb.ib, inner)) return ShapeVerdict::Touches;
+  return ShapeVerdict::Unknown;
+}
+
+bool FramePlanner::linkTouchesObject(int link) const {
+  const Pose X_OL = X_OP_ * data_.X_PL[link];
+  const auto& shapes = collision_.objects[link];
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    double clear;
+    const ShapeVerdict v = shapeVerdict(link, i, X_OL, kShapeMargin, clear);
+    if (v == ShapeVerdict::Touches) return true;
+    if (v == ShapeVerdict::Free || !shapes[i]->getAABB().overlap(object_collision_.aabb())) continue;
+    fcl::CollisionResultd res;
+    object_collision_.collide(*shapes[i], fcl::CollisionRequestd(), res);
+    if (res.isCollision()) return true;
+  }
+  return false;
+}
+
 bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   StageTimer timer(st.t_collision);
   const Finger& F = hand_.fingers[finger];
-  // a ray test per link first: a link whose core segment crosses the surface collides for sure
+  // a ray test per link first: a link whose core segment crosses the surface collides for sure.
+  // The link that crossed last first: the next candidate, a neighbouring surface point, usually
+  // sends the same link through the object (the answer, an OR over the links, is the same)
+  int& last = core_hit_[finger];
+  if (last >= 0 && coreCrossesSurface(last)) { ++st.finger_object_collisions; return true; }
   for (int l : F.links)
-    if (l != F.tip_link && coreCrossesSurface(l)) { ++st.finger_object_collisions; return true; }
+    if (l != F.tip_link && l != last && coreCrossesSurface(l)) {
+      last = l;
+      ++st.finger_object_collisions;
+      return true;
+    }
   for (int l : F.links) {
-    const bool hit = l == F.tip_link ? tipLinkCollides(finger) : linkCollides(collision_, l, object_collision_);
+    const bool hit = l == F.tip_link ? tipLinkCollides(finger) : linkTouchesObject(l);
     if (hit) { ++st.finger_object_collisions; return true; }
   }
   for (int l : F.links)
@@ -182,7 +230,7 @@ FramePlanner::Candidate FramePlanner::tryContact(int finger, int s, bool want_fa
       q_ = q_saved_;
       return Candidate::Rejected;
     }
-    fingerForwardKinematics(hand_, data_, q_, finger);
+    // data_ holds the finger's kinematics at q_ (solveFingerIK leaves its scratch there)
   }
   return judgeCandidate(finger, contact, want_fallback, st);
 }
@@ -399,41 +447,23 @@ FramePlanner::Placement FramePlanner::placeFinger(int finger, PlannerStats& st) 
     const int cap = finger == 0 ? options_.thumb_candidates : options_.finger_candidates;
     {
       StageTimer timer(st.t_search);
-      // one tree query over the sphere set's bounding ball, then membership per sphere
+      // one tree query over the sphere set's bounding ball, then membership in the spheres' union
       const auto& [b_P, b_r] = model_.sphere_bounds[finger];
+      const SphereUnion& spheres = model_.sphere_unions[finger];
       query_.clear();
       object_.tree().querySphere(X_OP_ * b_P, b_r + F.tip_radius, query_);
       ordered_.clear();
       for (int s : query_) {
         const auto& sm = object_.samples[s];
-        if (!opposesThumb(finger, sm.n)) continue;
+        if (!opposesThumb(finger, sm.n) || !spheres.contains(X_PO_ * (sm.p + F.tip_radius * sm.n))) continue;
         ordered_.emplace_back((sm.p - target).squaredNorm(), s);
       }
-      // only the nearest few are ever looked at (at most cap pass the sphere test): sorted in
-      // growing prefixes (nth_element, then sort of the prefix) rather than whole; (d2, index)
-      // pairs are distinct, so the order of the prefix is that of a full sort
-      size_t sorted = 0;
-      if (cap <= 0) {
-        std::sort(ordered_.begin(), ordered_.end());
-        sorted = ordered_.size();
+      // the nearest cap of them, nearest first ((d2, index) pairs are distinct: a whole sort's order)
+      if (cap > 0 && ordered_.size() > size_t(cap)) {
+        std::nth_element(ordered_.begin(), ordered_.begin() + cap, ordered_.end());
+        ordered_.resize(size_t(cap));
       }
-      size_t kept = 0;  // compacted in place: stays sorted
-      for (size_t i = 0; i < ordered_.size(); ++i) {
-        if (cap > 0 && kept == size_t(cap)) break;
-        if (i == sorted) {
-          sorted = std::min(ordered_.size(), std::max(2 * sorted, sorted + 4 * size_t(cap)));
-          if (sorted < ordered_.size()) std::nth_element(ordered_.begin() + i, ordered_.begin() + sorted, ordered_.end());
-          std::sort(ordered_.begin() + i, ordered_.begin() + sorted);
-        }
-        const auto [d2, s] = ordered_[i];
-        const auto& sm = object_.samples[s];
-        const Vec3 tip_P = X_PO_ * (sm.p + F.tip_radius * sm.n);
-        bool inside = false;
-        for (const WorkspaceSphere& sphere : workspace_.fingers[finger].spheres)
-          if ((tip_P - sphere.centre_P).squaredNorm() <= sphere.radius * sphere.radius) { inside = true; break; }
-        if (inside) ordered_[kept++] = {d2, s};
-      }
-      ordered_.resize(kept);
+      std::sort(ordered_.begin(), ordered_.end());
     }
     return tryOrdered() ? Placement::Accepted : takeFallback(finger, have_fallback, st);
   }

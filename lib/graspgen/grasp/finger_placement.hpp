@@ -154,6 +154,13 @@ class FramePlanner {
   bool tipLinkCollides(int finger);
   // a core segment of the link's shapes (shape_core.hpp) crosses the object surface
   bool coreCrossesSurface(int link) const;
+  // what the object's distance queries decide about shape i of link l at X_OL (ShapeBounds):
+  // Touches and Free only with margin to spare (so FCL's test would say the same), else Unknown.
+  // Free sets clear for a sphere: how far it is from the surface less margin (-1 otherwise)
+  enum class ShapeVerdict { Free, Touches, Unknown };
+  ShapeVerdict shapeVerdict(int l, size_t i, const Pose& X_OL, double margin, double& clear) const;
+  // the link's shapes against the object: the distance queries, then FCL where they cannot tell
+  bool linkTouchesObject(int link) const;
   bool linkBuried(int link) const;
 
   // ---- the run: shared by every thread, read only
@@ -180,6 +187,7 @@ class FramePlanner {
   std::uint32_t stamp_ = 0;
   std::vector<int> query_;                   // tree query output
   std::vector<std::pair<double, int>> ordered_;  // candidates (squared distance, sample), nearest first
+  std::vector<int> core_hit_;                // [fingers] the link whose core ray test last found it in the object, -1
   SurfaceContact fallback_contact_;          // first collision-free filtered candidate of the search
   VecX fallback_q_;                          // ... and its configuration
 

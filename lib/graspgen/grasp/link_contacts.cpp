@@ -69,19 +69,33 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
   }
   if (hit_lo_[l] <= t && t <= hit_hi_[l]) return true;
   if (!core_tested && coreCrossesSurface(l)) return true;
-  // the same answer as FCL's test and linkBuried, shape by shape: a shape whose ball clears the
+  // the same answer as FCL's test and linkBuried, shape by shape: a shape whose bounds clear the
   // surface cannot touch it, and is buried when its origin is inside
   const Pose X_OL = X_OP_ * data_.X_PL[l];
   const auto& shapes = collision_.objects[l];
   double clear = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < shapes.size(); ++i) {
-    const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
-    const double r = model_.link_balls[l][i].second + kClearanceMargin;
-    const double c = object_.surface().distanceBeyond(c_O, r) - r;
-    if (c > 0) {
-      clear = std::min(clear, c);
+    // a sphere: its distance query decides, and gives the certificate's clearance; other shapes:
+    // their bounding ball's clearance, then FCL
+    double c = -1;
+    const bool sphere = model_.shape_bounds[l][i].kind == ShapeBounds::Kind::Sphere;
+    const ShapeVerdict v = sphere ? shapeVerdict(l, i, X_OL, kClearanceMargin, c) : ShapeVerdict::Unknown;
+    if (v == ShapeVerdict::Touches) return true;
+    if (v == ShapeVerdict::Free) {
+      clear = std::min(clear, c > 0 ? c : -1.0);
       continue;
     }
+    if (!sphere) {
+      const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
+      const double r = model_.link_balls[l][i].second + kClearanceMargin;
+      c = object_.surface().distanceBeyond(c_O, r) - r;
+      if (c > 0) {
+        clear = std::min(clear, c);
+        continue;
+      }
+    }
+    // (a cylinder's capsules, which spare FCL in the fingertip search, cost more than they save
+    // here: a closing link ends near the surface, where they cannot tell)
     clear = -1;
     const fcl::CollisionObjectd& o = *shapes[i];
     if (!o.getAABB().overlap(object_collision_.aabb())) continue;

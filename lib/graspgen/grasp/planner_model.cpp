@@ -19,6 +19,28 @@ namespace {
 // a ball around the shape's origin (link frame) holding the shape: exact for spheres and
 // cylinders, from the local AABB otherwise. Centred on the origin because linkBuried's inside test
 // is on the shape origins: a ball clear of the surface is wholly in or out, as its centre is.
+ShapeBounds shapeBounds(const LinkShape& s) {
+  ShapeBounds sb;
+  const fcl::CollisionGeometryd& g = *s.geometry;
+  if (g.getNodeType() == fcl::GEOM_SPHERE) {
+    sb.kind = ShapeBounds::Kind::Sphere;
+    sb.a = sb.b = sb.ia = sb.ib = s.X_LS.translation();
+    sb.r = sb.ir = static_cast<const fcl::Sphered&>(g).radius;
+  } else if (g.getNodeType() == fcl::GEOM_CYLINDER) {
+    // FCL's cylinder: centred on its frame, along its z axis
+    const auto& c = static_cast<const fcl::Cylinderd&>(g);
+    const double h = 0.5 * c.lz;
+    sb.kind = ShapeBounds::Kind::Cylinder;
+    sb.r = c.radius;
+    sb.ir = std::min(c.radius, h);
+    sb.a = s.X_LS * Vec3(0, 0, -h);
+    sb.b = s.X_LS * Vec3(0, 0, h);
+    sb.ia = s.X_LS * Vec3(0, 0, -(h - sb.ir));
+    sb.ib = s.X_LS * Vec3(0, 0, h - sb.ir);
+  }
+  return sb;
+}
+
 std::pair<Vec3, double> boundingBall(const LinkShape& s) {
   const fcl::CollisionGeometryd& g = *s.geometry;
   if (g.getNodeType() == fcl::GEOM_SPHERE) return {s.X_LS.translation(), static_cast<const fcl::Sphered&>(g).radius};
@@ -111,7 +133,11 @@ PlannerModel makePlannerModel(const ObjectModel& object, const HandModel& hand, 
     double r = 0;
     for (const WorkspaceSphere& s : fw.spheres) r = std::max(r, (s.centre_P - c).norm() + s.radius);
     m.sphere_bounds.emplace_back(c, r);
+    m.sphere_unions.emplace_back(fw.spheres);
   }
+  m.shape_bounds.resize(hand.links.size());
+  for (size_t l = 0; l < hand.links.size(); ++l)
+    for (const LinkShape& shape : hand.links[l].shapes) m.shape_bounds[l].push_back(shapeBounds(shape));
   m.prismatic_q.assign(hand.nq(), false);
   for (const HandJoint& J : hand.joints)
     if (J.actuated >= 0 && J.type == JointType::Prismatic) m.prismatic_q[J.actuated] = true;

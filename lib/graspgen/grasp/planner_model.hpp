@@ -9,12 +9,25 @@
 #include "graspgen/core/types.hpp"
 #include "graspgen/grasp/frame_sampler.hpp"
 #include "graspgen/grasp/planner_options.hpp"
+#include "graspgen/hand/sphere_union.hpp"
 
 namespace graspgen {
 
 struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
+
+// What the object's distance queries can decide about one collision shape of a link, before
+// FCL: a sphere is its own ball; a cylinder lies between two capsules on its axis, the one of its
+// radius over its whole length (holds it) and the one of radius min(r, half length) over the
+// length less that radius at each end (inside it). Link frame.
+struct ShapeBounds {
+  enum class Kind { Other, Sphere, Cylinder } kind = Kind::Other;
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();    // outer capsule's segment (a sphere: a = b, its centre)
+  double r = 0;
+  Vec3 ia = Vec3::Zero(), ib = Vec3::Zero();  // inner capsule's segment
+  double ir = 0;
+};
 
 struct PlannerModel {
   PlannerModel(const ObjectModel& o, const HandModel& h, const HandWorkspace& w, const PlannerOptions& opt)
@@ -32,6 +45,8 @@ struct PlannerModel {
   std::vector<std::vector<std::pair<Vec3, Vec3>>> cores;  // [links] core segments (shape_core.hpp), link frame
   std::vector<int> tip_sphere_shape;   // [fingers] shape index of the fingertip sphere in its tip link, -1 none
   std::vector<std::pair<Vec3, double>> sphere_bounds;  // [fingers] a ball around its workspace spheres, palm frame
+  std::vector<std::vector<ShapeBounds>> shape_bounds;  // [links][shapes] what distance queries decide
+  std::vector<SphereUnion> sphere_unions;              // [fingers] its workspace spheres' union, palm frame
 
   // contacts: links (link_contacts.cpp); empty otherwise
   std::optional<HandGraspAxis> axis;   // the hand's grasp axis: the palm retreats along its approach

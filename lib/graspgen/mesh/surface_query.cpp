@@ -1,5 +1,6 @@
 #include "graspgen/mesh/surface_query.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,6 +69,77 @@ double SurfaceQuery::surfaceDistance(const Vec3& p, Vec3* closest, int* triangle
   if (closest) *closest = best_point;
   if (triangle) *triangle = best_triangle;
   return std::sqrt(best);
+}
+
+double segmentSegmentDistance2(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b) {
+  // the closest points p + s d1 and a + t d2, s and t clamped to [0, 1] (Ericson, 5.1.9)
+  const Vec3 d1 = q - p, d2 = b - a, r = p - a;
+  const double A = d1.squaredNorm(), E = d2.squaredNorm(), F = d2.dot(r);
+  double s = 0, t = 0;
+  if (A <= 0 && E <= 0) return r.squaredNorm();
+  if (A <= 0) {
+    t = std::clamp(F / E, 0.0, 1.0);
+  } else {
+    const double C = d1.dot(r);
+    if (E <= 0) {
+      s = std::clamp(-C / A, 0.0, 1.0);
+    } else {
+      const double B = d1.dot(d2), denom = A * E - B * B;
+      s = denom > 0 ? std::clamp((B * F - C * E) / denom, 0.0, 1.0) : 0.0;
+      t = (B * s + F) / E;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-C / A, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((B - C) / A, 0.0, 1.0);
+      }
+    }
+  }
+  return (p + s * d1 - (a + t * d2)).squaredNorm();
+}
+
+double segmentTriangleDistance2(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double dp = n.dot(p - a), dq = n.dot(q - a);
+  if (n.squaredNorm() > 0 && ((dp <= 0) != (dq <= 0) || dp == 0 || dq == 0)) {
+    // the segment meets the triangle's plane: inside the triangle there, they cross
+    const double den = dp - dq;
+    const Vec3 x = den != 0 ? Vec3(p + (dp / den) * (q - p)) : p;
+    if ((b - a).cross(x - a).dot(n) >= 0 && (c - b).cross(x - b).dot(n) >= 0 && (a - c).cross(x - c).dot(n) >= 0) return 0.0;
+  }
+  // apart: the nearest pair has an end of the segment or a point of an edge
+  double d2 = std::min((closestPointOnTriangle(p, a, b, c) - p).squaredNorm(), (closestPointOnTriangle(q, a, b, c) - q).squaredNorm());
+  d2 = std::min(d2, segmentSegmentDistance2(p, q, a, b));
+  d2 = std::min(d2, segmentSegmentDistance2(p, q, b, c));
+  return std::min(d2, segmentSegmentDistance2(p, q, c, a));
+}
+
+bool SurfaceQuery::segmentWithin(const Vec3& a, const Vec3& b, double dist) const {
+  if (!(dist >= 0)) return false;
+  const double dist2 = dist * dist;
+  const Vec3 mid = 0.5 * (a + b);
+  const double half = 0.5 * (b - a).norm();
+  Aabb seg;
+  seg.extend(a);
+  seg.extend(b);
+  // boxes farther than dist are skipped (best starts there); a triangle within dist ends the search
+  double best = std::nextafter(dist2, std::numeric_limits<double>::infinity());
+  // a box is at least as far from the segment as from the segment's own box, and as from its
+  // midpoint less half its length
+  tree_.minimize(
+      [&](const Aabb& box) {
+        const double gap = (box.lo - seg.hi).cwiseMax(seg.lo - box.hi).cwiseMax(0.0).squaredNorm();
+        const double m = std::max(0.0, std::sqrt(box.squaredDistance(mid)) - half);
+        return std::max(gap, m * m);
+      },
+      [&](int t, double) {
+        const auto& f = mesh_->triangles[t];
+        return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) <= dist2 ? -1.0
+                                                                                                                              : dist2;
+      },
+      best);
+  return best < 0;
 }
 
 double SurfaceQuery::distanceBeyond(const Vec3& p, double floor) const {

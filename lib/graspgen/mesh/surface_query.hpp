@@ -32,6 +32,9 @@ class SurfaceQuery {
   // the distance from p to the surface when it exceeds floor, otherwise some value <= floor (the
   // search stops at the first triangle within floor: a clearance test that fails cheaply)
   double distanceBeyond(const Vec3& p, double floor) const;
+  // some surface point lies within dist of the segment [a, b] (the capsule of radius dist around
+  // it meets the surface); only the tree boxes that near are opened
+  bool segmentWithin(const Vec3& a, const Vec3& b, double dist) const;
   // majority of the five ray votes
   bool inside(const Vec3& p) const;
   // -distance inside, +distance outside
@@ -56,5 +59,10 @@ class SurfaceQuery {
 
 // closest point to p on triangle (a, b, c) (Voronoi regions of the corners, edges and face)
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+// squared distance between the segments [p, q] and [a, b]
+double segmentSegmentDistance2(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b);
+// squared distance between the segment [p, q] and triangle (a, b, c): 0 where the segment crosses
+// it, else the nearest of its ends to the triangle and of its distances to the three edges
+double segmentTriangleDistance2(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c);
 
 }  // namespace graspgen
