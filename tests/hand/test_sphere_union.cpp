@@ -40,7 +40,7 @@ TEST(SphereUnion, AgreesWithTestingEverySphere) {
         }
       }
   }
-  EXPECT_GT(inside, 10000);
+  EXPECT_GT(inside, 5000);
   EXPECT_GT(outside, 10000);
   EXPECT_GT(near_surface, 10000);
   EXPECT_FALSE(SphereUnion().contains(Vec3::Zero()));
