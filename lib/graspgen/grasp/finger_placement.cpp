@@ -78,6 +78,8 @@ FramePlanner::FramePlanner(const PlannerModel& model)
       core_hit_(model.hand.fingers.size(), -1) {
   const size_t links = model.hand.links.size();
   for (auto* v : {&free_lo_, &free_hi_, &hit_lo_, &hit_hi_, &link_speed_}) v->assign(links, 0.0);
+  nearest_triangle_.resize(links);
+  for (size_t l = 0; l < links; ++l) nearest_triangle_[l].assign(model.hand.links[l].shapes.size(), -1);
   clearCertificates();
 }
 
@@ -140,9 +142,10 @@ FramePlanner::ShapeVerdict FramePlanner::shapeVerdict(int l, size_t i, const Pos
   if (sb.kind == ShapeBounds::Kind::Other) return ShapeVerdict::Unknown;
   const Vec3 a = X_OL * sb.a;
   if (sb.kind == ShapeBounds::Kind::Sphere) {
-    const double d = surface.distanceBeyond(a, sb.r - margin);
-    if (d <= sb.r - margin) return ShapeVerdict::Touches;
-    if (d <= sb.r + margin) return ShapeVerdict::Unknown;
+    // the exact distance is FCL's sphere-triangle test itself (up to rounding), at any distance:
+    // a closing link's bisection ends within the margin, so a band left to FCL would cost most
+    const double d = surface.distanceBeyond(a, sb.r, &nearest_triangle_[l][i]);
+    if (d <= sb.r) return ShapeVerdict::Touches;
     clear = d - sb.r - margin;
     return ShapeVerdict::Free;
   }

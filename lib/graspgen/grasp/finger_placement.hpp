@@ -155,7 +155,8 @@ class FramePlanner {
   // a core segment of the link's shapes (shape_core.hpp) crosses the object surface
   bool coreCrossesSurface(int link) const;
   // what the object's distance queries decide about shape i of link l at X_OL (ShapeBounds):
-  // Touches and Free only with margin to spare (so FCL's test would say the same), else Unknown.
+  // a sphere always (its distance query is FCL's test); a cylinder Touches or Free only with margin
+  // to spare (FCL's GJK would say the same there), else Unknown; other shapes Unknown.
   // Free sets clear for a sphere: how far it is from the surface less margin (-1 otherwise)
   enum class ShapeVerdict { Free, Touches, Unknown };
   ShapeVerdict shapeVerdict(int l, size_t i, const Pose& X_OL, double margin, double& clear) const;
@@ -201,6 +202,9 @@ class FramePlanner {
   std::vector<double> link_speed_;           // [links] this sweep's linkSpeed of the finger's links
   double sweep_step_ = 0;                    // this sweep's grid step (a certificate ending sooner is renewed)
   int last_hit_link_ = -1;                   // the link handHitsObject found touching last
+  // [links][shapes] the object triangle nearest each shape's ball centre at its last distance
+  // query: the next query from nearby starts from it (a search hint: answers do not depend on it)
+  mutable std::vector<std::vector<int>> nearest_triangle_;
 };
 
 }  // namespace graspgen

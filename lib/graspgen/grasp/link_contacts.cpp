@@ -45,7 +45,10 @@ void FramePlanner::clearCertificates() {
 double FramePlanner::ballClearance(int l, double floor) const {
   const Pose X_OL = X_OP_ * data_.X_PL[l];
   double clear = std::numeric_limits<double>::infinity();
-  for (const auto& [c_L, r] : model_.link_balls[l]) clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor) - r - floor);
+  for (size_t i = 0; i < model_.link_balls[l].size(); ++i) {
+    const auto& [c_L, r] = model_.link_balls[l][i];
+    clear = std::min(clear, object_.surface().distanceBeyond(X_OL * c_L, r + floor, &nearest_triangle_[l][i]) - r - floor);
+  }
   return clear;
 }
 
@@ -88,7 +91,7 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     if (!sphere) {
       const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
       const double r = model_.link_balls[l][i].second + kClearanceMargin;
-      c = object_.surface().distanceBeyond(c_O, r) - r;
+      c = object_.surface().distanceBeyond(c_O, r, &nearest_triangle_[l][i]) - r;
       if (c > 0) {
         clear = std::min(clear, c);
         continue;
@@ -108,7 +111,7 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     if (!object_.surface().inside(c_O)) continue;
     // buried: for as long as its ball stays clear of the surface, when it was
     const double r = model_.link_balls[l][i].second + kClearanceMargin;
-    const double c = object_.surface().distanceBeyond(c_O, r) - r;
+    const double c = object_.surface().distanceBeyond(c_O, r, &nearest_triangle_[l][i]) - r;
     certify(hit_lo_, hit_hi_, l, t, c, speed);
     return true;
   }

@@ -26,6 +26,21 @@ struct Solve {
     return fingertipCentre(M, D, f);
   }
   double error() { return (tip() - t).norm(); }
+  // the tip after a change of q[a] alone since the last FK: the finger's joints from the first
+  // one q[a] moves (itself or a coupled joint) on; the same transforms as a whole FK
+  Vec3 tipMoving(size_t first) {
+    fingerForwardKinematicsFrom(M, D, q, f, first);
+    ++fk;
+    return fingertipCentre(M, D, f);
+  }
+  size_t firstMovedBy(int a) const {
+    const auto& fkj = M.fingers[static_cast<size_t>(f)].fk_joints;
+    for (size_t k = 0; k < fkj.size(); ++k) {
+      const HandJoint& J = M.joints[static_cast<size_t>(fkj[k])];
+      if (J.actuated == a || J.mimic_source == a) return k;
+    }
+    return fkj.size();
+  }
   // d tip / d q[a] at the last FK (a must be one of the finger's joints)
   Vec3 column(int a) const {
     const Finger& F = M.fingers[static_cast<size_t>(f)];
@@ -207,10 +222,12 @@ double solvePlanar(Solve& s, const FingerIKStructure& S) {
   const Vec3 o1 = X1.translation(), n = X1.linear() * P.axis;
   const Vec3 tp = s.t - n * n.dot(s.t - o1);  // target projected into the plane of motion
   const double dist = (tp - o1).norm();
-  auto g = [&](double x) { s.q[c] = x; return (s.tip() - o1).norm() - dist; };
+  // from here to the roots only q[c] moves: FK from its first joint on
+  const size_t from_c = s.firstMovedBy(c);
+  auto g = [&](double x) { s.q[c] = x; return (s.tipMoving(from_c) - o1).norm() - dist; };
   auto gd = [&](double x) {
     s.q[c] = x;
-    const Vec3 v = s.tip() - o1;
+    const Vec3 v = s.tipMoving(from_c) - o1;
     const double nv = v.norm();
     return std::pair<double, double>(nv - dist, nv > 0 ? v.dot(s.column(c)) / nv : 0.0);
   };

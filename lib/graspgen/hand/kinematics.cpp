@@ -39,6 +39,11 @@ void fingerForwardKinematics(const HandModel& model, HandData& data, const VecX&
   for (int j : model.fingers[static_cast<size_t>(finger)].fk_joints) updateJoint(model, data, j, q);
 }
 
+void fingerForwardKinematicsFrom(const HandModel& model, HandData& data, const VecX& q, int finger, size_t first) {
+  const auto& fk = model.fingers[static_cast<size_t>(finger)].fk_joints;
+  for (size_t k = first; k < fk.size(); ++k) updateJoint(model, data, fk[k], q);
+}
+
 Vec3 fingertipCentre(const HandModel& model, const HandData& data, int finger) {
   const Finger& F = model.fingers[static_cast<size_t>(finger)];
   return data.X_PL[static_cast<size_t>(F.tip_link)] * F.tip_offset;

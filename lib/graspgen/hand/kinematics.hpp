@@ -17,6 +17,9 @@ HandData makeHandData(const HandModel& model);
 void forwardKinematics(const HandModel& model, HandData& data, const VecX& q);
 // only that finger's links (fast path); other links keep their poses
 void fingerForwardKinematics(const HandModel& model, HandData& data, const VecX& q, int finger);
+// the same from position `first` of the finger's fk_joints on: the joints before it keep the
+// transforms the last FK gave them (when only joints from there on have changed since)
+void fingerForwardKinematicsFrom(const HandModel& model, HandData& data, const VecX& q, int finger, size_t first);
 // fingertip centre in the palm frame, after FK
 Vec3 fingertipCentre(const HandModel& model, const HandData& data, int finger);
 // 3 x finger.joints.size(): d(tip centre)/d(actuated q), couplings folded in; after FK

@@ -142,17 +142,32 @@ bool SurfaceQuery::segmentWithin(const Vec3& a, const Vec3& b, double dist) cons
   return best < 0;
 }
 
-double SurfaceQuery::distanceBeyond(const Vec3& p, double floor) const {
+double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) const {
   const double floor2 = floor > 0 ? floor * floor : 0.0;
+  auto d2Of = [&](int t) {
+    const auto& f = mesh_->triangles[t];
+    return (closestPointOnTriangle(p, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) - p).squaredNorm();
+  };
   double best = std::numeric_limits<double>::infinity();
+  int arg = -1;
+  if (hint && *hint >= 0 && *hint < int(mesh_->triangles.size())) {
+    arg = *hint;
+    best = d2Of(arg);
+    if (best <= floor2) return std::min(floor, 0.0);
+  }
   // a triangle within floor ends the search: its value below every box's bound empties the stack
   tree_.minimize([&](const Aabb& box) { return box.squaredDistance(p); },
-                 [&](int t, double) {
-                   const auto& f = mesh_->triangles[t];
-                   const double d2 = (closestPointOnTriangle(p, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) - p).squaredNorm();
-                   return d2 <= floor2 ? -1.0 : d2;
+                 [&](int t, double current) {
+                   const double d2 = d2Of(t);
+                   if (d2 <= floor2) {
+                     arg = t;
+                     return -1.0;
+                   }
+                   if (d2 < current) arg = t;
+                   return d2;
                  },
                  best);
+  if (hint) *hint = arg;
   return best < 0 ? std::min(floor, 0.0) : std::sqrt(best);
 }
 

@@ -31,7 +31,10 @@ class SurfaceQuery {
   double surfaceDistance(const Vec3& p, Vec3* closest = nullptr, int* triangle = nullptr) const;
   // the distance from p to the surface when it exceeds floor, otherwise some value <= floor (the
   // search stops at the first triangle within floor: a clearance test that fails cheaply)
-  double distanceBeyond(const Vec3& p, double floor) const;
+  // hint (in and out): a triangle to try first, then the nearest one found (-1: none). Queries
+  // from nearby points in turn (a moving link) pass the same hint: its distance bounds the search
+  // from the start. The answer does not depend on it.
+  double distanceBeyond(const Vec3& p, double floor, int* hint = nullptr) const;
   // some surface point lies within dist of the segment [a, b] (the capsule of radius dist around
   // it meets the surface); only the tree boxes that near are opened
   bool segmentWithin(const Vec3& a, const Vec3& b, double dist) const;
