@@ -171,6 +171,38 @@ bool FramePlanner::linkTouchesObject(int link) const {
   return false;
 }
 
+bool FramePlanner::linksTouch(int a, int b) const {
+  if (a == b || hand_.adjacent(a, b)) return false;
+  // a shape's bounding segment and radius in the palm frame: a sphere's centre, a cylinder's axis
+  // (its outer capsule), else its bounding ball's centre
+  auto bound = [&](int l, size_t i, Vec3& p, Vec3& q) {
+    const ShapeBounds& sb = model_.shape_bounds[l][i];
+    const Pose& X = data_.X_PL[l];
+    if (sb.kind == ShapeBounds::Kind::Other) {
+      p = q = X * model_.link_balls[l][i].first;
+      return model_.link_balls[l][i].second;
+    }
+    p = X * sb.a;
+    q = X * sb.b;
+    return sb.r;
+  };
+  const auto &sa = collision_.objects[a], &sb = collision_.objects[b];
+  for (size_t i = 0; i < sa.size(); ++i) {
+    Vec3 p, q;
+    const double ra = bound(a, i, p, q);
+    for (size_t j = 0; j < sb.size(); ++j) {
+      Vec3 u, v;
+      const double r = ra + bound(b, j, u, v) + kShapeMargin;
+      if (segmentSegmentDistance2(p, q, u, v) > r * r) continue;
+      if (!sa[i]->getAABB().overlap(sb[j]->getAABB())) continue;
+      fcl::CollisionResultd res;
+      fcl::collide(sa[i].get(), sb[j].get(), fcl::CollisionRequestd(), res);
+      if (res.isCollision()) return true;
+    }
+  }
+  return false;
+}
+
 bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
   StageTimer timer(st.t_collision);
   const Finger& F = hand_.fingers[finger];
@@ -197,7 +229,7 @@ bool FramePlanner::fingerCollides(int finger, PlannerStats& st) {
     for (size_t m = 0; m < hand_.links.size(); ++m) {
       const int owner = model_.link_finger_order[m];
       if (owner > finger || (owner == finger && int(m) <= l)) continue;
-      if (linksCollide(hand_, collision_, l, int(m))) { ++st.finger_finger_collisions; return true; }
+      if (linksTouch(l, int(m))) { ++st.finger_finger_collisions; return true; }
     }
   return false;
 }

@@ -162,6 +162,9 @@ class FramePlanner {
   ShapeVerdict shapeVerdict(int l, size_t i, const Pose& X_OL, double margin, double& clear) const;
   // the link's shapes against the object: the distance queries, then FCL where they cannot tell
   bool linkTouchesObject(int link) const;
+  // linksCollide (two links of the hand), with the shape pairs whose bounds (ShapeBounds capsules
+  // and spheres, else bounding balls) are apart by more than a margin skipped before FCL
+  bool linksTouch(int a, int b) const;
   bool linkBuried(int link) const;
 
   // ---- the run: shared by every thread, read only

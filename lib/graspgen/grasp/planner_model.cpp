@@ -80,9 +80,6 @@ void addLinkContactData(PlannerModel& m) {
       if (const int src = drivingJoint(hand.joints[j]); src >= 0) m.moves_link[src][l] = true;
   // clearance certificates: each link's bounding balls, and how far its points are from the axes
   // that move it (the chain of joint offsets up from the link: any configuration)
-  m.link_balls.assign(links, {});
-  for (size_t l = 0; l < links; ++l)
-    for (const LinkShape& s : hand.links[l].shapes) m.link_balls[l].push_back(boundingBall(s));
   m.link_reach.assign(hand.nq(), std::vector<double>(links, 0.0));
   for (size_t l = 0; l < links; ++l) {
     double len = 0;
@@ -136,8 +133,12 @@ PlannerModel makePlannerModel(const ObjectModel& object, const HandModel& hand, 
     m.sphere_unions.emplace_back(fw.spheres);
   }
   m.shape_bounds.resize(hand.links.size());
+  m.link_balls.resize(hand.links.size());
   for (size_t l = 0; l < hand.links.size(); ++l)
-    for (const LinkShape& shape : hand.links[l].shapes) m.shape_bounds[l].push_back(shapeBounds(shape));
+    for (const LinkShape& shape : hand.links[l].shapes) {
+      m.shape_bounds[l].push_back(shapeBounds(shape));
+      m.link_balls[l].push_back(boundingBall(shape));
+    }
   m.prismatic_q.assign(hand.nq(), false);
   for (const HandJoint& J : hand.joints)
     if (J.actuated >= 0 && J.type == JointType::Prismatic) m.prismatic_q[J.actuated] = true;

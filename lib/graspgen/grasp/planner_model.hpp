@@ -46,6 +46,7 @@ struct PlannerModel {
   std::vector<int> tip_sphere_shape;   // [fingers] shape index of the fingertip sphere in its tip link, -1 none
   std::vector<std::pair<Vec3, double>> sphere_bounds;  // [fingers] a ball around its workspace spheres, palm frame
   std::vector<std::vector<ShapeBounds>> shape_bounds;  // [links][shapes] what distance queries decide
+  std::vector<std::vector<std::pair<Vec3, double>>> link_balls;  // [links][shapes] bounding ball, link frame
   std::vector<SphereUnion> sphere_unions;              // [fingers] its workspace spheres' union, palm frame
 
   // contacts: links (link_contacts.cpp); empty otherwise
@@ -53,9 +54,8 @@ struct PlannerModel {
   double retreat_max = 0.0;            // how far the palm may move back (m): the hand's length + 5 cm
   std::vector<std::vector<bool>> moves_link;    // [nq][links] the actuated joint moves the link (couplings too)
   std::vector<std::vector<bool>> rest_overlap;  // [links][links] the pair overlaps in the rest pose
-  // clearance certificates: each shape's bounding ball (link frame), and per actuated joint how
-  // far the link's points can be from the axes it drives (a bound on their speed per radian)
-  std::vector<std::vector<std::pair<Vec3, double>>> link_balls;  // [links][shapes]
+  // clearance certificates: per actuated joint how far the link's points can be from the axes it
+  // drives (a bound on their speed per radian)
   std::vector<std::vector<double>> link_reach;                   // [nq][links]
   // certificates hold only where a point's inside/outside vote cannot change without crossing the
   // surface: on a closed mesh. On an open one (glmark2's cat) a certified-free fingertip was
