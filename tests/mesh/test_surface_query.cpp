@@ -30,6 +30,12 @@ TriangleMesh horseMesh() {
   return l.mesh;
 }
 
+// a uniform point in box b grown by 3 cm on every side
+Vec3 pointAround(const Aabb& b, Rng& rng) {
+  return Vec3(rng.uniform(b.lo.x() - 0.03, b.hi.x() + 0.03), rng.uniform(b.lo.y() - 0.03, b.hi.y() + 0.03),
+              rng.uniform(b.lo.z() - 0.03, b.hi.z() + 0.03));
+}
+
 }  // namespace
 
 TEST(SurfaceQuery, BoxAnalytic) {
@@ -137,8 +143,7 @@ TEST(SurfaceQuery, DistanceBeyondIsExactAboveItsFloorAndAtMostTheFloorBelow) {
   Rng rng(5);
   int above = 0, below = 0;
   for (int i = 0; i < 2000; ++i) {
-    const Vec3 p(rng.uniform(b.lo.x() - 0.03, b.hi.x() + 0.03), rng.uniform(b.lo.y() - 0.03, b.hi.y() + 0.03),
-                 rng.uniform(b.lo.z() - 0.03, b.hi.z() + 0.03));
+    const Vec3 p = pointAround(b, rng);
     const double floor = rng.uniform(0.0, 0.02);
     const double d = q.surfaceDistance(p), got = q.distanceBeyond(p, floor);
     if (d > floor) {
@@ -191,11 +196,7 @@ TEST(SurfaceQuery, SegmentWithinMatchesEveryTriangle) {
   Rng rng(6);
   int within = 0, apart = 0;
   for (int i = 0; i < 800; ++i) {
-    auto pt = [&] {
-      return Vec3(rng.uniform(b.lo.x() - 0.03, b.hi.x() + 0.03), rng.uniform(b.lo.y() - 0.03, b.hi.y() + 0.03),
-                  rng.uniform(b.lo.z() - 0.03, b.hi.z() + 0.03));
-    };
-    const Vec3 p = pt(), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
     const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
     const double dist = rng.uniform(0.0, 0.01);
     double brute = std::numeric_limits<double>::infinity();
