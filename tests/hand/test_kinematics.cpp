@@ -106,6 +106,44 @@ TEST(HandKinematics, JacobianMatchesCentralDifferences) {
   }
 }
 
+TEST(HandKinematics, FingerFkFromAJointIsTheWholeFk) {
+  // after a change of the joints from fk_joints[k] on only, FK from k gives the whole FK's bits
+  for (const std::string& path : {kSah, kBarrett, kAllegro}) {
+    const auto H = loadHand(path);
+    HandData whole = makeHandData(*H), part = makeHandData(*H);
+    Rng rng(12);
+    int compared = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+      const VecX q0 = randomQ(*H, rng), q1 = randomQ(*H, rng);
+      for (int f = 0; f < static_cast<int>(H->fingers.size()); ++f) {
+        const auto& fk = H->fingers[static_cast<size_t>(f)].fk_joints;
+        for (size_t k = 0; k < fk.size(); ++k) {
+          // q: q0, with the actuated values of the joints from k on taken from q1
+          VecX q = q0;
+          for (size_t m = k; m < fk.size(); ++m) {
+            const HandJoint& J = H->joints[static_cast<size_t>(fk[m])];
+            const int a = J.actuated >= 0 ? J.actuated : J.mimic_source;
+            bool earlier = false;  // a coupling source that also drives a joint before k stays
+            for (size_t e = 0; e < k; ++e) {
+              const HandJoint& E = H->joints[static_cast<size_t>(fk[e])];
+              earlier |= a >= 0 && (E.actuated == a || E.mimic_source == a);
+            }
+            if (a >= 0 && !earlier) q[a] = q1[a];
+          }
+          forwardKinematics(*H, part, q0);
+          fingerForwardKinematicsFrom(*H, part, q, f, k);
+          forwardKinematics(*H, whole, q);
+          for (int l : H->fingers[static_cast<size_t>(f)].links) {
+            ASSERT_TRUE(part.X_PL[static_cast<size_t>(l)].matrix() == whole.X_PL[static_cast<size_t>(l)].matrix()) << path << " finger " << f << " from " << k;
+            ++compared;
+          }
+        }
+      }
+    }
+    EXPECT_GT(compared, 100) << path;
+  }
+}
+
 TEST(HandKinematics, Couplings) {
   const auto S = loadHand(kSah);
   VecX q = S->q_rest;

@@ -158,6 +158,28 @@ TEST(SurfaceQuery, DistanceBeyondIsExactAboveItsFloorAndAtMostTheFloorBelow) {
   EXPECT_GT(below, 100);
 }
 
+TEST(SurfaceQuery, DistanceBeyondGivesTheSameWhateverItsHint) {
+  // the hint only starts the search: no hint, a wrong one, the right one, one out of range
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const Aabb b = horse.bounds();
+  Rng rng(7);
+  int changed = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Vec3 p = pointAround(b, rng);
+    const double floor = rng.uniform(0.0, 0.01);
+    const double plain = q.distanceBeyond(p, floor);
+    for (int start : {-1, int(rng.below(horse.triangles.size())), int(horse.triangles.size()) + 5}) {
+      int hint = start;
+      ASSERT_EQ(q.distanceBeyond(p, floor, &hint), plain) << i;
+      changed += hint != start;
+      int again = hint;  // the triangle it returns is the nearest: from it, the same again
+      ASSERT_EQ(q.distanceBeyond(p, floor, &again), plain) << i;
+    }
+  }
+  EXPECT_GT(changed, 1000);
+}
+
 TEST(SurfaceQuery, SegmentTriangleDistanceMatchesDenseSampling) {
   // brute force: the segment sampled at 4001 points, each point's exact distance to the triangle;
   // distance is 1-Lipschitz along the segment, so the sampled minimum is within L / 8000 above
