@@ -1,7 +1,7 @@
 // ObjectCollision against FCL itself: the same triangle order as FCL's BVHModel<OBBRSS> build,
 // and for random poses of every shape kind the same contacts, in the same order, as
-// fcl::collide with the mesh's BVHModel (boolean requests and capped contact lists alike), on
-// smooth, faceted and irregular meshes.
+// fcl::collide with the mesh's BVHModel<OBBRSS> (boolean requests and capped contact lists
+// alike), on smooth, faceted and irregular meshes: the lean tree and the small meshes' OBB tree.
 #include <gtest/gtest.h>
 
 #include <fcl/geometry/shape/box.h>
@@ -62,8 +62,11 @@ TEST(ObjectCollision, ContactsAreFcls) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int collisions = 0, capped = 0;
+  // the lean tree, and FCL's tree with OBB nodes (the small-mesh path): both against FCL's
+  // BVHModel<OBBRSS>, contacts and order
+  for (const int fcl_tree : {0, ObjectCollision::kFclTreeTriangles})
   for (const TriangleMesh& mesh : meshes()) {
-    const ObjectCollision oc(mesh, 0);  // the lean tree, not FCL's
+    const ObjectCollision oc(mesh, fcl_tree);
     const fcl::CollisionObjectd object(makeCollisionMesh(mesh));
     for (const auto& shape : shapes())
       for (int trial = 0; trial < 150; ++trial) {
@@ -78,7 +81,7 @@ TEST(ObjectCollision, ContactsAreFcls) {
           fcl::CollisionResultd want, got;
           fcl::collide(&co, &object, req, want);
           oc.collide(co, req, got);
-          ASSERT_EQ(got.numContacts(), want.numContacts()) << "trial " << trial << " cap " << cap;
+          ASSERT_EQ(got.numContacts(), want.numContacts()) << "tree " << fcl_tree << " trial " << trial << " cap " << cap;
           for (std::size_t i = 0; i < want.numContacts(); ++i) {
             EXPECT_EQ(got.getContact(i).b1, want.getContact(i).b1);
             if (!contacts) continue;  // a boolean request leaves the contact's geometry unset
@@ -91,9 +94,9 @@ TEST(ObjectCollision, ContactsAreFcls) {
         }
       }
   }
-  // the poses exercised both outcomes, and lists cut at their cap
-  EXPECT_GT(collisions, 500);
-  EXPECT_GT(capped, 50);
+  // the poses exercised both outcomes, and lists cut at their cap (both trees)
+  EXPECT_GT(collisions, 1000);
+  EXPECT_GT(capped, 100);
 }
 
 TEST(ObjectCollision, AabbIsFcls) {

@@ -18,6 +18,9 @@
 // it reaches, inside loose leaf boxes): the planner ran 4x slower on the 2k-triangle mug with it.
 // So a mesh of up to kFclTreeTriangles triangles (FCL's tree: at most ~100 MB) is queried through
 // FCL's own tree, built here; the lean tree is for the larger ones. Both give FCL's answers.
+// FCL's tree here has OBB nodes, not OBBRSS: the same tree and traversal (FCL fits and splits an
+// OBBRSS by its OBB part and tests overlap on it), but the shape's box then comes in closed form
+// instead of a fit to its vertices on every call (Barrett link contacts ~11 % faster).
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
