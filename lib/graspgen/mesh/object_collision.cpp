@@ -43,24 +43,6 @@ fcl::OBBd boxAsObb(const Vec3& lo, const Vec3& hi) {
   return o;
 }
 
-// FCL's tree of the mesh with OBB nodes: the OBBRSS build's tree exactly (FCL fits an OBBRSS by
-// its OBB part, splits on the OBB axes, and tests overlap on the OBB part only), so the same
-// triangles are met in the same order. What differs is the shape's box in the traversal: FCL
-// fits an OBBRSS to the shape's bound vertices on every call (an eigen decomposition, ~5 % of a
-// link-contact run), while a sphere, box or cylinder has its OBB in closed form
-std::shared_ptr<fcl::BVHModel<fcl::OBBd>> obbTree(const TriangleMesh& mesh) {
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBd>>();
-  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> tris;
-  tris.reserve(mesh.triangles.size());
-  for (const auto& f : mesh.triangles) tris.emplace_back(f[0], f[1], f[2]);
-  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
-  bvh->addSubModel(points, tris);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
-}
-
 }  // namespace
 
 ObjectCollision::ObjectCollision(const TriangleMesh& mesh, int fcl_tree_triangles) : mesh_(mesh) {
@@ -69,7 +51,10 @@ ObjectCollision::ObjectCollision(const TriangleMesh& mesh, int fcl_tree_triangle
   if (nt == 0) return;
   if (nt <= fcl_tree_triangles) {
     fcl_tree_ = true;
-    std::call_once(fcl_once_, [&] { fcl_object_ = std::make_unique<const fcl::CollisionObjectd>(obbTree(mesh_)); });
+    // OBB nodes: the OBBRSS build's tree exactly (FCL fits an OBBRSS by its OBB part, splits on
+    // the OBB axes and tests overlap on the OBB part only), so the same triangles in the same
+    // order; but the shape's box comes in closed form, not fitted to its vertices on every call
+    std::call_once(fcl_once_, [&] { fcl_object_ = std::make_unique<const fcl::CollisionObjectd>(makeBvhModel<fcl::OBBd>(mesh_)); });
     return;
   }
   // FCL's index triples (its functions read them), for the build only

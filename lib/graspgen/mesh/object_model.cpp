@@ -1,5 +1,7 @@
 #include "graspgen/mesh/object_model.hpp"
 
+#include <fcl/math/bv/OBB.h>
+
 #include <cmath>
 
 #include "graspgen/core/error.hpp"
@@ -78,8 +80,9 @@ double ObjectModel::curvatureScore(int t, const Vec3& bary) const {
   return 1.0 - interpolateCurvature(queries->curvature, mesh, t, bary);
 }
 
-std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
-  auto bvh = std::make_shared<CollisionMesh>();
+template <class BV>
+std::shared_ptr<fcl::BVHModel<BV>> makeBvhModel(const TriangleMesh& mesh) {
+  auto bvh = std::make_shared<fcl::BVHModel<BV>>();
   std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> tris;
   tris.reserve(mesh.triangles.size());
@@ -90,6 +93,10 @@ std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) {
   bvh->computeLocalAABB();
   return bvh;
 }
+template std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> makeBvhModel<fcl::OBBRSSd>(const TriangleMesh&);
+template std::shared_ptr<fcl::BVHModel<fcl::OBBd>> makeBvhModel<fcl::OBBd>(const TriangleMesh&);
+
+std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh) { return makeBvhModel<fcl::OBBRSSd>(mesh); }
 
 std::shared_ptr<const ObjectModel> buildObjectModel(TriangleMesh mesh, MeshReport report, const ObjectModelOptions& opt) {
   return build(std::move(mesh), std::move(report), opt, nullptr);

@@ -48,6 +48,9 @@ struct ObjectModelOptions {
 using CollisionMesh = fcl::BVHModel<fcl::OBBRSSd>;
 
 // the FCL triangle BVH of a mesh (its frame)
+// FCL's tree of the mesh with bounding volumes BV (fcl::OBBRSSd or fcl::OBBd)
+template <class BV>
+std::shared_ptr<fcl::BVHModel<BV>> makeBvhModel(const TriangleMesh& mesh);
 std::shared_ptr<CollisionMesh> makeCollisionMesh(const TriangleMesh& mesh);
 
 // built once by the functions below and shared: the queries and collision read its mesh in place,
