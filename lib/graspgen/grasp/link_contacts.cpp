@@ -81,21 +81,17 @@ bool FramePlanner::linkHitsObject(int l, double t, double speed, bool core_teste
     // a sphere: its distance query decides, and gives the certificate's clearance; other shapes:
     // their bounding ball's clearance, then FCL
     double c = -1;
-    const bool sphere = model_.shape_bounds[l][i].kind == ShapeBounds::Kind::Sphere;
-    const ShapeVerdict v = sphere ? shapeVerdict(l, i, X_OL, kClearanceMargin, c) : ShapeVerdict::Unknown;
-    if (v == ShapeVerdict::Touches) return true;
-    if (v == ShapeVerdict::Free) {
-      clear = std::min(clear, c > 0 ? c : -1.0);
+    if (model_.shape_bounds[l][i].kind == ShapeBounds::Kind::Sphere) {
+      if (shapeVerdict(l, i, X_OL, kClearanceMargin, c) == ShapeVerdict::Touches) return true;
+      clear = std::min(clear, c > 0 ? c : -1.0);  // Free (a sphere is never Unknown)
       continue;
     }
-    if (!sphere) {
-      const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
-      const double r = model_.link_balls[l][i].second + kClearanceMargin;
-      c = object_.surface().distanceBeyond(c_O, r, &nearest_triangle_[l][i]) - r;
-      if (c > 0) {
-        clear = std::min(clear, c);
-        continue;
-      }
+    const Vec3 c_O = X_OL * model_.link_balls[l][i].first;
+    const double r = model_.link_balls[l][i].second + kClearanceMargin;
+    c = object_.surface().distanceBeyond(c_O, r, &nearest_triangle_[l][i]) - r;
+    if (c > 0) {
+      clear = std::min(clear, c);
+      continue;
     }
     // (a cylinder's capsules, which spare FCL in the fingertip search, cost more than they save
     // here: a closing link ends near the surface, where they cannot tell)
@@ -316,7 +312,8 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
     sweep_step_ = 1.0 / n;
     double lo = 0;
     int touched = -1, hit_link = -1;
-    bool hit_hand = false, pushed = false;
+    bool hit_hand = false, found = false;
+    LinkTouch c;
     {
       StageTimer timer(st.t_collision);
       int k = 1;
@@ -337,11 +334,7 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
           (movingLinksHitObject(finger, moving, mid, &hit_link, hit_link) ? hi : lo) = mid;
         }
         at(hi);
-        LinkTouch c;
-        if (movingLinksHitObject(finger, moving, hi, &touched) && linkContact(finger, touched, c)) {
-          touches_.push_back(c);
-          pushed = true;
-        }
+        found = movingLinksHitObject(finger, moving, hi, &touched) && linkContact(finger, touched, c);
       }
       // the last free configuration, backed off by kBackoff: a gap of a micrometre passes FCL's
       // boolean test but not every penetration test (a re-check must find the link free too)
@@ -352,10 +345,10 @@ void FramePlanner::closeFingerLinks(int finger, PlannerStats& st) {
       // as a step that hits the hand does, and the contact beyond is not reached
       if (!hit_hand && fingerHitsHand(finger)) {
         hit_hand = true;
-        if (pushed) touches_.pop_back();
         touched = -1;
         at(last_step);
       }
+      if (!hit_hand && found) touches_.push_back(c);
     }
     if (hit_hand || touched < 0) return;  // stopped by the hand itself: no contact there
     // the joints that move the touching link stop; those beyond it go on closing
