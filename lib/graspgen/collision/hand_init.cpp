@@ -11,9 +11,11 @@
 
 #include <fcl/geometry/shape/sphere.h>
 
+#include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/collision/self_collision.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
+#include "graspgen/core/rng.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/hand/urdf_reader.hpp"
 
@@ -131,6 +133,119 @@ std::string yamlText(const HandInitRequest& r, const std::string& urdf_rel, cons
   return y.str();
 }
 
+// thumb first: the finger least like the others, by the axis of its first joint (the thumb's
+// opposition, a Barrett finger 3 without spread) and the direction it points at zero (the
+// Allegro's thumb), ties to the base farthest from theirs. fingers: indices into hand.fingers
+int thumbOf(const HandModel& H, const std::vector<int>& fingers) {
+  HandData data = makeHandData(H);
+  forwardKinematics(H, data, VecX::Zero(H.nq()).cwiseMax(H.q_lower).cwiseMin(H.q_upper));
+  auto firstJoint = [&](int f) {
+    for (int j : H.fingers[size_t(f)].chain)
+      if (H.joints[size_t(j)].movable()) return j;
+    return H.fingers[size_t(f)].chain.front();
+  };
+  auto axis = [&](int f) { return Vec3(data.X_PJ[size_t(firstJoint(f))].linear() * H.joints[size_t(firstJoint(f))].axis); };
+  auto base = [&](int f) { return Vec3(data.X_PJ[size_t(firstJoint(f))].translation()); };
+  auto pointing = [&](int f) { return Vec3((fingertipCentre(H, data, f) - base(f)).normalized()); };
+  int thumb = 0;
+  double best = -1;
+  for (size_t i = 0; i < fingers.size(); ++i) {
+    double score = 0;
+    for (int g : fingers) {
+      const int f = fingers[i];
+      score += (1 - std::abs(axis(f).dot(axis(g)))) + (1 - pointing(f).dot(pointing(g))) + 1e-3 * (base(f) - base(g)).norm();
+    }
+    if (score > best + 1e-9) { best = score; thumb = int(i); }
+  }
+  return thumb;
+}
+
+// The fingers of the hand, without the passive bars of a linkage: a URDF breaks a four-bar's loop,
+// so the Robotiq 2F-85's inner knuckles end branches of their own, moved (through mimic joints) by
+// the same actuated joints as the pad beyond them but through fewer joints. Of branches moved by
+// the same actuated joints, one with fewer movable joints on its chain than another is such a bar.
+std::vector<int> fingersWithoutBars(const HandModel& H) {
+  auto movable = [&](int f) {
+    int n = 0;
+    for (int j : H.fingers[size_t(f)].chain) n += H.joints[size_t(j)].movable() ? 1 : 0;
+    return n;
+  };
+  const int nf = int(H.fingers.size());
+  std::vector<int> kept;
+  for (int f = 0; f < nf; ++f) {
+    bool bar = false;
+    for (int g = 0; g < nf; ++g)
+      bar = bar || (H.fingers[size_t(g)].joints == H.fingers[size_t(f)].joints && movable(g) > movable(f));
+    if (!bar) kept.push_back(f);
+  }
+  return kept;
+}
+
+// link pairs colliding at the hand's current pose in cd, besides those in `allowed`
+int collidingPairs(const HandModel& H, HandCollisionData& cd, const std::vector<std::pair<int, int>>& allowed) {
+  int n = 0;
+  const int nl = int(H.links.size());
+  for (int a = 0; a < nl; ++a)
+    for (int b = a + 1; b < nl; ++b)
+      if (std::find(allowed.begin(), allowed.end(), std::make_pair(a, b)) == allowed.end() && linksCollide(H, cd, a, b)) ++n;
+  return n;
+}
+
+// Where the hand grasps: the mean of the fingertip centres over configurations sampled in the
+// joint limits (seeded). Fingers curl toward it and a gripper's pads meet near it.
+Vec3 graspRegionCentre(const HandModel& H, HandData& data, const std::vector<int>& fingers) {
+  Rng rng(1);
+  Vec3 c = Vec3::Zero();
+  const int samples = 64;
+  VecX q(H.nq());
+  for (int k = 0; k < samples; ++k) {
+    for (int i = 0; i < H.nq(); ++i) q[i] = rng.uniform(H.q_lower[i], H.q_upper[i]);
+    forwardKinematics(H, data, q);
+    for (int f : fingers) c += fingertipCentre(H, data, f);
+  }
+  return c / double(samples * int(fingers.size()));
+}
+
+// The open rest, finger by finger from the base: an abduction joint at zero (or its nearest limit);
+// every other joint at zero, or at the limit that takes the fingertip farthest from the grasp
+// region's centre (stretched, pads apart) when that moves it away by at least a quarter of how far
+// the tip moves, unless it adds a self-collision. A limit within a quarter of the range of zero is
+// a finger bent back past flat (the Shadow's -15 deg J3): zero is taken.
+// Not the farthest from the palm origin: a curl can swing a tip away from it (the LEAP's MCP
+// flexion) and a gripper's closed pads are farther from its base than its open ones.
+// fingers: indices into H.fingers
+VecX openRest(const HandModel& H, const std::vector<int>& fingers, const std::vector<std::pair<int, int>>& allowed) {
+  HandData data = makeHandData(H);
+  HandCollisionData cd = makeHandCollisionData(H);
+  const Vec3 centre = graspRegionCentre(H, data, fingers);
+  VecX q = VecX::Zero(H.nq()).cwiseMax(H.q_lower).cwiseMin(H.q_upper);
+  auto collisions = [&] {
+    forwardKinematics(H, data, q);
+    poseHand(H, data, Pose::Identity(), cd);
+    return collidingPairs(H, cd, allowed);
+  };
+  for (int f : fingers)
+    for (int a : H.fingers[size_t(f)].joints) {
+      if (a == H.fingers[size_t(f)].abduction) continue;
+      const int before = collisions();
+      const Vec3 tip0 = fingertipCentre(H, data, f);
+      const double d0 = (tip0 - centre).norm();
+      double best_v = q[a], best_gain = 0;
+      for (double v : {H.q_lower[a], H.q_upper[a]}) {
+        if (std::abs(v - q[a]) < 0.25 * (H.q_upper[a] - H.q_lower[a])) continue;  // a finger bent back a little: zero is flat
+        const double keep = q[a];
+        q[a] = v;
+        const bool collides = collisions() > before;
+        const Vec3 tip = fingertipCentre(H, data, f);
+        q[a] = keep;
+        const double gain = (tip - centre).norm() - d0;
+        if (!collides && gain > 0.25 * (tip - tip0).norm() && gain > best_gain) { best_gain = gain; best_v = v; }
+      }
+      q[a] = best_v;
+    }
+  return q;
+}
+
 }  // namespace
 
 std::string handInitYaml(const HandInitRequest& r) {
@@ -146,9 +261,12 @@ std::string handInitYaml(const HandInitRequest& r) {
     fitTip(t, f);
     fingers.push_back(f);
   }
-  if (fingers.size() < 2)
-    throw Error(r.urdf_path, "link '" + r.palm_link + "'", "expected at least two branches below the palm that joints move, ending in collision geometry, got " +
-                                                              std::to_string(fingers.size()), "give the hand's root link as --palm");
+  auto tooFew = [&](size_t n) {
+    if (n < 2)
+      throw Error(r.urdf_path, "link '" + r.palm_link + "'", "expected at least two branches below the palm that joints move, ending in collision geometry, got " +
+                                                                std::to_string(n), "give the hand's root link as --palm");
+  };
+  tooFew(fingers.size());
   // a draft beside the output (the loader resolves the URDF relative to it), removed at once
   const fs::path draft = out_dir / (".hand-init." + std::to_string(::getpid()) + ".yaml");
   writeFileAtomic(draft.string(), yamlText(r, urdf_rel, t, fingers, {}, {}, srdf_rel));
@@ -160,49 +278,23 @@ std::string handInitYaml(const HandInitRequest& r) {
     throw;
   }
   fs::remove(draft);
-  // thumb first: the finger least like the others, by the axis of its first joint (the thumb's
-  // opposition, a Barrett finger 3 without spread) and the direction it points at zero (the
-  // Allegro's thumb), ties to the base farthest from theirs
-  HandData data = makeHandData(*H);
-  forwardKinematics(*H, data, VecX::Zero(H->nq()).cwiseMax(H->q_lower).cwiseMin(H->q_upper));
-  const int nf = int(H->fingers.size());
-  auto firstJoint = [&](int f) {
-    for (int j : H->fingers[size_t(f)].chain)
-      if (H->joints[size_t(j)].movable()) return j;
-    return H->fingers[size_t(f)].chain.front();
-  };
-  auto axis = [&](int f) { return Vec3(data.X_PJ[size_t(firstJoint(f))].linear() * H->joints[size_t(firstJoint(f))].axis); };
-  auto base = [&](int f) { return Vec3(data.X_PJ[size_t(firstJoint(f))].translation()); };
-  auto pointing = [&](int f) { return Vec3((fingertipCentre(*H, data, f) - base(f)).normalized()); };
-  int thumb = 0;
-  double best = -1;
-  for (int f = 0; f < nf; ++f) {
-    double score = 0;
-    for (int g = 0; g < nf; ++g)
-      score += (1 - std::abs(axis(f).dot(axis(g)))) + (1 - pointing(f).dot(pointing(g))) + 1e-3 * (base(f) - base(g)).norm();
-    if (score > best + 1e-9) { best = score; thumb = f; }
-  }
-  std::rotate(fingers.begin(), fingers.begin() + thumb, fingers.begin() + thumb + 1);
-  // the open rest: joint by joint from the base, the value (zero if allowed, else a limit) that
-  // takes the fingertip farthest from the palm frame's origin: fingers stretched, pads apart
-  VecX q = H->q_rest;
-  for (int f = 0; f < nf; ++f)
-    for (int a : H->fingers[size_t(f)].joints) {
-      double best_v = q[a], best_d = -1;
-      for (double v : {std::clamp(0.0, H->q_lower[a], H->q_upper[a]), H->q_lower[a], H->q_upper[a]}) {
-        q[a] = v;
-        forwardKinematics(*H, data, q);
-        const double d = fingertipCentre(*H, data, f).norm();
-        if (d > best_d + 1e-6) { best_d = d; best_v = v; }
-      }
-      q[a] = best_v;
-    }
-  std::vector<std::pair<std::string, double>> rest;
-  for (int a = 0; a < H->nq(); ++a) rest.emplace_back(H->q_names[size_t(a)], q[a]);
+  std::vector<std::pair<int, int>> allowed_pairs = H->allowed_pairs;
   std::vector<std::pair<std::string, std::string>> allowed;
   for (const auto& p : sampleSelfCollisions(*H, r.self_collision_samples, 1))
-    if (p.colliding == r.self_collision_samples) allowed.emplace_back(H->links[size_t(p.link_a)].name, H->links[size_t(p.link_b)].name);
-  return yamlText(r, urdf_rel, t, fingers, rest, allowed, srdf_rel);
+    if (p.colliding == r.self_collision_samples) {
+      allowed.emplace_back(H->links[size_t(p.link_a)].name, H->links[size_t(p.link_b)].name);
+      allowed_pairs.emplace_back(p.link_a, p.link_b);
+    }
+  std::vector<int> kept = fingersWithoutBars(*H);
+  tooFew(kept.size());
+  const VecX q = openRest(*H, kept, allowed_pairs);
+  const int thumb = thumbOf(*H, kept);
+  std::rotate(kept.begin(), kept.begin() + thumb, kept.begin() + thumb + 1);
+  std::vector<FingerGuess> written;
+  for (int f : kept) written.push_back(fingers[size_t(f)]);
+  std::vector<std::pair<std::string, double>> rest;
+  for (int a = 0; a < H->nq(); ++a) rest.emplace_back(H->q_names[size_t(a)], q[a]);
+  return yamlText(r, urdf_rel, t, written, rest, allowed, srdf_rel);
 }
 
 }  // namespace graspgen
