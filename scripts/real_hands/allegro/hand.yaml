@@ -22,10 +22,10 @@ rest:  # open
   joint_5.0: 0
   joint_9.0: 0
   joint_2.0: 0
-  joint_14.0: -0.189
+  joint_14.0: 0
   joint_6.0: 0
   joint_10.0: 0
   joint_3.0: 0
-  joint_15.0: -0.16200000000000001
+  joint_15.0: 0
   joint_7.0: 0
   joint_11.0: 0

@@ -12,13 +12,13 @@ fingers:
   - {name: fingertip_2, tip_link: fingertip_2, tip_offset: [-0.0006109, -0.03882, 0.01253], tip_radius: 0.0136}
   - {name: fingertip_3, tip_link: fingertip_3, tip_offset: [-0.0006109, -0.03882, 0.01253], tip_radius: 0.0136}
 rest:  # open
-  1: 2.23
+  1: 0
   13: 0
-  5: 2.23
-  9: 2.23
-  0: 1.0469999999999999
+  5: 0
+  9: 0
+  0: 0
   12: -2.0939999999999999
-  4: 1.0469999999999999
+  4: 0
   8: 0
   2: 0
   14: 0

@@ -7,12 +7,10 @@ urdf: robotiq_2f_85.urdf
 palm_link: robotiq_arg2f_base_link
 workspace_margin: 5%
 fingers:
-  - {name: left_inner_knuckle, tip_link: left_inner_knuckle, tip_offset: [0, 0.03212, 0.03763], tip_radius: 0.01368}
-  - {name: right_inner_knuckle, tip_link: right_inner_knuckle, tip_offset: [0, 0.03212, 0.03763], tip_radius: 0.01368}
   - {name: left_inner_finger_pad, tip_link: left_inner_finger_pad, tip_offset: [0, 0, 0.007301], tip_radius: 0.01145}
   - {name: right_inner_finger_pad, tip_link: right_inner_finger_pad, tip_offset: [0, 0, 0.007301], tip_radius: 0.01145}
 rest:  # open
-  finger_joint: 0.80000000000000004
+  finger_joint: 0
 allowed_collisions:  # these collide in every sampled configuration
   - [left_inner_knuckle, left_inner_finger]
   - [right_inner_knuckle, right_inner_finger]

@@ -13,11 +13,11 @@ fingers:
   - {name: rh_rfdistal, tip_link: rh_rfdistal, tip_offset: [4.552e-05, 0.0004803, 0.02482], tip_radius: 0.007286}
   - {name: rh_lfdistal, tip_link: rh_lfdistal, tip_offset: [4.552e-05, 0.0004803, 0.02482], tip_radius: 0.007286}
 rest:  # open
-  rh_FFJ4: -0.3490658503988659
+  rh_FFJ4: 0
   rh_LFJ5: 0
   rh_MFJ4: 0
   rh_RFJ4: 0
-  rh_THJ5: 1.0471975511965976
+  rh_THJ5: -1.0471975511965976
   rh_FFJ3: 0
   rh_LFJ4: -0.3490658503988659
   rh_MFJ3: 0
@@ -27,11 +27,11 @@ rest:  # open
   rh_LFJ3: 0
   rh_MFJ2: 0
   rh_RFJ2: 0
-  rh_THJ3: 0
+  rh_THJ3: 0.20943951023931953
   rh_FFJ1: 0
   rh_LFJ2: 0
   rh_MFJ1: 0
   rh_RFJ1: 0
-  rh_THJ2: 0
+  rh_THJ2: -0.69813170079773179
   rh_LFJ1: 0
   rh_THJ1: 0
