@@ -10,7 +10,7 @@
 #include <string>
 
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/job/job_runner.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"

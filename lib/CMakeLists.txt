@@ -22,9 +22,11 @@ graspgen_stage(hand graspgen_mesh urdfdom::urdfdom_model yaml-cpp fcl)
 graspgen_stage(collision graspgen_hand graspgen_mesh fcl)
 # the shake test (Bullet): hand and object as rigid bodies, the list's grasps disturbed
 graspgen_stage(physics graspgen_hand graspgen_mesh PkgConfig::BULLET graspgen::glpk meshoptimizer::meshoptimizer)
-graspgen_stage(grasp graspgen_collision graspgen_physics Qhull::qhullcpp Qhull::qhull_r graspgen::glpk)
+graspgen_stage(grasp graspgen_collision Qhull::qhullcpp Qhull::qhull_r graspgen::glpk)
 graspgen_stage(select graspgen_grasp PkgConfig::IPOPT)
+# a whole job: the job file and its option tables, the runner (plan, rank, shake, write), shards
+graspgen_stage(job graspgen_grasp graspgen_physics)
 
 add_library(graspgen_lib INTERFACE)
-target_link_libraries(graspgen_lib INTERFACE graspgen_select)
+target_link_libraries(graspgen_lib INTERFACE graspgen_select graspgen_job)
 set_target_properties(graspgen_lib PROPERTIES EXPORT_NAME graspgen)

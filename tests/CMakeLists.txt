@@ -22,6 +22,11 @@ foreach(src ${TEST_SOURCES})
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${stage})
 endforeach()
+# the planner's tests read their jobs with the job file reader (a layer above the planner)
+target_link_libraries(grasp_test_planner PRIVATE graspgen_job)
+# no include runs up the layers (lib/graspgen/<layer>/, the order in the script)
+add_test(NAME check_layers COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(check_layers PROPERTIES LABELS cli)
 # Whole-run tests (command line, goldens) live in tests/cli/*.sh and are registered there.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${CLI_TESTS})

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "common/command.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
+#include "graspgen/job/job_part.hpp"
 
 namespace {
 

@@ -10,10 +10,10 @@
 
 #include "common/command.hpp"
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
+#include "graspgen/job/job_runner.hpp"
+#include "graspgen/job/job_part.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
 

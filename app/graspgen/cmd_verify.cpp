@@ -8,7 +8,7 @@
 #include "graspgen/grasp/grasp_verify.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/io/grasp_list.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
@@ -30,7 +30,7 @@ int run(const VerifyArgs& a) {
   const auto object = graspgen::loadObjectModel(list.header.object_mesh, {list.header.object_scale, 0.0}, {});
   // the list's stability parameters (checked by the reader with the job's ranges); a list without
   // them was planned with the planner's defaults
-  const graspgen::StabilityKeys k = graspgen::listStability(list.header, a.list);
+  const graspgen::StabilityKeys k = graspgen::listStability(list.header, a.list, graspgen::plannerStability());
   graspgen::VerifyOptions o;
   o.friction = k.friction;
   o.cone_edges = k.cone_edges;

@@ -18,8 +18,8 @@ set(GRASPGEN_INSTALLED_HEADERS
   hand/hand_model.hpp       # HandModel, loadHand
   hand/finger_workspace.hpp # HandWorkspace, buildHandWorkspace (the planner's third model)
   mesh/object_model.hpp     # ObjectModel, loadObjectModel, buildObjectModel
-  io/job.hpp                # Job, readJob
-  grasp/grasp_job.hpp       # runJob, loadJobModels, JobReport
+  job/job_file.hpp          # Job, readJob
+  job/job_runner.hpp        # runJob, loadJobModels, JobReport
   grasp/grasp_planner.hpp   # planGrasps, PlannerOptions, PlannerResult
   io/grasp_list.hpp         # Grasp, GraspList, read / write
   io/contact_status.hpp     # ContactStatus of a finger, its written name
@@ -34,6 +34,8 @@ set(GRASPGEN_INSTALLED_HEADERS
   grasp/planner_options.hpp # PlannerOptions, SurfaceFrameOptions (the job's defaults)
   hand/workspace_options.hpp  # WorkspaceOptions (the job's defaults)
   physics/shake_options.hpp # ShakeOptions (the job's defaults)
+  io/output_name.hpp        # checkOutputName (the job's output.name)
+  io/stability_keys.hpp     # StabilityKeys (the job's stability keys)
   grasp/surface_frames.hpp  # SurfaceFrameSampler (PlannerResult::frames)
   grasp/frame_sampler.hpp   # GraspFrameSampler (PlannerResult::frames: the pose of each frame)
   physics/shake_result.hpp  # ShakeSummary (JobReport::shake)
@@ -59,7 +61,7 @@ foreach(h ${GRASPGEN_INSTALLED_HEADERS})
   install(FILES lib/graspgen/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspgen/${dir})
 endforeach()
 
-set(GRASPGEN_STAGES core io mesh hand collision physics grasp select)
+set(GRASPGEN_STAGES core io mesh hand collision physics grasp select job)
 list(TRANSFORM GRASPGEN_STAGES PREPEND graspgen_ OUTPUT_VARIABLE stage_targets)
 install(TARGETS ${stage_targets} graspgen_lib EXPORT graspgenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -2,12 +2,12 @@
 // 50 surface frames, writes the list, reads it back and compares.
 //   consumer WORK_DIR
 #include <graspgen/core/error.hpp>
-#include <graspgen/grasp/grasp_job.hpp>
+#include <graspgen/job/job_runner.hpp>
 #include <graspgen/grasp/grasp_planner.hpp>
 #include <graspgen/hand/finger_workspace.hpp>
 #include <graspgen/hand/hand_model.hpp>
 #include <graspgen/io/grasp_list.hpp>
-#include <graspgen/io/job.hpp>
+#include <graspgen/job/job_file.hpp>
 #include <graspgen/mesh/object_model.hpp>
 #include <graspgen/select/select_run.hpp>
 

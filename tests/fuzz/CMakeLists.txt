@@ -3,9 +3,9 @@
 # GRASPGEN_FUZZ=ON (scripts/fuzz.sh) also makes fuzz_<name>, the libFuzzer binary. The readers
 # (job ... scene), then merge, verify and the writers' round trip; the harnesses that need a hand,
 # an object or a job take them from the source tree (GRASPGEN_FUZZ_SOURCE_DIR).
-set(FUZZ_HARNESSES job:graspgen_io grasp_list:graspgen_io mesh:graspgen_mesh hand:graspgen_hand part:graspgen_grasp
-    select_job:graspgen_select robot:graspgen_select scene:graspgen_select merge:graspgen_grasp verify:graspgen_grasp
-    writers:graspgen_grasp)
+set(FUZZ_HARNESSES job:graspgen_job grasp_list:graspgen_io mesh:graspgen_mesh hand:graspgen_hand part:graspgen_job
+    select_job:graspgen_select robot:graspgen_select scene:graspgen_select merge:graspgen_job verify:graspgen_grasp
+    writers:graspgen_job)
 foreach(entry ${FUZZ_HARNESSES})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

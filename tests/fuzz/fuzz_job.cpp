@@ -1,6 +1,6 @@
 // libFuzzer harness: the job reader (io/job.cpp through the strict YAML reader)
 #include "fuzz_common.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string p = fuzz::writeFile("job.yaml", reinterpret_cast<const char*>(data), size);

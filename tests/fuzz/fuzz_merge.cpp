@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
+#include "graspgen/job/job_runner.hpp"
+#include "graspgen/job/job_part.hpp"
 #include "graspgen/hand/hand_model.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 
 namespace {
 const std::string& jobDigest() {

@@ -2,7 +2,7 @@
 // recomputed for half of the inputs (first byte odd), so the fuzzer also reaches the body behind
 // the digest.
 #include "fuzz_common.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
+#include "graspgen/job/job_part.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

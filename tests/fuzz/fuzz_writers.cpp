@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
+#include "graspgen/job/job_part.hpp"
 #include "graspgen/io/grasp_list.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/grasp_list.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/io/stability_keys.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/text_quote.hpp"
 
@@ -407,12 +407,13 @@ TEST(GraspList, HeaderStabilityKeysAreHeldToTheJobsRanges) {
       }
     }
   }
-  // the values in range read back, and listStability gives them typed (the defaults when absent)
+  // the values in range read back, and listStability gives them typed (the fallback's when absent)
   GraspList a = sampleList();
   a.header.parameters = {{"friction", "0.75"}, {"cone_edges", "16"}};
   writeFileAtomic(p, graspListYaml(a));
-  const StabilityKeys k = listStability(readGraspList(p.string()).header, p.string());
+  const StabilityKeys fallback{0.5, 8, 3, 0.0};
+  const StabilityKeys k = listStability(readGraspList(p.string()).header, p.string(), fallback);
   EXPECT_EQ(k.friction, 0.75);
   EXPECT_EQ(k.cone_edges, 16);
-  EXPECT_EQ(k.min_contacts, StabilityKeys{}.min_contacts);
+  EXPECT_EQ(k.min_contacts, fallback.min_contacts);
 }

@@ -12,7 +12,7 @@
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/io/stability_keys.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/text_quote.hpp"
 #include "graspgen/io/yaml_reader.hpp"
@@ -280,7 +280,7 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
       }
       YamlMap keys(stability, path, "header.parameters");
       try {
-        readStabilityKeys(keys);
+        readStabilityKeys(keys, {});
       } catch (const Error& e) {
         throw Error(e.file(), e.where(), e.problem(), "regenerate the list with graspgen (its header records the job's parameters)");
       }

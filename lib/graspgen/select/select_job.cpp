@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "graspgen/core/error.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/io/output_name.hpp"
 #include "graspgen/io/yaml_reader.hpp"
 #include "graspgen/select/yaml_fields.hpp"
 

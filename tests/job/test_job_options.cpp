@@ -7,10 +7,10 @@
 #include <limits>
 
 #include "../test_temp.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/job/job_runner.hpp"
 #include "graspgen/grasp/robust_quality.hpp"
 #include "graspgen/hand/hand_model.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
 using namespace graspgen;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "graspgen/grasp/grasp_planner.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 #include "graspgen/physics/shake_result.hpp"
 
 namespace graspgen {

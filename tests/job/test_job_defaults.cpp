@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "../test_temp.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 #include "graspgen/io/number_format.hpp"
 
 using namespace graspgen;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/job/job_runner.hpp"
 
 namespace graspgen {
 

@@ -1,4 +1,4 @@
-#include "graspgen/grasp/grasp_part.hpp"
+#include "graspgen/job/job_part.hpp"
 
 #include <algorithm>
 #include <cerrno>

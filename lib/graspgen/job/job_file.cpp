@@ -1,4 +1,4 @@
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -33,32 +33,6 @@ double degrees(YamlMap& m, const std::string& key, double fallback_rad, double l
 }
 
 }  // namespace
-
-void checkOutputName(const std::string& name, const std::string& file, const std::string& where) {
-  bool plain = !name.empty() && name.size() <= 200 && name != "." && name != ".." && isValidUtf8(name);
-  for (unsigned char c : name) plain = plain && c >= 0x20 && c != 0x7f && c != '/' && c != '\\';
-  if (!plain)
-    throw Error(file, where, "expected a plain file stem (valid UTF-8, at most 200 bytes, no '/', no control characters), got '" +
-                                 (isValidUtf8(name) ? name : std::string("<invalid UTF-8>")) + "'",
-                "write e.g. name: mug_sah");
-}
-
-StabilityKeys readStabilityKeys(YamlMap& m, const StabilityKeys& fallback) {
-  StabilityKeys k;
-  k.friction = m.number("friction", fallback.friction, 0.0, 10.0);
-  k.cone_edges = int(m.integer("cone_edges", fallback.cone_edges, 3, 64));
-  k.min_contacts = int(m.integer("min_contacts", fallback.min_contacts, 2, 20));
-  k.torsional_friction = m.number("torsional_friction", fallback.torsional_friction, 0.0, 0.1);
-  return k;
-}
-
-StabilityKeys listStability(const GraspListHeader& header, const std::string& file) {
-  YAML::Node keys(YAML::NodeType::Map);
-  for (const auto& [k, v] : header.parameters)
-    if (!keys[k]) keys[k] = v;
-  YamlMap m(keys, file, "header.parameters");
-  return readStabilityKeys(m);
-}
 
 static Job readJobMap(YamlMap m, const std::string& path);
 
@@ -114,7 +88,7 @@ static Job readJobMap(YamlMap m, const std::string& path) {
   // contacts: pads: a gripper's grasp is its two pads; the torsional friction stays derived (< 0)
   // unless given
   const StabilityKeys stability = readStabilityKeys(
-      m, {j.friction, j.cone_edges, j.contacts == "pads" ? kPadMinContacts : j.min_contacts, j.torsional_friction});
+      m, StabilityKeys{j.friction, j.cone_edges, j.contacts == "pads" ? kPadMinContacts : j.min_contacts, j.torsional_friction});
   j.friction = stability.friction;
   j.cone_edges = stability.cone_edges;
   j.min_contacts = stability.min_contacts;

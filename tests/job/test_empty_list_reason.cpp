@@ -2,7 +2,7 @@
 // grasps that the shake or min_epsilon emptied is not blamed on the planner's stages.
 #include <gtest/gtest.h>
 
-#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/job/job_runner.hpp"
 
 using namespace graspgen;
 

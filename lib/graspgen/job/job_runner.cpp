@@ -1,4 +1,4 @@
-#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/job/job_runner.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -8,7 +8,7 @@
 
 #include "../test_temp.hpp"
 #include "graspgen/core/atomic_file.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
+#include "graspgen/job/job_runner.hpp"
 
 using namespace graspgen;
 namespace fs = std::filesystem;

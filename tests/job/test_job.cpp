@@ -6,7 +6,7 @@
 
 #include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_file.hpp"
 
 using namespace graspgen;
 namespace fs = std::filesystem;

@@ -9,7 +9,8 @@
 
 #include "graspgen/grasp/planner_options.hpp"
 #include "graspgen/hand/workspace_options.hpp"
-#include "graspgen/io/grasp_list.hpp"
+#include "graspgen/io/output_name.hpp"
+#include "graspgen/io/stability_keys.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/physics/shake_options.hpp"
 
@@ -106,29 +107,16 @@ constexpr int kPadMinContacts = 2;
 
 class YamlMap;
 
-// the stability keys (3.6.2) a job reads and a list header records: graspgen verify re-checks a
-// list's grasps with them. One reader for both, so a list header is held to the job's ranges
-// (friction in [0, 10], cone_edges in [3, 64], min_contacts in [2, 20]): a value the job reader
-// refuses is an Error naming the file, line and key (exit 2), never a bare stoi or a 2 GB cone
-struct StabilityKeys {
-  double friction = PlannerOptions{}.friction;
-  int cone_edges = PlannerOptions{}.cone_edges;
-  int min_contacts = PlannerOptions{}.min_contacts;
-  double torsional_friction = PlannerOptions{}.torsional_friction;  // m, soft-finger contacts
-};
-// reads the four keys of m (each absent one keeps fallback's value)
-StabilityKeys readStabilityKeys(YamlMap& m, const StabilityKeys& fallback = {});
-// the stability keys of a list header (readGraspList has checked them; absent: the defaults)
-StabilityKeys listStability(const GraspListHeader& header, const std::string& file);
+// the planner's defaults of the stability keys (io/stability_keys.hpp)
+inline StabilityKeys plannerStability() {
+  const PlannerOptions d;
+  return {d.friction, d.cone_edges, d.min_contacts, d.torsional_friction};
+}
 
 // reads and checks a job; throws Error naming the file, line and key
 Job readJob(const std::string& path);
 // the same for a job given as text (the Python module's Job(**keywords)); path names it in
 // messages and relative paths resolve against its folder
 Job readJobText(const std::string& text, const std::string& path);
-
-// throws Error(file, where) unless name is a plain file stem: valid UTF-8, no '/' or control
-// characters, not '.' or '..', at most 200 bytes
-void checkOutputName(const std::string& name, const std::string& file, const std::string& where);
 
 }  // namespace graspgen

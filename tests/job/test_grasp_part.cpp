@@ -9,9 +9,9 @@
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_runner.hpp"
+#include "graspgen/job/job_part.hpp"
+#include "graspgen/job/job_file.hpp"
 
 using namespace graspgen;
 namespace fs = std::filesystem;
