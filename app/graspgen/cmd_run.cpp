@@ -39,7 +39,7 @@ std::pair<std::uint64_t, std::uint64_t> parseShard(const std::string& v) {
 
 int runShard(const graspgen::Job& job, const RunArgs& a) {
   const auto [k, n] = parseShard(a.shard);
-  if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.seed << "), shard " << k << "/" << n << "\n";
+  if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.run.seed << "), shard " << k << "/" << n << "\n";
   const graspgen::ShardReport r = graspgen::runJobShard(job, k, n);
   if (!a.quiet)
     std::cerr << "graspgen: shard " << k << "/" << n << ": " << r.part.stats.frames << " of " << r.part.frames << " frames, "
@@ -52,9 +52,9 @@ int runShard(const graspgen::Job& job, const RunArgs& a) {
 
 int run(const RunArgs& a) {
   graspgen::Job job = graspgen::readJob(a.job);
-  if (!a.threads.empty()) job.threads = int(graspgen::app::flagInteger("--threads", a.threads, 0, 1024));
-  if (!a.seed.empty()) job.seed = std::uint64_t(graspgen::app::flagInteger("--seed", a.seed, 0, 1LL << 62));
-  if (!a.out.empty()) job.out_dir = std::filesystem::absolute(a.out).lexically_normal().string();
+  if (!a.threads.empty()) job.run.threads = int(graspgen::app::flagInteger("--threads", a.threads, 0, 1024));
+  if (!a.seed.empty()) job.run.seed = std::uint64_t(graspgen::app::flagInteger("--seed", a.seed, 0, 1LL << 62));
+  if (!a.out.empty()) job.run.out_dir = std::filesystem::absolute(a.out).lexically_normal().string();
   if (!a.shard.empty()) return runShard(job, a);
   const bool show_progress = !a.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -79,7 +79,7 @@ int run(const RunArgs& a) {
               std::to_string(fs[f].searched);
     return line + "\n";
   };
-  if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.seed << ")\n";
+  if (!a.quiet) std::cerr << "graspgen: job " << a.job << " (seed " << job.run.seed << ")\n";
   const graspgen::JobReport r = graspgen::runJob(job, show_progress ? progress : nullptr);
   if (show_progress) std::cerr << "\r" << std::string(78, ' ') << "\r";
   const auto& s = r.result.stats;

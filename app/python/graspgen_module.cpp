@@ -347,24 +347,24 @@ PYBIND11_MODULE(_graspgen, m) {
       .def("replace", [](const PyJob& j, py::kwargs kw) { return makeJob(j.source, kw, j.overrides); },
            "a copy with some keys changed, e.g. job.replace(threads=2, output={'dir': 'out2'})")
       .def_property_readonly("path", [](const PyJob& j) { return j.job.path; })
-      .def_property_readonly("hand", [](const PyJob& j) { return j.job.hand_yaml; })
-      .def_property_readonly("object", [](const PyJob& j) { return j.job.object; })
-      .def_property_readonly("seed", [](const PyJob& j) { return j.job.seed; })
-      .def_property_readonly("threads", [](const PyJob& j) { return j.job.threads; })
-      .def_property_readonly("output_dir", [](const PyJob& j) { return j.job.out_dir; })
-      .def_property_readonly("name", [](const PyJob& j) { return j.job.name; })
-      .def_property_readonly("cache_dir", [](const PyJob& j) { return j.job.cache_dir; })
+      .def_property_readonly("hand", [](const PyJob& j) { return j.job.run.hand_yaml; })
+      .def_property_readonly("object", [](const PyJob& j) { return j.job.run.object; })
+      .def_property_readonly("seed", [](const PyJob& j) { return j.job.run.seed; })
+      .def_property_readonly("threads", [](const PyJob& j) { return j.job.run.threads; })
+      .def_property_readonly("output_dir", [](const PyJob& j) { return j.job.run.out_dir; })
+      .def_property_readonly("name", [](const PyJob& j) { return j.job.run.name; })
+      .def_property_readonly("cache_dir", [](const PyJob& j) { return j.job.workspace.cache_dir; })
       .def_property_readonly("parameters", [](const PyJob& j) { return byName(j.job.parameters); },
                              "the parameters as the list header records them")
-      .def("__repr__", [](const PyJob& j) { return "<graspgen.Job " + j.job.path + " (" + j.job.name + ")>"; });
+      .def("__repr__", [](const PyJob& j) { return "<graspgen.Job " + j.job.path + " (" + j.job.run.name + ")>"; });
 
   // ---- plan: runJob; out_dir given: every output goes there and none but the summary is written
   m.def("_plan", [](const PyJob& pj, py::object scratch_dir) {
         Job j = pj.job;
         if (!scratch_dir.is_none()) {
-          j.out_dir = py::str(scratch_dir).cast<std::string>();
-          j.write_csv = j.write_yaml = false;
-          j.scene_exports = 0;
+          j.run.out_dir = py::str(scratch_dir).cast<std::string>();
+          j.run.formats = OutputFormats{false, false};
+          j.run.scene_exports = 0;
         }
         JobReport r = interruptible([&](const std::atomic<bool>* cancel) { return runJob(j, {}, cancel); });
         PyList l;

@@ -18,7 +18,8 @@ set(GRASPGEN_INSTALLED_HEADERS
   hand/hand_model.hpp       # HandModel, loadHand
   hand/finger_workspace.hpp # HandWorkspace, buildHandWorkspace (the planner's third model)
   mesh/object_model.hpp     # ObjectModel, loadObjectModel, buildObjectModel
-  job/job_file.hpp          # Job, readJob
+  job/job_file.hpp          # readJob
+  job/job_options.hpp       # Job, ListOptions, RunOptions, jobKeys (the job file's keys)
   job/job_runner.hpp        # runJob, loadJobModels, JobReport
   grasp/grasp_planner.hpp   # planGrasps, PlannerOptions, PlannerResult
   io/grasp_list.hpp         # Grasp, GraspList, read / write

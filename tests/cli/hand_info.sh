@@ -35,10 +35,10 @@ done || exit 1
 
 # hand-info's workspace defaults are a job's (WorkspaceOptions): the k_max and r_min it printed
 # without --k-max/--r-min equal the defaults docs/job-reference.md documents (which
-# io_test_job_defaults checks against an empty job, and grasp_test_job_options against
+# job_test_job_defaults checks against an empty job, and job_test_job_options against
 # WorkspaceOptions{})
 used=$(sed -nE 's/^workspace spheres \(Algorithm 1, k_max ([0-9]+), r_min ([0-9.e-]+) m\).*/\1, \2/p' "$TMP/sah.txt")
-documented=$(sed -nE 's/^\| k_max, r_min \|.*\| ([^|]+) \|$/\1/p' "$SRC/docs/job-reference.md")
+documented="$(sed -nE 's/^\| k_max \|.*\| ([^|]+) \|$/\1/p' "$SRC/docs/job-reference.md"), $(sed -nE 's/^\| r_min \|.*\| ([^|]+) \|$/\1/p' "$SRC/docs/job-reference.md")"
 [ -n "$used" ] && [ "$used" = "$documented" ] || fail "hand-info defaults '$used', docs/job-reference.md's job defaults '$documented'"
 
 # broken hand.yaml: unknown key -> exit 2, message names file and key

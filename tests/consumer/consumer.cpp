@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
             "grasp " + std::to_string(i + 1) + " differs after reading back");
     // a shipped job reads with its paths inside the installed data folder
     const graspgen::Job job = graspgen::readJob(data + "/config/default.yaml");
-    check(job.hand_yaml == data + "/hands/sah/hand.yaml", "default job's hand: " + job.hand_yaml);
+    check(job.run.hand_yaml == data + "/hands/sah/hand.yaml", "default job's hand: " + job.run.hand_yaml);
     std::printf("consumer: %s on %s: 50 frames -> %zu grasps, read back %zu\n", hand->name.c_str(),
                 object->source.c_str(), list.grasps.size(), back.grasps.size());
   } catch (const graspgen::Error& e) {

@@ -1,4 +1,4 @@
-// libFuzzer harness: the job reader (io/job.cpp through the strict YAML reader)
+// libFuzzer harness: the job reader (job/job_file.cpp through the strict YAML reader)
 #include "fuzz_common.hpp"
 #include "graspgen/job/job_file.hpp"
 

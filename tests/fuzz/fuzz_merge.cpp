@@ -1,4 +1,4 @@
-// libFuzzer harness: merging shard parts (grasp/grasp_part.cpp mergeJobParts: part checks, the
+// libFuzzer harness: merging shard parts (job/job_part.cpp mergeJobParts: part checks, the
 // job re-read and its digest, then every stage after planning and the writers of the lists).
 // The job is tests/fuzz/fixture/job.yaml (the shipped SAH on the fixture ball), written once
 // beside ball.obj. The input (after its first byte) is one or more parts separated by lines

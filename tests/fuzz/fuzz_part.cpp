@@ -1,4 +1,4 @@
-// libFuzzer harness: the shard part reader (grasp/grasp_part.cpp). The closing check line is
+// libFuzzer harness: the shard part reader (job/job_part.cpp). The closing check line is
 // recomputed for half of the inputs (first byte odd), so the fuzzer also reaches the body behind
 // the digest.
 #include "fuzz_common.hpp"

@@ -46,10 +46,10 @@ TEST_P(Golden, ReproducesTheGoldenList) {
   const std::string name = GetParam();
   const fs::path src(GRASPGEN_SOURCE_DIR);
   Job job = readJob((src / "tests/golden/jobs" / (name + ".yaml")).string());
-  job.out_dir = graspgen::test::scratchDir("golden_" + name).string();
-  job.cache_dir = graspgen::test::scratchDir("cache").string();
+  job.run.out_dir = graspgen::test::scratchDir("golden_" + name).string();
+  job.workspace.cache_dir = graspgen::test::scratchDir("cache").string();
   const JobReport r = runJob(job);
-  const auto got = parseCsv(readFile(fs::path(job.out_dir) / (name + ".csv")));
+  const auto got = parseCsv(readFile(fs::path(job.run.out_dir) / (name + ".csv")));
   const auto want = parseCsv(readFile(src / "tests/golden" / (name + ".csv")));
   ASSERT_EQ(got.size(), want.size()) << "grasp count changed: " << got.size() - 1 << " vs golden " << want.size() - 1;
   ASSERT_GT(want.size(), 1u) << "a golden list should hold grasps";

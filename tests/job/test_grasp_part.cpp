@@ -1,4 +1,4 @@
-// The shard part file (grasp/grasp_part.hpp) carries every finger status by its name and refuses
+// The shard part file (job/job_part.hpp) carries every finger status by its name and refuses
 // an unknown one; a merge of shards ranks the union as the unsharded run does.
 #include <gtest/gtest.h>
 
@@ -87,7 +87,7 @@ TEST(GraspPart, MergedShardsUnderThePapersRankingAreInItsOrder) {
   const Job job = readJob(job_file.string());
   const JobReport full = runJob(job);
   Job sharded = job;
-  sharded.out_dir = (dir / "parts").string();
+  sharded.run.out_dir = (dir / "parts").string();
   std::vector<std::string> parts;
   for (std::uint64_t k = 1; k <= 3; ++k) parts.push_back(runJobShard(sharded, k, 3).part_path);
   const JobReport merged = mergeJobParts(parts, (dir / "merged").string(), 1);

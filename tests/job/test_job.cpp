@@ -39,21 +39,21 @@ TEST(Job, ReadsValuesAndResolvesPathsAgainstTheJobFile) {
                                  "output: {dir: out, name: run1, formats: [csv]}\n");
   const Job j = readJob(p);
   const fs::path dir = fs::path(p).parent_path();
-  EXPECT_EQ(j.hand_yaml, (dir.parent_path() / "hands/sah/hand.yaml").string());
-  EXPECT_EQ(j.object, (dir / "mug.yaml").string());
-  EXPECT_EQ(j.positions, 10);
-  EXPECT_DOUBLE_EQ(j.friction, 0.3);
-  EXPECT_NEAR(j.force_ellipsoid_angle, 70 * M_PI / 180, 1e-12);
+  EXPECT_EQ(j.run.hand_yaml, (dir.parent_path() / "hands/sah/hand.yaml").string());
+  EXPECT_EQ(j.run.object, (dir / "mug.yaml").string());
+  EXPECT_EQ(j.planner.positions, 10);
+  EXPECT_DOUBLE_EQ(j.planner.friction, 0.3);
+  EXPECT_NEAR(j.planner.force_ellipsoid_angle, 70 * M_PI / 180, 1e-12);
   // the header records degrees as written, not with the radian round trip's last-bit noise
   bool recorded = false;
   for (const auto& [k, v] : j.parameters)
     if (k == "force_ellipsoid_angle_deg") recorded = v == "70";
   EXPECT_TRUE(recorded);
-  EXPECT_EQ(j.seed, 7u);
-  EXPECT_EQ(j.out_dir, (dir / "out").string());
-  EXPECT_EQ(j.name, "run1");
-  EXPECT_TRUE(j.write_csv);
-  EXPECT_FALSE(j.write_yaml);
+  EXPECT_EQ(j.run.seed, 7u);
+  EXPECT_EQ(j.run.out_dir, (dir / "out").string());
+  EXPECT_EQ(j.run.name, "run1");
+  EXPECT_TRUE(j.run.formats.csv);
+  EXPECT_FALSE(j.run.formats.yaml);
 }
 
 TEST(Job, UnknownKeyNamesKeyAndLine) {
@@ -88,16 +88,16 @@ TEST(Job, MissingFileIsBadInput) {
 
 TEST(Job, DuplicateAngleAndThinningKeys) {
   const Job d = readJob(writeJob("list_defaults.yaml", "hand: h.yaml\nobject: o.yaml\n"));
-  EXPECT_NEAR(d.duplicate_angle, 10 * M_PI / 180, 1e-12);
-  EXPECT_EQ(d.thin_to, 0);
-  EXPECT_EQ(d.thin_length, 0.0);
+  EXPECT_NEAR(d.list.duplicate_angle, 10 * M_PI / 180, 1e-12);
+  EXPECT_EQ(d.list.thin_to, 0);
+  EXPECT_EQ(d.list.thin_length, 0.0);
   const Job j = readJob(writeJob("list_keys.yaml", "hand: h.yaml\nobject: o.yaml\nremove_duplicates: true\n"
                                                    "duplicate_tolerance: 0.01\nduplicate_angle_deg: 15\n"
                                                    "thin_to: 40\nthin_length: 0.12\n"));
-  EXPECT_DOUBLE_EQ(j.duplicate_tolerance, 0.01);
-  EXPECT_NEAR(j.duplicate_angle, 15 * M_PI / 180, 1e-12);
-  EXPECT_EQ(j.thin_to, 40);
-  EXPECT_DOUBLE_EQ(j.thin_length, 0.12);
+  EXPECT_DOUBLE_EQ(j.list.duplicate_tolerance, 0.01);
+  EXPECT_NEAR(j.list.duplicate_angle, 15 * M_PI / 180, 1e-12);
+  EXPECT_EQ(j.list.thin_to, 40);
+  EXPECT_DOUBLE_EQ(j.list.thin_length, 0.12);
   std::map<std::string, std::string> header(j.parameters.begin(), j.parameters.end());
   EXPECT_EQ(header["duplicate_angle_deg"], "15");
   EXPECT_EQ(header["thin_to"], "40");
@@ -115,18 +115,18 @@ TEST(Job, PadsDefaultToTwoContactsAndRecordTheirTorsionalFriction) {
   };
   // a gripper's grasp is its two pads; the torsional friction is derived (< 0) unless given
   const Job pads = readJob(writeJob("pads.yaml", "hand: h.yaml\nobject: o.yaml\ncontacts: pads\n"));
-  EXPECT_EQ(pads.contacts, "pads");
-  EXPECT_EQ(pads.min_contacts, kPadMinContacts);
-  EXPECT_LT(pads.torsional_friction, 0.0);
+  EXPECT_EQ(pads.planner.contacts, ContactKind::Pads);
+  EXPECT_EQ(pads.planner.min_contacts, kPadMinContacts);
+  EXPECT_LT(pads.planner.torsional_friction, 0.0);
   EXPECT_EQ(parameter(pads, "min_contacts"), "2");
   EXPECT_NE(parameter(pads, "torsional_friction"), "(absent)");
   const Job given = readJob(writeJob("pads3.yaml", "hand: h.yaml\nobject: o.yaml\ncontacts: pads\nmin_contacts: 3\ntorsional_friction: 0.004\n"));
-  EXPECT_EQ(given.min_contacts, 3);
-  EXPECT_EQ(given.torsional_friction, 0.004);
+  EXPECT_EQ(given.planner.min_contacts, 3);
+  EXPECT_EQ(given.planner.torsional_friction, 0.004);
   EXPECT_EQ(parameter(given, "torsional_friction"), "0.004");
   // point contacts keep their header as it was (no torsional_friction line) unless the key is given
   const Job tips = readJob(writeJob("tips.yaml", "hand: h.yaml\nobject: o.yaml\n"));
-  EXPECT_EQ(tips.min_contacts, 3);
+  EXPECT_EQ(tips.planner.min_contacts, 3);
   EXPECT_EQ(parameter(tips, "torsional_friction"), "(absent)");
   const Job soft = readJob(writeJob("soft.yaml", "hand: h.yaml\nobject: o.yaml\ntorsional_friction: 0.002\n"));
   EXPECT_EQ(parameter(soft, "torsional_friction"), "0.002");

@@ -166,37 +166,37 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
   const auto i = [](long long x) { return std::to_string(x); };
   // every key with a plain default, as the empty job holds it
   const std::map<std::string, std::string> expected = {
-      {"frames", j.frames}, {"contacts", j.contacts}, {"ranking", j.ranking},
-      {"surface_points", i(j.surface_points)}, {"rolls", i(j.rolls)}, {"standoffs", numbers(j.standoffs)},
-      {"thumb_candidates", i(j.thumb_candidates)}, {"finger_candidates", i(j.finger_candidates)},
-      {"positions", i(j.positions)}, {"orientations", i(j.orientations)},
-      {"k_max", i(j.k_max)}, {"r_min", formatDouble(j.r_min)},
+      {"frames", frameKindName(j.planner.frames)}, {"contacts", contactKindName(j.planner.contacts)}, {"ranking", rankingName(j.list.ranking)},
+      {"surface_points", i(j.planner.surface.points)}, {"rolls", i(j.planner.surface.rolls)}, {"standoffs", numbers(j.planner.surface.standoffs)},
+      {"thumb_candidates", i(j.planner.thumb_candidates)}, {"finger_candidates", i(j.planner.finger_candidates)},
+      {"positions", i(j.planner.positions)}, {"orientations", i(j.planner.orientations)},
+      {"k_max", i(j.workspace.k_max)}, {"r_min", formatDouble(j.workspace.r_min)},
       {"force_ellipsoid_angle_deg", degreesParameter(j, "force_ellipsoid_angle_deg")},
       {"sharp_edge_angle_deg", degreesParameter(j, "sharp_edge_angle_deg")},
-      {"friction", formatDouble(j.friction)}, {"cone_edges", i(j.cone_edges)}, {"min_contacts", i(j.min_contacts)},
-      {"use_hierarchy", b(j.use_hierarchy)},
-      {"max_grasps", i(j.max_grasps)}, {"remove_duplicates", b(j.remove_duplicates)},
-      {"duplicate_tolerance", formatDouble(j.duplicate_tolerance)},
+      {"friction", formatDouble(j.planner.friction)}, {"cone_edges", i(j.planner.cone_edges)}, {"min_contacts", i(j.planner.min_contacts)},
+      {"use_hierarchy", b(j.planner.use_hierarchy)},
+      {"max_grasps", i(j.list.max_grasps)}, {"remove_duplicates", b(j.list.remove_duplicates)},
+      {"duplicate_tolerance", formatDouble(j.list.duplicate_tolerance)},
       {"duplicate_angle_deg", degreesParameter(j, "duplicate_angle_deg")},
-      {"thin_to", i(j.thin_to)}, {"thin_length", formatDouble(j.thin_length)},
-      {"seed", std::to_string(j.seed)}, {"threads", i(j.threads)},
-      {"output.dir", fs::path(j.out_dir).filename().string()},
-      {"output.formats", std::string(j.write_csv && j.write_yaml ? "[csv, yaml]" : "?")},
-      {"output.scenes", i(j.scene_exports)},
-      {"min_epsilon", formatDouble(j.min_epsilon)},
-      {"shake.enabled", b(j.shake)}, {"shake.mass", formatDouble(j.shake_mass)},
-      {"shake.max_torque", formatDouble(j.shake_max_torque)}, {"shake.squeeze_force", formatDouble(j.shake_squeeze_force)},
-      {"shake.keep", b(j.shake_keep)}, {"shake.candidates", i(j.shake_candidates)},
-      {"shake.max_drift_mm", formatDouble(j.shake_max_drift_mm)}, {"shake.max_drift_deg", formatDouble(j.shake_max_drift_deg)},
+      {"thin_to", i(j.list.thin_to)}, {"thin_length", formatDouble(j.list.thin_length)},
+      {"seed", std::to_string(j.run.seed)}, {"threads", i(j.run.threads)},
+      {"output.dir", fs::path(j.run.out_dir).filename().string()},
+      {"output.formats", std::string(j.run.formats.csv && j.run.formats.yaml ? "[csv, yaml]" : "?")},
+      {"output.scenes", i(j.run.scene_exports)},
+      {"min_epsilon", formatDouble(j.list.min_epsilon)},
+      {"shake.enabled", b(j.list.shake)}, {"shake.mass", formatDouble(j.shake.mass)},
+      {"shake.max_torque", formatDouble(j.shake.max_torque)}, {"shake.squeeze_force", formatDouble(j.shake.squeeze_force)},
+      {"shake.keep", b(j.list.shake_keep)}, {"shake.candidates", i(j.list.shake_candidates)},
+      {"shake.max_drift_mm", formatDouble(j.shake.max_drift_mm)}, {"shake.max_drift_deg", formatDouble(j.shake.max_drift_deg)},
   };
   // keys whose default the README says in words: required, or derived when the run starts (the
   // job holds the marker checked here)
-  EXPECT_EQ(j.object_scale, 0.0);
-  EXPECT_EQ(j.object_target_size, 0.0);
-  EXPECT_EQ(j.sample_step, 0.0);          // half the fingertip radius (jobSampleStep)
-  EXPECT_LT(j.sharp_edge_distance, 0.0);  // the contact patch radius (jobSharpEdgeDistance)
-  EXPECT_LT(j.torsional_friction, 0.0);   // 0, or the pads' patch (jobTorsionalFriction)
-  EXPECT_EQ(j.name, "empty");             // the job name
+  EXPECT_EQ(j.run.object_scale, 0.0);
+  EXPECT_EQ(j.run.object_target_size, 0.0);
+  EXPECT_EQ(j.object.sample_step, 0.0);          // half the fingertip radius (jobSampleStep)
+  EXPECT_LT(j.planner.sharp_edge_distance, 0.0);  // the contact patch radius (jobSharpEdgeDistance)
+  EXPECT_LT(j.planner.torsional_friction, 0.0);   // 0, or the pads' patch (jobTorsionalFriction)
+  EXPECT_EQ(j.run.name, "empty");             // the job name
   const std::set<std::string> in_words = {"hand", "object", "object_scale", "object_target_size", "sample_step",
                                           "sharp_edge_distance", "torsional_friction", "output.name", "cache_dir"};
   const auto rows = readmeJobTable();

@@ -52,9 +52,9 @@ TEST(JobOptions, EmptyJobGivesThePlannerItsDefaults) {
   EXPECT_EQ(o.threads, d.threads);
   EXPECT_EQ(o.shard, d.shard);
   EXPECT_EQ(o.shards, d.shards);
-  // the header records the planner's names of the frame and contact kinds
-  EXPECT_EQ(j.frames, frameKindName(d.frames));
-  EXPECT_EQ(j.contacts, contactKindName(d.contacts));
+  // the job holds the planner's modes themselves; the header records their names
+  EXPECT_EQ(j.planner.frames, d.frames);
+  EXPECT_EQ(j.planner.contacts, d.contacts);
 }
 
 TEST(JobOptions, EmptyJobGivesTheWorkspaceSpheresTheirDefaults) {
@@ -80,7 +80,7 @@ TEST(JobOptions, EmptyJobGivesTheRobustQualityItsDefaults) {
   EXPECT_EQ(o.threads, d.threads);
   // the list's floor (the job's min_epsilon) lets the measure skip grasps certainly below it;
   // the stage alone has no floor
-  EXPECT_EQ(o.min_epsilon, j.min_epsilon);
+  EXPECT_EQ(o.min_epsilon, j.list.min_epsilon);
   EXPECT_EQ(d.min_epsilon, 0.0);
 }
 
@@ -132,10 +132,10 @@ TEST(JobOptions, EmptyJobGivesTheObjectModelItsDefaultsAndDerivesTwoFromTheHand)
 // the job's seed and threads go to every stage: the same defaults
 TEST(JobOptions, EmptyJobSeedAndThreadsAreEveryStagesDefaults) {
   const Job j = emptyJob();
-  EXPECT_EQ(j.seed, PlannerOptions{}.surface.seed);
-  EXPECT_EQ(j.seed, ObjectModelOptions{}.seed);
-  EXPECT_EQ(j.seed, RobustOptions{}.seed);
-  EXPECT_EQ(j.threads, PlannerOptions{}.threads);
-  EXPECT_EQ(j.threads, RobustOptions{}.threads);
-  EXPECT_EQ(j.threads, ShakeOptions{}.threads);
+  EXPECT_EQ(j.run.seed, PlannerOptions{}.surface.seed);
+  EXPECT_EQ(j.run.seed, ObjectModelOptions{}.seed);
+  EXPECT_EQ(j.run.seed, RobustOptions{}.seed);
+  EXPECT_EQ(j.run.threads, PlannerOptions{}.threads);
+  EXPECT_EQ(j.run.threads, RobustOptions{}.threads);
+  EXPECT_EQ(j.run.threads, ShakeOptions{}.threads);
 }

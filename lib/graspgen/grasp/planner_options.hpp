@@ -1,6 +1,6 @@
 #pragma once
 // The planner's options (planGrasps, grasp_planner.hpp) and the surface frame sampler's
-// (surface_frames.hpp): plain values, so that the job file (io/job.hpp) takes its defaults from
+// (surface_frames.hpp): plain values, so that the job (job/job_options.hpp) takes its defaults from
 // here and nowhere else.
 #include <atomic>
 #include <cmath>
@@ -36,13 +36,13 @@ struct PlannerOptions {
   double force_ellipsoid_angle = 70.0 * M_PI / 180.0;  // contacts beyond it are filtered
   // contacts closer to a sharp edge (on their patch) are filtered: the contact patch radius of a
   // 13 mm fingertip (SAH) at contact_tolerance, rounded; a job derives it from its hand instead
-  // (contactPatchRadius, grasp_job.hpp)
+  // (contactPatchRadius, job/job_runner.hpp)
   double sharp_edge_distance = 0.0036;
   double friction = 0.5;
   int cone_edges = 8;
   // soft-finger contacts (WrenchOptions::torsion, m): the largest moment about a contact's normal
   // per newton of normal force; 0: point contacts (fingertips and links by default; a job derives
-  // it for pads: jobTorsionalFriction, grasp_job.hpp)
+  // it for pads: jobTorsionalFriction, job/job_runner.hpp)
   double torsional_friction = 0.0;
   int min_contacts = 3;
   // fingers after the thumb only try surface points whose normal faces away from the thumb's

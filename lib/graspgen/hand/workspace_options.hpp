@@ -1,6 +1,6 @@
 #pragma once
 // The options of the workspace spheres (Algorithm 1, finger_workspace.hpp): plain values, so that
-// the job file (io/job.hpp) and `graspgen hand-info` take their defaults from here.
+// the job (job/job_options.hpp) and `graspgen hand-info` take their defaults from here.
 #include <cstdint>
 #include <string>
 

@@ -269,7 +269,7 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
     H.object_scale = h["object"]["scale"].as<double>(1.0);
     H.seed = h["seed"].as<std::uint64_t>(0);
     if (h["parameters"]) {
-      // the keys graspgen verify re-checks grasps with are held to the job's ranges (io/job.hpp)
+      // the keys graspgen verify re-checks grasps with are held to the job's ranges (io/stability_keys.hpp)
       YAML::Node stability(YAML::NodeType::Map);
       for (const auto& kv : h["parameters"]) {
         H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());

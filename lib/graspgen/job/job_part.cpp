@@ -137,6 +137,44 @@ std::string handProblem(const HandModel& hand, const Grasp& g) {
   return {};
 }
 
+// grasp i of a part (its 'grasp' line and the lines after it)
+Grasp readPartGrasp(Reader& r, std::uint64_t i) {
+  Grasp g;
+  r.expect("grasp");
+  g.frame_index = r.u64();
+  g.rank = int(r.i64());
+  g.contact_count = int(r.i64());
+  g.curvature_quality = r.dbl();
+  g.epsilon = r.dbl();
+  for (int row = 0; row < 3; ++row)
+    for (int c = 0; c < 4; ++c) g.X_OP.matrix()(row, c) = r.dbl();
+  r.expect("joints");
+  const std::uint64_t nj = r.u64();
+  for (std::uint64_t j = 0; j < nj; ++j) {
+    std::string name = r.word();
+    g.joints.emplace_back(std::move(name), r.dbl());
+  }
+  r.expect("fingers");
+  const std::uint64_t nf = r.u64();
+  for (std::uint64_t j = 0; j < nf; ++j) g.fingers.push_back(r.contact());
+  r.expect("link_contacts");
+  const std::uint64_t nl = r.u64();
+  for (std::uint64_t j = 0; j < nl; ++j) g.link_contacts.push_back(r.contact());
+  r.expect("holding");
+  GraspHolding& h = g.holding;
+  h.has_quality = r.flag();
+  h.epsilon_fine = r.dbl();
+  h.robustness = r.dbl();
+  h.shaken = r.flag();
+  h.shake_pass = r.flag();
+  h.shake_drift_mm = r.dbl();
+  h.shake_drift_deg = r.dbl();
+  // the list reader's rules (a merge must not write what its reader refuses)
+  if (const std::string problem = graspValueProblem(g); !problem.empty())
+    r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
+  return g;
+}
+
 }  // namespace
 
 std::string partSuffix(std::uint64_t shard, std::uint64_t shards) {
@@ -234,42 +272,7 @@ GraspPart readGraspPart(const std::string& path) {
   }
   r.expect("grasps");
   if (r.u64() != count) r.fail("grasp count differs from the closing line");
-  for (std::uint64_t i = 0; i < count; ++i) {
-    Grasp g;
-    r.expect("grasp");
-    g.frame_index = r.u64();
-    g.rank = int(r.i64());
-    g.contact_count = int(r.i64());
-    g.curvature_quality = r.dbl();
-    g.epsilon = r.dbl();
-    for (int row = 0; row < 3; ++row)
-      for (int c = 0; c < 4; ++c) g.X_OP.matrix()(row, c) = r.dbl();
-    r.expect("joints");
-    const std::uint64_t nj = r.u64();
-    for (std::uint64_t j = 0; j < nj; ++j) {
-      std::string name = r.word();
-      g.joints.emplace_back(std::move(name), r.dbl());
-    }
-    r.expect("fingers");
-    const std::uint64_t nf = r.u64();
-    for (std::uint64_t j = 0; j < nf; ++j) g.fingers.push_back(r.contact());
-    r.expect("link_contacts");
-    const std::uint64_t nl = r.u64();
-    for (std::uint64_t j = 0; j < nl; ++j) g.link_contacts.push_back(r.contact());
-    r.expect("holding");
-    GraspHolding& h = g.holding;
-    h.has_quality = r.flag();
-    h.epsilon_fine = r.dbl();
-    h.robustness = r.dbl();
-    h.shaken = r.flag();
-    h.shake_pass = r.flag();
-    h.shake_drift_mm = r.dbl();
-    h.shake_drift_deg = r.dbl();
-    // the list reader's rules (a merge must not write what its reader refuses)
-    if (const std::string problem = graspValueProblem(g); !problem.empty())
-      r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
-    p.grasps.push_back(std::move(g));
-  }
+  for (std::uint64_t i = 0; i < count; ++i) p.grasps.push_back(readPartGrasp(r, i));
   return p;
 }
 
@@ -280,18 +283,18 @@ ShardReport runJobShard(const Job& job, std::uint64_t shard, std::uint64_t shard
     throw Error("", "--shard", "shard " + std::to_string(shard) + "/" + std::to_string(shards) + " is outside 1..N",
                 "give K/N with 1 <= K <= N");
   ShardReport rep;
-  rep.part_path = (fs::path(job.out_dir) / (job.name + partSuffix(shard, shards))).string();
+  rep.part_path = (fs::path(job.run.out_dir) / (job.run.name + partSuffix(shard, shards))).string();
   {  // an unwritable folder fails before any heavy work
     std::error_code ec;
-    fs::create_directories(job.out_dir, ec);
-    if (ec || !fs::is_directory(job.out_dir))
-      throw Error(job.out_dir, "", "cannot create the output folder: " + ec.message(), "choose a writable --out");
+    fs::create_directories(job.run.out_dir, ec);
+    if (ec || !fs::is_directory(job.run.out_dir))
+      throw Error(job.run.out_dir, "", "cannot create the output folder: " + ec.message(), "choose a writable --out");
   }
-  std::shared_ptr<const HandModel> hand = loadHand(job.hand_yaml);
+  std::shared_ptr<const HandModel> hand = loadHand(job.run.hand_yaml);
   GraspPart& p = rep.part;
   p.job_path = job.path;
   p.job_file = fs::absolute(job.path).lexically_normal().string();
-  p.seed = job.seed;
+  p.seed = job.run.seed;
   p.shard = shard;
   p.shards = shards;
   // resume: a complete part of this very job is kept (anything else there is planned again). The
@@ -300,7 +303,7 @@ ShardReport runJobShard(const Job& job, std::uint64_t shard, std::uint64_t shard
     try {
       p.job_digest = jobDigest(job, hand->digest);
       GraspPart old = readGraspPart(rep.part_path);
-      if (old.job_digest == p.job_digest && old.shard == shard && old.shards == shards && old.seed == job.seed &&
+      if (old.job_digest == p.job_digest && old.shard == shard && old.shards == shards && old.seed == job.run.seed &&
           old.job_path == job.path) {
         rep.part = std::move(old);
         rep.skipped = true;
@@ -358,10 +361,10 @@ JobReport mergeJobParts(const std::vector<std::string>& paths, const std::string
 
   Job job = readJob(first.job_file);
   job.path = first.job_path;  // as the shards were given it (the lists' header records it)
-  job.seed = first.seed;
-  job.out_dir = fs::absolute(out_dir).lexically_normal().string();
-  job.threads = threads;
-  OutputSet outputs(job.out_dir, job.name, isJobOutputSuffix);
+  job.run.seed = first.seed;
+  job.run.out_dir = fs::absolute(out_dir).lexically_normal().string();
+  job.run.threads = threads;
+  OutputSet outputs(job.run.out_dir, job.run.name, isJobOutputSuffix);
   JobReport r;
   r.models = loadJobModels(job);
   r.job_digest = jobDigest(job, r.models.hand->digest);

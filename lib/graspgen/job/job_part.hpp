@@ -3,7 +3,7 @@
 // (a fixed split by frame index) and writes a part file: the shard's planned grasps exactly as
 // the planner returns them (before the ranking stages, every double bit-exact) with their
 // per-grasp robust measures (computeJobQuality: they depend on each grasp alone), its stage
-// counts, and the job digest (grasp_job.hpp). A merge reads the N parts, checks that they are the N
+// counts, and the job digest (job_runner.hpp). A merge reads the N parts, checks that they are the N
 // shards of one job whose inputs are unchanged, puts the union in the planner's order and runs
 // the same stages after planning (finishJob): its outputs are byte-identical to the unsharded run.
 // A part file is sealed like a grasp list: its last line carries the grasp count and a digest of

@@ -50,19 +50,19 @@ bool isJobOutputSuffix(const std::string& s) {
 JobModels loadJobModels(const Job& job, std::shared_ptr<const HandModel> hand) {
   JobModels m;
   auto t0 = Clock::now();
-  m.hand = hand ? std::move(hand) : loadHand(job.hand_yaml);
+  m.hand = hand ? std::move(hand) : loadHand(job.run.hand_yaml);
   m.seconds_hand = since(t0);
 
   t0 = Clock::now();
   // the job's scale or target size, else the descriptor's
   MeshLoadOptions load;
-  if (job.object_scale > 0) load = MeshLoadOptions{job.object_scale, 0.0};
-  if (job.object_target_size > 0) load = MeshLoadOptions{1.0, job.object_target_size};
+  if (job.run.object_scale > 0) load = MeshLoadOptions{job.run.object_scale, 0.0};
+  if (job.run.object_target_size > 0) load = MeshLoadOptions{1.0, job.run.object_target_size};
   const ObjectModelOptions oo = objectModelOptions(job, *m.hand);
   m.sample_step = oo.sample_step;
   m.sharp_edge_distance = oo.sharp_edge_reach;
   m.torsional_friction = jobTorsionalFriction(job, *m.hand);
-  m.object = loadObjectModel(job.object, load, oo);
+  m.object = loadObjectModel(job.run.object, load, oo);
   m.object_mesh = m.object->source;
   m.object_scale = m.object->applied_scale;
   m.seconds_object = since(t0);
@@ -86,82 +86,59 @@ double smallestTipRadius(const HandModel& hand) {
 
 double jobSampleStep(const Job& job, const HandModel& hand) {
   // the paper derives the sampling step from the fingertip radius; half of it by default
-  return job.sample_step > 0 ? job.sample_step : 0.5 * smallestTipRadius(hand);
+  return job.object.sample_step > 0 ? job.object.sample_step : 0.5 * smallestTipRadius(hand);
 }
 
 double jobSharpEdgeDistance(const Job& job, const HandModel& hand) {
   // by default the radius of the patch a fingertip touches when pressed as deep as the contact
   // tolerance allows (3.6 mm for a 13 mm fingertip); the paper's fingertip width (26 mm) removes
   // most contacts on low-poly meshes
-  return job.sharp_edge_distance >= 0 ? job.sharp_edge_distance
+  return job.planner.sharp_edge_distance >= 0 ? job.planner.sharp_edge_distance
                                       : contactPatchRadius(smallestTipRadius(hand), PlannerOptions{}.contact_tolerance);
 }
 
 double jobTorsionalFriction(const Job& job, const HandModel& hand) {
-  if (job.torsional_friction >= 0) return job.torsional_friction;
-  return job.contacts == "pads" ? 2.0 * job.friction * smallestTipRadius(hand) / 3.0 : 0.0;
+  const PlannerOptions& p = job.planner;
+  if (p.torsional_friction >= 0) return p.torsional_friction;
+  return p.contacts == ContactKind::Pads ? 2.0 * p.friction * smallestTipRadius(hand) / 3.0 : 0.0;
 }
 
+// each stage's struct is the job's, with the run's seed and threads and the values derived from
+// the hand (the job holds markers for those: job_options.hpp)
 ObjectModelOptions objectModelOptions(const Job& job, const HandModel& hand) {
-  ObjectModelOptions oo;
+  ObjectModelOptions oo = job.object;
   oo.sample_step = jobSampleStep(job, hand);
   oo.sharp_edge_reach = jobSharpEdgeDistance(job, hand);
-  oo.sharp_edge_angle = job.sharp_edge_angle;
-  oo.seed = job.seed;
+  oo.seed = job.run.seed;
   return oo;
 }
 
-WorkspaceOptions workspaceOptions(const Job& job) {
-  WorkspaceOptions wo;
-  wo.k_max = job.k_max;
-  wo.r_min = job.r_min;
-  wo.cache_dir = job.cache_dir;
-  return wo;
-}
+WorkspaceOptions workspaceOptions(const Job& job) { return job.workspace; }
 
 RobustOptions robustOptions(const Job& job, const JobModels& models) {
-  RobustOptions ro;
-  ro.friction = job.friction;
-  ro.cone_edges = job.cone_edges;
+  RobustOptions ro;  // not a stage of the job file: the planner's friction and cone
+  ro.friction = job.planner.friction;
+  ro.cone_edges = job.planner.cone_edges;
   ro.torsional_friction = models.torsional_friction;
-  ro.seed = job.seed;
-  ro.threads = job.threads;
-  ro.min_epsilon = job.min_epsilon;  // grasps certainly below it are dropped unmeasured
+  ro.seed = job.run.seed;
+  ro.threads = job.run.threads;
+  ro.min_epsilon = job.list.min_epsilon;  // grasps certainly below it are dropped unmeasured
   return ro;
 }
 
 ShakeOptions shakeOptions(const Job& job) {
-  ShakeOptions so;
-  so.mass = job.shake_mass;
-  so.friction = job.friction;
-  so.max_torque = job.shake_max_torque;
-  so.squeeze_force = job.shake_squeeze_force;
-  so.max_drift_mm = job.shake_max_drift_mm;
-  so.max_drift_deg = job.shake_max_drift_deg;
-  so.threads = job.threads;
+  ShakeOptions so = job.shake;
+  so.friction = job.planner.friction;
+  so.threads = job.run.threads;
   return so;
 }
 
 PlannerOptions plannerOptions(const Job& job, const JobModels& models) {
-  PlannerOptions o;
-  o.frames = job.frames == "grid" ? FrameKind::Grid : FrameKind::Surface;
-  o.positions = std::uint64_t(job.positions);
-  o.orientations = std::uint64_t(job.orientations);
-  o.surface.points = std::uint64_t(job.surface_points);
-  o.surface.rolls = job.rolls;
-  o.surface.standoffs = job.standoffs;
-  o.thumb_candidates = job.thumb_candidates;
-  o.finger_candidates = job.finger_candidates;
-  o.surface.seed = job.seed;
-  o.contacts = job.contacts == "links" ? ContactKind::Links : job.contacts == "pads" ? ContactKind::Pads : ContactKind::Fingertips;
-  o.force_ellipsoid_angle = job.force_ellipsoid_angle;
+  PlannerOptions o = job.planner;
+  o.surface.seed = job.run.seed;
   o.sharp_edge_distance = models.sharp_edge_distance;
-  o.friction = job.friction;
-  o.cone_edges = job.cone_edges;
   o.torsional_friction = models.torsional_friction;
-  o.min_contacts = job.min_contacts;
-  o.use_hierarchy = job.use_hierarchy;
-  o.threads = job.threads;
+  o.threads = job.run.threads;
   return o;
 }
 
@@ -176,7 +153,7 @@ GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Gra
   h.hand_digest = models.hand->digest;
   h.object_mesh = models.object_mesh;
   h.object_scale = models.object_scale;
-  h.seed = job.seed;
+  h.seed = job.run.seed;
   h.parameters = job.parameters;
   // the values used, where the job left them to their defaults (0 step, negative distance)
   for (auto& [k, v] : h.parameters) {
@@ -194,7 +171,7 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   JobReport r;
   // the output folder is checked (and an interrupted commit of this name finished) before any
   // heavy work; everything is staged beside it and replaces the previous set at the end
-  OutputSet outputs(job.out_dir, job.name, isJobOutputSuffix);
+  OutputSet outputs(job.run.out_dir, job.run.name, isJobOutputSuffix);
   r.models = loadJobModels(job);
   throwIfCancelled(cancel);
   PlannerOptions po = plannerOptions(job, r.models);
@@ -207,7 +184,7 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
 }
 
 void computeJobQuality(const Job& job, const JobModels& models, std::vector<Grasp>& grasps, const std::atomic<bool>* cancel) {
-  if (job.ranking != "robust" && job.min_epsilon <= 0) return;
+  if (job.list.ranking != Ranking::Robust && job.list.min_epsilon <= 0) return;
   RobustOptions ro = robustOptions(job, models);
   ro.cancel = cancel;
   // each grasp's measures depend on that grasp alone (its perturbations come from its frame
@@ -239,56 +216,71 @@ std::string emptyListReason(const JobReport& r) {
   return "the list's stages (duplicates, thinning, cap) left none of " + n(planned) + " planned grasps";
 }
 
-void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start,
-               const std::atomic<bool>* cancel) {
+namespace {
+
+// the list's stages on the planner's ranked list: quality, floor, robust order, duplicates,
+// thinning, cap
+std::vector<Grasp> listStages(const Job& job, JobReport& r, const std::atomic<bool>* cancel) {
+  const ListOptions& L = job.list;
   std::vector<Grasp> grasps = r.result.grasps;
   // the measures of the robust ranking, the quality floor, and the robust order (the
   // planner's list comes in the paper's order)
-  if (job.ranking == "robust" || job.min_epsilon > 0) {
+  if (L.ranking == Ranking::Robust || L.min_epsilon > 0) {
     const auto t_quality = Clock::now();
     computeJobQuality(job, r.models, grasps, cancel);
-    r.below_min_epsilon = removeBelowEpsilon(grasps, job.min_epsilon);
-    if (job.ranking == "robust") rankGraspsRobust(grasps);
+    r.below_min_epsilon = removeBelowEpsilon(grasps, L.min_epsilon);
+    if (L.ranking == Ranking::Robust) rankGraspsRobust(grasps);
     for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);
     r.seconds_quality = since(t_quality);
   }
-  if (job.remove_duplicates) {
+  if (L.remove_duplicates) {
     const size_t before = grasps.size();
-    removeDuplicateGrasps(grasps, job.duplicate_tolerance, job.duplicate_angle);
+    removeDuplicateGrasps(grasps, L.duplicate_tolerance, L.duplicate_angle);
     r.duplicates_removed = before - grasps.size();
   }
-  if (job.thin_to > 0 && grasps.size() > size_t(job.thin_to)) {
+  if (L.thin_to > 0 && grasps.size() > size_t(L.thin_to)) {
     const size_t before = grasps.size();
-    thinGrasps(grasps, size_t(job.thin_to), job.thin_length > 0 ? job.thin_length : palmReach(grasps));
+    thinGrasps(grasps, size_t(L.thin_to), L.thin_length > 0 ? L.thin_length : palmReach(grasps));
     r.thinned = before - grasps.size();
   }
-  if (job.max_grasps > 0 && grasps.size() > size_t(job.max_grasps)) {
-    r.capped = grasps.size() - size_t(job.max_grasps);
-    grasps.resize(size_t(job.max_grasps));
+  if (L.max_grasps > 0 && grasps.size() > size_t(L.max_grasps)) {
+    r.capped = grasps.size() - size_t(L.max_grasps);
+    grasps.resize(size_t(L.max_grasps));
   }
-  r.list = makeGraspList(job, r.models, std::move(grasps));
-  if (job.shake) {  // the physics check of the list as it will be written
-    const auto t_shake = Clock::now();
-    ShakeOptions so = shakeOptions(job);
-    so.torsional_friction = r.models.torsional_friction;  // derived from the hand, as the planner's
-    so.cancel = cancel;
-    checkShakeOptions(so, job.path);
-    const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
-    // the best candidates only (shake.candidates); the grasps that hold then come first
-    const size_t n = job.shake_candidates > 0 ? std::min(r.list.grasps.size(), size_t(job.shake_candidates)) : r.list.grasps.size();
-    const std::vector<Grasp> best(r.list.grasps.begin(), r.list.grasps.begin() + long(n));
-    r.shake = applyShake(r.list, shakeGrasps(*model, best, so), job.shake_keep, job.shake_candidates > 0);
-    r.shake.seconds = since(t_shake);
-    r.shake.threads = so.threads;
-    r.shaken = true;
-    for (const auto& kv : shakeOptionList(so)) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
-  }
+  return grasps;
+}
+
+// the physics check of the list as it will be written (shake.enabled)
+void shakeList(const Job& job, JobReport& r, const std::atomic<bool>* cancel) {
+  const auto t_shake = Clock::now();
+  ShakeOptions so = shakeOptions(job);
+  so.torsional_friction = r.models.torsional_friction;  // derived from the hand, as the planner's
+  so.cancel = cancel;
+  checkShakeOptions(so, job.path);
+  const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
+  // the best candidates only (shake.candidates); the grasps that hold then come first
+  const int candidates = job.list.shake_candidates;
+  const size_t n = candidates > 0 ? std::min(r.list.grasps.size(), size_t(candidates)) : r.list.grasps.size();
+  const std::vector<Grasp> best(r.list.grasps.begin(), r.list.grasps.begin() + long(n));
+  r.shake = applyShake(r.list, shakeGrasps(*model, best, so), job.list.shake_keep, candidates > 0);
+  r.shake.seconds = since(t_shake);
+  r.shake.threads = so.threads;
+  r.shaken = true;
+  for (const auto& kv : shakeOptionList(so)) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
+}
+
+}  // namespace
+
+void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start,
+               const std::atomic<bool>* cancel) {
+  r.list = makeGraspList(job, r.models, listStages(job, r, cancel));
+  if (job.list.shake) shakeList(job, r, cancel);
 
   throwIfCancelled(cancel);  // the last check: writing and the commit take milliseconds
   const auto t_write = Clock::now();
-  if (job.write_csv) { writeFileAtomic(outputs.stage(".csv"), graspListCsv(r.list)); r.outputs.push_back(outputs.final(".csv")); }
-  if (job.write_yaml) { writeFileAtomic(outputs.stage(".yaml"), graspListYaml(r.list)); r.outputs.push_back(outputs.final(".yaml")); }
-  for (int i = 0; i < job.scene_exports && i < int(r.list.grasps.size()); ++i) {
+  if (job.run.formats.csv) { writeFileAtomic(outputs.stage(".csv"), graspListCsv(r.list)); r.outputs.push_back(outputs.final(".csv")); }
+  if (job.run.formats.yaml) { writeFileAtomic(outputs.stage(".yaml"), graspListYaml(r.list)); r.outputs.push_back(outputs.final(".yaml")); }
+  for (int i = 0; i < job.run.scene_exports && i < int(r.list.grasps.size()); ++i) {
     const std::string suffix = ".grasp" + std::to_string(i + 1) + ".ply";
     exportGraspScene(outputs.stage(suffix), r.models, r.list.grasps[i]);
     r.outputs.push_back(outputs.final(suffix));
@@ -304,15 +296,16 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   // every input that shapes the outputs: the job as read (path, name, parameters, scale, shake,
   // formats, seed), the hand's files (hand_digest) and the object's bytes (descriptor and mesh)
   std::ostringstream s;
-  s << "graspgen-job/1|" << GRASPGEN_VERSION << "|" << job.path << "|" << job.name << "|" << hand_digest << "|"
-    << formatDouble(job.object_scale) << "|" << formatDouble(job.object_target_size) << "|seed=" << job.seed;
+  const RunOptions& run = job.run;
+  s << "graspgen-job/1|" << GRASPGEN_VERSION << "|" << job.path << "|" << run.name << "|" << hand_digest << "|"
+    << formatDouble(run.object_scale) << "|" << formatDouble(run.object_target_size) << "|seed=" << run.seed;
   for (const auto& [k, v] : job.parameters) s << "|" << k << "=" << v;
-  s << "|shake=" << job.shake << "," << formatDouble(job.shake_mass) << "," << formatDouble(job.shake_max_torque) << ","
-    << formatDouble(job.shake_squeeze_force) << "," << job.shake_keep << "|csv=" << job.write_csv
-    << "|yaml=" << job.write_yaml << "|scenes=" << job.scene_exports;
+  s << "|shake=" << job.list.shake << "," << formatDouble(job.shake.mass) << "," << formatDouble(job.shake.max_torque) << ","
+    << formatDouble(job.shake.squeeze_force) << "," << job.list.shake_keep << "|csv=" << run.formats.csv
+    << "|yaml=" << run.formats.yaml << "|scenes=" << run.scene_exports;
   std::uint64_t h = fnv1a64(s.str());
-  h = fnv1a64(readInputFile(job.object, "an object file", kMaxMeshBytes), h);
-  if (isObjectSpecPath(job.object)) h = fnv1a64(readInputFile(readObjectSpec(job.object).mesh_path, "a mesh file", kMaxMeshBytes), h);
+  h = fnv1a64(readInputFile(run.object, "an object file", kMaxMeshBytes), h);
+  if (isObjectSpecPath(run.object)) h = fnv1a64(readInputFile(readObjectSpec(run.object).mesh_path, "a mesh file", kMaxMeshBytes), h);
   return hex16(h);
 }
 
@@ -323,7 +316,7 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   j["hand"] = r.models.hand->name;
   j["object"] = r.models.object_mesh;
   j["object_scale"] = r.models.object_scale;
-  j["seed"] = job.seed;
+  j["seed"] = job.run.seed;
   j["job_digest"] = r.job_digest;
   j["threads"] = r.result.threads;
   j["surface_samples"] = r.models.object->samples.size();
@@ -384,8 +377,8 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   // every file the outputs depend on (a Makefile's dependencies: scripts/dataset)
   std::vector<std::string> inputs{fs::absolute(job.path).lexically_normal().string(), r.models.hand->yaml_path, r.models.hand->urdf_path};
   for (const auto& m : r.models.hand->mesh_files) inputs.push_back(fs::absolute(m).lexically_normal().string());
-  inputs.push_back(job.object);
-  if (r.models.object_mesh != job.object) inputs.push_back(r.models.object_mesh);
+  inputs.push_back(job.run.object);
+  if (r.models.object_mesh != job.run.object) inputs.push_back(r.models.object_mesh);
   j["inputs"] = inputs;
   // paths are bytes: one that is not UTF-8 is written with U+FFFD for its invalid bytes (JSON
   // holds text only), never an exception after the whole run

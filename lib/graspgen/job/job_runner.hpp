@@ -32,26 +32,26 @@ struct JobModels {
   double seconds_hand = 0, seconds_object = 0, seconds_workspace = 0;
 };
 
-// loads the hand (unless given: loaded already from job.hand_yaml), the object and the workspace
+// loads the hand (unless given: loaded already from job.run.hand_yaml), the object and the workspace
 // spheres of a job
 JobModels loadJobModels(const Job& job, std::shared_ptr<const HandModel> hand = nullptr);
 
-// The options of each stage of a job: the stage's defaults (its option struct) where the job left
-// a key out, with the job's seed and threads. Two keys default to a value derived from the hand:
-// the sampling step (half the smallest fingertip radius) and the sharp-edge distance (the contact
-// patch radius of the smallest fingertip at PlannerOptions::contact_tolerance).
+// The options of each stage of a job: the job's struct of the stage, with the job's seed and
+// threads. Two keys default to a value derived from the hand: the sampling step (half the smallest
+// fingertip radius) and the sharp-edge distance (the contact patch radius of the smallest
+// fingertip at PlannerOptions::contact_tolerance).
 ObjectModelOptions objectModelOptions(const Job& job, const HandModel& hand);
 WorkspaceOptions workspaceOptions(const Job& job);
 PlannerOptions plannerOptions(const Job& job, const JobModels& models);
 RobustOptions robustOptions(const Job& job, const JobModels& models);
 ShakeOptions shakeOptions(const Job& job);
-// the derived defaults (Job::sample_step 0, Job::sharp_edge_distance < 0), or the job's values
+// the derived defaults (the job's markers kDerivedSampleStep, kDerivedSharpEdgeDistance), or the job's values
 double jobSampleStep(const Job& job, const HandModel& hand);
 double jobSharpEdgeDistance(const Job& job, const HandModel& hand);
 // the radius of the patch a sphere of tip_radius touches when pressed sink deep into a plane:
 // sqrt(2 r d - d^2)
 double contactPatchRadius(double tip_radius, double sink);
-// Job::torsional_friction, or when it is left out: 0 (point contacts) except with contacts: pads,
+// the job's torsional friction, or when it is left out: 0 (point contacts) except with contacts: pads,
 // where a pad presses a patch: 2/3 friction x the smallest fingertip radius (the moment of
 // uniform pressure on a disc of that radius; a pad hand's fingertip sphere is the one inscribed
 // in its pad)
@@ -66,7 +66,7 @@ struct JobReport {
   GraspList list;
   std::uint64_t duplicates_removed = 0, thinned = 0, capped = 0;
   std::uint64_t below_min_epsilon = 0;  // dropped by min_epsilon (fine epsilon)
-  bool shaken = false;                  // job.shake: the written list went through the shake test
+  bool shaken = false;                  // job.list.shake: the written list went through the shake test
   ShakeSummary shake;                   // its counts
   double seconds_quality = 0;           // robust quality measures
   std::vector<std::string> outputs;  // files written
@@ -81,7 +81,7 @@ std::string emptyListReason(const JobReport& r);
 // true for the suffixes of a job's outputs (NAME + suffix): .csv, .yaml, .summary.json, .graspK.ply
 bool isJobOutputSuffix(const std::string& suffix);
 
-// runs the job and writes its outputs into job.out_dir, as a set (core/output_set.hpp): the
+// runs the job and writes its outputs into job.run.out_dir, as a set (core/output_set.hpp): the
 // folder is checked before planning; the previous run's files of the name are replaced at the end.
 // Once *cancel becomes true (another thread sets it) the run throws Cancelled within a frame or a
 // grasp of the stage it is in, leaving the previous outputs as they were (the hand, object and
@@ -99,7 +99,7 @@ void computeJobQuality(const Job& job, const JobModels& models, std::vector<Gras
 
 // the stages after planning, on r.result (the planner's ranked list): robust quality, min_epsilon,
 // robust order, duplicates, thinning, cap, shake; then writes the outputs into the staged set and
-// commits it. runJob and a merge of shards (grasp_part.hpp) both end here, so a merge writes the
+// commits it. runJob and a merge of shards (job_part.hpp) both end here, so a merge writes the
 // bytes the unsharded run writes.
 void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start,
                const std::atomic<bool>* cancel = nullptr);

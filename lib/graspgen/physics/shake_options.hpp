@@ -1,27 +1,35 @@
 #pragma once
-// The options of the shake test (shake.hpp): plain values, so that the job file (io/job.hpp) and
+// The options of the shake test (shake.hpp): plain values, so that the job (job/job_options.hpp) and
 // `graspgen shake` take their defaults from here.
 #include <atomic>
 
 namespace graspgen {
 
-struct ShakeOptions {
-  double mass = 0.2;                  // object mass (kg)
+// how a shake's world steps and how the fingers are driven (ShakeWorld, shake_world.hpp): the
+// part of the shake's options a world reads, so that a world is built from them as they are
+struct WorldOptions {
   double friction = 0.5;              // hand-object Coulomb friction (the list's friction by default)
   // soft-finger contacts (the list's torsional_friction, m): each contact point of a hand link also
   // resists a moment about its normal up to this x its normal force (Bullet's spinning friction),
   // the patch torsion that a few manifold points do not carry; 0: point contacts
   double torsional_friction = 0.0;
-  double acceleration = 9.81;         // load (m/s^2), one g
-  double squeeze_force = 5.0;         // N per touching finger (before balancing)
+  double time_step = 1.0 / 240;       // s
+  int solver_iterations = 40;         // fewer do not converge: at 10, 1 of 20 sphere grasps held, at 40 and 80 all
+  // finger drives: a position servo at the grasp joints whose torque is bounded by
+  // stiffness x |q_grasp - q| (a spring) and never more than max_torque
+  double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
   double stiffness = 10.0;            // N m/rad: joint spring of every revolute finger joint
   double stiffness_linear = 1000.0;   // N/m: the same for a prismatic joint
-  double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
+  double motor_gain = 0.1;            // share of the position error a motor removes per step
+};
+
+struct ShakeOptions : WorldOptions {
+  double mass = 0.2;                  // object mass (kg)
+  double acceleration = 9.81;         // load (m/s^2), one g
+  double squeeze_force = 5.0;         // N per touching finger (before balancing)
   double squeeze_time = 0.15;         // s
   double ramp_time = 0.1;             // s
   double load_time = 0.35;            // s, ramp included
-  double time_step = 1.0 / 240;       // s
-  int solver_iterations = 40;         // fewer do not converge: at 10, 1 of 20 sphere grasps held, at 40 and 80 all
   double max_drift_mm = 20.0;         // pass thresholds
   double max_drift_deg = 15.0;
   double link_mass = 0.03;            // kg per hand link

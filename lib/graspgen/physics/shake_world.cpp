@@ -137,18 +137,6 @@ struct ShakeScratch::Impl {
   std::vector<std::unique_ptr<btCompoundShape>> compounds;   // [urdf links] nullptr: no shape
 };
 
-WorldOptions worldOptions(const ShakeOptions& o) {
-  WorldOptions wo;
-  wo.friction = o.friction;
-  wo.torsional_friction = o.torsional_friction;
-  wo.time_step = o.time_step;
-  wo.solver_iterations = o.solver_iterations;
-  wo.max_torque = o.max_torque;
-  wo.stiffness = o.stiffness;
-  wo.stiffness_linear = o.stiffness_linear;
-  return wo;
-}
-
 ShakeScratch makeShakeScratch(const ShakeModel& m) {
   ShakeScratch s;
   s.impl = std::make_shared<ShakeScratch::Impl>();

@@ -65,23 +65,9 @@ struct ShakeScratch {
 };
 ShakeScratch makeShakeScratch(const ShakeModel& model);
 
-// how the world steps and how the fingers are driven
-// one set of defaults: the shake's (ShakeOptions), so a world a test builds is the product's
-struct WorldOptions {
-  double friction = ShakeOptions{}.friction;  // Coulomb coefficient of every hand-object contact
-  double torsional_friction = ShakeOptions{}.torsional_friction;  // m: each contact's moment about its normal <= this x its push
-  double time_step = ShakeOptions{}.time_step;
-  int solver_iterations = ShakeOptions{}.solver_iterations;
-  // finger drives: a position servo at the grasp joints whose torque is bounded by
-  // stiffness x |q_grasp - q| (a spring) and never more than max_torque
-  double max_torque = ShakeOptions{}.max_torque;  // N m per driven revolute joint (N for a prismatic one)
-  double stiffness = ShakeOptions{}.stiffness;    // N m / rad (revolute)
-  double stiffness_linear = ShakeOptions{}.stiffness_linear;  // N / m (prismatic)
-  double motor_gain = 0.1;     // share of the position error a motor removes per step
-};
-
-// the world options of a shake (its friction, step, solver and drives)
-WorldOptions worldOptions(const ShakeOptions& o);
+// the world options of a shake (its friction, step, solver and drives): WorldOptions is the part
+// of ShakeOptions a world reads (shake_options.hpp)
+inline WorldOptions worldOptions(const ShakeOptions& o) { return o; }
 
 // one world: hand at q, held there by its motors, with feed-forward torques tau ([hand joints],
 // N m or N; 0 for none) on its driven joints; object at X_PO (object in the palm frame)

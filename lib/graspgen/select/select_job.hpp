@@ -9,19 +9,14 @@
 
 namespace graspgen {
 
-struct SelectJob {
+// the selection's keys are the selector's options themselves (SelectOptions, select_options.hpp:
+// ring, base_samples, max_grasps, seed, solutions, solutions_per_base, clearance, threads), their
+// defaults the selector's; threads is the file's own: 0 = every core (SelectOptions needs >= 1)
+struct SelectJob : SelectOptions {
+  SelectJob() { threads = 0; }
   std::string path;                 // the selection file
   std::string grasps, robot, scene; // resolved paths
   Pose X_WO = Pose::Identity();     // object frame in the world
-  // the selection's keys: defaults of the selector (SelectOptions, select_options.hpp)
-  RingSpec ring;
-  int base_samples = SelectOptions{}.base_samples;
-  int max_grasps = SelectOptions{}.max_grasps;  // grasps tried per base, best first (0 = all)
-  std::uint64_t seed = SelectOptions{}.seed;
-  int solutions = SelectOptions{}.solutions;    // solutions wanted in total
-  int solutions_per_base = SelectOptions{}.solutions_per_base;  // at most this many from one base pose
-  double clearance = SelectOptions{}.clearance;  // m: smallest gap robot vs scene, object and itself
-  int threads = 0;                  // the file's own: 0 = every core (SelectOptions needs >= 1)
   std::string out_dir;              // resolved
   std::string out_name = "selection";  // NAME.yaml, NAME.csv, NAME.summary.json, NAME.scene.ply
 };

@@ -104,15 +104,7 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   P.grasps_path = job.grasps;
   P.object = meshShape(object.mesh);
   P.X_WO = job.X_WO;
-  SelectOptions O;
-  O.ring = job.ring;
-  O.base_samples = job.base_samples;
-  O.max_grasps = job.max_grasps;
-  O.seed = job.seed;
-  O.solutions = job.solutions;
-  O.solutions_per_base = job.solutions_per_base;
-  O.clearance = job.clearance;
-  O.threads = job.threads;
+  SelectOptions O = job;  // the selection's keys are the selector's options
   O.cancel = cancel;
   rep.result = selectGrasps(P, O);
   rep.message = verdict(rep.result);
