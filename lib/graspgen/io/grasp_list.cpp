@@ -12,7 +12,7 @@
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/io/stability_keys.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/text_quote.hpp"
 #include "graspgen/io/yaml_reader.hpp"
@@ -269,7 +269,7 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
     H.object_scale = h["object"]["scale"].as<double>(1.0);
     H.seed = h["seed"].as<std::uint64_t>(0);
     if (h["parameters"]) {
-      // the keys graspgen verify re-checks grasps with are held to the job's ranges (io/job.hpp)
+      // the keys graspgen verify re-checks grasps with are held to the job's ranges (io/stability_keys.hpp)
       YAML::Node stability(YAML::NodeType::Map);
       for (const auto& kv : h["parameters"]) {
         H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
@@ -280,7 +280,7 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
       }
       YamlMap keys(stability, path, "header.parameters");
       try {
-        readStabilityKeys(keys);
+        readStabilityKeys(keys, {});
       } catch (const Error& e) {
         throw Error(e.file(), e.where(), e.problem(), "regenerate the list with graspgen (its header records the job's parameters)");
       }
