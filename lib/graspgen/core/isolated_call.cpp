@@ -143,6 +143,85 @@ std::string describeStatus(int status) {
   return "exit status " + std::to_string(WEXITSTATUS(status));
 }
 
+// what the parent read from the child's pipe: the message's tag byte kept apart, so that the
+// rest becomes result.bytes without a copy
+struct ChildMessage {
+  char tag = 0;
+  bool tagged = false;
+  std::string received;
+  bool timed_out = false;
+};
+
+// reads the pipe fd until EOF or the wall deadline, polling so that a child that blocks or spins
+// is caught
+ChildMessage readChild(int fd, double wall_seconds) {
+  ChildMessage m;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wall_seconds);
+  char buf[1 << 16];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) {
+      m.timed_out = true;
+      break;
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1 << 30)));
+    if (r < 0 && errno == EINTR) continue;
+    if (r == 0) continue;  // the deadline is checked at the top
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // EOF: the child wrote its message or died
+    std::size_t skip = 0;
+    if (!m.tagged) {
+      m.tag = buf[0];
+      m.tagged = true;
+      skip = 1;
+    }
+    m.received.append(buf + skip, static_cast<std::size_t>(n) - skip);
+  }
+  return m;
+}
+
+// the outcome of a child that ended with status after sending m; an Error it sent is rethrown
+IsolatedResult decodeChild(ChildMessage& m, int status) {
+  IsolatedResult result;
+  if (m.timed_out || (WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL))) {
+    result.outcome = IsolatedOutcome::TimedOut;
+    result.detail = m.timed_out ? "wall-time budget" : "CPU-time budget";
+    return result;
+  }
+  const bool clean_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!clean_exit || !m.tagged) {
+    result.outcome = IsolatedOutcome::Crashed;
+    result.detail = describeStatus(status);
+    return result;
+  }
+  if (m.tag == 'R') {
+    result.outcome = IsolatedOutcome::Ok;
+    result.bytes = std::move(m.received);
+    return result;
+  }
+  if (m.tag == 'M') {
+    result.outcome = IsolatedOutcome::OutOfMemory;
+    return result;
+  }
+  if (m.tag == 'X') {
+    result.outcome = IsolatedOutcome::Failed;
+    result.detail = std::move(m.received);
+    return result;
+  }
+  std::size_t at = 0;
+  std::uint64_t kind = 0;
+  std::string file, where, problem, fix;
+  const std::string& received = m.received;
+  if (m.tag == 'E' && getU64(received, at, kind) && getString(received, at, file) && getString(received, at, where) &&
+      getString(received, at, problem) && getString(received, at, fix) && at == received.size())
+    throw Error(file, where, problem, fix, kind == 0 ? ErrorKind::BadInput : ErrorKind::Internal);
+  result.outcome = IsolatedOutcome::Crashed;
+  result.detail = "a damaged answer";
+  return result;
+}
+
 }  // namespace
 
 IsolatedResult runIsolated(const std::function<std::string()>& work, const IsolationLimits& limits) {
@@ -163,75 +242,13 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
     childMain(fds[1], parent, work, limits);
   }
   ::close(fds[1]);
-
-  IsolatedResult result;
-  // the message's tag byte is kept apart, so that the rest becomes result.bytes without a copy
-  char tag = 0;
-  bool tagged = false;
-  std::string received;
-  bool timed_out = false;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.wall_seconds);
-  char buf[1 << 16];
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1 << 30)));
-    if (r < 0 && errno == EINTR) continue;
-    if (r == 0) continue;  // the deadline is checked at the top
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // EOF: the child wrote its message or died
-    std::size_t skip = 0;
-    if (!tagged) {
-      tag = buf[0];
-      tagged = true;
-      skip = 1;
-    }
-    received.append(buf + skip, static_cast<std::size_t>(n) - skip);
-  }
+  ChildMessage m = readChild(fds[0], limits.wall_seconds);
   ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
+  if (m.timed_out) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (timed_out || (WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL))) {
-    result.outcome = IsolatedOutcome::TimedOut;
-    result.detail = timed_out ? "wall-time budget" : "CPU-time budget";
-    return result;
-  }
-  const bool clean_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!clean_exit || !tagged) {
-    result.outcome = IsolatedOutcome::Crashed;
-    result.detail = describeStatus(status);
-    return result;
-  }
-  if (tag == 'R') {
-    result.outcome = IsolatedOutcome::Ok;
-    result.bytes = std::move(received);
-    return result;
-  }
-  if (tag == 'M') {
-    result.outcome = IsolatedOutcome::OutOfMemory;
-    return result;
-  }
-  if (tag == 'X') {
-    result.outcome = IsolatedOutcome::Failed;
-    result.detail = std::move(received);
-    return result;
-  }
-  std::size_t at = 0;
-  std::uint64_t kind = 0;
-  std::string file, where, problem, fix;
-  if (tag == 'E' && getU64(received, at, kind) && getString(received, at, file) && getString(received, at, where) &&
-      getString(received, at, problem) && getString(received, at, fix) && at == received.size())
-    throw Error(file, where, problem, fix, kind == 0 ? ErrorKind::BadInput : ErrorKind::Internal);
-  result.outcome = IsolatedOutcome::Crashed;
-  result.detail = "a damaged answer";
-  return result;
+  return decodeChild(m, status);
 }
 
 }  // namespace graspgen

@@ -178,22 +178,26 @@ std::string graspPartText(const GraspPart& p) {
   return body + kCheck + std::to_string(p.grasps.size()) + " digest " + hex16(fnv1a64(body)) + "\n";
 }
 
-GraspPart readGraspPart(const std::string& path) {
-  const std::string text = readInputFile(path, "a part file", kMaxGraspListBytes);
+namespace {
+
+// the seal first: the last line names the count and the digest of every byte before it.
+// Returns the text before that line; count: the grasps it names
+std::string checkPartSeal(const std::string& path, const std::string& text, std::uint64_t& count) {
   Reader seal(path, "");
-  // the seal first: the last line names the count and the digest of every byte before it
   if (text.empty() || text.back() != '\n') seal.fail("no closing 'check' line (cut short?)");
   const std::size_t at = text.rfind('\n', text.size() - 2);
   const std::size_t start = at == std::string::npos ? 0 : at + 1;
   const std::string body = text.substr(0, start), last = text.substr(start);
   if (last.compare(0, std::char_traits<char>::length(kCheck), kCheck) != 0) seal.fail("no closing 'check' line (cut short?)");
   Reader tail(path, last.substr(std::char_traits<char>::length(kCheck)));
-  const std::uint64_t count = tail.u64();
+  count = tail.u64();
   tail.expect("digest");
   if (tail.word() != hex16(fnv1a64(body))) seal.fail("its bytes do not match its digest (cut short or edited)");
+  return body;
+}
 
-  Reader r(path, body);
-  GraspPart p;
+// format, job, seed, shard, frames and seconds
+void readPartHeader(Reader& r, GraspPart& p) {
   if (r.word() != kFormat) r.fail(std::string("expected the format line '") + kFormat + "'");
   r.expect("job");
   p.job_path = r.word();
@@ -211,65 +215,84 @@ GraspPart readGraspPart(const std::string& path) {
   r.expect("seconds");
   p.seconds = r.dbl();
   if (!(p.seconds >= 0 && p.seconds < 1e12)) r.fail("expected the shard's seconds as a number >= 0");
+}
+
+// the stage counts, histograms, times and per-finger counts
+void readPartStats(Reader& r, PlannerStats& st) {
   r.expect("stats");
   if (r.u64() != statCounters().size()) r.fail("another set of stage counts (another graspgen version?)");
   for (const auto& [name, member] : statCounters()) {
     r.expect(name);
-    p.stats.*member = r.u64();
+    st.*member = r.u64();
   }
   r.expect("placed");
-  for (auto& v : p.stats.placed_histogram) v = r.u64();
+  for (auto& v : st.placed_histogram) v = r.u64();
   r.expect("contacts");
-  for (auto& v : p.stats.contact_histogram) v = r.u64();
+  for (auto& v : st.contact_histogram) v = r.u64();
   r.expect("times");
   for (double PlannerStats::*t : kSeconds)
-    if (!((p.stats.*t = r.dbl()) >= 0 && p.stats.*t < 1e12)) r.fail("expected the stage times as numbers >= 0");
+    if (!((st.*t = r.dbl()) >= 0 && st.*t < 1e12)) r.fail("expected the stage times as numbers >= 0");
   r.expect("fingers");
-  p.stats.fingers.resize(std::min<std::uint64_t>(r.u64(), 1000));
-  for (FingerStats& f : p.stats.fingers) {
+  st.fingers.resize(std::min<std::uint64_t>(r.u64(), 1000));
+  for (FingerStats& f : st.fingers) {
     f.searched = r.u64();
     f.contact = r.u64();
     f.filtered = r.u64();
     f.at_rest = r.u64();
   }
+}
+
+// the i-th grasp (0-based), held to the list reader's rules (a merge must not write what its
+// reader refuses)
+Grasp readPartGrasp(Reader& r, std::uint64_t i) {
+  Grasp g;
+  r.expect("grasp");
+  g.frame_index = r.u64();
+  g.rank = int(r.i64());
+  g.contact_count = int(r.i64());
+  g.curvature_quality = r.dbl();
+  g.epsilon = r.dbl();
+  for (int row = 0; row < 3; ++row)
+    for (int c = 0; c < 4; ++c) g.X_OP.matrix()(row, c) = r.dbl();
+  r.expect("joints");
+  const std::uint64_t nj = r.u64();
+  for (std::uint64_t j = 0; j < nj; ++j) {
+    std::string name = r.word();
+    g.joints.emplace_back(std::move(name), r.dbl());
+  }
+  r.expect("fingers");
+  const std::uint64_t nf = r.u64();
+  for (std::uint64_t j = 0; j < nf; ++j) g.fingers.push_back(r.contact());
+  r.expect("link_contacts");
+  const std::uint64_t nl = r.u64();
+  for (std::uint64_t j = 0; j < nl; ++j) g.link_contacts.push_back(r.contact());
+  r.expect("holding");
+  GraspHolding& h = g.holding;
+  h.has_quality = r.flag();
+  h.epsilon_fine = r.dbl();
+  h.robustness = r.dbl();
+  h.shaken = r.flag();
+  h.shake_pass = r.flag();
+  h.shake_drift_mm = r.dbl();
+  h.shake_drift_deg = r.dbl();
+  if (const std::string problem = graspValueProblem(g); !problem.empty())
+    r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
+  return g;
+}
+
+}  // namespace
+
+GraspPart readGraspPart(const std::string& path) {
+  const std::string text = readInputFile(path, "a part file", kMaxGraspListBytes);
+  std::uint64_t count = 0;
+  const std::string body = checkPartSeal(path, text, count);
+  Reader r(path, body);
+  GraspPart p;
+  readPartHeader(r, p);
+  readPartStats(r, p.stats);
   r.expect("grasps");
   if (r.u64() != count) r.fail("grasp count differs from the closing line");
-  for (std::uint64_t i = 0; i < count; ++i) {
-    Grasp g;
-    r.expect("grasp");
-    g.frame_index = r.u64();
-    g.rank = int(r.i64());
-    g.contact_count = int(r.i64());
-    g.curvature_quality = r.dbl();
-    g.epsilon = r.dbl();
-    for (int row = 0; row < 3; ++row)
-      for (int c = 0; c < 4; ++c) g.X_OP.matrix()(row, c) = r.dbl();
-    r.expect("joints");
-    const std::uint64_t nj = r.u64();
-    for (std::uint64_t j = 0; j < nj; ++j) {
-      std::string name = r.word();
-      g.joints.emplace_back(std::move(name), r.dbl());
-    }
-    r.expect("fingers");
-    const std::uint64_t nf = r.u64();
-    for (std::uint64_t j = 0; j < nf; ++j) g.fingers.push_back(r.contact());
-    r.expect("link_contacts");
-    const std::uint64_t nl = r.u64();
-    for (std::uint64_t j = 0; j < nl; ++j) g.link_contacts.push_back(r.contact());
-    r.expect("holding");
-    GraspHolding& h = g.holding;
-    h.has_quality = r.flag();
-    h.epsilon_fine = r.dbl();
-    h.robustness = r.dbl();
-    h.shaken = r.flag();
-    h.shake_pass = r.flag();
-    h.shake_drift_mm = r.dbl();
-    h.shake_drift_deg = r.dbl();
-    // the list reader's rules (a merge must not write what its reader refuses)
-    if (const std::string problem = graspValueProblem(g); !problem.empty())
-      r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
-    p.grasps.push_back(std::move(g));
-  }
+  for (std::uint64_t i = 0; i < count; ++i) p.grasps.push_back(readPartGrasp(r, i));
   return p;
 }
 

@@ -81,6 +81,196 @@ void checkFormat(const std::string& path, const std::string& format) {
                 major > kGraspListMajor ? "read it with the graspgen that wrote it, or a newer one" : "regenerate the list with this graspgen");
 }
 
+// the CSV written beside the list has no header (hand, object, parameters) and no seal: named
+// as what it is, with the YAML list as the fix, instead of a missing-seal message
+void refuseCsvList(const std::string& path, const std::string& text) {
+  if (text.rfind("rank,frame,", 0) != 0) return;
+  std::filesystem::path yaml = std::filesystem::path(path).replace_extension(".yaml");
+  std::error_code ec;
+  throw Error(path, "line 1", "expected the YAML grasp list, got the CSV list (it has no header: hand, object and parameters)",
+              "pass the YAML list graspgen wrote beside it" + (std::filesystem::is_regular_file(yaml, ec) ? ": " + yaml.string() : std::string()));
+}
+
+// the format line first: another major version is refused before its body is read, whatever
+// the body looks like
+void checkFormatLine(const std::string& path, const std::string& text) {
+  const std::size_t fline = text.rfind("format:", 0) == 0 ? 0 : text.find("\nformat:");
+  if (fline == std::string::npos) return;
+  const std::size_t b = text.find(':', fline) + 1, e = text.find('\n', b);
+  std::string format = text.substr(b, e == std::string::npos ? std::string::npos : e - b);
+  format.erase(0, format.find_first_not_of(" \t\"'"));
+  format.erase(format.find_last_not_of(" \t\r\"'") + 1);
+  checkFormat(path, format);
+}
+
+// what the closing line says: the grasp count, and whether the digest matches the text
+struct ListSeal {
+  std::uint64_t count = 0;
+  bool sealed = false;
+};
+
+// the last line: check: {grasps: N, digest: "<16 hex of every byte before the line>"}
+ListSeal readSeal(const std::string& path, const std::string& text, bool unsealed) {
+  ListSeal seal;
+  const std::size_t at = text.rfind(std::string("\n") + kCheckKey);
+  if (at == std::string::npos && !unsealed)
+    throw Error(path, "last line", "expected the closing 'check: {grasps: N, digest: ...}' line, got none: the list is cut short or not a graspgen list",
+                "regenerate the list with graspgen");
+  if (at == std::string::npos) return seal;
+  const std::string tail = text.substr(at + 1);
+  const std::string digest = digestOf(text.substr(0, at + 1));
+  std::size_t k = std::string(kCheckKey).size();
+  std::size_t digits = 0;
+  while (k < tail.size() && tail[k] >= '0' && tail[k] <= '9' && digits < 12) seal.count = seal.count * 10 + std::uint64_t(tail[k++] - '0'), ++digits;
+  seal.sealed = digits > 0 && tail.compare(k, std::string::npos, ", digest: \"" + digest + "\"}\n") == 0;
+  if (!seal.sealed && !unsealed)
+    throw Error(path, "last line", "the list does not match its digest: it was edited or damaged after graspgen wrote it",
+                "regenerate the list with graspgen (edit the job, not the list)");
+  return seal;
+}
+
+// the header's parameters; the keys graspgen verify re-checks grasps with are held to the job's
+// ranges (io/job.hpp)
+void readParameters(const YAML::Node& params, const std::string& path, GraspListHeader& H) {
+  YAML::Node stability(YAML::NodeType::Map);
+  for (const auto& kv : params) {
+    H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
+    const std::string& k = H.parameters.back().first;
+    if (k != "friction" && k != "cone_edges" && k != "min_contacts" && k != "torsional_friction") continue;
+    if (stability[k]) throw Error(path, lineOf(kv.first) + ", key 'header.parameters." + k + "'", "key given twice", "regenerate the list with graspgen");
+    stability[k] = kv.second;
+  }
+  YamlMap keys(stability, path, "header.parameters");
+  try {
+    readStabilityKeys(keys);
+  } catch (const Error& e) {
+    throw Error(e.file(), e.where(), e.problem(), "regenerate the list with graspgen (its header records the job's parameters)");
+  }
+}
+
+void readHeader(const YAML::Node& h, const std::string& path, GraspListHeader& H) {
+  if (!h) throw Error(path, "header", "missing header", "regenerate the list with graspgen");
+  H.program_version = h["program_version"].as<std::string>("");
+  H.job = h["job"].as<std::string>("");
+  H.hand_name = h["hand"]["name"].as<std::string>();
+  H.hand_yaml = h["hand"]["yaml"].as<std::string>();
+  H.hand_urdf = h["hand"]["urdf"].as<std::string>("");
+  H.hand_digest = h["hand"]["digest"].as<std::string>("");
+  H.object_mesh = h["object"]["mesh"].as<std::string>();
+  H.object_scale = h["object"]["scale"].as<double>(1.0);
+  H.seed = h["seed"].as<std::uint64_t>(0);
+  if (h["parameters"]) readParameters(h["parameters"], path, H);
+}
+
+// the palm pose of grasp node gn (position and unit quaternion)
+Pose readPalmPose(const YAML::Node& gn, const std::string& path) {
+  const Vec3 t = readVec3(gn, path, "palm_position");
+  const YAML::Node qn = gn["palm_quaternion_wxyz"];
+  if (!qn || qn.size() != 4) throw Error(path, "line " + std::to_string(gn.Mark().line + 1), "expected palm_quaternion_wxyz as 4 numbers", "regenerate the list");
+  Quat q(finite(qn[0], path, "palm_quaternion_wxyz"), finite(qn[1], path, "palm_quaternion_wxyz"),
+         finite(qn[2], path, "palm_quaternion_wxyz"), finite(qn[3], path, "palm_quaternion_wxyz"));
+  if (!(std::abs(q.norm() - 1.0) <= 1e-6)) throw Error(path, "line " + std::to_string(qn.Mark().line + 1), "palm quaternion is not unit", "regenerate the list");
+  Pose X = Pose::Identity();
+  X.linear() = q.normalized().toRotationMatrix();
+  X.translation() = t;
+  return X;
+}
+
+// the quality and shake records, each absent until its stage ran
+void readHolding(const YAML::Node& gn, const std::string& path, Grasp& g) {
+  if (const YAML::Node qn2 = gn["quality"]) {  // absent in lists of the paper ranking
+    g.holding.has_quality = true;
+    g.holding.epsilon_fine = finite(qn2["epsilon_fine"], path, "epsilon_fine");
+    g.holding.robustness = finite(qn2["robustness"], path, "robustness");
+  }
+  if (const YAML::Node sn = gn["shake"]) {  // absent until graspgen shake ran
+    g.holding.shaken = true;
+    g.holding.shake_pass = sn["pass"].as<bool>();
+    g.holding.shake_drift_mm = finite(sn["drift_mm"], path, "drift_mm");
+    g.holding.shake_drift_deg = finite(sn["drift_deg"], path, "drift_deg");
+  }
+}
+
+FingerContact readContact(const YAML::Node& fn, const std::string& path, int rank) {
+  FingerContact f;
+  f.finger = fn["finger"].as<std::string>();
+  const std::string status = fn["status"].as<std::string>();
+  const std::optional<ContactStatus> st = parseContactStatus(status);
+  if (!st)
+    throw Error(path, lineOf(fn), "grasp " + std::to_string(rank) + ", finger " + f.finger + ": unknown status '" + status +
+                "' (expected contact, rest, filtered:force_ellipsoid or filtered:sharp_edge)", "regenerate the list with graspgen");
+  f.status = *st;
+  f.in_contact = f.status == ContactStatus::Contact;
+  if (fn["link"]) f.link = fn["link"].as<std::string>();
+  if (f.status != ContactStatus::Rest) {
+    f.p_O = readVec3(fn, path, "position");
+    f.n_O = readVec3(fn, path, "normal");
+    f.triangle = fn["triangle"].as<int>();
+    f.curvature_score = finite(fn["curvature_score"], path, "curvature_score");
+  }
+  return f;
+}
+
+// grasp node gn, which must carry rank `rank`
+Grasp readGrasp(const YAML::Node& gn, const std::string& path, int rank) {
+  Grasp g;
+  if (!gn.IsMap()) throw Error(path, lineOf(gn), "expected a grasp (a map)", "regenerate the list with graspgen");
+  g.rank = gn["rank"].as<int>();
+  if (g.rank != rank)
+    throw Error(path, lineOf(gn), "expected rank " + std::to_string(rank) + ", got " + std::to_string(g.rank),
+                "regenerate the list with graspgen");
+  g.frame_index = gn["frame"].as<std::uint64_t>();
+  g.X_OP = readPalmPose(gn, path);
+  g.contact_count = gn["contact_count"].as<int>();
+  g.curvature_quality = finite(gn["curvature_quality"], path, "curvature_quality");
+  g.epsilon = finite(gn["epsilon"], path, "epsilon");
+  if (g.contact_count < 0 || g.contact_count > 1000)
+    throw Error(path, lineOf(gn), "expected a contact count in [0, 1000]", "regenerate the list with graspgen");
+  readHolding(gn, path, g);
+  for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), finite(kv.second, path, "joints"));
+  for (const YAML::Node& fn : gn["fingers"]) g.fingers.push_back(readContact(fn, path, g.rank));
+  if (gn["link_contacts"])
+    for (const YAML::Node& fn : gn["link_contacts"]) g.link_contacts.push_back(readContact(fn, path, g.rank));
+  if (const std::string problem = graspValueProblem(g); !problem.empty())
+    throw Error(path, lineOf(gn), "grasp " + std::to_string(g.rank) + ": " + problem, "regenerate the list with graspgen");
+  return g;
+}
+
+// every grasp names the joints and fingers of the first, in its order (graspgen writes every
+// movable joint and every finger): the CSV's columns are the first grasp's, so another set
+// would write rows longer or shorter than the header (found by tests/fuzz/fuzz_writers.cpp)
+void checkSameNames(const Grasp& first, const Grasp& g, const YAML::Node& gn, const std::string& path) {
+  const auto sameJoints = std::equal(first.joints.begin(), first.joints.end(), g.joints.begin(), g.joints.end(),
+                                     [](const auto& a, const auto& b) { return a.first == b.first; });
+  const auto sameFingers = std::equal(first.fingers.begin(), first.fingers.end(), g.fingers.begin(), g.fingers.end(),
+                                      [](const auto& a, const auto& b) { return a.finger == b.finger; });
+  if (!sameJoints || !sameFingers)
+    throw Error(path, lineOf(gn), "grasp " + std::to_string(g.rank) + " names other " + (sameJoints ? "fingers" : "joints") +
+                                      " than grasp 1 (every grasp lists every joint and finger of the hand, in one order)",
+                "regenerate the list with graspgen");
+}
+
+// the list's body after its text checks (format, header, grasps); YAML errors are the caller's
+void readListBody(const YAML::Node& root, const std::string& path, const ListSeal& seal, GraspList& list) {
+  if (!root["format"] || !root["format"].IsScalar())
+    throw Error(path, "format", "expected a grasp list of format '" + list.header.format + "'",
+                "pass a YAML grasp list written by graspgen");
+  // a list read and written again (thin, shake) is in this graspgen's format
+  checkFormat(path, root["format"].as<std::string>());
+  readHeader(root["header"], path, list.header);
+  const YAML::Node gs = root["grasps"];
+  if (gs && !gs.IsNull() && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
+  const std::size_t n = gs && gs.IsSequence() ? gs.size() : 0;
+  if (seal.sealed && n != seal.count)
+    throw Error(path, "grasps", "expected " + std::to_string(seal.count) + " grasps (the closing line), got " + std::to_string(n),
+                "regenerate the list with graspgen");
+  for (const YAML::Node& gn : gs) {
+    Grasp g = readGrasp(gn, path, int(list.grasps.size()) + 1);
+    if (!list.grasps.empty()) checkSameNames(list.grasps.front(), g, gn, path);
+    list.grasps.push_back(std::move(g));
+  }
+}
+
 }  // namespace
 
 std::string graspValueProblem(const Grasp& g) {
@@ -206,42 +396,9 @@ std::string graspListCsv(const GraspList& list) {
 
 GraspList readGraspList(const std::string& path, bool unsealed) {
   const std::string text = readInputFile(path, "a grasp list (YAML)", kMaxGraspListBytes);
-  // the CSV written beside the list has no header (hand, object, parameters) and no seal: named
-  // as what it is, with the YAML list as the fix, instead of a missing-seal message
-  if (text.rfind("rank,frame,", 0) == 0) {
-    std::filesystem::path yaml = std::filesystem::path(path).replace_extension(".yaml");
-    std::error_code ec;
-    throw Error(path, "line 1", "expected the YAML grasp list, got the CSV list (it has no header: hand, object and parameters)",
-                "pass the YAML list graspgen wrote beside it" + (std::filesystem::is_regular_file(yaml, ec) ? ": " + yaml.string() : std::string()));
-  }
-  // the last line: check: {grasps: N, digest: "<16 hex of every byte before the line>"}
-  const std::size_t at = text.rfind(std::string("\n") + kCheckKey);
-  // the format line first: another major version is refused before its body is read, whatever
-  // the body looks like
-  const std::size_t fline = text.rfind("format:", 0) == 0 ? 0 : text.find("\nformat:");
-  if (fline != std::string::npos) {
-    const std::size_t b = text.find(':', fline) + 1, e = text.find('\n', b);
-    std::string format = text.substr(b, e == std::string::npos ? std::string::npos : e - b);
-    format.erase(0, format.find_first_not_of(" \t\"'"));
-    format.erase(format.find_last_not_of(" \t\r\"'") + 1);
-    checkFormat(path, format);
-  }
-  std::uint64_t count = 0;
-  bool sealed = false;
-  if (at == std::string::npos && !unsealed)
-    throw Error(path, "last line", "expected the closing 'check: {grasps: N, digest: ...}' line, got none: the list is cut short or not a graspgen list",
-                "regenerate the list with graspgen");
-  if (at != std::string::npos) {
-    const std::string tail = text.substr(at + 1);
-    const std::string digest = digestOf(text.substr(0, at + 1));
-    std::size_t k = std::string(kCheckKey).size();
-    std::size_t digits = 0;
-    while (k < tail.size() && tail[k] >= '0' && tail[k] <= '9' && digits < 12) count = count * 10 + std::uint64_t(tail[k++] - '0'), ++digits;
-    sealed = digits > 0 && tail.compare(k, std::string::npos, ", digest: \"" + digest + "\"}\n") == 0;
-    if (!sealed && !unsealed)
-      throw Error(path, "last line", "the list does not match its digest: it was edited or damaged after graspgen wrote it",
-                  "regenerate the list with graspgen (edit the job, not the list)");
-  }
+  refuseCsvList(path, text);
+  checkFormatLine(path, text);
+  const ListSeal seal = readSeal(path, text, unsealed);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -251,120 +408,7 @@ GraspList readGraspList(const std::string& path, bool unsealed) {
   }
   GraspList list;
   try {
-    if (!root["format"] || !root["format"].IsScalar())
-      throw Error(path, "format", "expected a grasp list of format '" + list.header.format + "'",
-                  "pass a YAML grasp list written by graspgen");
-    // a list read and written again (thin, shake) is in this graspgen's format
-    checkFormat(path, root["format"].as<std::string>());
-    const YAML::Node h = root["header"];
-    if (!h) throw Error(path, "header", "missing header", "regenerate the list with graspgen");
-    GraspListHeader& H = list.header;
-    H.program_version = h["program_version"].as<std::string>("");
-    H.job = h["job"].as<std::string>("");
-    H.hand_name = h["hand"]["name"].as<std::string>();
-    H.hand_yaml = h["hand"]["yaml"].as<std::string>();
-    H.hand_urdf = h["hand"]["urdf"].as<std::string>("");
-    H.hand_digest = h["hand"]["digest"].as<std::string>("");
-    H.object_mesh = h["object"]["mesh"].as<std::string>();
-    H.object_scale = h["object"]["scale"].as<double>(1.0);
-    H.seed = h["seed"].as<std::uint64_t>(0);
-    if (h["parameters"]) {
-      // the keys graspgen verify re-checks grasps with are held to the job's ranges (io/job.hpp)
-      YAML::Node stability(YAML::NodeType::Map);
-      for (const auto& kv : h["parameters"]) {
-        H.parameters.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
-        const std::string& k = H.parameters.back().first;
-        if (k != "friction" && k != "cone_edges" && k != "min_contacts" && k != "torsional_friction") continue;
-        if (stability[k]) throw Error(path, lineOf(kv.first) + ", key 'header.parameters." + k + "'", "key given twice", "regenerate the list with graspgen");
-        stability[k] = kv.second;
-      }
-      YamlMap keys(stability, path, "header.parameters");
-      try {
-        readStabilityKeys(keys);
-      } catch (const Error& e) {
-        throw Error(e.file(), e.where(), e.problem(), "regenerate the list with graspgen (its header records the job's parameters)");
-      }
-    }
-    const YAML::Node gs = root["grasps"];
-    if (gs && !gs.IsNull() && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
-    const std::size_t n = gs && gs.IsSequence() ? gs.size() : 0;
-    if (sealed && n != count)
-      throw Error(path, "grasps", "expected " + std::to_string(count) + " grasps (the closing line), got " + std::to_string(n),
-                  "regenerate the list with graspgen");
-    for (const YAML::Node& gn : gs) {
-      Grasp g;
-      if (!gn.IsMap()) throw Error(path, lineOf(gn), "expected a grasp (a map)", "regenerate the list with graspgen");
-      g.rank = gn["rank"].as<int>();
-      if (g.rank != int(list.grasps.size()) + 1)
-        throw Error(path, lineOf(gn), "expected rank " + std::to_string(list.grasps.size() + 1) + ", got " + std::to_string(g.rank),
-                    "regenerate the list with graspgen");
-      g.frame_index = gn["frame"].as<std::uint64_t>();
-      const Vec3 t = readVec3(gn, path, "palm_position");
-      const YAML::Node qn = gn["palm_quaternion_wxyz"];
-      if (!qn || qn.size() != 4) throw Error(path, "line " + std::to_string(gn.Mark().line + 1), "expected palm_quaternion_wxyz as 4 numbers", "regenerate the list");
-      Quat q(finite(qn[0], path, "palm_quaternion_wxyz"), finite(qn[1], path, "palm_quaternion_wxyz"),
-             finite(qn[2], path, "palm_quaternion_wxyz"), finite(qn[3], path, "palm_quaternion_wxyz"));
-      if (!(std::abs(q.norm() - 1.0) <= 1e-6)) throw Error(path, "line " + std::to_string(qn.Mark().line + 1), "palm quaternion is not unit", "regenerate the list");
-      g.X_OP = Pose::Identity();
-      g.X_OP.linear() = q.normalized().toRotationMatrix();
-      g.X_OP.translation() = t;
-      g.contact_count = gn["contact_count"].as<int>();
-      g.curvature_quality = finite(gn["curvature_quality"], path, "curvature_quality");
-      g.epsilon = finite(gn["epsilon"], path, "epsilon");
-      if (g.contact_count < 0 || g.contact_count > 1000)
-        throw Error(path, lineOf(gn), "expected a contact count in [0, 1000]", "regenerate the list with graspgen");
-      if (const YAML::Node qn2 = gn["quality"]) {  // absent in lists of the paper ranking
-        g.holding.has_quality = true;
-        g.holding.epsilon_fine = finite(qn2["epsilon_fine"], path, "epsilon_fine");
-        g.holding.robustness = finite(qn2["robustness"], path, "robustness");
-      }
-      if (const YAML::Node sn = gn["shake"]) {  // absent until graspgen shake ran
-        g.holding.shaken = true;
-        g.holding.shake_pass = sn["pass"].as<bool>();
-        g.holding.shake_drift_mm = finite(sn["drift_mm"], path, "drift_mm");
-        g.holding.shake_drift_deg = finite(sn["drift_deg"], path, "drift_deg");
-      }
-      for (const auto& kv : gn["joints"]) g.joints.emplace_back(kv.first.as<std::string>(), finite(kv.second, path, "joints"));
-      auto contact = [&](const YAML::Node& fn) {
-        FingerContact f;
-        f.finger = fn["finger"].as<std::string>();
-        const std::string status = fn["status"].as<std::string>();
-        const std::optional<ContactStatus> st = parseContactStatus(status);
-        if (!st)
-          throw Error(path, lineOf(fn), "grasp " + std::to_string(g.rank) + ", finger " + f.finger + ": unknown status '" + status +
-                      "' (expected contact, rest, filtered:force_ellipsoid or filtered:sharp_edge)", "regenerate the list with graspgen");
-        f.status = *st;
-        f.in_contact = f.status == ContactStatus::Contact;
-        if (fn["link"]) f.link = fn["link"].as<std::string>();
-        if (f.status != ContactStatus::Rest) {
-          f.p_O = readVec3(fn, path, "position");
-          f.n_O = readVec3(fn, path, "normal");
-          f.triangle = fn["triangle"].as<int>();
-          f.curvature_score = finite(fn["curvature_score"], path, "curvature_score");
-        }
-        return f;
-      };
-      for (const YAML::Node& fn : gn["fingers"]) g.fingers.push_back(contact(fn));
-      if (gn["link_contacts"])
-        for (const YAML::Node& fn : gn["link_contacts"]) g.link_contacts.push_back(contact(fn));
-      if (const std::string problem = graspValueProblem(g); !problem.empty())
-        throw Error(path, lineOf(gn), "grasp " + std::to_string(g.rank) + ": " + problem, "regenerate the list with graspgen");
-      // every grasp names the joints and fingers of the first, in its order (graspgen writes every
-      // movable joint and every finger): the CSV's columns are the first grasp's, so another set
-      // would write rows longer or shorter than the header (found by tests/fuzz/fuzz_writers.cpp)
-      if (!list.grasps.empty()) {
-        const Grasp& first = list.grasps.front();
-        const auto sameJoints = std::equal(first.joints.begin(), first.joints.end(), g.joints.begin(), g.joints.end(),
-                                           [](const auto& a, const auto& b) { return a.first == b.first; });
-        const auto sameFingers = std::equal(first.fingers.begin(), first.fingers.end(), g.fingers.begin(), g.fingers.end(),
-                                            [](const auto& a, const auto& b) { return a.finger == b.finger; });
-        if (!sameJoints || !sameFingers)
-          throw Error(path, lineOf(gn), "grasp " + std::to_string(g.rank) + " names other " + (sameJoints ? "fingers" : "joints") +
-                                            " than grasp 1 (every grasp lists every joint and finger of the hand, in one order)",
-                      "regenerate the list with graspgen");
-      }
-      list.grasps.push_back(std::move(g));
-    }
+    readListBody(root, path, seal, list);
   } catch (const YAML::Exception& e) {
     throw Error(path, "line " + std::to_string(e.mark.line + 1), "unexpected content in grasp list: " + e.msg,
                 "regenerate the list with graspgen");

@@ -97,12 +97,58 @@ double readBinary(const unsigned char* p, PlyType t, bool big) {
   return 0;
 }
 
-void checkPly(const std::string& path, const std::string& s) {
-  // header: lines up to end_header
-  std::size_t pos = 0;
-  int line_no = 0;
+struct PlyHeader {
   std::string format;
   std::vector<PlyElement> elements;
+  std::size_t body = 0;  // the offset of the first byte after end_header
+};
+
+// 'element NAME COUNT': a new element, within the limits
+void addPlyElement(const std::string& path, const std::string& at, const std::string& line,
+                   const std::vector<std::string>& w, int line_no, std::vector<PlyElement>& elements) {
+  PlyElement el;
+  if (w.size() != 3 || !parseCount(w[2], el.count))
+    bad(path, at, "expected 'element NAME COUNT', got '" + line + "'");
+  el.name = w[1];
+  el.line = line_no;
+  const std::uint64_t limit = el.name == "vertex" ? kMaxMeshVertices : kMaxMeshFaces;
+  if (el.count > limit)
+    throw Error(path, at, "expected at most " + std::to_string(limit) + " " + el.name + " entries, got " + w[2],
+                "simplify the mesh (docs/robustness.md, 'Input limits')");
+  if (elements.size() >= std::size_t(kMaxPlyElements)) bad(path, at, "too many elements in the header");
+  for (const auto& o : elements)
+    if (o.name == el.name) bad(path, at, "element '" + el.name + "' declared twice");
+  elements.push_back(el);
+}
+
+// 'property TYPE NAME' or 'property list COUNT_TYPE VALUE_TYPE NAME' of the last element
+void addPlyProperty(const std::string& path, const std::string& at, const std::string& line,
+                    const std::vector<std::string>& w, std::vector<PlyElement>& elements) {
+  if (elements.empty()) bad(path, at, "property before any element");
+  PlyProperty p;
+  if (w.size() == 5 && w[1] == "list") {
+    p.list = true;
+    if (!plyType(w[2], p.count) || !plyType(w[3], p.value) || !plyInteger(p.count))
+      bad(path, at, "expected 'property list COUNT_TYPE VALUE_TYPE NAME' with an integer count type, got '" + line + "'");
+    p.name = w[4];
+  } else if (w.size() == 3) {
+    if (!plyType(w[1], p.value)) bad(path, at, "unknown property type '" + w[1] + "'");
+    p.name = w[2];
+  } else {
+    bad(path, at, "expected 'property TYPE NAME' or 'property list COUNT_TYPE VALUE_TYPE NAME', got '" + line + "'");
+  }
+  PlyElement& el = elements.back();
+  p.index = (el.name == "face" || el.name == "tristrips") && (p.name == "vertex_indices" || p.name == "vertex_index");
+  if (p.index && !plyInteger(p.value)) bad(path, at, "face indices must have an integer type");
+  if (el.props.size() >= std::size_t(kMaxPlyProperties)) bad(path, at, "too many properties");
+  el.props.push_back(p);
+}
+
+// header: lines up to end_header
+PlyHeader readPlyHeader(const std::string& path, const std::string& s) {
+  PlyHeader H;
+  std::size_t& pos = H.body;
+  int line_no = 0;
   bool ended = false;
   while (pos < s.size() && pos < kMaxHeaderBytes) {
     std::size_t e = s.find('\n', pos);
@@ -124,115 +170,107 @@ void checkPly(const std::string& path, const std::string& s) {
     if (w[0] == "format") {
       if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         bad(path, at, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0', got '" + line + "'");
-      if (!format.empty()) bad(path, at, "format given twice");
-      format = w[1];
-      continue;
+      if (!H.format.empty()) bad(path, at, "format given twice");
+      H.format = w[1];
+    } else if (w[0] == "element") {
+      addPlyElement(path, at, line, w, line_no, H.elements);
+    } else if (w[0] == "property") {
+      addPlyProperty(path, at, line, w, H.elements);
+    } else {
+      bad(path, at, "expected a PLY header keyword (format, element, property, comment, end_header), got '" + w[0] + "'");
     }
-    if (w[0] == "element") {
-      PlyElement el;
-      if (w.size() != 3 || !parseCount(w[2], el.count))
-        bad(path, at, "expected 'element NAME COUNT', got '" + line + "'");
-      el.name = w[1];
-      el.line = line_no;
-      const std::uint64_t limit = el.name == "vertex" ? kMaxMeshVertices : kMaxMeshFaces;
-      if (el.count > limit)
-        throw Error(path, at, "expected at most " + std::to_string(limit) + " " + el.name + " entries, got " + w[2],
-                    "simplify the mesh (docs/robustness.md, 'Input limits')");
-      if (elements.size() >= std::size_t(kMaxPlyElements)) bad(path, at, "too many elements in the header");
-      for (const auto& o : elements)
-        if (o.name == el.name) bad(path, at, "element '" + el.name + "' declared twice");
-      elements.push_back(el);
-      continue;
-    }
-    if (w[0] == "property") {
-      if (elements.empty()) bad(path, at, "property before any element");
-      PlyProperty p;
-      if (w.size() == 5 && w[1] == "list") {
-        p.list = true;
-        if (!plyType(w[2], p.count) || !plyType(w[3], p.value) || !plyInteger(p.count))
-          bad(path, at, "expected 'property list COUNT_TYPE VALUE_TYPE NAME' with an integer count type, got '" + line + "'");
-        p.name = w[4];
-      } else if (w.size() == 3) {
-        if (!plyType(w[1], p.value)) bad(path, at, "unknown property type '" + w[1] + "'");
-        p.name = w[2];
-      } else {
-        bad(path, at, "expected 'property TYPE NAME' or 'property list COUNT_TYPE VALUE_TYPE NAME', got '" + line + "'");
-      }
-      PlyElement& el = elements.back();
-      p.index = (el.name == "face" || el.name == "tristrips") && (p.name == "vertex_indices" || p.name == "vertex_index");
-      if (p.index && !plyInteger(p.value)) bad(path, at, "face indices must have an integer type");
-      if (el.props.size() >= std::size_t(kMaxPlyProperties)) bad(path, at, "too many properties");
-      el.props.push_back(p);
-      continue;
-    }
-    bad(path, at, "expected a PLY header keyword (format, element, property, comment, end_header), got '" + w[0] + "'");
   }
   if (!ended) bad(path, "header", "expected a PLY header ending with 'end_header', got none");
-  if (format.empty()) bad(path, "header", "expected a 'format' line");
-  std::uint64_t nv = 0;
-  for (const auto& el : elements) {
-    if (el.name == "vertex") nv = el.count;
+  if (H.format.empty()) bad(path, "header", "expected a 'format' line");
+  for (const auto& el : H.elements)
     for (const auto& p : el.props)
       if (p.list && !p.index && el.name == "vertex") bad(path, "header line " + std::to_string(el.line), "list property in the vertex element");
+  return H;
+}
+
+// reads the values of a PLY body in its format, refusing what the header does not promise
+class PlyBodyReader {
+ public:
+  PlyBodyReader(const std::string& path, const std::string& s, const PlyHeader& H)
+      : path_(path), ascii_(H.format == "ascii"), big_(H.format == "binary_big_endian"),
+        c_(s.data() + H.body), end_(s.data() + s.size()) {}
+
+  bool ascii() const { return ascii_; }
+
+  double value(PlyType t, const std::string& where) {
+    if (ascii_) return token(where);
+    if (std::size_t(end_ - c_) < plySize(t)) bad(path_, where, "the file ends early (the header promises more)");
+    const double v = readBinary(reinterpret_cast<const unsigned char*>(c_), t, big_);
+    c_ += plySize(t);
+    return v;
   }
 
-  // body
-  const bool ascii = format == "ascii";
-  const bool big = format == "binary_big_endian";
-  std::uint64_t lines_done = 0;
-  const char* c = s.data() + pos;
-  const char* end = s.data() + s.size();
-  auto token = [&](const std::string& where) -> double {
-    while (c < end && std::isspace(static_cast<unsigned char>(*c))) ++c;
-    if (c >= end) bad(path, where, "the file ends early (the header promises more)");
-    const char* b = c;
-    while (c < end && !std::isspace(static_cast<unsigned char>(*c))) ++c;
-    if (c - b > 64) bad(path, where, "expected a number, got a long word");
+  // a binary list's values passed over without reading
+  void skip(PlyType t, std::uint64_t len, const std::string& where) {
+    if (std::uint64_t(end_ - c_) / plySize(t) < len) bad(path_, where, "the file ends early (the header promises more)");
+    c_ += len * plySize(t);
+  }
+
+ private:
+  double token(const std::string& where) {
+    while (c_ < end_ && std::isspace(static_cast<unsigned char>(*c_))) ++c_;
+    if (c_ >= end_) bad(path_, where, "the file ends early (the header promises more)");
+    const char* b = c_;
+    while (c_ < end_ && !std::isspace(static_cast<unsigned char>(*c_))) ++c_;
+    if (c_ - b > 64) bad(path_, where, "expected a number, got a long word");
     char buf[72];
-    std::memcpy(buf, b, std::size_t(c - b));
-    buf[c - b] = '\0';
+    std::memcpy(buf, b, std::size_t(c_ - b));
+    buf[c_ - b] = '\0';
     char* stop = nullptr;
     const double v = std::strtod(buf, &stop);
-    if (stop == buf || *stop != '\0') bad(path, where, std::string("expected a number, got '") + buf + "'");
+    if (stop == buf || *stop != '\0') bad(path_, where, std::string("expected a number, got '") + buf + "'");
     return v;
-  };
-  auto value = [&](PlyType t, const std::string& where) -> double {
-    if (ascii) return token(where);
-    if (std::size_t(end - c) < plySize(t)) bad(path, where, "the file ends early (the header promises more)");
-    const double v = readBinary(reinterpret_cast<const unsigned char*>(c), t, big);
-    c += plySize(t);
-    return v;
-  };
-  for (const auto& el : elements) {
-    for (std::uint64_t i = 0; i < el.count; ++i) {
-      for (const auto& p : el.props) {
-        // the position is built only when there is something to report
-        auto where = [&]() { return el.name + " " + std::to_string(i) + ", property " + p.name; };
-        if (!p.list) {
-          if (ascii) token(where()); else value(p.value, where());
-          continue;
-        }
-        const double n = value(p.count, where());
-        if (!(n >= 0) || n != std::floor(n) || n > double(kMaxFaceCorners))
-          bad(path, where(), "expected a list length in [0, " + std::to_string(kMaxFaceCorners) + "], got " + std::to_string(n));
-        const auto len = static_cast<std::uint64_t>(n);
-        if (!ascii && !p.index) {  // skip without reading
-          if (std::uint64_t(end - c) / plySize(p.value) < len) bad(path, where(), "the file ends early (the header promises more)");
-          c += len * plySize(p.value);
-          continue;
-        }
-        for (std::uint64_t k = 0; k < len; ++k) {
-          const double v = value(p.value, where());
-          if (!p.index) continue;
-          const double lo = el.name == "tristrips" ? -1.0 : 0.0;  // -1 separates strips
-          if (!(v >= lo && v < double(nv)) || v != std::floor(v))
-            bad(path, where(), "expected vertex indices in [0, " + std::to_string(nv) + "), got " + std::to_string(v));
-        }
-      }
-      ++lines_done;
-    }
   }
-  (void)lines_done;
+
+  const std::string& path_;
+  const bool ascii_, big_;
+  const char* c_;
+  const char* end_;
+};
+
+// the position of a value, built only when there is something to report
+std::string plyWhere(const PlyElement& el, std::uint64_t i, const PlyProperty& p) {
+  return el.name + " " + std::to_string(i) + ", property " + p.name;
+}
+
+// one list property of entry i: its length in range, face indices within the vertices
+void checkPlyList(const std::string& path, PlyBodyReader& in, const PlyElement& el, std::uint64_t i,
+                  const PlyProperty& p, std::uint64_t nv) {
+  auto where = [&]() { return plyWhere(el, i, p); };
+  const double n = in.value(p.count, where());
+  if (!(n >= 0) || n != std::floor(n) || n > double(kMaxFaceCorners))
+    bad(path, where(), "expected a list length in [0, " + std::to_string(kMaxFaceCorners) + "], got " + std::to_string(n));
+  const auto len = static_cast<std::uint64_t>(n);
+  if (!in.ascii() && !p.index) {
+    in.skip(p.value, len, where());
+    return;
+  }
+  for (std::uint64_t k = 0; k < len; ++k) {
+    const double v = in.value(p.value, where());
+    if (!p.index) continue;
+    const double lo = el.name == "tristrips" ? -1.0 : 0.0;  // -1 separates strips
+    if (!(v >= lo && v < double(nv)) || v != std::floor(v))
+      bad(path, where(), "expected vertex indices in [0, " + std::to_string(nv) + "), got " + std::to_string(v));
+  }
+}
+
+void checkPly(const std::string& path, const std::string& s) {
+  const PlyHeader H = readPlyHeader(path, s);
+  std::uint64_t nv = 0;
+  for (const auto& el : H.elements)
+    if (el.name == "vertex") nv = el.count;
+  PlyBodyReader in(path, s, H);
+  for (const auto& el : H.elements)
+    for (std::uint64_t i = 0; i < el.count; ++i)
+      for (const auto& p : el.props) {
+        if (p.list) checkPlyList(path, in, el, i, p, nv);
+        else in.value(p.value, plyWhere(el, i, p));
+      }
 }
 
 // ---------------------------------------------------------------- OFF

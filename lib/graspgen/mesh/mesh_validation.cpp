@@ -47,12 +47,7 @@ bool insideByParity(const TriangleMesh& m, const std::vector<int>& faces, const 
   return crossings % 2 == 1;
 }
 
-}  // namespace
-
-MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTopology* topology) {
-  MeshReport rep;
-  rep.input_vertices = static_cast<int>(mesh.vertices.size());
-  rep.input_triangles = static_cast<int>(mesh.triangles.size());
+void checkInput(const TriangleMesh& mesh, const std::string& path, const MeshReport& rep) {
   if (mesh.triangles.empty() || mesh.vertices.empty())
     throw Error(path, "", "expected a mesh with triangles, got " + plural(rep.input_triangles, "triangle") + " and " +
                               plural(rep.input_vertices, "vertex"), "export the object as a triangle surface");
@@ -67,10 +62,12 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTo
     if (!mesh.vertices[i].allFinite())
       throw Error(path, "vertex " + std::to_string(i), "expected finite coordinates, got NaN or infinity",
                   "re-export the mesh (the exporter wrote invalid numbers)");
+}
 
-  // degenerate and duplicate faces (a duplicate: the same three vertices as an earlier face, in
-  // any order; the first is kept). Sorted keys, not a std::set: a tenth of the time and memory on
-  // a million faces
+// degenerate and duplicate faces (a duplicate: the same three vertices as an earlier face, in
+// any order; the first is kept). Sorted keys, not a std::set: a tenth of the time and memory on
+// a million faces
+void removeBadFaces(TriangleMesh& mesh, const std::string& path, MeshReport& rep) {
   std::vector<char> keep(mesh.triangles.size(), 0);
   std::vector<std::pair<std::array<int, 3>, int>> keys;
   keys.reserve(mesh.triangles.size());
@@ -104,8 +101,10 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTo
     throw Error(path, "", "expected triangles with a non-zero area, got none (all " + std::to_string(rep.input_triangles) +
                               " are degenerate or duplicates)", "check the mesh in a viewer; re-export it");
   mesh.triangles = std::move(kept);
+}
 
-  // unused vertices (the others keep their order)
+// unused vertices (the others keep their order)
+void removeUnusedVertices(TriangleMesh& mesh, MeshReport& rep) {
   std::vector<int> remap(mesh.vertices.size(), -1);
   for (const auto& f : mesh.triangles)
     for (int i : f) remap[i] = 0;
@@ -117,11 +116,10 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTo
   rep.unused_vertices = static_cast<int>(mesh.vertices.size() - used.size());
   if (rep.unused_vertices) rep.notes.push_back("removed " + plural(rep.unused_vertices, "unused vertex"));
   mesh.vertices = std::move(used);
+}
 
-  // kept up to date through the flips below (a flip swaps a face's first and last edge), so the
-  // caller gets the repaired mesh's topology without building it again
-  EdgeTopology topo = buildEdgeTopology(mesh);
-  const int nt = static_cast<int>(mesh.triangles.size());
+// boundary, non-manifold and inconsistently wound edges
+void countEdges(const TriangleMesh& mesh, const EdgeTopology& topo, MeshReport& rep) {
   for (int e = 0; e < topo.edgeCount(); ++e) {
     const int n = topo.faceCount(e);
     if (n == 1) ++rep.boundary_edges;
@@ -139,22 +137,32 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTo
     rep.notes.push_back(plural(rep.non_manifold_edges, "non-manifold edge") + " (shared by more than two faces)");
   if (rep.inconsistent_edges)
     rep.notes.push_back(plural(rep.inconsistent_edges, "edge") + " between faces of inconsistent winding");
+}
 
-  // patches by breadth-first search over manifold edges; flip[t] = t must be reversed
+// the faces connected over manifold edges; flip[t] = t must be reversed to agree with its
+// patch's first face
+struct Patches {
+  std::vector<std::vector<int>> faces;
+  std::vector<char> closed, orientable;
+  std::vector<char> flip;
+};
+
+// patches by breadth-first search over manifold edges
+Patches findPatches(const TriangleMesh& mesh, const EdgeTopology& topo) {
+  const int nt = static_cast<int>(mesh.triangles.size());
+  Patches P;
   std::vector<int> patch(nt, -1);
-  std::vector<char> flip(nt, 0);
-  std::vector<std::vector<int>> patches;
-  std::vector<char> patch_closed, patch_orientable;
+  P.flip.assign(nt, 0);
   for (int seed = 0; seed < nt; ++seed) {
     if (patch[seed] >= 0) continue;
-    const int id = static_cast<int>(patches.size());
-    patches.emplace_back();
+    const int id = static_cast<int>(P.faces.size());
+    P.faces.emplace_back();
     bool closed = true, orientable = true;
     std::vector<int> queue{seed};
     patch[seed] = id;
     for (std::size_t qi = 0; qi < queue.size(); ++qi) {
       const int f = queue[qi];
-      patches[id].push_back(f);
+      P.faces[id].push_back(f);
       for (int k = 0; k < 3; ++k) {
         const int e = topo.face_edges[f][k];
         if (topo.faceCount(e) != 2) { closed = false; continue; }
@@ -162,87 +170,123 @@ MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTo
         const int a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
         // same direction in both faces means they disagree (as stored)
         const char disagree = directedEdgeSlot(mesh.triangles[g], a, b) >= 0;
-        const char want = flip[f] ^ disagree;
+        const char want = P.flip[f] ^ disagree;
         if (patch[g] < 0) {
           patch[g] = id;
-          flip[g] = want;
+          P.flip[g] = want;
           queue.push_back(g);
-        } else if (flip[g] != want) {
+        } else if (P.flip[g] != want) {
           orientable = false;
         }
       }
     }
-    patch_closed.push_back(closed && orientable);
-    patch_orientable.push_back(orientable);
+    P.closed.push_back(closed && orientable);
+    P.orientable.push_back(orientable);
   }
-  rep.patches = static_cast<int>(patches.size());
-  for (std::size_t p = 0; p < patches.size(); ++p) {
-    if (!patch_orientable[p]) {  // leave a non-orientable patch as it came
+  return P;
+}
+
+// reverses a face, keeping the topology's face-edge slots in step (a flip swaps a face's first
+// and last edge)
+void reverseFace(TriangleMesh& mesh, EdgeTopology& topo, int t) {
+  std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  std::swap(topo.face_edges[t][0], topo.face_edges[t][2]);
+}
+
+// makes each orientable patch's winding consistent
+void orientPatches(TriangleMesh& mesh, EdgeTopology& topo, Patches& P, MeshReport& rep) {
+  for (std::size_t p = 0; p < P.faces.size(); ++p) {
+    if (!P.orientable[p]) {  // leave a non-orientable patch as it came
       ++rep.non_orientable_patches;
-      for (int t : patches[p]) flip[t] = 0;
+      for (int t : P.faces[p]) P.flip[t] = 0;
       continue;
     }
     // flip the smaller side, so a mostly right patch keeps its faces
     int flips = 0;
-    for (int t : patches[p]) flips += flip[t];
-    if (2 * flips > static_cast<int>(patches[p].size()))
-      for (int t : patches[p]) flip[t] ^= 1;
+    for (int t : P.faces[p]) flips += P.flip[t];
+    if (2 * flips > static_cast<int>(P.faces[p].size()))
+      for (int t : P.faces[p]) P.flip[t] ^= 1;
   }
+  const int nt = static_cast<int>(mesh.triangles.size());
   for (int t = 0; t < nt; ++t)
-    if (flip[t]) {
-      std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
-      std::swap(topo.face_edges[t][0], topo.face_edges[t][2]);
+    if (P.flip[t]) {
+      reverseFace(mesh, topo, t);
       ++rep.flipped_triangles;
     }
   if (rep.flipped_triangles)
     rep.notes.push_back("flipped " + plural(rep.flipped_triangles, "triangle") + " to make the winding consistent");
   if (rep.non_orientable_patches)
     rep.notes.push_back(plural(rep.non_orientable_patches, "non-orientable patch") + " left as loaded");
+}
 
-  // closed patches outward, or inward when nested an odd number of times (cavity walls)
+// how many of the other closed patches hold patch p: nested in q when every probe vertex of p is
+// inside q (an overlapping patch, like a mug handle sunk into the wall, has probes outside)
+int nestingDepth(const TriangleMesh& mesh, const Patches& P, const std::vector<int>& closed_ids, int p) {
+  std::vector<int> probes;
+  const std::size_t step = std::max<std::size_t>(1, P.faces[p].size() / 8);
+  for (std::size_t i = 0; i < P.faces[p].size(); i += step) probes.push_back(mesh.triangles[P.faces[p][i]][0]);
+  int depth = 0;
+  for (int q : closed_ids) {
+    if (q == p) continue;
+    bool all = true;
+    for (int v : probes) all = all && insideByParity(mesh, P.faces[q], mesh.vertices[v]);
+    depth += all;
+  }
+  return depth;
+}
+
+// signed volume of a patch alone (tetrahedra against its first vertex)
+double patchVolume(const TriangleMesh& mesh, const std::vector<int>& faces) {
+  const Vec3 o = mesh.vertices[mesh.triangles[faces[0]][0]];
+  double vol = 0.0;
+  for (int t : faces) {
+    const auto& f = mesh.triangles[t];
+    vol += (mesh.vertices[f[0]] - o).dot((mesh.vertices[f[1]] - o).cross(mesh.vertices[f[2]] - o));
+  }
+  return vol;
+}
+
+// closed patches outward, or inward when nested an odd number of times (cavity walls)
+void turnClosedPatchesOutward(TriangleMesh& mesh, EdgeTopology& topo, const Patches& P, MeshReport& rep) {
   std::vector<int> closed_ids;
-  for (std::size_t p = 0; p < patches.size(); ++p)
-    if (patch_closed[p]) closed_ids.push_back(static_cast<int>(p));
+  for (std::size_t p = 0; p < P.faces.size(); ++p)
+    if (P.closed[p]) closed_ids.push_back(static_cast<int>(p));
   rep.closed_patches = static_cast<int>(closed_ids.size());
   const bool nesting = rep.closed_patches <= kMaxNestingPatches;
   if (!nesting)
     rep.notes.push_back(plural(rep.closed_patches, "closed patch") + ": too many to test nesting, all turned outward");
   for (int p : closed_ids) {
-    int depth = 0;
-    if (nesting) {
-      // nested in q when every probe vertex of p is inside q (an overlapping patch, like a mug
-      // handle sunk into the wall, has probes outside)
-      std::vector<int> probes;
-      const std::size_t step = std::max<std::size_t>(1, patches[p].size() / 8);
-      for (std::size_t i = 0; i < patches[p].size(); i += step) probes.push_back(mesh.triangles[patches[p][i]][0]);
-      for (int q : closed_ids) {
-        if (q == p) continue;
-        bool all = true;
-        for (int v : probes) all = all && insideByParity(mesh, patches[q], mesh.vertices[v]);
-        depth += all;
-      }
-    }
-    // signed volume of the patch alone (tetrahedra against its first vertex)
-    const Vec3 o = mesh.vertices[mesh.triangles[patches[p][0]][0]];
-    double vol = 0.0;
-    for (int t : patches[p]) {
-      const auto& f = mesh.triangles[t];
-      vol += (mesh.vertices[f[0]] - o).dot((mesh.vertices[f[1]] - o).cross(mesh.vertices[f[2]] - o));
-    }
-    if ((vol < 0.0) != (depth % 2 == 1)) {
-      for (int t : patches[p]) {
-        std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
-        std::swap(topo.face_edges[t][0], topo.face_edges[t][2]);
-      }
+    const int depth = nesting ? nestingDepth(mesh, P, closed_ids, p) : 0;
+    if ((patchVolume(mesh, P.faces[p]) < 0.0) != (depth % 2 == 1)) {
+      for (int t : P.faces[p]) reverseFace(mesh, topo, t);
       ++rep.inward_patches_flipped;
     }
   }
   if (rep.inward_patches_flipped)
     rep.notes.push_back("reversed " + plural(rep.inward_patches_flipped, "closed patch") +
                         " that faced inward (outward, or inward for the wall of a cavity)");
+}
+
+}  // namespace
+
+MeshReport validateAndRepair(TriangleMesh& mesh, const std::string& path, EdgeTopology* topology) {
+  MeshReport rep;
+  rep.input_vertices = static_cast<int>(mesh.vertices.size());
+  rep.input_triangles = static_cast<int>(mesh.triangles.size());
+  checkInput(mesh, path, rep);
+  removeBadFaces(mesh, path, rep);
+  removeUnusedVertices(mesh, rep);
+  // kept up to date through the flips below, so the caller gets the repaired mesh's topology
+  // without building it again
+  EdgeTopology topo = buildEdgeTopology(mesh);
+  countEdges(mesh, topo, rep);
+  Patches patches = findPatches(mesh, topo);
+  rep.patches = static_cast<int>(patches.faces.size());
+  orientPatches(mesh, topo, patches, rep);
+  turnClosedPatchesOutward(mesh, topo, patches, rep);
   rep.closed = rep.boundary_edges == 0 && rep.non_manifold_edges == 0 && rep.non_orientable_patches == 0;
   rep.vertices = static_cast<int>(mesh.vertices.size());
-  rep.triangles = nt;
+  rep.triangles = static_cast<int>(mesh.triangles.size());
   rep.signed_volume = mesh.signedVolume();
   if (rep.closed && !(rep.signed_volume > 0.0))
     rep.notes.push_back("closed but encloses no positive volume");

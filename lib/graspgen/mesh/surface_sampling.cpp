@@ -118,16 +118,11 @@ struct CellHash {
   }
 };
 
-}  // namespace
-
-std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, std::uint64_t seed) {
-  if (!(step > 0.0) || !std::isfinite(step))
-    throw Error("", "sample_step", "expected a positive sampling step, got " + std::to_string(step), "use e.g. 0.0065 m");
-  const double area = mesh.area();
-  const double piece = 1.5 * step / kCandidateRatio;
-  // a piece of longest edge L has area <= L^2 sqrt(3)/4, and at least half of that after bisection
-  // on well-shaped triangles; a sliver (long and thin) is cut into about its length / L pieces
-  // whatever its area: estimate both before allocating, per triangle
+// the candidate points: every triangle cut into pieces of longest edge <= piece, their centres.
+// A piece of longest edge L has area <= L^2 sqrt(3)/4, and at least half of that after bisection
+// on well-shaped triangles; a sliver (long and thin) is cut into about its length / L pieces
+// whatever its area: both are estimated before allocating, per triangle
+std::vector<Candidate> makeCandidates(const TriangleMesh& mesh, double step, double piece) {
   double estimate = 0.0;
   std::vector<double> per_triangle(mesh.triangles.size());
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
@@ -141,7 +136,7 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
   if (!(estimate <= kMaxCandidates))
     throw Error("", "sample_step", "expected a step giving at most " + std::to_string(static_cast<long long>(kMaxCandidates)) +
                                        " sampling candidates, the step " + std::to_string(step) + " m on a surface of " +
-                                       std::to_string(area) + " m^2 needs about " + std::to_string(static_cast<long long>(std::min(estimate, 1e18))),
+                                       std::to_string(mesh.area()) + " m^2 needs about " + std::to_string(static_cast<long long>(std::min(estimate, 1e18))),
                 "use a larger step or check the mesh scale (units)");
   std::vector<Candidate> cand;
   // bisection pieces may be smaller than the estimate assumes (up to 2.2x as many on the shipped
@@ -152,70 +147,107 @@ std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, 
     splitTriangle(mesh, t, piece, cand, 8.0 * per_triangle[t], stack);
     ensure(double(cand.size()) <= 8.0 * kMaxCandidates, "sampling candidates beyond the estimate");
   }
+  return cand;
+}
 
+using Cell = std::array<std::int64_t, 3>;
+
+// the samples of each grid cell of side step, as linked lists (head per cell, next per sample):
+// a dense array over the bounding box when it has few enough cells (the usual case; a hash
+// lookup per neighbour cell cost most of the sampling), else a hash map of the heads
+class SampleGrid {
+ public:
+  SampleGrid(const TriangleMesh& mesh, double step, std::size_t candidates)
+      : origin_(mesh.bounds().lo), step_(step) {
+    const Vec3 extent = (mesh.bounds().hi - origin_) / step;
+    nx_ = static_cast<std::int64_t>(std::floor(extent.x())) + 1;
+    ny_ = static_cast<std::int64_t>(std::floor(extent.y())) + 1;
+    nz_ = static_cast<std::int64_t>(std::floor(extent.z())) + 1;
+    dense_ = extent.allFinite() && double(nx_) * double(ny_) * double(nz_) <= std::max(1e6, 4.0 * double(candidates));
+    dense_head_.assign(dense_ ? std::size_t(nx_ * ny_ * nz_) : 0, -1);
+  }
+
+  Cell cellOf(const Vec3& p) const {
+    const Vec3 c = (p - origin_) / step_;
+    return Cell{static_cast<std::int64_t>(std::floor(c.x())), static_cast<std::int64_t>(std::floor(c.y())),
+                static_cast<std::int64_t>(std::floor(c.z()))};
+  }
+
+  // the first sample of cell c, -1 when it has none
+  int head(const Cell& c) const {
+    if (dense_) {
+      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= nx_ || c[1] >= ny_ || c[2] >= nz_) return -1;
+      return dense_head_[std::size_t((c[0] * ny_ + c[1]) * nz_ + c[2])];
+    }
+    const auto it = sparse_head_.find(c);
+    return it == sparse_head_.end() ? -1 : it->second;
+  }
+  // the sample after s in its cell, -1 at the end
+  int next(int s) const { return next_[std::size_t(s)]; }
+
+  // adds sample id (the next one: ids count up from 0) to cell c
+  void insert(const Cell& cell, int id) {
+    if (dense_) {
+      // a point on the mesh lies in its bounding box: its cell is in range (clamped for rounding)
+      const std::int64_t x = std::clamp<std::int64_t>(cell[0], 0, nx_ - 1), y = std::clamp<std::int64_t>(cell[1], 0, ny_ - 1),
+                         z = std::clamp<std::int64_t>(cell[2], 0, nz_ - 1);
+      int& h = dense_head_[std::size_t((x * ny_ + y) * nz_ + z)];
+      next_.push_back(h);
+      h = id;
+    } else {
+      const auto it = sparse_head_.try_emplace(cell, -1).first;
+      next_.push_back(it->second);
+      it->second = id;
+    }
+  }
+
+ private:
+  Vec3 origin_;
+  double step_;
+  std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;
+  bool dense_ = false;
+  std::vector<int> dense_head_;
+  std::unordered_map<Cell, int, CellHash> sparse_head_;
+  std::vector<int> next_;
+};
+
+// whether a sample closer than step, facing the same side (normals not opposite), lies in the 27
+// cells around p: the candidate's own cell first, where the sample that rejects it usually is
+// (most candidates are rejected once the surface is covered; the verdict does not depend on the
+// order)
+bool nearSample(const SampleGrid& grid, const std::vector<SurfaceSample>& out, const Vec3& p, const Vec3& n, double step) {
+  const Cell cell = grid.cellOf(p);
+  const double h2 = step * step;
+  auto tooClose = [&](int dx, int dy, int dz) {
+    for (int s = grid.head({cell[0] + dx, cell[1] + dy, cell[2] + dz}); s >= 0; s = grid.next(s))
+      if ((out[s].p - p).squaredNorm() < h2 && out[s].n.dot(n) > kOppositeCos) return true;
+    return false;
+  };
+  bool free = !tooClose(0, 0, 0);
+  for (int dx = -1; dx <= 1 && free; ++dx)
+    for (int dy = -1; dy <= 1 && free; ++dy)
+      for (int dz = -1; dz <= 1 && free; ++dz)
+        if ((dx || dy || dz) && tooClose(dx, dy, dz)) free = false;
+  return !free;
+}
+
+}  // namespace
+
+std::vector<SurfaceSample> sampleSurface(const TriangleMesh& mesh, double step, std::uint64_t seed) {
+  if (!(step > 0.0) || !std::isfinite(step))
+    throw Error("", "sample_step", "expected a positive sampling step, got " + std::to_string(step), "use e.g. 0.0065 m");
+  std::vector<Candidate> cand = makeCandidates(mesh, step, 1.5 * step / kCandidateRatio);
   Rng rng(seed);
   for (std::size_t i = cand.size(); i > 1; --i) std::swap(cand[i - 1], cand[rng.below(i)]);
-
-  const Vec3 origin = mesh.bounds().lo;
-  auto cellOf = [&](const Vec3& p) {
-    const Vec3 c = (p - origin) / step;
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(c.x())),
-                                       static_cast<std::int64_t>(std::floor(c.y())),
-                                       static_cast<std::int64_t>(std::floor(c.z()))};
-  };
-  // the samples of each grid cell of side step, as linked lists (head per cell, next per sample):
-  // a dense array over the bounding box when it has few enough cells (the usual case; a hash
-  // lookup per neighbour cell cost most of the sampling), else a hash map of the heads
-  const Vec3 extent = (mesh.bounds().hi - origin) / step;
-  const std::int64_t nx = static_cast<std::int64_t>(std::floor(extent.x())) + 1,
-                     ny = static_cast<std::int64_t>(std::floor(extent.y())) + 1,
-                     nz = static_cast<std::int64_t>(std::floor(extent.z())) + 1;
-  const bool dense = extent.allFinite() && double(nx) * double(ny) * double(nz) <= std::max(1e6, 4.0 * double(cand.size()));
-  std::vector<int> dense_head(dense ? std::size_t(nx * ny * nz) : 0, -1);
-  std::unordered_map<std::array<std::int64_t, 3>, int, CellHash> sparse_head;
-  auto headOf = [&](const std::array<std::int64_t, 3>& c) -> int {
-    if (dense) {
-      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= nx || c[1] >= ny || c[2] >= nz) return -1;
-      return dense_head[std::size_t((c[0] * ny + c[1]) * nz + c[2])];
-    }
-    const auto it = sparse_head.find(c);
-    return it == sparse_head.end() ? -1 : it->second;
-  };
-  std::vector<int> next;
+  // dart throwing over the shuffled candidates: each kept unless a kept sample is too close
+  SampleGrid grid(mesh, step, cand.size());
   std::vector<SurfaceSample> out;
-  const double h2 = step * step;
   for (const Candidate& c : cand) {
     const auto& f = mesh.triangles[c.triangle];
     const Vec3 p = c.bary[0] * mesh.vertices[f[0]] + c.bary[1] * mesh.vertices[f[1]] + c.bary[2] * mesh.vertices[f[2]];
     const Vec3 n = mesh.faceNormal(c.triangle);
-    const auto cell = cellOf(p);
-    // a sample too close in the 27 cells around: the candidate's own cell first, where the sample
-    // that rejects it usually is (most candidates are rejected once the surface is covered; the
-    // verdict does not depend on the order)
-    auto tooClose = [&](int dx, int dy, int dz) {
-      for (int s = headOf({cell[0] + dx, cell[1] + dy, cell[2] + dz}); s >= 0; s = next[std::size_t(s)])
-        if ((out[s].p - p).squaredNorm() < h2 && out[s].n.dot(n) > kOppositeCos) return true;
-      return false;
-    };
-    bool free = !tooClose(0, 0, 0);
-    for (int dx = -1; dx <= 1 && free; ++dx)
-      for (int dy = -1; dy <= 1 && free; ++dy)
-        for (int dz = -1; dz <= 1 && free; ++dz)
-          if ((dx || dy || dz) && tooClose(dx, dy, dz)) free = false;
-    if (!free) continue;
-    const int id = static_cast<int>(out.size());
-    if (dense) {
-      // a point on the mesh lies in its bounding box: its cell is in range (clamped for rounding)
-      const std::int64_t x = std::clamp<std::int64_t>(cell[0], 0, nx - 1), y = std::clamp<std::int64_t>(cell[1], 0, ny - 1),
-                         z = std::clamp<std::int64_t>(cell[2], 0, nz - 1);
-      int& head = dense_head[std::size_t((x * ny + y) * nz + z)];
-      next.push_back(head);
-      head = id;
-    } else {
-      const auto it = sparse_head.try_emplace(cell, -1).first;
-      next.push_back(it->second);
-      it->second = id;
-    }
+    if (nearSample(grid, out, p, n, step)) continue;
+    grid.insert(grid.cellOf(p), static_cast<int>(out.size()));
     SurfaceSample s;
     s.p = p;
     s.n = n;

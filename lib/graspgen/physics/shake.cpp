@@ -221,104 +221,136 @@ struct RestCheck {
 };
 
 
-}  // namespace
+// what every phase of one grasp's shake reads
+struct ShakeRun {
+  const ShakeModel& model;
+  ShakeScratch& scratch;
+  const ShakeOptions& o;
+  VecX q;                   // the grasp's joints
+  Pose X_PO;                // the planned object pose in the palm frame
+  Vec3 com_P;               // its centre of mass there
+  std::vector<double> tau;  // the squeeze's feed-forward torques
+  WorldOptions wo;
+  int squeeze_steps, load_steps, ramp_steps;
+};
 
-ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
+ShakeRun makeShakeRun(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
   const HandModel& hand = *model.hand;
   const VecX q = graspJoints(hand, g);
   const Pose X_PO = g.X_OP.inverse();
   const Vec3 com_P = X_PO * model.mass.com_O;
-  const std::vector<double> tau = squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction);
-  const WorldOptions wo = worldOptions(o);
-  const int squeeze_steps = int(std::lround(o.squeeze_time / o.time_step));
-  const int load_steps = int(std::lround(o.load_time / o.time_step));
-  const int ramp_steps = int(std::lround(o.ramp_time / o.time_step));
-  // the drift of the object in world w from its planned pose into t; true once it has left the hand
-  auto drift = [&](const ShakeWorld& w, ShakeTrial& t) {
-    const Pose X = w.objectPose();
-    t.drift_mm = 1000.0 * (X * model.mass.com_O - com_P).norm();
-    t.drift_deg = rotationDeg(X.linear() * X_PO.linear().transpose());
-    return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
-  };
-  // the squeeze has no load, so it is the same for the six directions: it runs once, and every
-  // trial starts from its end state in a world of its own
-  ShakeTrial squeezed;
-  ShakeWorld::State after_squeeze;
-  Pose after_squeeze_pose = X_PO;
-  bool left = false;
-  {
-    ShakeWorld world(model, scratch, wo, q, tau, X_PO);
-    RestCheck rest{X_PO, model.mass.com_O, kRestCheckSteps * o.time_step};
-    int calm = 0;
-    bool gripped = false;  // hand and object at rest: the grip is made before squeeze_time
-    for (int s = 0; s < squeeze_steps && !left && !gripped; ++s) {
-      world.step();
-      if (s % 10 == 9) left = drift(world, squeezed);  // checked every 10th step
-      if (s % kRestCheckSteps == kRestCheckSteps - 1) {
-        rest.measure(world.objectPose());
-        const bool still = rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s) &&
-                           world.maxJointSpeed() < o.settle_spin_deg_s * M_PI / 180.0;
-        calm = still ? calm + 1 : 0;
-        gripped = o.settle_checks > 0 && calm >= o.settle_checks;
-      }
+  return ShakeRun{model, scratch, o, q, X_PO, com_P, squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction),
+                  worldOptions(o), int(std::lround(o.squeeze_time / o.time_step)),
+                  int(std::lround(o.load_time / o.time_step)), int(std::lround(o.ramp_time / o.time_step))};
+}
+
+// the drift of the object in world w from its planned pose into t; true once it has left the hand
+bool measureDrift(const ShakeRun& r, const ShakeWorld& w, ShakeTrial& t) {
+  const ShakeOptions& o = r.o;
+  const Pose X = w.objectPose();
+  t.drift_mm = 1000.0 * (X * r.model.mass.com_O - r.com_P).norm();
+  t.drift_deg = rotationDeg(X.linear() * r.X_PO.linear().transpose());
+  return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
+}
+
+// the end of the squeeze: what every load trial starts from
+struct Squeezed {
+  ShakeTrial trial;
+  ShakeWorld::State state;
+  Pose pose;          // the object's
+  bool left = false;  // it left the hand before any load
+};
+
+// the squeeze has no load, so it is the same for the six directions: it runs once, until
+// squeeze_time or until hand and object are at rest (the grip is made)
+Squeezed squeeze(const ShakeRun& r) {
+  const ShakeOptions& o = r.o;
+  Squeezed out;
+  ShakeWorld world(r.model, r.scratch, r.wo, r.q, r.tau, r.X_PO);
+  RestCheck rest{r.X_PO, r.model.mass.com_O, kRestCheckSteps * o.time_step};
+  int calm = 0;
+  bool gripped = false;
+  for (int s = 0; s < r.squeeze_steps && !out.left && !gripped; ++s) {
+    world.step();
+    if (s % 10 == 9) out.left = measureDrift(r, world, out.trial);  // checked every 10th step
+    if (s % kRestCheckSteps == kRestCheckSteps - 1) {
+      rest.measure(world.objectPose());
+      const bool still = rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s) &&
+                         world.maxJointSpeed() < o.settle_spin_deg_s * M_PI / 180.0;
+      calm = still ? calm + 1 : 0;
+      gripped = o.settle_checks > 0 && calm >= o.settle_checks;
     }
-    if (!left) drift(world, squeezed);
-    squeezed.contacts = world.contactCount();
-    after_squeeze_pose = world.objectPose();
-    squeezed.speed_mm_s = 1000.0 * world.objectVelocity().norm();
-    squeezed.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
-    after_squeeze = world.state();
   }
+  if (!out.left) measureDrift(r, world, out.trial);
+  out.trial.contacts = world.contactCount();
+  out.pose = world.objectPose();
+  out.trial.speed_mm_s = 1000.0 * world.objectVelocity().norm();
+  out.trial.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
+  out.state = world.state();
+  return out;
+}
+
+// whether the drift stays on its side of each threshold if the object kept its speed for the
+// left_s seconds still to run
+bool verdictKept(const ShakeTrial& t, const RestCheck& rest, double left_s, const ShakeOptions& o) {
+  const auto side = [](double x, double limit) { return x < limit; };
+  return side(t.drift_mm, o.max_drift_mm) == side(t.drift_mm + rest.speed_mm_s * left_s, o.max_drift_mm) &&
+         side(t.drift_deg, o.max_drift_deg) == side(t.drift_deg + rest.spin_deg_s * left_s, o.max_drift_deg);
+}
+
+// one trial: the squeezed grasp under the load ramped up along dir, in a world of its own; t
+// starts as the squeeze's and gets the trial's drift, speeds and verdict
+void loadTrial(const ShakeRun& r, const Squeezed& sq, const Vec3& dir, ShakeTrial& t) {
+  const ShakeOptions& o = r.o;
+  ShakeWorld world(r.model, r.scratch, r.wo, r.q, r.tau, r.X_PO);
+  world.restore(sq.state);
+  RestCheck rest{sq.pose, r.model.mass.com_O, kRestCheckSteps * o.time_step};
+  bool gone = false;
+  int calm = 0;
+  for (int s = 0; s < r.load_steps && !gone && !t.settled; ++s) {
+    const double ramp = r.ramp_steps > 0 ? std::min(1.0, double(s + 1) / r.ramp_steps) : 1.0;
+    world.setGravity(o.acceleration * ramp * dir);
+    world.step();
+    if (s % kRestCheckSteps != kRestCheckSteps - 1) continue;
+    rest.measure(world.objectPose());
+    // past a threshold and still moving under the load: it will not come back, the trial fails
+    const bool moving = !rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s);
+    if (measureDrift(r, world, t) || (moving && (t.drift_mm >= o.max_drift_mm || t.drift_deg >= o.max_drift_deg))) {
+      gone = true;
+      continue;
+    }
+    if (s + 1 < r.ramp_steps) continue;  // at rest only counts under the full load
+    // settled: at rest, and the verdict could not change if the object kept its speed to the end
+    calm = !moving && verdictKept(t, rest, (r.load_steps - 1 - s) * o.time_step, o) ? calm + 1 : 0;
+    t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
+  }
+  measureDrift(r, world, t);
+  // at the end: the instantaneous speeds, reported
+  t.speed_mm_s = 1000.0 * world.objectVelocity().norm();
+  t.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
+  t.left = gone;
+  t.pass = !gone && t.drift_mm < o.max_drift_mm && t.drift_deg < o.max_drift_deg;
+}
+
+}  // namespace
+
+ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
+  const ShakeRun r = makeShakeRun(model, scratch, g, o);
+  const Squeezed sq = squeeze(r);
   ShakeOutcome out;
   out.pass = true;
   for (size_t d = 0; d < kShakeDirections.size() && (out.pass || o.all_directions); ++d) {
     ShakeTrial& t = out.trials[d];
-    t = squeezed;
+    t = sq.trial;
     t.run = true;
-    if (left) {  // the object left the hand before any load: every direction fails alike
+    if (sq.left) {  // the object left the hand before any load: every direction fails alike
       t.left = true;
       t.pass = false;
-      out.pass = false;
-      out.drift_mm = std::max(out.drift_mm, t.drift_mm);
-      out.drift_deg = std::max(out.drift_deg, t.drift_deg);
-      continue;
+    } else {
+      Vec3 dir = Vec3::Zero();
+      dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
+      loadTrial(r, sq, dir, t);
     }
-    Vec3 dir = Vec3::Zero();
-    dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
-    ShakeWorld world(model, scratch, wo, q, tau, X_PO);
-    world.restore(after_squeeze);
-    auto speeds = [&] {  // at the end: the instantaneous speeds, reported
-      t.speed_mm_s = 1000.0 * world.objectVelocity().norm();
-      t.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
-    };
-    RestCheck rest{after_squeeze_pose, model.mass.com_O, kRestCheckSteps * o.time_step};
-    bool gone = false;
-    int calm = 0;
-    for (int s = 0; s < load_steps && !gone && !t.settled; ++s) {
-      const double ramp = ramp_steps > 0 ? std::min(1.0, double(s + 1) / ramp_steps) : 1.0;
-      world.setGravity(o.acceleration * ramp * dir);
-      world.step();
-      if (s % kRestCheckSteps != kRestCheckSteps - 1) continue;
-      rest.measure(world.objectPose());
-      // past a threshold and still moving under the load: it will not come back, the trial fails
-      const bool moving = !rest.below(o.settle_speed_mm_s, o.settle_spin_deg_s);
-      if (drift(world, t) || (moving && (t.drift_mm >= o.max_drift_mm || t.drift_deg >= o.max_drift_deg))) {
-        gone = true;
-        continue;
-      }
-      if (s + 1 < ramp_steps) continue;  // at rest only counts under the full load
-      // settled: at rest, and the verdict could not change if the object kept its speed to the end
-      const double left_s = (load_steps - 1 - s) * o.time_step;
-      const auto side = [](double x, double limit) { return x < limit; };
-      const bool verdict_kept = side(t.drift_mm, o.max_drift_mm) == side(t.drift_mm + rest.speed_mm_s * left_s, o.max_drift_mm) &&
-                                side(t.drift_deg, o.max_drift_deg) == side(t.drift_deg + rest.spin_deg_s * left_s, o.max_drift_deg);
-      calm = !moving && verdict_kept ? calm + 1 : 0;
-      t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
-    }
-    drift(world, t);
-    speeds();
-    t.left = gone;
-    t.pass = !gone && t.drift_mm < o.max_drift_mm && t.drift_deg < o.max_drift_deg;
     out.pass = out.pass && t.pass;
     out.drift_mm = std::max(out.drift_mm, t.drift_mm);
     out.drift_deg = std::max(out.drift_deg, t.drift_deg);

@@ -196,18 +196,20 @@ struct ShakeWorld::Impl {
   Pose X_OB = Pose::Identity();
   double dt = 0;
   const ShakeModel* model = nullptr;
+
+  // the constructor's steps, in order
+  void makeBulletWorld(const WorldOptions& o);
+  void buildHandBody(const ShakeModel& m, const VecX& q);
+  void addCollider(ShakeScratch::Impl& S, const WorldOptions& o, int urdf, int ml);
+  void addHandColliders(ShakeScratch::Impl& S, const ShakeModel& m, const WorldOptions& o);
+  void addMotors(const ShakeModel& m, const WorldOptions& o, const VecX& q, const std::vector<double>& tau);
+  void addObjectBody(ShakeScratch::Impl& S, const ShakeModel& m, const Pose& X_PO);
 };
 
-ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOptions& o, const VecX& q,
-                       const std::vector<double>& tau, const Pose& X_PO)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& I = *impl_;
-  ShakeScratch::Impl& S = *scratch.impl;
-  const HandModel& H = *m.hand;
-  I.dt = o.time_step;
-  I.max_torque = o.max_torque;
-  I.X_OB = m.mass.X_OB;
-  I.model = &m;
+// the dynamics world without bodies: GImpact for the object mesh, no gravity (the load is the
+// object's own, set per trial)
+void ShakeWorld::Impl::makeBulletWorld(const WorldOptions& o) {
+  Impl& I = *this;
   btDefaultCollisionConstructionInfo ci;
   ci.m_defaultMaxPersistentManifoldPoolSize = 256;
   ci.m_defaultMaxCollisionAlgorithmPoolSize = 256;
@@ -220,8 +222,13 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
   I.world->setGravity(btVector3(0, 0, 0));
   I.world->getSolverInfo().m_numIterations = o.solver_iterations;
   I.world->getSolverInfo().m_splitImpulse = true;
+}
 
-  // the hand: palm = fixed base at the world origin (the world frame is the palm frame)
+// the hand as a multibody: palm = fixed base at the world origin (the world frame is the palm
+// frame), the driven joints at q, the others folded in as fixed
+void ShakeWorld::Impl::buildHandBody(const ShakeModel& m, const VecX& q) {
+  Impl& I = *this;
+  const HandModel& H = *m.hand;
   const int n = int(m.links.size());
   I.hand = std::make_unique<btMultiBody>(n, 0.0, btVector3(0, 0, 0), true, false);
   I.hand->setBaseWorldTransform(btTransform::getIdentity());
@@ -250,35 +257,48 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
     if (L.driven) I.hand->setJointPos(i, jointValue(H.joints[size_t(L.joint)], q));
   }
   I.world->addMultiBody(I.hand.get());
+}
+
+// the collider of URDF link `urdf` (multibody link ml, -1 for the palm), when it has shapes
+void ShakeWorld::Impl::addCollider(ShakeScratch::Impl& S, const WorldOptions& o, int urdf, int ml) {
+  Impl& I = *this;
+  btCompoundShape* shape = S.compounds[size_t(urdf)].get();
+  if (!shape) return;
+  auto c = std::make_unique<btMultiBodyLinkCollider>(I.hand.get(), ml);
+  c->setCollisionShape(shape);
+  c->setFriction(o.friction);
+  c->setRollingFriction(0);
+  // Bullet combines spinning friction as s_hand mu_object + s_object mu_hand: the object's mu is
+  // 1 and its s 0, so every hand-object contact point resists o.torsional_friction x its push
+  c->setSpinningFriction(o.torsional_friction);
+  c->setRestitution(0);
+  if (ml < 0) {
+    c->setWorldTransform(I.hand->getBaseWorldTransform());
+    I.hand->setBaseCollider(c.get());
+  } else {
+    I.hand->getLink(ml).m_collider = c.get();
+  }
+  I.world->addCollisionObject(c.get(), kHandGroup, kObjectGroup);
+  I.colliders.push_back(std::move(c));
+}
+
+// colliders: the palm as the base collider, then the links, posed by the hand's kinematics
+void ShakeWorld::Impl::addHandColliders(ShakeScratch::Impl& S, const ShakeModel& m, const WorldOptions& o) {
+  Impl& I = *this;
   btAlignedObjectArray<btQuaternion> w2l;
   btAlignedObjectArray<btVector3> lo;
   I.hand->forwardKinematics(w2l, lo);
-  // colliders: the palm as the base collider, then the links
-  auto addCollider = [&](int urdf, int ml) {
-    btCompoundShape* shape = S.compounds[size_t(urdf)].get();
-    if (!shape) return;
-    auto c = std::make_unique<btMultiBodyLinkCollider>(I.hand.get(), ml);
-    c->setCollisionShape(shape);
-    c->setFriction(o.friction);
-    c->setRollingFriction(0);
-    // Bullet combines spinning friction as s_hand mu_object + s_object mu_hand: the object's mu is
-    // 1 and its s 0, so every hand-object contact point resists o.torsional_friction x its push
-    c->setSpinningFriction(o.torsional_friction);
-    c->setRestitution(0);
-    if (ml < 0) {
-      c->setWorldTransform(I.hand->getBaseWorldTransform());
-      I.hand->setBaseCollider(c.get());
-    } else {
-      I.hand->getLink(ml).m_collider = c.get();
-    }
-    I.world->addCollisionObject(c.get(), kHandGroup, kObjectGroup);
-    I.colliders.push_back(std::move(c));
-  };
-  addCollider(H.palm_link, -1);
-  for (int i = 0; i < n; ++i) addCollider(m.links[size_t(i)].urdf_link, i);
+  I.addCollider(S, o, m.hand->palm_link, -1);
+  for (int i = 0; i < int(m.links.size()); ++i) I.addCollider(S, o, m.links[size_t(i)].urdf_link, i);
   I.hand->updateCollisionObjectWorldTransforms(w2l, lo);
-  // motors: every driven joint aims at its target value with a bounded torque
-  for (int i = 0; i < n; ++i) {
+}
+
+// motors: every driven joint aims at its target value with a bounded torque, plus its share of
+// the squeeze (tau by URDF joint)
+void ShakeWorld::Impl::addMotors(const ShakeModel& m, const WorldOptions& o, const VecX& q, const std::vector<double>& tau) {
+  Impl& I = *this;
+  const HandModel& H = *m.hand;
+  for (int i = 0; i < int(m.links.size()); ++i) {
     const ShakeLink& L = m.links[size_t(i)];
     if (!L.driven) continue;
     auto motor = std::make_unique<btMultiBodyJointMotor>(I.hand.get(), i, 0.0, o.max_torque * o.time_step);
@@ -291,8 +311,11 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
     I.world->addMultiBodyConstraint(motor.get());
     I.motors.push_back(std::move(motor));
   }
+}
 
-  // the object in its principal frame
+// the object in its principal frame at X_PO, without gravity until a trial sets its load
+void ShakeWorld::Impl::addObjectBody(ShakeScratch::Impl& S, const ShakeModel& m, const Pose& X_PO) {
+  Impl& I = *this;
   const MassProperties& mp = m.mass;
   btRigidBody::btRigidBodyConstructionInfo rb(mp.mass, nullptr, S.object.get(), bt(mp.principal));
   rb.m_startWorldTransform = bt(X_PO * mp.X_OB);
@@ -305,6 +328,22 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
   I.object->setActivationState(DISABLE_DEACTIVATION);
   I.world->addRigidBody(I.object.get(), kObjectGroup, kHandGroup);
   I.object->setGravity(btVector3(0, 0, 0));
+}
+
+ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOptions& o, const VecX& q,
+                       const std::vector<double>& tau, const Pose& X_PO)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  ShakeScratch::Impl& S = *scratch.impl;
+  I.dt = o.time_step;
+  I.max_torque = o.max_torque;
+  I.X_OB = m.mass.X_OB;
+  I.model = &m;
+  I.makeBulletWorld(o);
+  I.buildHandBody(m, q);
+  I.addHandColliders(S, m, o);
+  I.addMotors(m, o, q, tau);
+  I.addObjectBody(S, m, X_PO);
 }
 
 ShakeWorld::~ShakeWorld() {
