@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "common/command.hpp"
+#include "common/list_models.hpp"
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/output_set.hpp"
@@ -37,12 +38,9 @@ int run(const ShakeArgs& a) {
     throw graspgen::Error("command line", "--out", "expected a .yaml file, got '" + out.string() + "'",
                           "write e.g. --out list.shaken.yaml (the CSV and summary go beside it)");
   graspgen::GraspList list = graspgen::readGraspList(a.list);
-  const auto hand = graspgen::loadHand(list.header.hand_yaml);
-  if (!list.header.hand_digest.empty() && hand->digest != list.header.hand_digest)
-    throw graspgen::Error(a.list, "header.hand.digest",
-                          "the list was made for other hand files than " + list.header.hand_yaml + " holds now",
-                          "regenerate the list with graspgen");
-  const auto object = graspgen::loadObjectModel(list.header.object_mesh, {list.header.object_scale, 0.0}, {});
+  const graspgen::app::ListModels models = graspgen::app::loadListModels(list, a.list);
+  const auto& hand = models.hand;
+  const auto& object = models.object;
   graspgen::ShakeOptions o;
   o.mass = a.mass;
   o.friction = a.friction >= 0 ? a.friction : graspgen::listFriction(list, o.friction);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/command.hpp"
+#include "common/list_models.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -22,12 +23,9 @@ struct VerifyArgs {
 
 int run(const VerifyArgs& a) {
   const graspgen::GraspList list = graspgen::readGraspList(a.list, a.unsealed);
-  const auto hand = graspgen::loadHand(list.header.hand_yaml);
-  if (!list.header.hand_digest.empty() && hand->digest != list.header.hand_digest)
-    throw graspgen::Error(a.list, "header.hand.digest",
-                          "the list was made for other hand files than " + list.header.hand_yaml + " holds now",
-                          "regenerate the list with graspgen");
-  const auto object = graspgen::loadObjectModel(list.header.object_mesh, {list.header.object_scale, 0.0}, {});
+  const graspgen::app::ListModels models = graspgen::app::loadListModels(list, a.list);
+  const auto& hand = models.hand;
+  const auto& object = models.object;
   // the list's stability parameters (checked by the reader with the job's ranges); a list without
   // them was planned with the planner's defaults
   const graspgen::StabilityKeys k = graspgen::listStability(list.header, a.list);

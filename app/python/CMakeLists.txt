@@ -9,7 +9,7 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(graspgen_python graspgen_module.cpp)
+pybind11_add_module(graspgen_python graspgen_module.cpp grasp_list_bindings.cpp model_bindings.cpp select_bindings.cpp)
 target_link_libraries(graspgen_python PRIVATE graspgen_lib)
 set_target_properties(graspgen_python PROPERTIES OUTPUT_NAME _graspgen
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/graspgen)
