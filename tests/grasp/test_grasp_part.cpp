@@ -118,3 +118,24 @@ TEST(GraspPart, MergedShardsUnderThePapersRankingAreInItsOrder) {
   }
   EXPECT_GT(compared, 0) << "precondition: neighbours with the same contact count";
 }
+
+TEST(GraspPart, AMergeWithoutTheLastShardIsRefused) {
+  // parts 1 and 2 of 3 (one job, no grasps): shard 3 is missing, whichever the highest is, and the
+  // merge names it before reading anything else
+  const fs::path dir = graspgen::test::scratchDir("part_missing");
+  std::vector<std::string> paths;
+  for (std::uint64_t k = 1; k <= 2; ++k) {
+    GraspPart p = everyStatusPart();
+    p.grasps.clear();
+    p.shard = k;
+    p.shards = 3;
+    paths.push_back((dir / ("j.part-" + std::to_string(k) + "-of-3")).string());
+    writeFileAtomic(paths.back(), graspPartText(p));
+  }
+  try {
+    mergeJobParts(paths, (dir / "out").string(), 1);
+    ADD_FAILURE() << "a merge without shard 3/3 ran";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("shard 3/3 of this job is missing"), std::string::npos) << e.what();
+  }
+}

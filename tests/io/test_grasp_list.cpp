@@ -200,6 +200,28 @@ TEST(GraspList, BadFilesAreRefused) {
   EXPECT_THROW(readGraspList(p.string()), Error);
 }
 
+TEST(GraspList, RanksMustCountUpFromOne) {
+  // grasp_list_format.md: the grasps are ranked 1..N in list order; a list whose second grasp says
+  // rank 3 (a grasp missing, or the order edited) is refused naming the rank (read unsealed: the
+  // edit breaks the digest)
+  const fs::path p = graspgen::test::scratchDir("list_rank") / "list.yaml";
+  std::string text = graspListYaml(sampleList());
+  const std::size_t at = text.find("rank: 2");
+  ASSERT_NE(at, std::string::npos) << "precondition: the second grasp's rank as written";
+  writeFileAtomic(p, text);
+  EXPECT_EQ(readGraspList(p.string(), true).grasps[1].rank, 2);
+  for (const char* other : {"rank: 3", "rank: 1", "rank: 0"}) {
+    text.replace(at, 7, other);
+    writeFileAtomic(p, text);
+    try {
+      readGraspList(p.string(), true);
+      ADD_FAILURE() << "a second grasp of " << other << " was read";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("expected rank 2"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(GraspList, APalmQuaternionOffUnitLengthIsRefused) {
   // grasp_list_format.md: quaternions are unit, written to 17 digits (norm 1 within ~1e-16). One
   // scaled by 1.001 is damage, refused naming the line; one scaled by 1 + 1e-9 still reads (read

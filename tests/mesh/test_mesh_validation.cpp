@@ -73,6 +73,18 @@ TEST(Validation, DropsDegenerateDuplicateAndUnused) {
   EXPECT_EQ(r.notes.size(), 4u);
 }
 
+TEST(Validation, KeepsAThinTriangleOfNonZeroArea) {
+  // height 1e-6 m on a 1 m base: an area of 5e-7 m^2, far from zero (a degenerate face is one
+  // whose height is below 1e-10 of its length); a sliver of a long cylinder side looks like this
+  TriangleMesh m;
+  m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1e-6, 0)};
+  m.triangles = {{0, 1, 2}};
+  const MeshReport r = validateAndRepair(m, "sliver");
+  EXPECT_EQ(r.zero_area_triangles, 0);
+  EXPECT_EQ(r.triangles, 1);
+  EXPECT_EQ(r.boundary_edges, 3);
+}
+
 TEST(Validation, MakesWindingConsistentAndOutward) {
   TriangleMesh m = makeBox(Vec3::Ones());
   std::swap(m.triangles[2][1], m.triangles[2][2]);  // one face reversed: 3 inconsistent edges

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../slide_hand.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
@@ -28,26 +29,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// palm at the origin; fingers slide along +x (left, from x = -0.05) and -x (right, from x = 0.05) at
-// z = 0.1; fingertip spheres r = 1 cm; q = 0.02 puts them on the faces x = -+0.02 of the box
-const char* kUrdf = R"(<robot name="pinch">
-  <link name="palm"><collision><origin xyz="0 0 0.01"/><geometry><box size="0.12 0.04 0.02"/></geometry></collision></link>
-  <link name="left_tip"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
-  <link name="right_tip"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
-  <joint name="left" type="prismatic"><parent link="palm"/><child link="left_tip"/>
-    <origin xyz="-0.05 0 0.1"/><axis xyz="1 0 0"/><limit lower="0" upper="0.05" effort="10" velocity="1"/></joint>
-  <joint name="right" type="prismatic"><parent link="palm"/><child link="right_tip"/>
-    <origin xyz="0.05 0 0.1"/><axis xyz="-1 0 0"/><limit lower="0" upper="0.05" effort="10" velocity="1"/></joint>
-</robot>
-)";
-const char* kHandYaml = R"(name: pinch
-urdf: pinch.urdf
-palm_link: palm
-fingers:
-  - {name: left, tip_link: left_tip, tip_offset: [0, 0, 0], tip_radius: 0.01}
-  - {name: right, tip_link: right_tip, tip_offset: [0, 0, 0], tip_radius: 0.01}
-)";
-
+// the slide hand (tests/slide_hand.hpp) as a pinch
 class ShakePinch : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -55,9 +37,7 @@ class ShakePinch : public ::testing::Test {
     const char* made = mkdtemp(tmpl.data());
     ASSERT_NE(made, nullptr);
     dir_ = made;
-    std::ofstream(dir_ / "pinch.urdf") << kUrdf;
-    std::ofstream(dir_ / "hand.yaml") << kHandYaml;
-    hand_ = loadHand((dir_ / "hand.yaml").string());
+    hand_ = loadHand(graspgen::test::writeSlideHand(dir_, "pinch"));
     object_ = buildObjectModel(makeBox(Vec3(0.04, 0.04, 0.04)), "box", ObjectModelOptions{});
   }
   static void TearDownTestSuite() {
@@ -186,6 +166,11 @@ TEST_F(ShakePinch, SlipsWithLowFriction) {
     EXPECT_EQ(r.trials[d].pass, !across) << kShakeDirections[d] << ": drift " << r.trials[d].drift_mm << " mm";
   }
   EXPECT_GT(r.drift_mm, 20.0);
+  // the outcome's drifts are the largest of its trials' (shake_result.hpp)
+  double most_mm = 0, most_deg = 0;
+  for (const ShakeTrial& t : r.trials) most_mm = std::max(most_mm, t.drift_mm), most_deg = std::max(most_deg, t.drift_deg);
+  EXPECT_EQ(r.drift_mm, most_mm);
+  EXPECT_EQ(r.drift_deg, most_deg);
   // without all_directions the grasp stops at its first failed trial (+y), with the same verdict
   const ShakeOutcome fast = shakeGrasp(*model, scratch, pinch(), options(0.05));
   EXPECT_FALSE(fast.pass);
