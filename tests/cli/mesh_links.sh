@@ -50,6 +50,16 @@ for hand in sah allegro; do
   [ "$p" -ge 10 ] || fail "$hand primitives: only $p link grasps"
   awk -v p="$p" -v m="$m" 'BEGIN { exit !(m >= 0.8 * p && m <= 1.2 * p) }' || fail "$hand: $m grasps with mesh links, $p with primitives"
 done
+# a links list is checked on the links' own shapes: hand.yaml fingertip spheres 1.5 mm larger
+# than the tips (as a sphere that holds a mesh tip sticks out of its pad, hand-init's on public
+# hands) change no verdict; verify once failed every such grasp ("fingertip sinks")
+mkdir -p "$tmp/sah_fat"
+cp -r "$tmp/sah_all/." "$tmp/sah_fat/"
+sed -E 's/tip_radius: 0\.013/tip_radius: 0.0145/' "$src/hands/sah/hand.yaml" > "$tmp/sah_fat/hand.yaml"
+cmp -s "$src/hands/sah/hand.yaml" "$tmp/sah_fat/hand.yaml" && fail "sah_fat: no tip_radius changed"
+job "$tmp/sah_fat/hand.yaml" links "$tmp/o_sah_fat"
+[ "$(written "$tmp/o_sah_fat")" -ge 10 ] || fail "sah, larger tip spheres: only $(written "$tmp/o_sah_fat") link grasps"
+"$bin/graspgen" verify "$tmp/o_sah_fat/mug.yaml" > "$tmp/v_fat" 2>&1 || fail "sah, larger tip spheres: verify: $(head -5 "$tmp/v_fat")"
 # the independent re-check (tests/cli/common/penetration_check.py: its own URDF reader, forward
 # kinematics and brute-force inside test and distances, numpy): no link of the best grasps of the
 # mesh hand lies deeper than 1 mm in the mug; and it does see a hand pushed 15 mm into a cylinder

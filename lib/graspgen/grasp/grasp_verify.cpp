@@ -52,11 +52,22 @@ struct PosedHand {
   HandCollisionData hcd;
 };
 
+// A grasp of link contacts (contacts: links) touches with the links' own shapes: the hand.yaml
+// fingertip spheres are the fingertip strategy's model, not part of the hand (on a mesh hand a
+// sphere that holds the tip sticks out of the pad), so its links are checked with no sphere
+// checks and no allowance at the tips
+bool isLinkGrasp(const Grasp& g) {
+  bool links = !g.link_contacts.empty();
+  for (const FingerContact& fc : g.fingers) links = links || !fc.link.empty();
+  return links;
+}
+
 // fingertips: none sinks into the object; each fingertip contact touches its recorded point,
 // which lies on the surface, from the normal's side. Appends the contacts in touch
 void checkFingertips(const ObjectModel& object, const PosedHand& P, const Grasp& g, const VerifyOptions& o,
                      GraspCheck& c, std::vector<ContactPoint>& contacts) {
   const HandModel& hand = P.hand;
+  if (isLinkGrasp(g)) return;
   for (size_t f = 0; f < g.fingers.size() && f < hand.fingers.size(); ++f) {
     const FingerContact& fc = g.fingers[f];
     const Finger& F = hand.fingers[f];
@@ -95,12 +106,12 @@ void checkLinkContact(const ObjectModel& object, const PosedHand& P, const Finge
   if (fc.in_contact) contacts.push_back({fc.p_O, fc.n_O});
 }
 
-// no link collides with the object (the fingertip spheres touching at their contacts aside) or is
-// buried in it, and no two links collide
+// no link collides with the object (the fingertip spheres touching at their contacts aside, in a
+// grasp of fingertip contacts) or is buried in it, and no two links collide
 void checkCollisions(const ObjectModel& object, PosedHand& P, const Grasp& g, const VerifyOptions& o, GraspCheck& c) {
   const HandModel& hand = P.hand;
   std::vector<int> tip_of_link(hand.links.size(), -1);
-  for (size_t f = 0; f < hand.fingers.size(); ++f) tip_of_link[hand.fingers[f].tip_link] = int(f);
+  for (size_t f = 0; f < hand.fingers.size() && !isLinkGrasp(g); ++f) tip_of_link[hand.fingers[f].tip_link] = int(f);
   fcl::CollisionRequestd req(16, true);
   for (size_t l = 0; l < hand.links.size(); ++l) {
     for (size_t s = 0; s < P.hcd.objects[l].size(); ++s) {
