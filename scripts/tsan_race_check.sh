@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tsan_race_check.sh: shows that the ThreadSanitizer step of scripts/test.sh catches a real race.
 # It re-injects, for the length of the check, the race fixed in commit 4076445: every planner
-# thread builds its own FramePlanner, whose FCL CollisionObject constructor writes the shared
+# thread builds its own PlannerData, whose FCL CollisionObject constructor writes the shared
 # object geometry's bounding data while the other threads read it in their collision queries.
 # (FCL itself is not instrumented, so the injection also writes that bounding data from our code,
 # which is what TSan can see.) It then builds the TSan planner test in build-tsan/ (only grasp_planner.cpp recompiles), runs
@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 planner=lib/graspgen/grasp/grasp_planner.cpp
-fixed='FramePlanner& planner = *planners[t];'
+fixed='PlannerData& d = data[t];'
 grep -qF "$fixed" "$planner" || { echo "tsan_race_check.sh: the fixed line is gone from $planner; update the injection" >&2; exit 1; }
 backup=$(mktemp)
 cp -p "$planner" "$backup"
@@ -21,7 +21,7 @@ text=$(cat "$planner")
 # FCL is an uninstrumented Debian library: TSan cannot see its own writes (the constructor's
 # computeLocalAABB) or reads, so the injection also does what computeLocalAABB does, writing the
 # shared geometry's aabb_radius from this (instrumented) code in every thread
-inject='FramePlanner planner(object, hand, workspace, options, axis ? \&*axis : nullptr);  // RACE INJECTED
+inject='PlannerData d = makePlannerData(model);  // RACE INJECTED
       { auto g = std::const_pointer_cast<CollisionMesh>(object.collision); g->aabb_radius = (g->aabb_local.min_ - g->aabb_center).norm(); }'
 printf '%s\n' "${text/"$fixed"/$inject}" > "$planner"
 grep -n "RACE INJECTED" "$planner" >&2

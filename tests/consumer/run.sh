@@ -16,7 +16,7 @@ for f in bin/graspgen bin/graspselect lib/libgraspgen_grasp.a include/graspgen/i
 done
 # private headers stay private (the list: lib/cmake/graspgen_install.cmake); every graspgen
 # include of an installed header is installed too (each also compiles alone: headers_alone below)
-for h in grasp/finger_placement.hpp mesh/object_queries.hpp select/selector.hpp select/robot.hpp; do
+for h in grasp/planner_data.hpp mesh/object_queries.hpp select/selector.hpp select/robot.hpp; do
   [ -e "$prefix/include/graspgen/$h" ] && fail "a private header is installed: graspgen/$h"
 done
 n_headers=0

@@ -1,4 +1,4 @@
-// contacts: pads (grasp/pad_contacts.hpp) on the shipped Franka hand: the closing axis read off
+// contacts: pads (grasp/strategies/pad_contacts.hpp) on the shipped Franka hand: the closing axis read off
 // its kinematics, a centred grasp of a box whose numbers follow from the URDF, the centring when
 // the box is off the gripper's centre (mimic fingers) or each finger closing alone (independent
 // fingers), and a whole run whose every grasp verify accepts.
@@ -11,10 +11,11 @@
 
 #include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/finger_placement.hpp"
+#include "graspgen/grasp/planner_data.hpp"
+#include "graspgen/grasp/planner_stages.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
-#include "graspgen/grasp/pad_contacts.hpp"
+#include "graspgen/grasp/strategies/pad_contacts.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/mesh_validation.hpp"
@@ -25,6 +26,14 @@ using namespace graspgen;
 namespace fs = std::filesystem;
 
 namespace {
+
+// one frame through the planner's stages: true when it gives a grasp (st: the frame's counts)
+bool planOne(const PlannerModel& pm, const Pose& X_OP, Grasp& g, PlannerStats& st) {
+  PlannerData d = makePlannerData(pm);
+  const FrameOutcome& o = planFrame(pm, d, 0, X_OP, g);
+  st = o.counts;
+  return o.grasp;
+}
 
 const std::string kFranka = std::string(GRASPGEN_SOURCE_DIR) + "/hands/franka_hand/hand.yaml";
 // the URDF's numbers (hands/franka_hand/make_franka_hand_urdf.py): a pad's inner face lies 0.02 mm
@@ -131,10 +140,9 @@ TEST(PadContacts, ACentredBoxIsHeldByBothPadsOnItsFaces) {
   const Models m = models(box40());
   const PlannerOptions o = padOptions();
   const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
-  FramePlanner planner(pm);
   Grasp g;
   PlannerStats st;
-  ASSERT_TRUE(planner.plan(0, palmOverBox(0.0), g, st)) << "too few " << st.too_few_contacts << ", not fc " << st.not_force_closure;
+  ASSERT_TRUE(planOne(pm, palmOverBox(0.0), g, st)) << "too few " << st.too_few_contacts << ", not fc " << st.not_force_closure;
   EXPECT_EQ(st.closing_sweeps, 1u) << "centred: both pads touch in the same sweep";
   EXPECT_EQ(g.contact_count, 2);
   // the pads' faces on the box faces x = +-0.02, backed off 0.1 mm
@@ -159,9 +167,8 @@ TEST(PadContacts, ACentredBoxIsHeldByBothPadsOnItsFaces) {
   // point contacts: the same two pads are no force closure (no moment about their common normal)
   const PlannerOptions point = padOptions(0.0);
   const PlannerModel pm0 = makePlannerModel(*m.object, *m.hand, *m.workspace, point);
-  FramePlanner planner0(pm0);
   PlannerStats st0;
-  EXPECT_FALSE(planner0.plan(0, palmOverBox(0.0), g, st0));
+  EXPECT_FALSE(planOne(pm0, palmOverBox(0.0), g, st0));
   EXPECT_EQ(st0.with_min_contacts, 1u);
   EXPECT_EQ(st0.not_force_closure, 1u);
 }
@@ -172,10 +179,9 @@ TEST(PadContacts, OffCentreTheMimicGripperCentresItselfOnTheBox) {
   const Models m = models(box40());
   const PlannerOptions o = padOptions();
   const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
-  FramePlanner planner(pm);
   Grasp g;
   PlannerStats st;
-  ASSERT_TRUE(planner.plan(0, palmOverBox(0.005), g, st)) << "too few " << st.too_few_contacts << ", palm " << st.palm_collisions;
+  ASSERT_TRUE(planOne(pm, palmOverBox(0.005), g, st)) << "too few " << st.too_few_contacts << ", palm " << st.palm_collisions;
   EXPECT_EQ(st.closing_sweeps, 2u) << "the closing, then the centring";
   EXPECT_NEAR(g.X_OP.translation().x(), 0.0, 2e-4) << "the palm centred on the box";
   EXPECT_NEAR(g.X_OP.translation().y(), 0.0, 1e-12);
@@ -209,10 +215,9 @@ TEST(PadContacts, IndependentFingersEachCloseUntilTheirPadTouches) {
   const PlannerOptions o = padOptions();
   const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
   EXPECT_EQ(pm.pads->closing.size(), 2u);
-  FramePlanner planner(pm);
   Grasp g;
   PlannerStats st;
-  ASSERT_TRUE(planner.plan(0, palmOverBox(0.005), g, st)) << "too few " << st.too_few_contacts;
+  ASSERT_TRUE(planOne(pm, palmOverBox(0.005), g, st)) << "too few " << st.too_few_contacts;
   EXPECT_EQ(st.closing_sweeps, 2u) << "both close, then the right one alone";
   EXPECT_NEAR((g.X_OP.translation() - palmOverBox(0.005).translation()).norm(), 0.0, 1e-12) << "the palm stays";
   EXPECT_NEAR(joint(g, "panda_finger_joint1"), 0.015 - kFaceInset + kBackoff, 2e-6);

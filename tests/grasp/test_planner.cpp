@@ -4,7 +4,8 @@
 
 #include "../test_temp.hpp"
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/finger_placement.hpp"
+#include "graspgen/grasp/planner_data.hpp"
+#include "graspgen/grasp/planner_stages.hpp"
 #include "graspgen/grasp/grasp_job.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/grasp_verify.hpp"
@@ -19,6 +20,14 @@ using namespace graspgen;
 namespace fs = std::filesystem;
 
 namespace {
+
+// one frame through the planner's stages: true when it gives a grasp (st: the frame's counts)
+bool planOne(const PlannerModel& pm, const Pose& X_OP, Grasp& g, PlannerStats& st) {
+  PlannerData d = makePlannerData(pm);
+  const FrameOutcome& o = planFrame(pm, d, 0, X_OP, g);
+  st = o.counts;
+  return o.grasp;
+}
 
 struct Models {
   std::shared_ptr<const HandModel> hand;
@@ -146,7 +155,6 @@ TEST(Planner, BarrettFingersCloseAroundARodAcrossTheirClosingPlane) {
   const Models m = models(makeCylinder(0.008, 0.2, 48), "barrett");
   PlannerOptions o = options(1);
   const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
-  FramePlanner planner(pm);
   Mat3 R_OP;
   R_OP.col(0) = Vec3::UnitZ();  // palm x along the rod
   R_OP.col(1) = Vec3::UnitX();
@@ -156,7 +164,7 @@ TEST(Planner, BarrettFingersCloseAroundARodAcrossTheirClosingPlane) {
   X_OP.translation() = -(R_OP * Vec3(0, 0, 0.19));
   Grasp g;
   PlannerStats st;
-  ASSERT_TRUE(planner.plan(0, X_OP, g, st)) << "placed " << st.fingers_placed << ", at rest " << st.fingers_at_rest << ", sweeps " << st.closing_sweeps << ", collisions " << st.finger_object_collisions << "/" << st.finger_finger_collisions << ", palm " << st.palm_collisions << ", rest " << st.rest_finger_collisions << ", filtered " << st.filtered_force_ellipsoid << "/" << st.filtered_sharp_edge << ", not fc " << st.not_force_closure << ", few " << st.too_few_contacts;
+  ASSERT_TRUE(planOne(pm, X_OP, g, st)) << "placed " << st.fingers_placed << ", at rest " << st.fingers_at_rest << ", sweeps " << st.closing_sweeps << ", collisions " << st.finger_object_collisions << "/" << st.finger_finger_collisions << ", palm " << st.palm_collisions << ", rest " << st.rest_finger_collisions << ", filtered " << st.filtered_force_ellipsoid << "/" << st.filtered_sharp_edge << ", not fc " << st.not_force_closure << ", few " << st.too_few_contacts;
   EXPECT_EQ(g.contact_count, 3);
   EXPECT_EQ(st.closing_sweeps, 3u) << "each finger closes once (the rest spread already touches)";
   EXPECT_EQ(st.ik_failures, 0u);

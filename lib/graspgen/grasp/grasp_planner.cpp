@@ -10,10 +10,11 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/parallel.hpp"
-#include "graspgen/grasp/finger_placement.hpp"
-#include "graspgen/grasp/pad_contacts.hpp"
-#include "graspgen/grasp/planner_model.hpp"
 #include "graspgen/grasp/grasp_frames.hpp"
+#include "graspgen/grasp/planner_data.hpp"
+#include "graspgen/grasp/planner_model.hpp"
+#include "graspgen/grasp/planner_stages.hpp"
+#include "graspgen/grasp/strategies/pad_contacts.hpp"
 #include "graspgen/grasp/ranking.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -113,16 +114,16 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   std::atomic<std::uint64_t> next{0}, done{0}, found{0};
   std::mutex progress_mutex;
   constexpr std::uint64_t kChunk = 16;
-  // every thread's planner is built here, one after the other: FCL's CollisionObject constructor
+  // what all threads share, derived once (the grasp axis, link and shape data, the strategy)
+  const PlannerModel model = makePlannerModel(object, hand, workspace, options);
+  // every thread's data is built here, one after the other: FCL's CollisionObject constructor
   // writes the shared geometry's bounding data (computeLocalAABB), so no thread may build one
   // while another reads that geometry
-  // what all threads share, derived once (the grasp axis, link and shape data)
-  const PlannerModel model = makePlannerModel(object, hand, workspace, options);
-  std::vector<std::unique_ptr<FramePlanner>> planners;
-  for (int t = 0; t < threads; ++t) planners.push_back(std::make_unique<FramePlanner>(model));
+  std::vector<PlannerData> data;
+  for (int t = 0; t < threads; ++t) data.push_back(makePlannerData(model));
   // the first exception of a thread is rethrown after the join; the others stop at their next chunk
   runThreads(threads, [&](int t, const std::atomic<bool>& stop) {
-    FramePlanner& planner = *planners[t];
+    PlannerData& d = data[t];
     while (!stop) {
       const std::uint64_t begin = next.fetch_add(kChunk);
       if (begin >= n) break;
@@ -133,7 +134,9 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
         Grasp g;
         Vec3 target[2];  // the chord ends, when the frame has them
         const bool has_target = result.frames->contactTargets(f, target[0], target[1]);
-        if (planner.plan(f, result.frames->palmPose(f), g, stats[t], has_target ? target : nullptr)) {
+        const FrameOutcome& outcome = planFrame(model, d, f, result.frames->palmPose(f), g, has_target ? target : nullptr);
+        stats[t].add(outcome.counts);
+        if (outcome.grasp) {
           per_thread[t].push_back(std::move(g));
           found.fetch_add(1);
         }

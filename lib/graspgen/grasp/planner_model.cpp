@@ -8,7 +8,9 @@
 
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/collision/shape_core.hpp"
-#include "graspgen/grasp/pad_contacts.hpp"
+#include "graspgen/core/error.hpp"
+#include "graspgen/grasp/contact_strategy.hpp"
+#include "graspgen/grasp/strategies/pad_contacts.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
@@ -50,6 +52,11 @@ std::pair<Vec3, double> boundingBall(const LinkShape& s) {
     return {s.X_LS.translation(), std::hypot(c.radius, 0.5 * c.lz)};
   }
   return {s.X_LS.translation(), g.aabb_center.norm() + g.aabb_radius};
+}
+
+const ObjectCollision& objectCollision(const ObjectModel& object) {
+  ensure(object.collision != nullptr, "planning needs the object's collision geometry (ObjectModelOptions::collision_geometry)");
+  return *object.collision;
 }
 
 // the actuated joint that drives joint J (itself, or the source of its coupling), -1 if none
@@ -99,6 +106,9 @@ void addLinkContactData(PlannerModel& m) {
 
 }  // namespace
 
+PlannerModel::PlannerModel(const ObjectModel& o, const HandModel& h, const HandWorkspace& w, const PlannerOptions& opt)
+    : object(o), hand(h), workspace(w), options(opt), object_collision(objectCollision(o)) {}
+
 PlannerModel makePlannerModel(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                               const PlannerOptions& options) {
   PlannerModel m(object, hand, workspace, options);
@@ -147,6 +157,7 @@ PlannerModel makePlannerModel(const ObjectModel& object, const HandModel& hand, 
   for (const Vec3& v : object.mesh.vertices) m.torque_scale = std::max(m.torque_scale, (v - c).norm());
   if (options.contacts == ContactKind::Links) addLinkContactData(m);
   if (options.contacts == ContactKind::Pads) m.pads = std::make_shared<const PadModel>(makePadModel(hand));
+  m.strategy = makeContactStrategy(options.contacts);
   return m;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // What every planning thread reads and none writes: the run's inputs and what is derived from them
-// once per run (Pinocchio's Model). Each thread's FramePlanner holds only its own scratch (the
-// Data) and a reference to this.
+// once per run (Pinocchio's Model). Each thread's PlannerData (planner_data.hpp) holds its own
+// scratch; the stages are free functions over the two. The contact strategy is chosen here, once.
 #include <memory>
 #include <optional>
 #include <utility>
@@ -19,6 +19,8 @@ struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
 struct PadModel;
+struct ObjectCollision;
+class ContactStrategy;
 
 // What the object's distance queries can decide about one collision shape of a link, before
 // FCL: a sphere is its own ball; a cylinder lies between two capsules on its axis, the one of its
@@ -33,12 +35,15 @@ struct ShapeBounds {
 };
 
 struct PlannerModel {
-  PlannerModel(const ObjectModel& o, const HandModel& h, const HandWorkspace& w, const PlannerOptions& opt)
-      : object(o), hand(h), workspace(w), options(opt) {}
+  // throws when the object has no collision geometry (ObjectModelOptions::collision_geometry)
+  PlannerModel(const ObjectModel& o, const HandModel& h, const HandWorkspace& w, const PlannerOptions& opt);
   const ObjectModel& object;
   const HandModel& hand;
   const HandWorkspace& workspace;
   const PlannerOptions& options;
+  const ObjectCollision& object_collision;  // object.collision
+  // how the fingers reach the object (PlannerOptions::contacts): fingertips, links or pads
+  std::shared_ptr<const ContactStrategy> strategy;
 
   // torques are divided by this (the largest distance from the torque origin, the box centre, to
   // a vertex) so that forces and torques weigh alike in the wrench space (Ferrari-Canny)
