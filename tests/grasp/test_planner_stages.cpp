@@ -51,6 +51,11 @@ std::unique_ptr<Setup> setup(const TriangleMesh& mesh, const std::string& hand, 
   return s;
 }
 
+// the SAH hand and a 4 cm sphere (20 * 16 faces), coarse samples: for the stages that read neither
+std::unique_ptr<Setup> sahAndSmallSphere(const PlannerOptions& options = {}) {
+  return setup(makeIcosphere(0.04, 2), "sah", 0.02, options);
+}
+
 Pose palmAt(const Vec3& p) {
   Pose X = Pose::Identity();
   X.translation() = p;
@@ -76,7 +81,7 @@ TEST(PlannerStages, TheStrategyIsTheOneTheOptionsName) {
   PlannerOptions o;
   for (ContactKind k : {ContactKind::Fingertips, ContactKind::Links}) {
     o.contacts = k;
-    const auto s = setup(makeIcosphere(0.04, 2), "sah", 0.02, o);
+    const auto s = sahAndSmallSphere(o);
     const ContactStrategy* strategy = s->model->strategy.get();
     ASSERT_NE(strategy, nullptr);
     EXPECT_EQ(strategy->kind(), k) << contactKindName(k);
@@ -94,7 +99,7 @@ TEST(PlannerStages, TheStrategyIsTheOneTheOptionsName) {
 TEST(PlannerStages, SampleFrameStartsAFrameAtItsPose) {
   PlannerOptions o;
   o.use_hierarchy = false;
-  const auto s = setup(makeIcosphere(0.04, 2), "sah", 0.02, o);
+  const auto s = sahAndSmallSphere(o);
   PlannerData& d = *s->data;
   d.outcome.counts.candidates = 7;  // a previous frame's counts
   Pose X = Pose::Identity();
@@ -111,7 +116,7 @@ TEST(PlannerStages, SampleFrameStartsAFrameAtItsPose) {
 TEST(PlannerStages, EarlyRejectionEndsAFrameWhoseThumbReachesNoSurface) {
   // oracle: the palm so far from a 4 cm sphere that the ball round the thumb's workspace spheres
   // (planner model, palm frame) stays clear of it
-  const auto s = setup(makeIcosphere(0.04, 2), "sah", 0.02);
+  const auto s = sahAndSmallSphere();
   const PlannerModel& pm = *s->model;
   const auto& [c_P, r] = pm.sphere_bounds[0];
   const Vec3 far = Vec3(1, 0, 0) * (c_P.norm() + r + 0.04 + s->hand->fingers[0].tip_radius + 0.05);
@@ -204,11 +209,11 @@ TEST(PlannerStages, ContactFiltersCountTheContactsLeft) {
   // oracle: the stage's definition (min_contacts, the histograms, a loss found by the placement)
   PlannerOptions o;
   o.min_contacts = 3;
-  const auto s = setup(makeIcosphere(0.04, 2), "sah", 0.02, o);
-  const PlannerModel& pm = *s->model;
+  const auto s = sahAndSmallSphere(o);
   PlannerData& d = *s->data;
-  const ContactPoint c{Vec3::UnitX(), Vec3::UnitX()};
+  const PlannerModel& pm = *s->model;
   sampleFrame(pm, d, Pose::Identity());
+  const ContactPoint c{Vec3::UnitX(), Vec3::UnitX()};
   d.placed = 4;
   d.contact_points.assign(2, c);
   EXPECT_FALSE(filterContacts(pm, d));
@@ -236,7 +241,7 @@ TEST(PlannerStages, StabilityHoldsThreeEquatorContactsButNotTwoAntipodalOnes) {
   // moment about the line through them; three 120 deg apart on the equator (mu 0.5) can
   PlannerOptions o;
   o.torsional_friction = 0;
-  const auto s = setup(makeIcosphere(0.04, 2), "sah", 0.02, o);
+  const auto s = sahAndSmallSphere(o);
   const PlannerModel& pm = *s->model;
   PlannerData& d = *s->data;
   const Vec3 c = s->object->bounds.centre();
