@@ -57,7 +57,7 @@ struct PlannerModel {
   std::vector<std::vector<std::pair<Vec3, double>>> link_balls;  // [links][shapes] bounding ball, link frame
   std::vector<SphereUnion> sphere_unions;              // [fingers] its workspace spheres' union, palm frame
 
-  // contacts: links (link_contacts.cpp); empty otherwise
+  // contacts: links (strategies/link_contacts.hpp); empty otherwise
   std::optional<HandGraspAxis> axis;   // the hand's grasp axis: the palm retreats along its approach
   double retreat_max = 0.0;            // how far the palm may move back (m): the hand's length + 5 cm
   std::vector<std::vector<bool>> moves_link;    // [nq][links] the actuated joint moves the link (couplings too)
@@ -70,7 +70,7 @@ struct PlannerModel {
   // buried: there every link is tested at every step
   bool certificates = false;
 
-  // contacts: pads (pad_contacts.hpp); null otherwise
+  // contacts: pads (strategies/pad_contacts.hpp); null otherwise
   std::shared_ptr<const PadModel> pads;
 };
 

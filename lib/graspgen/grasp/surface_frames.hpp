@@ -26,7 +26,7 @@ class SurfaceFrameSampler : public GraspFrameSampler {
  public:
   SurfaceFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
                       const SurfaceFrameOptions& options);
-  // the same along a given grasp axis (a gripper's closing axis: padGraspAxis, pad_contacts.hpp)
+  // the same along a given grasp axis (a gripper's closing axis: padGraspAxis, strategies/pad_contacts.hpp)
   SurfaceFrameSampler(const ObjectModel& object, const HandModel& hand, const HandGraspAxis& axis,
                       const SurfaceFrameOptions& options);
   std::uint64_t size() const override;
