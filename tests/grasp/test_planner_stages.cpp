@@ -2,12 +2,15 @@
 // oracle of its own: the geometry of a sphere or a rod, the options, the stage's definition.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 
 #include "../test_temp.hpp"
 #include "graspgen/grasp/contact_strategy.hpp"
+#include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/palm_placement.hpp"
 #include "graspgen/grasp/planner_data.hpp"
 #include "graspgen/grasp/planner_stages.hpp"
@@ -260,4 +263,55 @@ TEST(PlannerStages, StabilityHoldsThreeEquatorContactsButNotTwoAntipodalOnes) {
   EXPECT_TRUE(evaluateStability(pm, d, q));
   EXPECT_GT(q.epsilon, 0.0);
   EXPECT_EQ(d.outcome.counts.not_force_closure, 0u);
+}
+
+TEST(PlannerStages, EveryFrameEndsOnceAtTheStageItsCounterBelongsTo) {
+  // oracle: the counters' definitions (grasp_planner.hpp): a frame ends exactly once, in one of
+  // rejected_early (sample frame), palm_collisions (place palm; pads: also the centring),
+  // rest_finger_collisions (place fingers), too_few_contacts (place fingers or the filters),
+  // not_force_closure or force_closure (stability), and gives a grasp exactly when force closure
+  using Counter = std::uint64_t PlannerStats::*;
+  const std::vector<std::pair<Counter, std::vector<FrameStage>>> ends = {
+      {&PlannerStats::rejected_early, {FrameStage::SampleFrame}},
+      {&PlannerStats::palm_collisions, {FrameStage::PlacePalm, FrameStage::PlaceFingers}},
+      {&PlannerStats::rest_finger_collisions, {FrameStage::PlaceFingers}},
+      {&PlannerStats::too_few_contacts, {FrameStage::PlaceFingers, FrameStage::ContactFilters}},
+      {&PlannerStats::not_force_closure, {FrameStage::Stability}},
+      {&PlannerStats::force_closure, {FrameStage::Stability}}};
+  struct Case {
+    std::string hand;
+    ContactKind contacts;
+  };
+  for (const Case& k : {Case{"sah", ContactKind::Fingertips}, Case{"barrett", ContactKind::Links},
+                        Case{"franka_hand", ContactKind::Pads}}) {
+    PlannerOptions o;
+    o.contacts = k.contacts;
+    o.frames = FrameKind::Grid;
+    o.positions = 2;
+    o.orientations = 24;
+    if (k.contacts == ContactKind::Pads) {
+      o.min_contacts = 2;
+      o.torsional_friction = 0.01;
+    }
+    const auto s = setup(makeCylinder(k.contacts == ContactKind::Pads ? 0.02 : 0.03, 0.12, 32), k.hand, 0.0065, o);
+    const auto frames = makeFrameSampler(*s->object, *s->hand, *s->workspace, o);
+    std::map<FrameStage, int> seen;
+    for (std::uint64_t f = 0; f < frames->size(); ++f) {
+      Grasp g;
+      const FrameOutcome& out = planFrame(*s->model, *s->data, f, frames->palmPose(f), g);
+      ASSERT_EQ(out.counts.frames, 1u);
+      int ended = 0;
+      for (const auto& [counter, stages] : ends) {
+        if (out.counts.*counter == 0) continue;
+        ++ended;
+        EXPECT_EQ(out.counts.*counter, 1u) << k.hand << " frame " << f;
+        EXPECT_NE(std::find(stages.begin(), stages.end(), out.stage), stages.end())
+            << k.hand << " frame " << f << " ended at " << frameStageName(out.stage);
+      }
+      EXPECT_EQ(ended, 1) << k.hand << " frame " << f << " at " << frameStageName(out.stage);
+      EXPECT_EQ(out.grasp, out.counts.force_closure == 1u) << k.hand << " frame " << f;
+      ++seen[out.stage];
+    }
+    EXPECT_GE(seen.size(), 2u) << k.hand << ": the frames end in more than one stage";
+  }
 }
