@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # tsan_race_check.sh: shows that the ThreadSanitizer step of scripts/test.sh catches a real race.
 # It re-injects, for the length of the check, the race fixed in commit 4076445: every planner
-# thread builds its own PlannerData, whose FCL CollisionObject constructor writes the shared
-# object geometry's bounding data while the other threads read it in their collision queries.
+# thread builds its own PlannerData, whose FCL CollisionObject constructors write the shared
+# hand geometry's bounding data while the other threads read it in their collision queries.
 # (FCL itself is not instrumented, so the injection also writes that bounding data from our code,
 # which is what TSan can see.) It then builds the TSan planner test in build-tsan/ (only grasp_planner.cpp recompiles), runs
 # the two-thread planner test, restores grasp_planner.cpp (also on failure or Ctrl-C) and rebuilds
@@ -20,9 +20,9 @@ trap restore EXIT
 text=$(cat "$planner")
 # FCL is an uninstrumented Debian library: TSan cannot see its own writes (the constructor's
 # computeLocalAABB) or reads, so the injection also does what computeLocalAABB does, writing the
-# shared geometry's aabb_radius from this (instrumented) code in every thread
+# hand's shared link geometry's aabb_radius from this (instrumented) code in every thread
 inject='PlannerData d = makePlannerData(model);  // RACE INJECTED
-      { auto g = std::const_pointer_cast<CollisionMesh>(object.collision); g->aabb_radius = (g->aabb_local.min_ - g->aabb_center).norm(); }'
+      for (const auto& L : hand.links) for (const auto& s : L.shapes) { auto& g = *s.geometry; g.aabb_radius = (g.aabb_local.min_ - g.aabb_center).norm(); }'
 printf '%s\n' "${text/"$fixed"/$inject}" > "$planner"
 grep -n "RACE INJECTED" "$planner" >&2
 bash scripts/build.sh tsan grasp_test_planner >/dev/null
