@@ -137,44 +137,6 @@ std::string handProblem(const HandModel& hand, const Grasp& g) {
   return {};
 }
 
-// grasp i of a part (its 'grasp' line and the lines after it)
-Grasp readPartGrasp(Reader& r, std::uint64_t i) {
-  Grasp g;
-  r.expect("grasp");
-  g.frame_index = r.u64();
-  g.rank = int(r.i64());
-  g.contact_count = int(r.i64());
-  g.curvature_quality = r.dbl();
-  g.epsilon = r.dbl();
-  for (int row = 0; row < 3; ++row)
-    for (int c = 0; c < 4; ++c) g.X_OP.matrix()(row, c) = r.dbl();
-  r.expect("joints");
-  const std::uint64_t nj = r.u64();
-  for (std::uint64_t j = 0; j < nj; ++j) {
-    std::string name = r.word();
-    g.joints.emplace_back(std::move(name), r.dbl());
-  }
-  r.expect("fingers");
-  const std::uint64_t nf = r.u64();
-  for (std::uint64_t j = 0; j < nf; ++j) g.fingers.push_back(r.contact());
-  r.expect("link_contacts");
-  const std::uint64_t nl = r.u64();
-  for (std::uint64_t j = 0; j < nl; ++j) g.link_contacts.push_back(r.contact());
-  r.expect("holding");
-  GraspHolding& h = g.holding;
-  h.has_quality = r.flag();
-  h.epsilon_fine = r.dbl();
-  h.robustness = r.dbl();
-  h.shaken = r.flag();
-  h.shake_pass = r.flag();
-  h.shake_drift_mm = r.dbl();
-  h.shake_drift_deg = r.dbl();
-  // the list reader's rules (a merge must not write what its reader refuses)
-  if (const std::string problem = graspValueProblem(g); !problem.empty())
-    r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
-  return g;
-}
-
 }  // namespace
 
 std::string partSuffix(std::uint64_t shard, std::uint64_t shards) {
