@@ -7,10 +7,11 @@
 # four meshes nobody tuned on, with contacts fingertips and links, `verify` and `shake` of each list.
 # Prints one row per run: force-closure grasps, written, verify, shaken and held, CPU s of the
 # job and of the shake (user + sys), exit codes. Logs and lists in DEST/out/.
-# Environment: HANDS, OBJECTS, MODES (space-separated subsets), SHAKE_FIRST (grasps shaken per
+# Environment: HANDS, OBJECTS, MODES (space-separated subsets; MODES default: pads for the grippers,
+# fingertips and links for the others), SHAKE_FIRST (grasps shaken per
 # list, default 100; 0 = all), GRASPGEN (default: build/bin/graspgen of this checkout).
 set -uo pipefail
-[ $# -eq 1 ] || { sed -n 2,11p "$0" >&2; exit 2; }
+[ $# -eq 1 ] || { sed -n 2,12p "$0" >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 dest=$(cd "$1" && pwd)
@@ -18,7 +19,8 @@ G=${GRASPGEN:-$repo/build/bin/graspgen}
 [ -x "$G" ] || { echo "run.sh: no $G (bash scripts/build.sh release graspgen)" >&2; exit 2; }
 hands=${HANDS:-shadow allegro leap franka robotiq}
 objects=${OBJECTS:-mug cat asteroid_low asteroid_high capsule}
-modes=${MODES:-fingertips links}
+# the contact modes of a hand: a parallel gripper's pads, a multi-fingered hand's fingertips and links
+modesOf() { if [ -n "${MODES:-}" ]; then echo "$MODES"; else case $1 in franka|robotiq) echo pads ;; *) echo fingertips links ;; esac; fi; }
 first=${SHAKE_FIRST:-100}
 export ROS_PACKAGE_PATH=$dest/src GRASPGEN_CACHE=$dest/cache
 out=$dest/out
@@ -57,7 +59,7 @@ EOF
 done
 printf '%-8s %-10s %-13s %4s %6s %7s %6s %-14s %6s %5s %6s %6s\n' hand contacts object exit fc written job_s verify shaken held shake_s message
 for h in $hands; do
-  for c in $modes; do
+  for c in $(modesOf "$h"); do
     for o in $objects; do
       name=${h}_${c}_$o
       job=$out/$name.job.yaml

@@ -173,6 +173,73 @@ TEST(PadContacts, ACentredBoxIsHeldByBothPadsOnItsFaces) {
   EXPECT_EQ(st0.not_force_closure, 1u);
 }
 
+TEST(PadContacts, ATipSphereThatHoldsThePadTouchesWithThePadFace) {
+  // hand-init fits a sphere that holds a mesh fingertip (the public Franka hand: 11.6 mm round a
+  // pad whose face is 8.6 mm ahead of the centre): the pad's face touches, not the sphere's front
+  // (with the sphere as the face every contact was refused: 0 grasps on every object)
+  const fs::path dir = graspgen::test::scratchDir("pad_fat_tip");
+  fs::copy_file(fs::path(kFranka).parent_path() / "franka_hand.urdf", dir / "franka_hand.urdf", fs::copy_options::overwrite_existing);
+  std::stringstream text;
+  text << std::ifstream(kFranka).rdbuf();
+  const std::string fat = std::regex_replace(text.str(), std::regex("tip_radius: 0.0075"), "tip_radius: 0.0115");
+  ASSERT_NE(fat, text.str());
+  std::ofstream(dir / "hand.yaml") << fat;
+  const Models m = models(box40(), (dir / "hand.yaml").string());
+  const PlannerOptions o = padOptions();
+  const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
+  EXPECT_NEAR(pm.pads->face_depth[0], 0.0152 / 2, 1e-9)
+      << "the face lies half the pad's thickness ahead of its centre";
+  Grasp g;
+  PlannerStats st;
+  ASSERT_TRUE(planOne(pm, palmOverBox(0.0), g, st)) << "too few " << st.too_few_contacts << ", collisions " << st.finger_object_collisions;
+  EXPECT_NEAR(joint(g, "panda_finger_joint1"), 0.02 - kFaceInset + kBackoff, 2e-6) << "the pads' faces on the box faces";
+  VerifyOptions vo;
+  vo.torsional_friction = o.torsional_friction;
+  vo.min_contacts = 2;
+  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
+  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+}
+
+TEST(PadContacts, AFourBarsPadsTouchWithTheFaceTowardEachOther) {
+  // a Robotiq-like four-bar: each pad rides on an outer bar tilted outward at the open rest and
+  // stays upright (a mimic -1 joint), so it moves forward as well as inward (23 deg off its face's
+  // normal at rest). Its face is the side toward the other pad: measured along the closing motion
+  // the 40 mm long pad seemed 11.5 mm deep where it is 4, and every contact was refused.
+  const fs::path dir = graspgen::test::scratchDir("pad_four_bar");
+  auto box = [](const std::string& name, const std::string& size, double z) {
+    return "<link name=\"" + name + "\"><collision><origin xyz=\"0 0 " + std::to_string(z) + "\"/><geometry><box size=\"" + size +
+           "\"/></geometry></collision></link>\n";
+  };
+  auto joint = [](const std::string& name, const std::string& parent, const std::string& child, const std::string& xyz, double roll,
+                  const std::string& axis, double lo, double hi, const std::string& mimic) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child + "\"/><origin xyz=\"" +
+           xyz + "\" rpy=\"" + std::to_string(roll) + " 0 0\"/><axis xyz=\"" + axis + "\"/><limit lower=\"" + std::to_string(lo) +
+           "\" upper=\"" + std::to_string(hi) + "\" effort=\"10\" velocity=\"1\"/>" + mimic + "</joint>\n";
+  };
+  const std::string same = "<mimic joint=\"finger_joint\"/>", back = "<mimic joint=\"finger_joint\" multiplier=\"-1\"/>";
+  std::ofstream(dir / "four_bar.urdf") << "<robot name=\"four_bar\">\n" << box("palm", "0.06 0.12 0.02", -0.01)
+      << box("lo", "0.006 0.006 0.05", 0.025) << box("ro", "0.006 0.006 0.05", 0.025) << box("lp", "0.02 0.008 0.04", 0.02)
+      << box("rp", "0.02 0.008 0.04", 0.02) << joint("finger_joint", "palm", "lo", "0 -0.03 0.05", 0.4, "-1 0 0", 0, 0.7, "")
+      << joint("l_inner", "lo", "lp", "0 0 0.05", -0.4, "-1 0 0", -0.7, 0, back)
+      << joint("r_outer", "palm", "ro", "0 0.03 0.05", -0.4, "1 0 0", 0, 0.7, same)
+      << joint("r_inner", "ro", "rp", "0 0 0.05", 0.4, "1 0 0", -0.7, 0, back) << "</robot>\n";
+  std::ofstream(dir / "hand.yaml") << "name: four_bar\nurdf: four_bar.urdf\npalm_link: palm\nrest:\n  finger_joint: 0\nfingers:\n"
+                                   << "  - {name: left, tip_link: lp, tip_offset: [0, 0, 0.02], tip_radius: 0.012}\n"
+                                   << "  - {name: right, tip_link: rp, tip_offset: [0, 0, 0.02], tip_radius: 0.012}\n";
+  const Models m = models(box40(), (dir / "hand.yaml").string());
+  const PlannerOptions o = padOptions();
+  const PlannerModel pm = makePlannerModel(*m.object, *m.hand, *m.workspace, o);
+  EXPECT_NEAR(pm.pads->face_depth[0], 0.004, 1e-9);
+  EXPECT_NEAR(pm.pads->face_depth[1], 0.004, 1e-9);
+  // the palm over the box, its y (the closing axis) along object x, the pads' midpoint at the box centre
+  Pose X = palmOverBox(0.0);
+  X.translation() = -(X.linear() * pm.pads->axis.centre_P);
+  Grasp g;
+  PlannerStats st;
+  ASSERT_TRUE(planOne(pm, X, g, st)) << "too few " << st.too_few_contacts << ", collisions " << st.finger_object_collisions;
+  for (const FingerContact& fc : g.fingers) EXPECT_NEAR(std::abs(fc.p_O.x()), 0.02, 1e-9) << fc.finger << ": on the box's x faces";
+}
+
 TEST(PadContacts, OffCentreTheMimicGripperCentresItselfOnTheBox) {
   // the box 5 mm nearer the left pad: it touches first (at 15 mm), then the palm follows it while
   // the shared joint closes the right pad, as a compliant gripper does: the palm ends centred

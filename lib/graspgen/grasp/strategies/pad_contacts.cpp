@@ -88,6 +88,15 @@ PadModel makePadModel(const HandModel& hand) {
   m.rest_overlap.assign(links, std::vector<bool>(links, false));
   for (size_t i = 0; i < links; ++i)
     for (size_t k = 0; k < links; ++k) m.rest_overlap[i][k] = i != k && linksCollide(hand, cd, int(i), int(k));
+  const Vec3 faces[2] = {gap.normalized(), -gap.normalized()};  // the pads face each other
+  for (int f = 0; f < 2; ++f) {
+    const Finger& F = hand.fingers[size_t(f)];
+    const Vec3 c = f == 0 ? c0 : c1;
+    double face = -std::numeric_limits<double>::infinity();
+    for (const LinkShape& s : hand.links[size_t(F.tip_link)].shapes)
+      for (const Vec3& v : s.mesh.vertices) face = std::max(face, (data.X_PL[size_t(F.tip_link)] * (s.X_LS * v) - c).dot(faces[f]));
+    m.face_depth.push_back(std::clamp(face, 0.0, F.tip_radius));
+  }
   for (const Pose& X : data.X_PL) m.retreat_max = std::max(m.retreat_max, X.translation().norm());
   m.retreat_max += 0.05;
   return m;
@@ -250,11 +259,6 @@ Sweep padSweep(const PlannerModel& m, PlannerData& d) {
   return Sweep::Touched;
 }
 
-Vec3 closingDirection(const PlannerModel& m, PlannerData& d, int f) {
-  const Vec3 v = tipVelocity(m.hand, d.hand, f, m.pads->q_closed - m.pads->q_open);
-  return v.norm() > 0 ? Vec3(v.normalized()) : v;
-}
-
 double distanceToLink(PlannerData& d, int link, const Vec3& p_O) {
   d.pad.probe->setTransform(fcl::Transform3d(Eigen::Translation3d(p_O)));
   d.pad.probe->computeAABB();
@@ -277,12 +281,14 @@ bool padContact(const PlannerModel& m, PlannerData& d, int f, PadTouch& out) {
   int tri = -1;
   m.object.surface().surfaceDistance(touch, &p, &tri);
   if (tri < 0 || distanceToLink(d, F.tip_link, p) > m.options.contact_tolerance) return false;
-  // on the pad's closing face: as far ahead of the fingertip centre as the inscribed sphere
-  // reaches (its side faces and the rest of the finger are not), the surface facing the pad
+  // on the pad's face: as far ahead of the fingertip centre as the face (PadModel::face_depth; its
+  // side faces and the rest of the finger are not), toward the other pad (a four-bar's pads move
+  // forward as well as inward: their closing direction is not their face's normal), the surface
+  // facing the pad
   const Vec3 n = m.object.mesh.faceNormal(tri);
-  const Vec3 dir = d.X_OP.linear() * closingDirection(m, d, f);
   const Vec3 tip_O = d.X_OP * fingertipCentre(m.hand, d.hand, f);
-  if ((p - tip_O).dot(dir) < F.tip_radius - m.options.contact_tolerance || -n.dot(dir) < kPadCone) return false;
+  const Vec3 dir = (d.X_OP * fingertipCentre(m.hand, d.hand, 1 - f) - tip_O).normalized();
+  if ((p - tip_O).dot(dir) < m.pads->face_depth[size_t(f)] - m.options.contact_tolerance || -n.dot(dir) < kPadCone) return false;
   out.placed = true;
   out.p = p;
   out.n = n;
@@ -302,7 +308,7 @@ bool padFinalCheck(const PlannerModel& m, PlannerData& d) {
       if (linksCollide(m.hand, d.collision, int(a), int(b))) { ++d.outcome.counts.finger_finger_collisions; return false; }
   for (int f = 0; f < 2; ++f) {
     const Vec3 tip_O = d.X_OP * fingertipCentre(m.hand, d.hand, f);
-    if (m.object.surface().inside(tip_O) || m.object.surface().surfaceDistance(tip_O) < m.hand.fingers[f].tip_radius - m.options.contact_tolerance) {
+    if (m.object.surface().inside(tip_O) || m.object.surface().surfaceDistance(tip_O) < m.pads->face_depth[size_t(f)] - m.options.contact_tolerance) {
       ++d.outcome.counts.buried_links;
       return false;
     }

@@ -24,6 +24,10 @@ struct PadModel {
   VecX q_open, q_closed;     // the rest, and every closing joint at its limit farther from it
   std::vector<std::vector<bool>> rest_overlap;  // [links][links] the pair overlaps at rest (a joint's seam)
   double retreat_max = 0;    // how far the palm may move back (m): the hand's length + 5 cm
+  // [fingers] how far the pad's face lies ahead of its fingertip centre toward the other pad (m),
+  // at most tip_radius: the radius of the fingertip ball inside the pad. A sphere that holds a
+  // mesh fingertip (hand-init's) reaches past the face; the pad touches with its face.
+  std::vector<double> face_depth;
 };
 
 // throws Error naming the hand.yaml when the hand is not two pads closing toward each other
