@@ -28,6 +28,7 @@ set(GRASPGEN_INSTALLED_HEADERS
   select/select_result.hpp  # SelectSolution, SelectSummary, SelectResult
   # held by value in the entry points' structs
   mesh/triangle_mesh.hpp    # HandModel link shapes, ObjectModel::mesh
+  kinematics/kinematic_tree.hpp  # KinematicTree, TreeJoint (HandModel's joints)
   mesh/mesh_io.hpp          # MeshLoadOptions (loadObjectModel)
   mesh/mesh_validation.hpp  # MeshReport (ObjectModel::report)
   mesh/surface_sampling.hpp # SurfaceSample (ObjectModel::samples)
@@ -59,7 +60,7 @@ foreach(h ${GRASPGEN_INSTALLED_HEADERS})
   install(FILES lib/graspgen/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspgen/${dir})
 endforeach()
 
-set(GRASPGEN_STAGES core io mesh hand collision physics grasp select)
+set(GRASPGEN_STAGES core io mesh kinematics hand collision physics grasp select)
 list(TRANSFORM GRASPGEN_STAGES PREPEND graspgen_ OUTPUT_VARIABLE stage_targets)
 install(TARGETS ${stage_targets} graspgen_lib EXPORT graspgenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -80,7 +80,7 @@ TEST(Panda, ReadyPoseIsFreeOfSelfCollision) {
   forwardKinematics(*robot->arm, ad, q);
   const Pose X_WA = robot->X_MA;
   std::vector<Pose> X_WL;
-  for (const Pose& X : ad.X_BL) X_WL.push_back(X_WA * X);
+  for (const Pose& X : ad.X_PL) X_WL.push_back(X_WA * X);
   std::vector<std::vector<Pose>> X_WS;
   Grasp g;
   ASSERT_TRUE(checkBase(CM, data, Pose::Identity()).free);
@@ -92,7 +92,7 @@ TEST(Panda, ReadyPoseIsFreeOfSelfCollision) {
   // folded onto itself (joint 4 at its lower limit, joint 2 forward): the forearm hits
   q << 0, 1.7, 0, -3.07, 0, 0.5, 0;
   forwardKinematics(*robot->arm, ad, q);
-  for (std::size_t l = 0; l < X_WL.size(); ++l) X_WL[l] = X_WA * ad.X_BL[l];
+  for (std::size_t l = 0; l < X_WL.size(); ++l) X_WL[l] = X_WA * ad.X_PL[l];
   EXPECT_FALSE(checkArm(CM, data, X_WL).free);
 }
 

@@ -176,7 +176,7 @@ void recheck(const Fixture& F, const SelectSolution& s) {
   // posed shapes
   std::vector<std::pair<int, fcl::CollisionObjectd>> arm, hand;  // (link, object)
   for (std::size_t l = 0; l < A.links.size(); ++l)
-    for (const ArmShape& sh : A.links[l].shapes) arm.emplace_back(int(l), object(sh.geometry, X_WA * d.X_BL[l] * sh.X_LS));
+    for (const ArmShape& sh : A.links[l].shapes) arm.emplace_back(int(l), object(sh.geometry, X_WA * d.X_PL[l] * sh.X_LS));
   HandData hd = makeHandData(H);
   VecX qh(H.nq());
   for (int i = 0; i < H.nq(); ++i)

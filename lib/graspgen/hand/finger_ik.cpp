@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graspgen/kinematics/damped_least_squares.hpp"
+
 namespace graspgen {
 namespace {
 
@@ -106,48 +108,62 @@ double minimise1D(F&& f, double lo, double hi) {
   return best_x;
 }
 
-// numeric least squares from one start: Levenberg-Marquardt with clamping to the limits
-double levenbergMarquardt(Solve& s, const std::vector<int>& free, const std::vector<Eigen::Index>& col,
-                          int iterations, double stop) {
-  const HandModel& M = s.M;
-  const Eigen::Index n = static_cast<Eigen::Index>(free.size());
-  double lambda = 1e-3;
-  Vec3 e = s.t - s.tip();
-  double err = e.norm();
-  VecX x_old(n), dx(n), g(n);
-  MatX A(n, n), Jf(3, n);
-  for (int it = 0; it < iterations && err > stop; ++it) {
-    const Eigen::Matrix3Xd J = fingertipJacobian(M, s.D, s.f);
+// the fingertip-position problem of dampedLeastSquares: normal equations
+// (J^T J + lambda (diag(J^T J) + 1e-6)) dx = J^T e, steps clamped to the limits
+struct TipProblem {
+  Solve& s;
+  const std::vector<int>& free;
+  const std::vector<Eigen::Index>& col;
+  double stop;
+  Eigen::Index n;
+  Vec3 e;
+  double err;
+  VecX x_old, dx, g;
+  MatX A, Jf;
+  TipProblem(Solve& solve, const std::vector<int>& f, const std::vector<Eigen::Index>& c, double stop_at)
+      : s(solve), free(f), col(c), stop(stop_at), n(static_cast<Eigen::Index>(f.size())), e(s.t - s.tip()), err(e.norm()),
+        x_old(n), dx(n), g(n), A(n, n), Jf(3, n) {}
+  bool converged() const { return !(err > stop); }
+  void linearise() {
+    const Eigen::Matrix3Xd J = fingertipJacobian(s.M, s.D, s.f);
     for (Eigen::Index k = 0; k < n; ++k) Jf.col(k) = J.col(col[static_cast<size_t>(k)]);
     A.noalias() = Jf.transpose() * Jf;
     g.noalias() = Jf.transpose() * e;
     for (Eigen::Index k = 0; k < n; ++k) x_old[k] = s.q[free[static_cast<size_t>(k)]];
-    bool improved = false;
-    while (lambda < 1e10) {
-      MatX B = A;
-      for (Eigen::Index k = 0; k < n; ++k) B(k, k) += lambda * (A(k, k) + 1e-6);
-      dx = B.ldlt().solve(g);
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const int a = free[static_cast<size_t>(k)];
-        s.q[a] = std::clamp(x_old[k] + dx[k], M.q_lower[a], M.q_upper[a]);
-      }
-      const Vec3 e_new = s.t - s.tip();
-      if (e_new.norm() < err) {
-        e = e_new;
-        err = e.norm();
-        lambda = std::max(lambda * 0.2, 1e-9);
-        improved = true;
-        break;
-      }
-      lambda *= 8;
-    }
-    if (!improved) {  // no step helps: restore the best point and stop
-      for (Eigen::Index k = 0; k < n; ++k) s.q[free[static_cast<size_t>(k)]] = x_old[k];
-      s.tip();
-      break;
-    }
   }
-  return err;
+  bool tryStep(double lambda) {
+    MatX B = A;
+    for (Eigen::Index k = 0; k < n; ++k) B(k, k) += lambda * (A(k, k) + 1e-6);
+    dx = B.ldlt().solve(g);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const int a = free[static_cast<size_t>(k)];
+      s.q[a] = std::clamp(x_old[k] + dx[k], s.M.q_lower[a], s.M.q_upper[a]);
+    }
+    const Vec3 e_new = s.t - s.tip();
+    if (!(e_new.norm() < err)) return false;
+    e = e_new;
+    err = e.norm();
+    return true;
+  }
+  void stalled() {  // restore the best point
+    for (Eigen::Index k = 0; k < n; ++k) s.q[free[static_cast<size_t>(k)]] = x_old[k];
+    s.tip();
+  }
+};
+
+// numeric least squares from one start; returns the error reached
+double levenbergMarquardt(Solve& s, const std::vector<int>& free, const std::vector<Eigen::Index>& col,
+                          int iterations, double stop) {
+  TipProblem p(s, free, col, stop);
+  DampingSchedule schedule;
+  schedule.initial = 1e-3;
+  schedule.shrink = 0.2;
+  schedule.floor = 1e-9;
+  schedule.grow = 8;
+  schedule.max_attempts = std::numeric_limits<int>::max();
+  schedule.ceiling = 1e10;
+  dampedLeastSquares(p, schedule, iterations);
+  return p.err;
 }
 
 // radical inverse of i in base b (Halton sequence): deterministic, well spread restart seeds

@@ -152,35 +152,31 @@ FingerSamples sampleFinger(const HandModel& M, int f, int samples_per_joint) {
   return out;
 }
 
-FingerWorkspace buildFingerWorkspace(const HandModel& M, int f, const WorkspaceOptions& opt) {
-  if (opt.k_max < 1 || !(opt.r_min >= 0)) throw Error({}, "workspace options", "expected k_max >= 1 and r_min >= 0", "fix the options");
+namespace {
+
+// dimension: the largest rank of the fingertip Jacobian over a subset of the interior grid
+int fingertipDimension(const HandModel& M, int f, std::uint64_t seed) {
   const Finger& F = M.fingers[static_cast<size_t>(f)];
-  FingerWorkspace ws;
-  const FingerSamples S = sampleFinger(M, f, opt.samples_per_joint);
-  ws.samples_per_joint = S.samples_per_joint;
-  ws.interior_points = static_cast<int>(S.interior.size());
-  ws.envelope_points = static_cast<int>(S.envelope.size());
-  ws.envelope_spacing = S.envelope_spacing + S.radial_margin;
-  // dimension: the largest rank of the fingertip Jacobian over a subset of the interior grid
-  {
-    HandData d = makeHandData(M);
-    Rng rng(opt.seed ^ 0x5eedULL);
-    int rank = 0;
-    for (int t = 0; t < 64 && rank < 3; ++t) {
-      VecX q = M.q_rest;
-      for (int a : F.joints) q[a] = rng.uniform(M.ws_lower[a], M.ws_upper[a]);
-      fingerForwardKinematics(M, d, q, f);
-      const Eigen::Matrix3Xd J = fingertipJacobian(M, d, f);
-      if (J.cols() == 0) break;
-      Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(J);
-      const auto sv = svd.singularValues();
-      int r = 0;
-      for (Eigen::Index k = 0; k < sv.size(); ++k) r += sv[k] > 1e-6 * std::max(sv[0], 1e-300);
-      rank = std::max(rank, r);
-    }
-    ws.dimension = rank;
+  HandData d = makeHandData(M);
+  Rng rng(seed ^ 0x5eedULL);
+  int rank = 0;
+  for (int t = 0; t < 64 && rank < 3; ++t) {
+    VecX q = M.q_rest;
+    for (int a : F.joints) q[a] = rng.uniform(M.ws_lower[a], M.ws_upper[a]);
+    fingerForwardKinematics(M, d, q, f);
+    const Eigen::Matrix3Xd J = fingertipJacobian(M, d, f);
+    if (J.cols() == 0) break;
+    Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(J);
+    const auto sv = svd.singularValues();
+    int r = 0;
+    for (Eigen::Index k = 0; k < sv.size(); ++k) r += sv[k] > 1e-6 * std::max(sv[0], 1e-300);
+    rank = std::max(rank, r);
   }
-  // Algorithm 1
+  return rank;
+}
+
+// Algorithm 1: greedy largest empty spheres among the interior points, away from the envelope
+void greedySpheres(const FingerSamples& S, const WorkspaceOptions& opt, FingerWorkspace& ws) {
   const PointKdTree tree(S.envelope);
   const double h2 = S.envelope_spacing * S.envelope_spacing;
   std::vector<double> dmin(S.interior.size());
@@ -207,33 +203,49 @@ FingerWorkspace buildFingerWorkspace(const HandModel& M, int f, const WorkspaceO
     alive.swap(keep);
   }
   ws.coverage = S.interior.empty() ? 0.0 : 1.0 - static_cast<double>(alive.size()) / static_cast<double>(S.interior.size());
-  // soundness: uniform points in the union of spheres, reached by finger IK from rest?
-  if (!ws.spheres.empty() && opt.soundness_samples > 0) {
-    Rng rng(opt.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(f));
-    std::vector<double> cum;
-    double total = 0;
-    for (const auto& s : ws.spheres) cum.push_back(total += s.radius * s.radius * s.radius);
-    HandData d = makeHandData(M);
-    std::vector<double> errors;
-    int reached = 0;
-    while (static_cast<int>(errors.size()) < opt.soundness_samples) {
-      const double u = rng.uniform01() * total;
-      const size_t k = static_cast<size_t>(std::upper_bound(cum.begin(), cum.end(), u) - cum.begin());
-      const WorkspaceSphere& s = ws.spheres[std::min(k, ws.spheres.size() - 1)];
-      const Vec3 p = s.centre_P + s.radius * std::cbrt(rng.uniform01()) * rng.unitVector();
-      int inside = 0;
-      for (const auto& o : ws.spheres) inside += (p - o.centre_P).squaredNorm() <= o.radius * o.radius;
-      if (inside > 1 && rng.uniform01() * inside >= 1.0) continue;  // uniform over the union
-      VecX q = M.q_rest;
-      const FingerIKResult res = solveFingerIK(M, d, f, p, q, {});
-      reached += res.reached;
-      errors.push_back(res.error);
-    }
-    ws.soundness_samples = static_cast<int>(errors.size());
-    ws.soundness = static_cast<double>(reached) / static_cast<double>(errors.size());
-    std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
-    ws.soundness_median_error = errors[errors.size() / 2];
+}
+
+// soundness: uniform points in the union of spheres, reached by finger IK from rest?
+void measureSoundness(const HandModel& M, int f, const WorkspaceOptions& opt, FingerWorkspace& ws) {
+  Rng rng(opt.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(f));
+  std::vector<double> cum;
+  double total = 0;
+  for (const auto& s : ws.spheres) cum.push_back(total += s.radius * s.radius * s.radius);
+  HandData d = makeHandData(M);
+  std::vector<double> errors;
+  int reached = 0;
+  while (static_cast<int>(errors.size()) < opt.soundness_samples) {
+    const double u = rng.uniform01() * total;
+    const size_t k = static_cast<size_t>(std::upper_bound(cum.begin(), cum.end(), u) - cum.begin());
+    const WorkspaceSphere& s = ws.spheres[std::min(k, ws.spheres.size() - 1)];
+    const Vec3 p = s.centre_P + s.radius * std::cbrt(rng.uniform01()) * rng.unitVector();
+    int inside = 0;
+    for (const auto& o : ws.spheres) inside += (p - o.centre_P).squaredNorm() <= o.radius * o.radius;
+    if (inside > 1 && rng.uniform01() * inside >= 1.0) continue;  // uniform over the union
+    VecX q = M.q_rest;
+    const FingerIKResult res = solveFingerIK(M, d, f, p, q, {});
+    reached += res.reached;
+    errors.push_back(res.error);
   }
+  ws.soundness_samples = static_cast<int>(errors.size());
+  ws.soundness = static_cast<double>(reached) / static_cast<double>(errors.size());
+  std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
+  ws.soundness_median_error = errors[errors.size() / 2];
+}
+
+}  // namespace
+
+FingerWorkspace buildFingerWorkspace(const HandModel& M, int f, const WorkspaceOptions& opt) {
+  if (opt.k_max < 1 || !(opt.r_min >= 0)) throw Error({}, "workspace options", "expected k_max >= 1 and r_min >= 0", "fix the options");
+  FingerWorkspace ws;
+  const FingerSamples S = sampleFinger(M, f, opt.samples_per_joint);
+  ws.samples_per_joint = S.samples_per_joint;
+  ws.interior_points = static_cast<int>(S.interior.size());
+  ws.envelope_points = static_cast<int>(S.envelope.size());
+  ws.envelope_spacing = S.envelope_spacing + S.radial_margin;
+  ws.dimension = fingertipDimension(M, f, opt.seed);
+  greedySpheres(S, opt, ws);
+  if (!ws.spheres.empty() && opt.soundness_samples > 0) measureSoundness(M, f, opt, ws);
   return ws;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The hand model (Pinocchio style): an immutable tree of links and joints read from a URDF plus a
 // short hand.yaml that names the palm, the fingers (planning order, thumb first) and their tips.
-// Shared by all threads; per-thread scratch lives in HandData (kinematics.hpp).
+// Shared by all threads; per-thread scratch lives in HandData (hand/kinematics.hpp).
 #include <fcl/geometry/collision_geometry.h>
 
 #include <memory>
@@ -9,28 +9,13 @@
 #include <vector>
 
 #include "graspgen/core/types.hpp"
+#include "graspgen/kinematics/kinematic_tree.hpp"
 #include "graspgen/mesh/triangle_mesh.hpp"
 
 namespace graspgen {
 
-// URDF joint types that the model supports (floating and planar joints are rejected)
-enum class JointType { Revolute, Continuous, Prismatic, Fixed };
-
-// one URDF joint; its value is q[actuated], or m*q[mimic_source]+o, or fixed_value
-struct HandJoint {
-  std::string name;
-  JointType type = JointType::Fixed;
-  int parent_link = -1, child_link = -1;
-  Pose X_parent_joint = Pose::Identity();  // joint frame in the parent link frame (URDF origin)
-  Vec3 axis = Vec3::UnitX();               // unit, joint frame
-  double lower = 0, upper = 0;             // limits (Continuous: -pi..pi)
-  int actuated = -1;                       // index into q, -1 for fixed or mimic joints
-  int mimic_source = -1;                   // actuated index this joint follows, -1 if none
-  double mimic_multiplier = 1, mimic_offset = 0;  // value = m*q[src]+o
-  double fixed_value = 0;  // value when neither actuated nor mimic (URDF fixed: 0; hand.yaml fixed_joints)
-  bool movable() const { return type != JointType::Fixed; }  // a non-fixed URDF joint
-  bool dependsOnQ() const { return actuated >= 0 || mimic_source >= 0; }
-};
+// one URDF joint of the hand (the tree's joint type)
+using HandJoint = TreeJoint;
 
 // one collision shape of a link
 struct LinkShape {
@@ -75,12 +60,13 @@ struct Finger {
   FingerIKStructure ik;            // closed-form IK structure (or why not)
 };
 
-struct HandModel {
+// the hand's kinematic tree (joints, topological order: joint j's child comes after its parent)
+// with its links, fingers and limits
+struct HandModel : KinematicTree {
   std::string name, yaml_path, urdf_path, digest;  // digest: hash of URDF+hand.yaml+mesh files
   std::vector<std::string> mesh_files;             // the URDF's mesh files (in the digest)
   int palm_link = 0;
   std::vector<HandLink> links;    // topological order, palm first
-  std::vector<HandJoint> joints;  // topological order (joint j's child comes after its parent)
   std::vector<std::string> q_names;  // [nq] actuated joint names
   VecX q_lower, q_upper, q_rest;     // [nq] limits (tightened so mimic joints stay in theirs), rest
   VecX ws_lower, ws_upper;           // [nq] limits reduced by workspace_margin (Algorithm 1)
@@ -104,13 +90,6 @@ struct HandModel {
   int linkIndex(const std::string& name) const;   // -1 if absent
   int jointIndex(const std::string& name) const;  // -1 if absent
 };
-
-// value of joint j for actuated values q (couplings and fixed values applied)
-inline double jointValue(const HandJoint& j, const VecX& q) {
-  if (j.actuated >= 0) return q[j.actuated];
-  if (j.mimic_source >= 0) return j.mimic_multiplier * q[j.mimic_source] + j.mimic_offset;
-  return j.fixed_value;
-}
 
 // reads hand.yaml and its URDF; throws Error naming the file and element on bad input
 std::shared_ptr<const HandModel> loadHand(const std::string& hand_yaml_path);

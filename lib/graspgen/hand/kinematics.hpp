@@ -1,14 +1,13 @@
 #pragma once
-// Forward kinematics and fingertip Jacobians (Pinocchio style: const model, per-thread data).
+// The hand's view of the kinematic tree (kinematics/kinematic_tree.hpp): FK of all links or of one
+// finger, the fingertip centre and its Jacobian. Const model, per-thread data.
 #include "graspgen/hand/hand_model.hpp"
+#include "graspgen/kinematics/kinematic_tree.hpp"
 
 namespace graspgen {
 
-// per-thread scratch of the kinematics; links that no joint moves are set once at creation
-struct HandData {
-  std::vector<Pose> X_PL;  // [links] link poses in the palm frame
-  std::vector<Pose> X_PJ;  // [joints] joint frames (before the joint motion) in the palm frame
-};
+// per-thread scratch of the kinematics, palm frame; links that no joint moves are set once at creation
+using HandData = TreeData;
 
 // allocates the buffers and runs FK at q_rest (so static links are valid from the start)
 HandData makeHandData(const HandModel& model);
@@ -24,8 +23,5 @@ void fingerForwardKinematicsFrom(const HandModel& model, HandData& data, const V
 Vec3 fingertipCentre(const HandModel& model, const HandData& data, int finger);
 // 3 x finger.joints.size(): d(tip centre)/d(actuated q), couplings folded in; after FK
 Eigen::Matrix3Xd fingertipJacobian(const HandModel& model, const HandData& data, int finger);
-
-// pose of a joint's motion for value v (rotation about / translation along the joint axis)
-Pose jointMotion(const HandJoint& joint, double v);
 
 }  // namespace graspgen

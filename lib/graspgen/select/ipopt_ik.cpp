@@ -25,6 +25,15 @@ constexpr double kPower = 4.0;
 
 bool bounded(const ArmJoint& j) { return std::isfinite(j.lower) && std::isfinite(j.upper); }
 
+// f(i, mid, half) for every joint with finite limits (centre and half width of its range)
+template <class F>
+void forBoundedJoints(const ArmModel& model, F&& f) {
+  for (int i = 0; i < model.nq(); ++i) {
+    const ArmJoint& j = model.joints[i];
+    if (bounded(j)) f(i, 0.5 * (j.upper + j.lower), 0.5 * (j.upper - j.lower));
+  }
+}
+
 // the NLP of one pose: variables q [nq], constraints g(q) = 0 [6]: position error (3) and the
 // rotation error 1/2 sum_k r_k x t_k (r_k, t_k: columns of R(q) and of the target rotation),
 // zero exactly when R(q) = R_target near the start; its Jacobian is exact:
@@ -35,13 +44,10 @@ class PoseNlp : public Ipopt::TNLP {
     const int n = model.nq();
     mid_.setZero(n);
     weight_.setZero(n);
-    for (int i = 0; i < n; ++i) {
-      const ArmJoint& j = model.joints[i];
-      if (!bounded(j)) continue;
-      const double half = 0.5 * (j.upper - j.lower);
-      mid_[i] = 0.5 * (j.upper + j.lower);
+    forBoundedJoints(model, [&](int i, double mid, double half) {
+      mid_[i] = mid;
       weight_[i] = 1.0 / (half * half);
-    }
+    });
   }
   void setProblem(const Pose& target, const VecX& start) {
     target_ = target;
@@ -169,23 +175,17 @@ IpoptIkData makeIpoptIkData(const ArmModel& model, const IpoptIkRequest& request
 
 double jointLimitMargin(const ArmModel& model, const VecX& q) {
   double m = 1.0;
-  for (int i = 0; i < model.nq(); ++i) {
-    const ArmJoint& j = model.joints[i];
-    if (!bounded(j)) continue;
-    const double half = 0.5 * (j.upper - j.lower);
-    m = std::min(m, std::min(q[i] - j.lower, j.upper - q[i]) / half);
-  }
+  forBoundedJoints(model, [&](int i, double, double half) {
+    m = std::min(m, std::min(q[i] - model.joints[i].lower, model.joints[i].upper - q[i]) / half);
+  });
   return m;
 }
 
 double jointLimitCost(const ArmModel& model, const VecX& q) {
   double f = 0.0;
-  for (int i = 0; i < model.nq(); ++i) {
-    const ArmJoint& j = model.joints[i];
-    if (!bounded(j)) continue;
-    const double half = 0.5 * (j.upper - j.lower), mid = 0.5 * (j.upper + j.lower);
+  forBoundedJoints(model, [&](int i, double mid, double half) {
     f += std::pow((q[i] - mid) * (q[i] - mid) / (half * half), kPower);
-  }
+  });
   return f;
 }
 

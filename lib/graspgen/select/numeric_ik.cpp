@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "graspgen/kinematics/damped_least_squares.hpp"
+
 namespace graspgen {
 namespace {
 
@@ -27,6 +29,48 @@ void randomConfiguration(const ArmModel& model, Rng& rng, VecX& q) {
   }
 }
 
+// the flange-pose problem of dampedLeastSquares: dq = J^T (J J^T + lambda (1 + |e|^2) I)^-1 e,
+// the damping scaled by the error so that far starts take short steps; steps clamped to the limits
+struct PoseProblem {
+  const ArmModel& model;
+  NumericIkData& data;
+  const Pose& X_BF;
+  const NumericIkRequest& request;
+  NumericIkResult& result;
+  double err;
+  // within tolerance at data.q: the result is filled
+  bool converged() {
+    const double ep = data.e.head<3>().norm(), er = data.e.tail<3>().norm();
+    if (ep > request.position_tolerance || er > request.rotation_tolerance) return false;
+    result.success = true;
+    result.q = data.q;
+    result.position_error = ep;
+    result.rotation_error = er;
+    return true;
+  }
+  void linearise() {
+    ++result.iterations;
+    flangeJacobian(model, data.arm);
+  }
+  bool tryStep(double lambda) {
+    const MatX& J = data.arm.J;
+    data.A.noalias() = J * J.transpose();
+    data.A.diagonal().array() += lambda * (1.0 + err);
+    data.dq.noalias() = J.transpose() * data.A.ldlt().solve(data.e);
+    data.q_try = data.q + data.dq;
+    clampToLimits(model, data.q_try);
+    forwardKinematics(model, data.arm, data.q_try);
+    poseError(X_BF, flangePose(data.arm), data.e_try);
+    const double err_try = data.e_try.squaredNorm();
+    if (!(err_try < err)) return false;
+    data.q.swap(data.q_try);
+    data.e = data.e_try;
+    err = err_try;
+    return true;
+  }
+  void stalled() {}  // a local minimum or the limits: the caller restarts
+};
+
 }  // namespace
 
 NumericIkData makeNumericIkData(const ArmModel& model) {
@@ -42,16 +86,6 @@ void numericIk(const ArmModel& model, NumericIkData& data, const Pose& X_BF, con
                Rng& rng, const NumericIkRequest& request, NumericIkResult& result) {
   result = NumericIkResult{};
   double best = std::numeric_limits<double>::infinity();
-  // within tolerance at data.q: the result is filled
-  auto converged = [&]() {
-    const double ep = data.e.head<3>().norm(), er = data.e.tail<3>().norm();
-    if (ep > request.position_tolerance || er > request.rotation_tolerance) return false;
-    result.success = true;
-    result.q = data.q;
-    result.position_error = ep;
-    result.rotation_error = er;
-    return true;
-  };
   for (int start = 0; start < request.max_starts; ++start) {
     ++result.starts;
     if (start == 0) {
@@ -62,38 +96,12 @@ void numericIk(const ArmModel& model, NumericIkData& data, const Pose& X_BF, con
     }
     forwardKinematics(model, data.arm, data.q);
     poseError(X_BF, flangePose(data.arm), data.e);
-    double err = data.e.squaredNorm();
-    double lambda = request.initial_damping;
-    for (int it = 0; it < request.max_iterations; ++it) {
-      if (converged()) return;
-      ++result.iterations;
-      flangeJacobian(model, data.arm);
-      const MatX& J = data.arm.J;
-      // damped least squares: dq = J^T (J J^T + lambda I)^-1 e; the damping shrinks on success,
-      // grows on failure (Levenberg-Marquardt), with a floor so singular J stays solvable
-      bool improved = false;
-      for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
-        data.A.noalias() = J * J.transpose();
-        data.A.diagonal().array() += lambda * (1.0 + err);
-        data.dq.noalias() = J.transpose() * data.A.ldlt().solve(data.e);
-        data.q_try = data.q + data.dq;
-        clampToLimits(model, data.q_try);
-        forwardKinematics(model, data.arm, data.q_try);
-        poseError(X_BF, flangePose(data.arm), data.e_try);
-        const double err_try = data.e_try.squaredNorm();
-        if (err_try < err) {
-          data.q.swap(data.q_try);
-          data.e = data.e_try;
-          err = err_try;
-          lambda = std::max(1e-12, lambda * 0.1);
-          improved = true;
-        } else {
-          lambda *= 10.0;
-        }
-      }
-      if (!improved) break;  // stalled (local minimum or limits): restart
-    }
-    if (converged()) return;  // on the last iteration
+    PoseProblem p{model, data, X_BF, request, result, data.e.squaredNorm()};
+    DampingSchedule schedule;  // the defaults: shrink 0.1, floor 1e-12, grow 10, 8 attempts
+    schedule.initial = request.initial_damping;
+    if (dampedLeastSquares(p, schedule, request.max_iterations) == DlsStop::Converged) return;
+    const double err = p.err;
+    if (p.converged()) return;  // on the last iteration
     const double ep = data.e.head<3>().norm(), er = data.e.tail<3>().norm();
     if (err < best) {
       best = err;

@@ -27,8 +27,7 @@ double ringReachGap(const RobotModel& robot, const RingSpec& ring, const Vec3& p
   for (const Vec3& p : p_W_flange) rho = std::max(rho, (p - c).norm());
   // the first joint's origin in the mobile base frame
   const ArmModel& A = *robot.arm;
-  Pose X = robot.X_MA;
-  for (int l = 1; l <= A.joints.front().link; ++l) X = X * A.links[l].X_PJ;
+  const Pose X = firstJointFrame(A, robot.X_MA);
   const Vec3 t = X.translation();
   const double t_xy = std::hypot(t.x(), t.y());
   // dense grid over radius, angle and yaw; the grid error bound is subtracted
@@ -53,6 +52,65 @@ double ringReachGap(const RobotModel& robot, const RingSpec& ring, const Vec3& p
   return best - rho - grid_error;
 }
 
+namespace {
+
+// the grasp list, checked to be made for the robot's hand
+GraspList readListFor(const SelectJob& job, const HandModel& H) {
+  if (!std::filesystem::exists(job.grasps) && !std::filesystem::is_symlink(job.grasps))
+    throw Error(job.path, "key 'grasps'", "expected an existing grasp list, got '" + job.grasps + "'",
+                "run graspgen first or fix the path (relative to the selection file)");
+  GraspList list = readGraspList(job.grasps);
+  if (list.header.hand_name != H.name || list.header.hand_digest != H.digest)
+    throw Error(job.grasps, "header.hand",
+                "expected a list made for hand '" + H.name + "' (digest " + H.digest + ", " + H.yaml_path + "), got hand '" +
+                    list.header.hand_name + "' (digest " + list.header.hand_digest + ")",
+                "regenerate the list with graspgen for the robot's hand, or use the robot that carries that hand");
+  return list;
+}
+
+// the object: the mesh the list was planned on, with its scale
+LoadedMesh loadListObject(const GraspList& list) {
+  std::string mesh_path = list.header.object_mesh;
+  if (isObjectSpecPath(mesh_path)) mesh_path = readObjectSpec(mesh_path).mesh_path;
+  MeshLoadOptions load;
+  load.scale = list.header.object_scale;
+  return loadMesh(mesh_path, load);
+}
+
+// reachability from the ring at all
+void checkRingReach(const SelectJob& job, const RobotModel& robot, const GraspList& list) {
+  std::vector<Vec3> flanges;
+  const Pose X_PF = robot.X_FP.inverse();
+  for (const Grasp& g : list.grasps) flanges.push_back((job.X_WO * g.X_OP * X_PF).translation());
+  const double gap = ringReachGap(robot, job.ring, job.X_WO.translation(), flanges);
+  if (gap > robot.reach)
+    throw Error(job.path, "key 'ring'",
+                "the object is out of reach from every ring pose: the arm reaches " + std::to_string(robot.reach) +
+                    " m from its first joint, the nearest grasp is at least " + std::to_string(gap) + " m away",
+                "bring the ring closer to the object (smaller radii) or the object closer to the ring");
+}
+
+void writeOutputs(const SelectRunReport& rep, const RobotModel& robot, const Scene& scene, const TriangleMesh& object,
+                  OutputSet& outputs) {
+  const SelectJob& job = rep.job;
+  SelectOutputInfo info;
+  info.selection = job.path;
+  info.grasps = job.grasps;
+  info.robot = job.robot;
+  info.scene = job.scene;
+  info.hand_name = robot.hand->name;
+  info.hand_digest = robot.hand->digest;
+  info.seed = job.seed;
+  info.message = rep.message;
+  writeFileAtomic(outputs.stage(".yaml"), solutionsYaml(rep.result, info));
+  writeFileAtomic(outputs.stage(".csv"), solutionsCsv(rep.result));
+  writeFileAtomic(outputs.stage(".summary.json"), summaryJson(rep.result, info));
+  if (!rep.result.solutions.empty())
+    writePly(outputs.stage(".scene.ply"), sceneMesh(robot, scene, object, job.X_WO, rep.result.solutions.front()));
+}
+
+}  // namespace
+
 SelectRunReport runSelection(const std::string& selection_path, const SelectOverrides& ov, const std::atomic<bool>* cancel) {
   SelectRunReport rep;
   SelectJob& job = rep.job;
@@ -67,35 +125,10 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
     return s == ".yaml" || s == ".csv" || s == ".summary.json" || s == ".scene.ply";
   });
   const auto robot = loadRobot(job.robot);
-  if (!std::filesystem::exists(job.grasps) && !std::filesystem::is_symlink(job.grasps))
-    throw Error(job.path, "key 'grasps'", "expected an existing grasp list, got '" + job.grasps + "'",
-                "run graspgen first or fix the path (relative to the selection file)");
-  const GraspList list = readGraspList(job.grasps);
-  const HandModel& H = *robot->hand;
-  if (list.header.hand_name != H.name || list.header.hand_digest != H.digest)
-    throw Error(job.grasps, "header.hand",
-                "expected a list made for hand '" + H.name + "' (digest " + H.digest + ", " + H.yaml_path + "), got hand '" +
-                    list.header.hand_name + "' (digest " + list.header.hand_digest + ")",
-                "regenerate the list with graspgen for the robot's hand, or use the robot that carries that hand");
+  const GraspList list = readListFor(job, *robot->hand);
   const Scene scene = loadScene(job.scene);
-
-  // the object: the mesh the list was planned on, with its scale
-  std::string mesh_path = list.header.object_mesh;
-  if (isObjectSpecPath(mesh_path)) mesh_path = readObjectSpec(mesh_path).mesh_path;
-  MeshLoadOptions load;
-  load.scale = list.header.object_scale;
-  const LoadedMesh object = loadMesh(mesh_path, load);
-
-  // reachability from the ring at all
-  std::vector<Vec3> flanges;
-  const Pose X_PF = robot->X_FP.inverse();
-  for (const Grasp& g : list.grasps) flanges.push_back((job.X_WO * g.X_OP * X_PF).translation());
-  const double gap = ringReachGap(*robot, job.ring, job.X_WO.translation(), flanges);
-  if (gap > robot->reach)
-    throw Error(job.path, "key 'ring'",
-                "the object is out of reach from every ring pose: the arm reaches " + std::to_string(robot->reach) +
-                    " m from its first joint, the nearest grasp is at least " + std::to_string(gap) + " m away",
-                "bring the ring closer to the object (smaller radii) or the object closer to the ring");
+  const LoadedMesh object = loadListObject(list);
+  checkRingReach(job, *robot, list);
 
   SelectProblem P;
   P.robot = robot;
@@ -117,20 +150,7 @@ SelectRunReport runSelection(const std::string& selection_path, const SelectOver
   rep.result = selectGrasps(P, O);
   rep.message = verdict(rep.result);
 
-  SelectOutputInfo info;
-  info.selection = job.path;
-  info.grasps = job.grasps;
-  info.robot = job.robot;
-  info.scene = job.scene;
-  info.hand_name = H.name;
-  info.hand_digest = H.digest;
-  info.seed = job.seed;
-  info.message = rep.message;
-  writeFileAtomic(outputs.stage(".yaml"), solutionsYaml(rep.result, info));
-  writeFileAtomic(outputs.stage(".csv"), solutionsCsv(rep.result));
-  writeFileAtomic(outputs.stage(".summary.json"), summaryJson(rep.result, info));
-  if (!rep.result.solutions.empty())
-    writePly(outputs.stage(".scene.ply"), sceneMesh(*robot, scene, object.mesh, job.X_WO, rep.result.solutions.front()));
+  writeOutputs(rep, *robot, scene, object.mesh, outputs);
   rep.outputs = outputs.commit();
   return rep;
 }

@@ -48,20 +48,16 @@ void countFailure(SelectSummary& s, const CollisionVerdict& v) {
   if (!v.links.empty()) ++s.links[v.links];
 }
 
+// the summary's plain counters, summed field by field when bases merge
+constexpr long SelectSummary::*kCounters[] = {
+    &SelectSummary::bases_sampled, &SelectSummary::bases_in_collision, &SelectSummary::candidates,
+    &SelectSummary::unreachable,   &SelectSummary::hand_vs_mobile_base, &SelectSummary::ik_branches,
+    &SelectSummary::joint_limits,  &SelectSummary::configurations,      &SelectSummary::valid,
+    &SelectSummary::clearance,     &SelectSummary::ipopt_refined,       &SelectSummary::ipopt_no_gain,
+    &SelectSummary::ipopt_blocked};
+
 void addCounts(SelectSummary& a, const SelectSummary& b) {
-  a.bases_sampled += b.bases_sampled;
-  a.bases_in_collision += b.bases_in_collision;
-  a.candidates += b.candidates;
-  a.unreachable += b.unreachable;
-  a.hand_vs_mobile_base += b.hand_vs_mobile_base;
-  a.ik_branches += b.ik_branches;
-  a.joint_limits += b.joint_limits;
-  a.configurations += b.configurations;
-  a.valid += b.valid;
-  a.clearance += b.clearance;
-  a.ipopt_refined += b.ipopt_refined;
-  a.ipopt_no_gain += b.ipopt_no_gain;
-  a.ipopt_blocked += b.ipopt_blocked;
+  for (long SelectSummary::*c : kCounters) a.*c += b.*c;
   for (const auto& [k, v] : b.reasons) a.reasons[k] += v;
   for (const auto& [k, v] : b.obstacles) a.obstacles[k] += v;
   for (const auto& [k, v] : b.links) a.links[k] += v;
@@ -107,7 +103,7 @@ VecX handJoints(const HandModel& H, const Grasp& g, const std::string& path) {
 CollisionVerdict placeArm(const RobotCollisionModel& CM, Worker& w, const Pose& X_WA, const VecX& q) {
   const ArmModel& A = *CM.robot->arm;
   forwardKinematics(A, w.arm, q);
-  for (std::size_t l = 0; l < A.links.size(); ++l) w.X_WL[l] = X_WA * w.arm.X_BL[l];
+  for (std::size_t l = 0; l < A.links.size(); ++l) w.X_WL[l] = X_WA * w.arm.X_PL[l];
   return checkArm(CM, w.collision, w.X_WL);
 }
 
@@ -117,50 +113,139 @@ Pose basePoseWorld(const BasePose& b, double height) {
   return X;
 }
 
+// what one base needs to try its grasps
+struct BaseFrame {
+  int index = 0;
+  Pose X_WM, X_WA, X_AW;
+  Vec3 p_A_J1;  // first movable joint origin at q = 0: the reach bound is measured from there
+  VecX ref;     // IK reference configuration
+};
+
+// a valid configuration q of grasp g on base f, with its clearance
+SelectSolution makeSolution(const SelectProblem& P, const BaseFrame& f, const BaseOutcome& out, const PreparedGrasp& g,
+                            int branch, const VecX& q, const Clearance& gap, bool refined, Clock::time_point t0,
+                            std::clock_t c0) {
+  const ArmModel& A = *P.robot->arm;
+  SelectSolution s;
+  s.base_index = f.index;
+  s.base = out.base;
+  s.X_WM = f.X_WM;
+  s.X_WA = f.X_WA;
+  const Grasp& G = P.grasps->grasps[std::size_t(g.index)];
+  s.grasp_index = g.index;
+  s.grasp_rank = G.rank;
+  s.frame_index = G.frame_index;
+  s.branch = branch;
+  const auto names = A.jointNames();
+  for (int i = 0; i < A.nq(); ++i) s.arm_joints.emplace_back(names[i], q[i]);
+  s.X_WP = g.X_WP;
+  s.X_WF = g.X_WF;
+  s.q_arm = q;
+  s.q_hand = g.q_hand;
+  s.hand_joints = G.joints;
+  s.limit_margin = jointLimitMargin(A, q);
+  s.clearance = gap.distance;
+  s.clearance_between = gap.between;
+  s.ipopt_refined = refined;
+  s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  s.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  return s;
+}
+
+// the redundancy spent on the joint-limit margin, only for a configuration that is already a
+// solution (Ipopt costs ~100 DLS solves); the refined one must pass again. True when q changed.
+bool refineBranch(const SelectOptions& O, const RobotCollisionModel& CM, Worker& w, const BaseFrame& f,
+                  const Pose& X_AF, Rng& rng, VecX& q, Clearance& gap, SelectSummary& counts) {
+  const RobotModel& R = *CM.robot;
+  VecX r = q;
+  if (!refineIk(*R.arm, w.ik.ipopt, w.ik.numeric, X_AF, R.ik.numeric, rng, r).improved) {
+    ++counts.ipopt_no_gain;
+    return false;
+  }
+  Clearance gap_r;
+  if (placeArm(CM, w, f.X_WA, r).free && (gap_r = robotClearance(CM, w.collision)).distance >= O.clearance) {
+    q = r;
+    gap = gap_r;
+    ++counts.ipopt_refined;
+    return true;
+  }
+  ++counts.ipopt_blocked;
+  return false;
+}
+
+// the arm's IK branches for grasp g on base f; false when none is left to check
+bool reachGrasp(const RobotModel& R, Worker& w, const BaseFrame& f, const Pose& X_AF, Rng& rng, SelectSummary& counts) {
+  if ((X_AF.translation() - f.p_A_J1).norm() > R.reach + 1e-9) {
+    ++counts.unreachable;
+    ++counts.reasons["unreachable"];
+    return false;
+  }
+  w.branches.clear();
+  const ArmIkOutcome ik = solveArmIk(*R.arm, R.ik, w.ik, X_AF, f.ref, rng, w.branches);
+  counts.ik_branches += ik.branches;
+  if (ik.branches == 0) {
+    ++counts.unreachable;
+    ++counts.reasons["unreachable"];
+    return false;
+  }
+  counts.joint_limits += ik.limit_rejected;
+  if (ik.limit_rejected) counts.reasons["joint_limits"] += ik.limit_rejected;
+  return !w.branches.empty();
+}
+
+// every branch of grasp g on base f: collisions, clearance, refinement; false once the base has
+// its solutions
+bool tryBranches(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM, Worker& w,
+                 const BaseFrame& f, const PreparedGrasp& g, const Pose& X_AF, Rng& rng, BaseOutcome& out,
+                 Clock::time_point t0, std::clock_t c0) {
+  for (std::size_t k = 0; k < w.branches.size(); ++k) {
+    VecX q = w.branches[k];
+    ++out.counts.configurations;
+    const CollisionVerdict av = placeArm(CM, w, f.X_WA, q);
+    if (!av.free) {
+      countFailure(out.counts, av);
+      continue;
+    }
+    Clearance gap = robotClearance(CM, w.collision);
+    if (gap.distance < O.clearance) {
+      ++out.counts.clearance;
+      ++out.counts.reasons["clearance"];
+      ++out.counts.links[gap.between];
+      continue;
+    }
+    const bool refined = P.robot->ik.method == IkMethod::NumericIpopt && refineBranch(O, CM, w, f, X_AF, rng, q, gap, out.counts);
+    ++out.counts.valid;
+    out.solutions.push_back(makeSolution(P, f, out, g, int(k), q, gap, refined, t0, c0));
+    if (int(out.solutions.size()) >= O.solutions_per_base) return false;
+  }
+  return true;
+}
+
 void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM,
              const std::vector<PreparedGrasp>& grasps, Worker& w, int b, BaseOutcome& out, Clock::time_point t0, std::clock_t c0) {
   const RobotModel& R = *P.robot;
-  const ArmModel& A = *R.arm;
   out.base = sampleBasePose(O.ring, P.X_WO.translation(), O.seed, std::uint64_t(b));
   out.counts.bases_sampled = 1;
-  const Pose X_WM = basePoseWorld(out.base, O.ring.base_height);
-  const CollisionVerdict bv = checkBase(CM, w.collision, X_WM);
+  BaseFrame f;
+  f.index = b;
+  f.X_WM = basePoseWorld(out.base, O.ring.base_height);
+  const CollisionVerdict bv = checkBase(CM, w.collision, f.X_WM);
   if (!bv.free) {
     out.counts.bases_in_collision = 1;
     countFailure(out.counts, bv);
     return;
   }
-  const Pose X_WA = X_WM * R.X_MA;
-  const Pose X_AW = X_WA.inverse();
-  // first movable joint origin at q = 0: the reach bound is measured from there
-  const Vec3 p_A_J1 = [&] {
-    Pose X = Pose::Identity();
-    for (int l = 1; l <= A.joints.front().link; ++l) X = X * A.links[l].X_PJ;
-    return Vec3(X.translation());
-  }();
-  const VecX ref = VecX::Zero(A.nq());
+  f.X_WA = f.X_WM * R.X_MA;
+  f.X_AW = f.X_WA.inverse();
+  f.p_A_J1 = firstJointFrame(*R.arm).translation();
+  f.ref = VecX::Zero(R.arm->nq());
   for (const PreparedGrasp& g : grasps) {
     throwIfCancelled(O.cancel);
     if (!g.hand.free) continue;
     ++out.counts.candidates;
-    const Pose X_AF = X_AW * g.X_WF;
-    if ((X_AF.translation() - p_A_J1).norm() > R.reach + 1e-9) {
-      ++out.counts.unreachable;
-      ++out.counts.reasons["unreachable"];
-      continue;
-    }
-    w.branches.clear();
+    const Pose X_AF = f.X_AW * g.X_WF;
     Rng rng = Rng(O.seed ^ 0x5e1ec7ULL).split(std::uint64_t(b) * 1000003ULL + std::uint64_t(g.index));
-    const ArmIkOutcome ik = solveArmIk(A, R.ik, w.ik, X_AF, ref, rng, w.branches);
-    out.counts.ik_branches += ik.branches;
-    if (ik.branches == 0) {
-      ++out.counts.unreachable;
-      ++out.counts.reasons["unreachable"];
-      continue;
-    }
-    out.counts.joint_limits += ik.limit_rejected;
-    if (ik.limit_rejected) out.counts.reasons["joint_limits"] += ik.limit_rejected;
-    if (w.branches.empty()) continue;
+    if (!reachGrasp(R, w, f, X_AF, rng, out.counts)) continue;
     placeHand(w.collision, g.X_WS);
     const CollisionVerdict hb = checkHandVsBase(CM, w.collision);
     if (!hb.free) {
@@ -168,67 +253,7 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
       countFailure(out.counts, hb);
       continue;
     }
-    for (std::size_t k = 0; k < w.branches.size(); ++k) {
-      VecX q = w.branches[k];
-      ++out.counts.configurations;
-      const CollisionVerdict av = placeArm(CM, w, X_WA, q);
-      if (!av.free) {
-        countFailure(out.counts, av);
-        continue;
-      }
-      Clearance gap = robotClearance(CM, w.collision);
-      if (gap.distance < O.clearance) {
-        ++out.counts.clearance;
-        ++out.counts.reasons["clearance"];
-        ++out.counts.links[gap.between];
-        continue;
-      }
-      bool refined = false;
-      if (R.ik.method == IkMethod::NumericIpopt) {
-        // the redundancy spent on the joint-limit margin, only for a configuration that is
-        // already a solution (Ipopt costs ~100 DLS solves); the refined one must pass again
-        VecX r = q;
-        if (!refineIk(A, w.ik.ipopt, w.ik.numeric, X_AF, R.ik.numeric, rng, r).improved) {
-          ++out.counts.ipopt_no_gain;
-        } else {
-          Clearance gap_r;
-          if (placeArm(CM, w, X_WA, r).free && (gap_r = robotClearance(CM, w.collision)).distance >= O.clearance) {
-            q = r;
-            gap = gap_r;
-            refined = true;
-            ++out.counts.ipopt_refined;
-          } else {
-            ++out.counts.ipopt_blocked;
-          }
-        }
-      }
-      ++out.counts.valid;
-      SelectSolution s;
-      s.base_index = b;
-      s.base = out.base;
-      s.X_WM = X_WM;
-      s.X_WA = X_WA;
-      s.grasp_index = g.index;
-      const Grasp& G = P.grasps->grasps[std::size_t(g.index)];
-      s.grasp_rank = G.rank;
-      s.frame_index = G.frame_index;
-      s.branch = int(k);
-      s.X_WP = g.X_WP;
-      s.X_WF = g.X_WF;
-      s.q_arm = q;
-      s.q_hand = g.q_hand;
-      const auto names = A.jointNames();
-      for (int i = 0; i < A.nq(); ++i) s.arm_joints.emplace_back(names[i], q[i]);
-      s.hand_joints = G.joints;
-      s.clearance = gap.distance;
-      s.clearance_between = gap.between;
-      s.limit_margin = jointLimitMargin(A, q);
-      s.ipopt_refined = refined;
-      s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-      s.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
-      out.solutions.push_back(std::move(s));
-      if (int(out.solutions.size()) >= O.solutions_per_base) return;
-    }
+    if (!tryBranches(P, O, CM, w, f, g, X_AF, rng, out, t0, c0)) return;
   }
 }
 
@@ -237,18 +262,15 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
 std::vector<Pose> armLinkPoses(const RobotModel& robot, const SelectSolution& s) {
   ArmData d = makeArmData(*robot.arm);
   forwardKinematics(*robot.arm, d, s.q_arm);
-  std::vector<Pose> X(d.X_BL.size());
-  for (std::size_t l = 0; l < X.size(); ++l) X[l] = s.X_WA * d.X_BL[l];
+  std::vector<Pose> X(d.X_PL.size());
+  for (std::size_t l = 0; l < X.size(); ++l) X[l] = s.X_WA * d.X_PL[l];
   return X;
 }
 
-SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
-  const auto t0 = Clock::now();
-  const std::clock_t c0 = std::clock();
-  ensure(P.robot && P.scene && P.grasps, "selectGrasps: incomplete problem");
-  const RobotModel& R = *P.robot;
-  const RobotCollisionModel CM = makeRobotCollisionModel(P.robot, *P.scene, P.object, P.X_WO);
-  const int threads = std::max(1, O.threads);
+namespace {
+
+std::vector<Worker> makeWorkers(const RobotCollisionModel& CM, int threads) {
+  const RobotModel& R = *CM.robot;
   std::vector<Worker> workers(static_cast<std::size_t>(threads));
   for (Worker& w : workers) {
     w.collision = makeRobotCollisionData(CM);
@@ -256,11 +278,14 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
     w.ik = makeArmIkData(*R.arm, R.ik);
     w.X_WL.assign(R.arm->links.size(), Pose::Identity());
   }
-  const Pose X_PF = R.X_FP.inverse();
+  return workers;
+}
 
-  // grasps: joints by name, world poses, hand vs scene and object (independent of the base)
-  const int n_grasps = O.max_grasps > 0 ? std::min<int>(O.max_grasps, int(P.grasps->grasps.size()))
-                                        : int(P.grasps->grasps.size());
+// grasps: joints by name, world poses, hand vs scene and object (independent of the base)
+std::vector<PreparedGrasp> prepareGrasps(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM,
+                                         std::vector<Worker>& workers, int n_grasps) {
+  const RobotModel& R = *P.robot;
+  const Pose X_PF = R.X_FP.inverse();
   std::vector<PreparedGrasp> grasps(static_cast<std::size_t>(n_grasps));
   // joint checks first, in order, of every grasp of the list (also those past max_grasps): the
   // first bad grasp is named
@@ -272,30 +297,34 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
   }
   // a worker's exception is rethrown after the join (runThreads); the other workers stop at their
   // next item
-  {
-    std::atomic<int> next{0};
-    runThreads(threads, [&](int t, const std::atomic<bool>& failed) {
-      Worker& w = workers[std::size_t(t)];
-      for (int i = next++; i < n_grasps && !failed; i = next++) {
-        throwIfCancelled(O.cancel);
-        PreparedGrasp& g = grasps[std::size_t(i)];
-        g.X_WP = P.X_WO * P.grasps->grasps[std::size_t(i)].X_OP;
-        g.X_WF = g.X_WP * X_PF;
-        g.hand = checkHandStatic(CM, w.collision, g.X_WP, g.q_hand, P.grasps->grasps[std::size_t(i)], g.X_WS);
-      }
-    });
-  }
+  std::atomic<int> next{0};
+  runThreads(int(workers.size()), [&](int t, const std::atomic<bool>& failed) {
+    Worker& w = workers[std::size_t(t)];
+    for (int i = next++; i < n_grasps && !failed; i = next++) {
+      throwIfCancelled(O.cancel);
+      PreparedGrasp& g = grasps[std::size_t(i)];
+      g.X_WP = P.X_WO * P.grasps->grasps[std::size_t(i)].X_OP;
+      g.X_WF = g.X_WP * X_PF;
+      g.hand = checkHandStatic(CM, w.collision, g.X_WP, g.q_hand, P.grasps->grasps[std::size_t(i)], g.X_WS);
+    }
+  });
+  return grasps;
+}
 
-  // bases: taken in increasing order; once the finished prefix holds enough solutions, no
-  // later base is started (and any later base already running is dropped from the merge)
+// bases: taken in increasing order; once the finished prefix holds enough solutions, no later
+// base is started (and any later base already running is dropped from the merge). Returns the
+// number of bases merged.
+int runBases(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM,
+             const std::vector<PreparedGrasp>& grasps, std::vector<Worker>& workers, std::vector<BaseOutcome>& outcomes,
+             Clock::time_point t0, std::clock_t c0) {
   const int N = O.base_samples;
-  std::vector<BaseOutcome> outcomes(static_cast<std::size_t>(N));
+  outcomes.assign(static_cast<std::size_t>(N), BaseOutcome{});
   std::vector<char> done(static_cast<std::size_t>(N), 0);
   std::atomic<int> next{0}, cutoff{N};
   std::mutex mutex;
   int prefix_end = 0;
   long prefix_solutions = 0;
-  runThreads(threads, [&](int t, const std::atomic<bool>& failed) {
+  runThreads(int(workers.size()), [&](int t, const std::atomic<bool>& failed) {
     Worker& w = workers[std::size_t(t)];
     for (;;) {
       const int b = next++;
@@ -310,6 +339,23 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
       }
     }
   });
+  return cutoff.load();
+}
+
+}  // namespace
+
+SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
+  const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
+  ensure(P.robot && P.scene && P.grasps, "selectGrasps: incomplete problem");
+  const RobotCollisionModel CM = makeRobotCollisionModel(P.robot, *P.scene, P.object, P.X_WO);
+  const int threads = std::max(1, O.threads);
+  std::vector<Worker> workers = makeWorkers(CM, threads);
+  const int n_grasps = O.max_grasps > 0 ? std::min<int>(O.max_grasps, int(P.grasps->grasps.size()))
+                                        : int(P.grasps->grasps.size());
+  const std::vector<PreparedGrasp> grasps = prepareGrasps(P, O, CM, workers, n_grasps);
+  std::vector<BaseOutcome> outcomes;
+  const int end = runBases(P, O, CM, grasps, workers, outcomes, t0, c0);
 
   SelectResult result;
   SelectSummary& S = result.summary;
@@ -321,7 +367,6 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
       ++S.grasps_hand_in_collision;
       countFailure(S, g.hand);
     }
-  const int end = cutoff.load();
   for (int b = 0; b < end; ++b) {
     addCounts(S, outcomes[std::size_t(b)].counts);
     for (SelectSolution& s : outcomes[std::size_t(b)].solutions)
