@@ -478,6 +478,28 @@ TEST(Selector, ShapeBuriedInAMeshIsCaught) {
   EXPECT_TRUE(shapeHits(across, obs, &solid, X_WS));
 }
 
+// a mesh shape whose frame origin lies outside it (a link mesh drawn away from its joint): buried
+// in the ball it is caught by its witness point (a vertex), not by its origin, which is outside
+TEST(Selector, MeshShapeBuriedAwayFromItsOriginIsCaught) {
+  const ShapeGeometry ball = meshShape(makeIcosphere(0.2, 3));
+  const SurfaceQuery solid(ball.mesh);
+  const Pose X_WS = Pose::Identity();
+  auto obs = object(ball.geometry, X_WS);
+  obs.computeAABB();
+  Pose X_off = Pose::Identity();
+  X_off.translation() = Vec3(0.3, 0, 0);
+  const TriangleMesh far_mesh = makeIcosphere(0.02, 1).transformed(X_off);
+  const ShapeGeometry far = meshShape(far_mesh);
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(-0.25, 0, 0);  // origin outside the ball, the mesh at x = 0.05 inside it
+  auto shape = object(far.geometry, X);
+  shape.computeAABB();
+  ASSERT_FALSE(solid.inside(X.translation()));
+  EXPECT_FALSE(touch(shape, obs));
+  EXPECT_FALSE(shapeHits(shape, obs, &solid, X_WS));  // by the origin: missed
+  EXPECT_TRUE(shapeHits(shape, obs, &solid, X_WS, far_mesh.vertices.front()));
+}
+
 // clearance: a plate put 1 nm behind the mobile base of the first solution (a gap ~0, no
 // contact) leaves that solution standing with clearance 0 and reporting the gap; with the
 // default clearance the same run rejects it for that pair, and every solution kept has its gap

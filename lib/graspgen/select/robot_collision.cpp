@@ -9,28 +9,32 @@ fcl::CollisionObjectd makeObject(const std::shared_ptr<fcl::CollisionGeometryd>&
   return o;
 }
 
+std::unique_ptr<fcl::CollisionObjectd> makeLinkObject(const std::shared_ptr<fcl::CollisionGeometryd>& g, const Pose& X) {
+  return std::make_unique<fcl::CollisionObjectd>(makeObject(g, X));
+}
+
 void place(fcl::CollisionObjectd& o, const Pose& X) {
   o.setTransform(toFcl(X));
   o.computeAABB();
 }
 
-bool anyCollides(const std::vector<fcl::CollisionObjectd>& a, const fcl::CollisionObjectd& b) {
+bool anyCollides(const LinkObjects& a, const fcl::CollisionObjectd& b) {
   for (const auto& o : a)
-    if (objectsCollide(o, b)) return true;
+    if (objectsCollide(*o, b)) return true;
   return false;
 }
 
-bool anyCollides(const std::vector<fcl::CollisionObjectd>& a, const std::vector<fcl::CollisionObjectd>& b) {
+bool anyCollides(const LinkObjects& a, const LinkObjects& b) {
   for (const auto& o : b)
-    if (anyCollides(a, o)) return true;
+    if (anyCollides(a, *o)) return true;
   return false;
 }
 
 // shapes vs an obstacle that may be a hollow mesh with an inside test
-bool anyHits(const std::vector<fcl::CollisionObjectd>& a, const fcl::CollisionObjectd& b, const SurfaceQuery* solid,
-             const Pose& X_WS) {
-  for (const auto& o : a)
-    if (shapeHits(o, b, solid, X_WS)) return true;
+bool anyHits(const LinkObjects& a, const std::vector<LinkShape>& shapes, const fcl::CollisionObjectd& b,
+             const SurfaceQuery* solid, const Pose& X_WS) {
+  for (std::size_t s = 0; s < a.size(); ++s)
+    if (shapeHits(*a[s], b, solid, X_WS, shapes[s].p_S_witness)) return true;
   return false;
 }
 
@@ -39,13 +43,13 @@ CollisionVerdict hit(const std::string& reason, const std::string& obstacle, con
 }
 
 // fingertip link shapes vs the object: every contact point must lie near the recorded contact
-bool tipTouchesOnlyAtContact(const std::vector<fcl::CollisionObjectd>& shapes, const fcl::CollisionObjectd& object,
-                             const Vec3& p_W, double allowed) {
+bool tipTouchesOnlyAtContact(const LinkObjects& shapes, const fcl::CollisionObjectd& object, const Vec3& p_W,
+                             double allowed) {
   for (const auto& o : shapes) {
-    if (!o.getAABB().overlap(object.getAABB())) continue;
+    if (!o->getAABB().overlap(object.getAABB())) continue;
     fcl::CollisionRequestd request(100000, true);
     fcl::CollisionResultd result;
-    if (fcl::collide(&o, &object, request, result) == 0) continue;
+    if (fcl::collide(o.get(), &object, request, result) == 0) continue;
     for (std::size_t k = 0; k < result.numContacts(); ++k)
       if ((result.getContact(k).pos - p_W).norm() > allowed) return false;
   }
@@ -64,14 +68,12 @@ void nearer(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, cons
   }
 }
 
-void nearer(const std::vector<fcl::CollisionObjectd>& a, const fcl::CollisionObjectd& b, const std::string& between,
-            Clearance& c) {
-  for (const auto& o : a) nearer(o, b, between, c);
+void nearer(const LinkObjects& a, const fcl::CollisionObjectd& b, const std::string& between, Clearance& c) {
+  for (const auto& o : a) nearer(*o, b, between, c);
 }
 
-void nearer(const std::vector<fcl::CollisionObjectd>& a, const std::vector<fcl::CollisionObjectd>& b,
-            const std::string& between, Clearance& c) {
-  for (const auto& o : b) nearer(a, o, between, c);
+void nearer(const LinkObjects& a, const LinkObjects& b, const std::string& between, Clearance& c) {
+  for (const auto& o : b) nearer(a, *o, between, c);
 }
 
 }  // namespace
@@ -86,23 +88,23 @@ Clearance robotClearance(const RobotCollisionModel& model, RobotCollisionData& d
   for (std::size_t k = 0; k < data.scene.size(); ++k) {
     const std::string& o = model.scene->obstacles[k].name;
     for (std::size_t l = 0; l < A.links.size(); ++l) nearer(data.arm[l], data.scene[k], A.links[l].name + "|" + o, c);
-    for (std::size_t l = 0; l < H.links.size(); ++l) nearer(data.hand[l], data.scene[k], H.links[l].name + "|" + o, c);
+    for (std::size_t l = 0; l < H.links.size(); ++l) nearer(data.hand.objects[l], data.scene[k], H.links[l].name + "|" + o, c);
   }
   for (std::size_t l = 0; l < A.links.size(); ++l) {
     nearer(data.arm[l], *data.object, A.links[l].name + "|object", c);
     if (model.arm_vs_base[l]) nearer(data.arm[l], *data.base, A.links[l].name + "|mobile_base", c);
   }
-  for (std::size_t l = 0; l < H.links.size(); ++l) nearer(data.hand[l], *data.base, H.links[l].name + "|mobile_base", c);
+  for (std::size_t l = 0; l < H.links.size(); ++l) nearer(data.hand.objects[l], *data.base, H.links[l].name + "|mobile_base", c);
   for (const auto& [i, j] : model.arm_self_pairs) nearer(data.arm[i], data.arm[j], A.links[i].name + "|" + A.links[j].name, c);
-  for (const auto& [i, h] : model.arm_hand_pairs) nearer(data.arm[i], data.hand[h], A.links[i].name + "|" + H.links[h].name, c);
+  for (const auto& [i, h] : model.arm_hand_pairs) nearer(data.arm[i], data.hand.objects[h], A.links[i].name + "|" + H.links[h].name, c);
   return c;
 }
 
 bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& obs, const SurfaceQuery* solid,
-               const Pose& X_WS) {
+               const Pose& X_WS, const Vec3& p_S_witness) {
   if (!shape.getAABB().overlap(obs.getAABB())) return false;
   if (objectsCollide(shape, obs)) return true;
-  return solid && solid->inside(X_WS.inverse() * Vec3(shape.getTranslation()));
+  return solid && solid->inside(X_WS.inverse() * Vec3(shape.getTransform() * p_S_witness));
 }
 
 RobotCollisionModel makeRobotCollisionModel(std::shared_ptr<const RobotModel> robot, const Scene& scene,
@@ -141,12 +143,9 @@ RobotCollisionData makeRobotCollisionData(const RobotCollisionModel& model) {
   const HandModel& H = *model.robot->hand;
   for (const ArmLink& l : A.links) {
     d.arm.emplace_back();
-    for (const ArmShape& s : l.shapes) d.arm.back().push_back(makeObject(s.geometry, s.X_LS));
+    for (const ArmShape& s : l.shapes) d.arm.back().push_back(makeLinkObject(s.geometry, s.X_LS));
   }
-  for (const HandLink& l : H.links) {
-    d.hand.emplace_back();
-    for (const LinkShape& s : l.shapes) d.hand.back().push_back(makeObject(s.geometry, s.X_LS));
-  }
+  d.hand = makeHandCollisionData(H);
   for (const Obstacle& o : model.scene->obstacles) d.scene.push_back(makeObject(o.shape.geometry, o.X_WS));
   d.object = std::make_unique<fcl::CollisionObjectd>(makeObject(model.object.geometry, model.X_WO));
   d.base = std::make_unique<fcl::CollisionObjectd>(makeObject(model.robot->footprint.geometry, model.robot->X_MB));
@@ -168,7 +167,7 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
   placeHand(data, X_WS);
   for (std::size_t k = 0; k < data.scene.size(); ++k)
     for (std::size_t l = 0; l < H.links.size(); ++l)
-      if (anyHits(data.hand[l], data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
+      if (anyHits(data.hand.objects[l], H.links[l].shapes, data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
         return hit("hand_vs_scene", model.scene->obstacles[k].name, H.links[l].name);
   // fingertips touching at their contact points are the grasp itself
   std::vector<int> tip_finger(H.links.size(), -1);
@@ -185,9 +184,9 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
   for (std::size_t l = 0; l < H.links.size(); ++l) {
     if (tip_finger[l] >= 0) {
       const double allowed = H.fingers[tip_finger[l]].tip_radius + model.tip_allowance;
-      if (!tipTouchesOnlyAtContact(data.hand[l], *data.object, tip_contact[l], allowed))
+      if (!tipTouchesOnlyAtContact(data.hand.objects[l], *data.object, tip_contact[l], allowed))
         return hit("hand_vs_object", "object", H.links[l].name);
-    } else if (anyHits(data.hand[l], *data.object, model.object_solid.get(), model.X_WO)) {
+    } else if (anyHits(data.hand.objects[l], H.links[l].shapes, *data.object, model.object_solid.get(), model.X_WO)) {
       return hit("hand_vs_object", "object", H.links[l].name);
     }
   }
@@ -196,7 +195,7 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
 
 void placeHand(RobotCollisionData& data, const std::vector<std::vector<Pose>>& X_WS) {
   for (std::size_t l = 0; l < X_WS.size(); ++l)
-    for (std::size_t s = 0; s < X_WS[l].size(); ++s) place(data.hand[l][s], X_WS[l][s]);
+    for (std::size_t s = 0; s < X_WS[l].size(); ++s) place(*data.hand.objects[l][s], X_WS[l][s]);
 }
 
 CollisionVerdict checkBase(const RobotCollisionModel& model, RobotCollisionData& data, const Pose& X_WM) {
@@ -211,7 +210,7 @@ CollisionVerdict checkBase(const RobotCollisionModel& model, RobotCollisionData&
 CollisionVerdict checkHandVsBase(const RobotCollisionModel& model, RobotCollisionData& data) {
   const HandModel& H = *model.robot->hand;
   for (std::size_t l = 0; l < H.links.size(); ++l)
-    if (anyCollides(data.hand[l], *data.base)) return hit("hand_vs_mobile_base", "mobile_base", H.links[l].name);
+    if (anyCollides(data.hand.objects[l], *data.base)) return hit("hand_vs_mobile_base", "mobile_base", H.links[l].name);
   return {};
 }
 
@@ -219,18 +218,18 @@ CollisionVerdict checkArm(const RobotCollisionModel& model, RobotCollisionData& 
   const ArmModel& A = *model.robot->arm;
   const HandModel& H = *model.robot->hand;
   for (std::size_t l = 0; l < A.links.size(); ++l)
-    for (std::size_t s = 0; s < A.links[l].shapes.size(); ++s) place(data.arm[l][s], X_WL[l] * A.links[l].shapes[s].X_LS);
+    for (std::size_t s = 0; s < A.links[l].shapes.size(); ++s) place(*data.arm[l][s], X_WL[l] * A.links[l].shapes[s].X_LS);
   for (const auto& [i, j] : model.arm_self_pairs)
     if (anyCollides(data.arm[i], data.arm[j])) return hit("self_collision", "", A.links[i].name + "|" + A.links[j].name);
   for (const auto& [i, h] : model.arm_hand_pairs)
-    if (anyCollides(data.arm[i], data.hand[h])) return hit("arm_vs_hand", "", A.links[i].name + "|" + H.links[h].name);
+    if (anyCollides(data.arm[i], data.hand.objects[h])) return hit("arm_vs_hand", "", A.links[i].name + "|" + H.links[h].name);
   for (std::size_t l = 0; l < A.links.size(); ++l)
     if (model.arm_vs_base[l] && anyCollides(data.arm[l], *data.base)) return hit("arm_vs_mobile_base", "mobile_base", A.links[l].name);
   for (std::size_t l = 0; l < A.links.size(); ++l)
-    if (anyHits(data.arm[l], *data.object, model.object_solid.get(), model.X_WO)) return hit("arm_vs_object", "object", A.links[l].name);
+    if (anyHits(data.arm[l], A.links[l].shapes, *data.object, model.object_solid.get(), model.X_WO)) return hit("arm_vs_object", "object", A.links[l].name);
   for (std::size_t k = 0; k < data.scene.size(); ++k)
     for (std::size_t l = 0; l < A.links.size(); ++l)
-      if (anyHits(data.arm[l], data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
+      if (anyHits(data.arm[l], A.links[l].shapes, data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
         return hit("arm_vs_scene", model.scene->obstacles[k].name, A.links[l].name);
   return {};
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/grasp_list.hpp"
 #include "graspgen/select/robot.hpp"
@@ -39,10 +40,14 @@ struct RobotCollisionModel {
 RobotCollisionModel makeRobotCollisionModel(std::shared_ptr<const RobotModel> robot, const Scene& scene,
                                             ShapeGeometry object, const Pose& X_WO);
 
+// the shapes of one link
+using LinkObjects = std::vector<std::unique_ptr<fcl::CollisionObjectd>>;
+
 // per-thread FCL objects (share the model's geometry)
 struct RobotCollisionData {
-  std::vector<std::vector<fcl::CollisionObjectd>> arm;   // [arm link][shape]
-  std::vector<std::vector<fcl::CollisionObjectd>> hand;  // [hand link][shape]
+  std::vector<LinkObjects> arm;                          // [arm link][shape]
+  HandCollisionData hand;                                // the planner's hand objects
+
   std::vector<fcl::CollisionObjectd> scene;              // [obstacle], posed once
   std::unique_ptr<fcl::CollisionObjectd> object;         // posed once
   std::unique_ptr<fcl::CollisionObjectd> base;           // mobile base footprint
@@ -53,9 +58,10 @@ RobotCollisionData makeRobotCollisionData(const RobotCollisionModel& model);
 
 // true when shape intersects obstacle obs (pose X_WS), or lies wholly inside it: FCL meshes
 // are hollow, so when solid is given, a shape whose AABB overlaps obs without touching the surface
-// is tested by its origin (inside the mesh means buried)
+// is tested by its witness point p_S_witness (shape frame; LinkShape: the centre of a primitive,
+// a vertex of a mesh): inside the mesh means buried, the rule the planner's buried-link test uses
 bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& obs, const SurfaceQuery* solid,
-               const Pose& X_WS);
+               const Pose& X_WS, const Vec3& p_S_witness = Vec3::Zero());
 
 // the hand at palm pose X_WP with actuated joints q against the scene and the object; fingertip
 // links of fingers placed on the surface (status "contact" or "filtered:...") may touch the
