@@ -10,7 +10,7 @@
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/grasp_list.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/io/stability_keys.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/text_quote.hpp"
 
@@ -198,6 +198,28 @@ TEST(GraspList, BadFilesAreRefused) {
   EXPECT_THROW(readGraspList(p.string()), Error);
   writeFileAtomic(p, "format: \"graspgen-grasp-list/1\"\nheader: {hand: {name: x}}\n");
   EXPECT_THROW(readGraspList(p.string()), Error);
+}
+
+TEST(GraspList, RanksMustCountUpFromOne) {
+  // grasp_list_format.md: the grasps are ranked 1..N in list order; a list whose second grasp says
+  // rank 3 (a grasp missing, or the order edited) is refused naming the rank (read unsealed: the
+  // edit breaks the digest)
+  const fs::path p = graspgen::test::scratchDir("list_rank") / "list.yaml";
+  std::string text = graspListYaml(sampleList());
+  const std::size_t at = text.find("rank: 2");
+  ASSERT_NE(at, std::string::npos) << "precondition: the second grasp's rank as written";
+  writeFileAtomic(p, text);
+  EXPECT_EQ(readGraspList(p.string(), true).grasps[1].rank, 2);
+  for (const char* other : {"rank: 3", "rank: 1", "rank: 0"}) {
+    text.replace(at, 7, other);
+    writeFileAtomic(p, text);
+    try {
+      readGraspList(p.string(), true);
+      ADD_FAILURE() << "a second grasp of " << other << " was read";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("expected rank 2"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(GraspList, APalmQuaternionOffUnitLengthIsRefused) {
@@ -407,12 +429,13 @@ TEST(GraspList, HeaderStabilityKeysAreHeldToTheJobsRanges) {
       }
     }
   }
-  // the values in range read back, and listStability gives them typed (the defaults when absent)
+  // the values in range read back, and listStability gives them typed (the fallback's when absent)
   GraspList a = sampleList();
   a.header.parameters = {{"friction", "0.75"}, {"cone_edges", "16"}};
   writeFileAtomic(p, graspListYaml(a));
-  const StabilityKeys k = listStability(readGraspList(p.string()).header, p.string());
+  const StabilityKeys fallback{0.5, 8, 3, 0.0};
+  const StabilityKeys k = listStability(readGraspList(p.string()).header, p.string(), fallback);
   EXPECT_EQ(k.friction, 0.75);
   EXPECT_EQ(k.cone_edges, 16);
-  EXPECT_EQ(k.min_contacts, StabilityKeys{}.min_contacts);
+  EXPECT_EQ(k.min_contacts, fallback.min_contacts);
 }

@@ -74,7 +74,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
                          const PlannerOptions& options);
 
 // the planner's canonical order of its grasps: by frame index, then ranked (rankGrasps). A
-// merge of shards (grasp_part.hpp) calls it on the union so the order equals the unsharded run's.
+// merge of shards (job/job_part.hpp) calls it on the union so the order equals the unsharded run's.
 void orderPlannedGrasps(std::vector<Grasp>& grasps);
 
 // the counters of PlannerStats by name, in a fixed order (summaries, shard part files)

@@ -1,4 +1,4 @@
-// The shard part file (grasp/grasp_part.hpp) carries every finger status by its name and refuses
+// The shard part file (job/job_part.hpp) carries every finger status by its name and refuses
 // an unknown one; a merge of shards ranks the union as the unsharded run does.
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include "graspgen/core/atomic_file.hpp"
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/grasp_job.hpp"
-#include "graspgen/grasp/grasp_part.hpp"
-#include "graspgen/io/job.hpp"
+#include "graspgen/job/job_runner.hpp"
+#include "graspgen/job/job_part.hpp"
+#include "graspgen/job/job_file.hpp"
 
 using namespace graspgen;
 namespace fs = std::filesystem;
@@ -87,7 +87,7 @@ TEST(GraspPart, MergedShardsUnderThePapersRankingAreInItsOrder) {
   const Job job = readJob(job_file.string());
   const JobReport full = runJob(job);
   Job sharded = job;
-  sharded.out_dir = (dir / "parts").string();
+  sharded.run.out_dir = (dir / "parts").string();
   std::vector<std::string> parts;
   for (std::uint64_t k = 1; k <= 3; ++k) parts.push_back(runJobShard(sharded, k, 3).part_path);
   const JobReport merged = mergeJobParts(parts, (dir / "merged").string(), 1);
@@ -117,4 +117,25 @@ TEST(GraspPart, MergedShardsUnderThePapersRankingAreInItsOrder) {
         << "ranks " << i << " and " << i + 1 << ": worst scores " << worst(p) << ", " << worst(q) << ", epsilon " << p.epsilon << ", " << q.epsilon;
   }
   EXPECT_GT(compared, 0) << "precondition: neighbours with the same contact count";
+}
+
+TEST(GraspPart, AMergeWithoutTheLastShardIsRefused) {
+  // parts 1 and 2 of 3 (one job, no grasps): shard 3 is missing, whichever the highest is, and the
+  // merge names it before reading anything else
+  const fs::path dir = graspgen::test::scratchDir("part_missing");
+  std::vector<std::string> paths;
+  for (std::uint64_t k = 1; k <= 2; ++k) {
+    GraspPart p = everyStatusPart();
+    p.grasps.clear();
+    p.shard = k;
+    p.shards = 3;
+    paths.push_back((dir / ("j.part-" + std::to_string(k) + "-of-3")).string());
+    writeFileAtomic(paths.back(), graspPartText(p));
+  }
+  try {
+    mergeJobParts(paths, (dir / "out").string(), 1);
+    ADD_FAILURE() << "a merge without shard 3/3 ran";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("shard 3/3 of this job is missing"), std::string::npos) << e.what();
+  }
 }
