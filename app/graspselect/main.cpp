@@ -1,6 +1,7 @@
 // graspselect: the online phase (Saut & Sidobre 2012, 3.7): pick a reachable, collision-free
 // grasp from a graspgen list for a mobile manipulator in a scene.
 //   graspselect SELECT.yaml [--threads N] [--seed S] [--out DIR] [--quiet]
+//   graspselect --keys: the selection file's keys as a Markdown table (docs/selection-reference.md)
 // Exit codes: 0 done (also when no solution exists: the summary says why), 2 bad input,
 // 1 internal failure.
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 
 #include "common/command.hpp"
 #include "graspgen/core/output_set.hpp"
+#include "graspgen/select/select_keys.hpp"
 #include "graspgen/select/select_run.hpp"
 
 int main(int argc, char** argv) {
@@ -24,6 +26,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "base-sampling seed (default: the file's)");
   app.add_option("--out", out, "put every output into this folder");
   app.add_flag("--quiet", quiet, "print nothing but errors");
+  // a callback runs before CLI11 checks that SELECT.yaml is given (as --help does)
+  app.add_flag_callback("--keys", [] {
+    std::cout << graspgen::selectKeyTable();
+    throw CLI::Success();
+  }, "print the selection file's keys as a Markdown table (docs/selection-reference.md) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

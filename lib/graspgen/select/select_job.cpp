@@ -2,67 +2,117 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <type_traits>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/output_name.hpp"
 #include "graspgen/io/yaml_reader.hpp"
+#include "graspgen/select/select_keys.hpp"
 #include "graspgen/select/yaml_fields.hpp"
 
 namespace graspgen {
+namespace {
 
-SelectJob readSelectJob(const std::string& path) {
-  YamlMap top = YamlMap::load(path);
+using U = SelectKeyUnit;
+
+double readNumber(YamlMap& m, const std::string& key, const SelectKey& k, double fallback) {
+  if (k.unit == U::Required) return m.requiredNumber(key, k.lo, k.hi);
+  if (k.unit == U::Degrees) return m.has(key) ? m.number(key, 0, k.lo, k.hi) * M_PI / 180 : fallback;
+  return m.number(key, fallback, k.lo, k.hi);
+}
+
+std::string readText(YamlMap& m, const std::string& key, const SelectKey& k, const SelectJob& j, const std::string& fallback) {
+  if (k.unit == U::RequiredPath) return readPath(m, key);
+  if (k.unit == U::Path) return m.has(key) ? readPath(m, key) : std::filesystem::path(j.path).parent_path().string();
+  return m.text(key, fallback);
+}
+
+YawPolicy readYaw(YamlMap& m, const std::string& key, YawPolicy fallback) {
+  const std::string yaw = m.text(key, yawPolicyName(fallback));
+  for (YawPolicy y : {YawPolicy::FaceObject, YawPolicy::Random})
+    if (yaw == yawPolicyName(y)) return y;
+  throw Error(m.file(), m.where(key), "expected " + key + ": face_object or random, got '" + yaw + "'", "write face_object or random");
+}
+
+Pose readRequiredPose(YamlMap& m, const std::string& key) {
+  if (!m.has(key))
+    throw Error(m.file(), m.where(), "missing key '" + key + "'", "give the object pose: " + key + ": {position: [x, y, z]}");
+  YamlMap o = m.map(key);
+  const Pose X = readPose(o);
+  o.rejectUnknown();
+  return X;
+}
+
+// reads the key of row k from m (its value stays the default when absent)
+void readKey(YamlMap& m, const std::string& key, const SelectKey& k, SelectJob& j) {
+  std::visit(
+      [&](auto* v) {
+        using T = std::remove_pointer_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, double>)
+          *v = readNumber(m, key, k, *v);
+        else if constexpr (std::is_same_v<T, std::string>)
+          *v = readText(m, key, k, j, *v);
+        else if constexpr (std::is_same_v<T, YawPolicy>)
+          *v = readYaw(m, key, *v);
+        else if constexpr (std::is_same_v<T, Pose>)
+          *v = readRequiredPose(m, key);
+        else
+          *v = T(m.integer(key, (long long)*v, (long long)k.lo, (long long)k.hi));
+      },
+      k.member(j));
+}
+
+// the map of a section ("ring", "output"); one that holds a required key must be given
+YamlMap openSection(YamlMap& top, const std::string& section) {
+  YamlMap s = top.map(section);
+  if (top.has(section)) return s;
+  std::string required;
+  for (const SelectKey& k : selectKeys())
+    if (k.unit == U::Required && std::string(k.key).rfind(section + ".", 0) == 0)
+      required += (required.empty() ? "" : ", ") + std::string(k.key).substr(section.size() + 1);
+  if (!required.empty()) throw Error(top.file(), top.where(), "missing key '" + section + "'", "add " + section + ": {" + required + "}");
+  return s;
+}
+
+// the checks across keys: the ring's radii and yaw jitter, the output name
+void checkSelectJob(YamlMap& r, YamlMap& o, const SelectJob& j) {
+  if (!(j.ring.outer_radius > j.ring.inner_radius))
+    throw Error(j.path, r.where("outer_radius"), "expected outer_radius > inner_radius", "widen the ring");
+  if (r.has("yaw_jitter") && r.has("yaw_jitter_deg"))
+    throw Error(j.path, r.where("yaw_jitter"), "expected one of yaw_jitter, yaw_jitter_deg, got both", "keep one");
+  if (j.ring.yaw == YawPolicy::Random && j.ring.yaw_jitter > 0)
+    throw Error(j.path, r.where(r.has("yaw_jitter") ? "yaw_jitter" : "yaw_jitter_deg"),
+                "expected no yaw jitter with yaw: random (the yaw is uniform already)", "remove it");
+  checkOutputName(j.out_name, j.path, o.where("name"));
+}
+
+SelectJob readSelectMap(YamlMap top, const std::string& path) {
   SelectJob job;
   job.path = path;
-  job.grasps = readPath(top, "grasps");
-  job.robot = readPath(top, "robot");
-  job.scene = readPath(top, "scene");
-  {
-    if (!top.has("object")) throw Error(path, top.where(), "missing key 'object'", "give the object pose: object: {position: [x, y, z]}");
-    YamlMap o = top.map("object");
-    job.X_WO = readPose(o);
-    o.rejectUnknown();
+  std::map<std::string, YamlMap> sections;  // "ring", "output": opened at their first key
+  for (const SelectKey& k : selectKeys()) {
+    const std::string key = k.key;
+    const std::size_t dot = key.find('.');
+    if (dot == std::string::npos) {
+      readKey(top, key, k, job);
+      continue;
+    }
+    const std::string section = key.substr(0, dot);
+    auto it = sections.find(section);
+    if (it == sections.end()) it = sections.emplace(section, openSection(top, section)).first;
+    readKey(it->second, key.substr(dot + 1), k, job);
   }
-  {
-    YamlMap r = top.map("ring");
-    if (!top.has("ring")) throw Error(path, top.where(), "missing key 'ring'", "add ring: {inner_radius, outer_radius}");
-    job.ring.inner_radius = r.requiredNumber("inner_radius", 0, 100);
-    job.ring.outer_radius = r.requiredNumber("outer_radius", 0, 100);
-    if (!(job.ring.outer_radius > job.ring.inner_radius))
-      throw Error(path, r.where("outer_radius"), "expected outer_radius > inner_radius", "widen the ring");
-    job.ring.base_height = r.number("base_height", job.ring.base_height, -100, 100);
-    const std::string yaw = r.text("yaw", job.ring.yaw == YawPolicy::Random ? "random" : "face_object");
-    if (yaw == "face_object")
-      job.ring.yaw = YawPolicy::FaceObject;
-    else if (yaw == "random")
-      job.ring.yaw = YawPolicy::Random;
-    else
-      throw Error(path, r.where("yaw"), "expected yaw: face_object or random, got '" + yaw + "'", "write face_object or random");
-    if (r.has("yaw_jitter") && r.has("yaw_jitter_deg"))
-      throw Error(path, r.where("yaw_jitter"), "expected one of yaw_jitter, yaw_jitter_deg, got both", "keep one");
-    job.ring.yaw_jitter = r.has("yaw_jitter_deg") ? r.number("yaw_jitter_deg", job.ring.yaw_jitter * 180 / M_PI, 0, 180) * M_PI / 180
-                                                  : r.number("yaw_jitter", job.ring.yaw_jitter, 0, M_PI);
-    if (job.ring.yaw == YawPolicy::Random && job.ring.yaw_jitter > 0)
-      throw Error(path, r.where(r.has("yaw_jitter") ? "yaw_jitter" : "yaw_jitter_deg"),
-                  "expected no yaw jitter with yaw: random (the yaw is uniform already)", "remove it");
-    r.rejectUnknown();
-  }
-  job.base_samples = int(top.integer("base_samples", job.base_samples, 1, 10000000));
-  job.max_grasps = int(top.integer("max_grasps", job.max_grasps, 0, 100000000));
-  job.seed = std::uint64_t(top.integer("seed", static_cast<long long>(job.seed), 0, (1LL << 62)));
-  job.solutions = int(top.integer("solutions", job.solutions, 1, 1000000));
-  job.solutions_per_base = int(top.integer("solutions_per_base", job.solutions_per_base, 1, 1000000));
-  job.threads = int(top.integer("threads", job.threads, 0, 1024));
-  job.clearance = top.number("clearance", job.clearance, 0.0, 1.0);
-  {
-    YamlMap o = top.map("output");
-    job.out_dir = o.has("dir") ? readPath(o, "dir") : std::filesystem::path(path).parent_path().string();
-    job.out_name = o.text("name", job.out_name);
-    checkOutputName(job.out_name, path, o.where("name"));
-    o.rejectUnknown();
-  }
+  checkSelectJob(sections.at("ring"), sections.at("output"), job);
+  for (const auto& [name, section] : sections) section.rejectUnknown();
   top.rejectUnknown();
   return job;
 }
+
+}  // namespace
+
+SelectJob readSelectJob(const std::string& path) { return readSelectMap(YamlMap::load(path), path); }
+
+SelectJob readSelectJobText(const std::string& text, const std::string& path) { return readSelectMap(YamlMap::parse(text, path), path); }
 
 }  // namespace graspgen
