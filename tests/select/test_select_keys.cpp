@@ -153,6 +153,8 @@ TEST(SelectKeys, PathsAreTheFilesAndOutputsGoBesideIt) {
   EXPECT_EQ(j.out_name, "run7");
   EXPECT_EQ(readSelectJobText(selectionText({{"output.dir", "sub/../out"}}), path).out_dir, folder + "/out");
   EXPECT_NE(errorOf({{"output.name", "a/b"}}).find("name"), std::string::npos);
+  // `graspselect sel.yaml` in the file's folder writes there (not into "", which no folder is)
+  EXPECT_EQ(readSelectJobText(selectionText({}), "sel.yaml").out_dir, ".");
 }
 
 TEST(SelectKeys, RequiredKeysAndSectionsAreNamed) {

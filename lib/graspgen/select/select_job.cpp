@@ -24,7 +24,12 @@ double readNumber(YamlMap& m, const std::string& key, const SelectKey& k, double
 
 std::string readText(YamlMap& m, const std::string& key, const SelectKey& k, const SelectJob& j, const std::string& fallback) {
   if (k.unit == U::RequiredPath) return readPath(m, key);
-  if (k.unit == U::Path) return m.has(key) ? readPath(m, key) : std::filesystem::path(j.path).parent_path().string();
+  if (k.unit == U::Path && m.has(key)) return readPath(m, key);
+  if (k.unit == U::Path) {
+    // a bare file name ("sel.yaml") has no parent: its folder is the working one
+    const std::string folder = std::filesystem::path(j.path).parent_path().string();
+    return folder.empty() ? "." : folder;
+  }
   return m.text(key, fallback);
 }
 
