@@ -20,6 +20,13 @@ using namespace graspgen;
 
 namespace {
 
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::string scratchPath(const std::string& name) { return (graspgen::test::scratchDir("select_keys") / name).string(); }
 
 // the smallest selection, with key: value pairs put in (a key "ring.yaw" into the ring map)
@@ -59,22 +66,22 @@ std::string errorOf(const std::map<std::string, std::string>& set) { return erro
 }  // namespace
 
 TEST(SelectKeys, DocsTableIsTheGeneratedOne) {
-  std::ifstream in(std::string(GRASPGEN_SOURCE_DIR) + "/docs/selection-reference.md");
-  std::stringstream doc;
-  doc << in.rdbuf();
-  ASSERT_FALSE(doc.str().empty()) << "docs/selection-reference.md not found";
-  EXPECT_NE(doc.str().find(selectKeyTable()), std::string::npos)
+  const std::string doc = fileText(std::string(GRASPGEN_SOURCE_DIR) + "/docs/selection-reference.md");
+  ASSERT_NE(doc, "") << "docs/selection-reference.md not found";
+  EXPECT_TRUE(doc.find(selectKeyTable()) != std::string::npos)
       << "docs/selection-reference.md's key table differs from the keys' rows: replace it with the output of `graspselect --keys`";
 }
 
+// one row per key, each with its meaning (no pipe: it would split the Markdown cell)
 TEST(SelectKeys, KeysAreUniqueAndDocumented) {
-  std::set<std::string> seen;
+  std::set<std::string> names;
   for (const SelectKey& k : selectKeys()) {
-    EXPECT_TRUE(seen.insert(k.key).second) << k.key << " is declared twice";
-    EXPECT_GT(std::string(k.doc).size(), 5u) << k.key << " has no line of documentation";
-    EXPECT_EQ(std::string(k.doc).find('|'), std::string::npos) << k.key << ": a pipe breaks the Markdown table";
+    const std::string doc = k.doc;
+    EXPECT_TRUE(doc.size() > 5 && doc.find('|') == std::string::npos) << k.key << ": '" << doc << "'";
+    names.insert(k.key);
   }
-  EXPECT_EQ(seen.size(), 19u);
+  EXPECT_EQ(names.size(), selectKeys().size()) << "a key is declared twice";
+  EXPECT_EQ(names.size(), 19u);
 }
 
 // every key without a default in words defaults to the selector's own (SelectOptions{}): the

@@ -98,15 +98,10 @@ SelectJob readSelectMap(YamlMap top, const std::string& path) {
   std::map<std::string, YamlMap> sections;  // "ring", "output": opened at their first key
   for (const SelectKey& k : selectKeys()) {
     const std::string key = k.key;
-    const std::size_t dot = key.find('.');
-    if (dot == std::string::npos) {
-      readKey(top, key, k, job);
-      continue;
-    }
-    const std::string section = key.substr(0, dot);
-    auto it = sections.find(section);
-    if (it == sections.end()) it = sections.emplace(section, openSection(top, section)).first;
-    readKey(it->second, key.substr(dot + 1), k, job);
+    const std::size_t dot = key.find('.');  // npos: a top-level key (npos + 1 == 0: the whole key)
+    const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
+    if (!section.empty() && !sections.count(section)) sections.emplace(section, openSection(top, section));
+    readKey(section.empty() ? top : sections.at(section), key.substr(dot + 1), k, job);
   }
   checkSelectJob(sections.at("ring"), sections.at("output"), job);
   for (const auto& [name, section] : sections) section.rejectUnknown();

@@ -67,15 +67,6 @@ std::vector<SelectKey> searchRows() {
 
 #undef GRASPGEN_SELECT_MEMBER
 
-std::vector<SelectKey> makeSelectKeys() {
-  std::vector<SelectKey> keys;
-  for (auto part : {inputRows, ringRows, searchRows}) {
-    const std::vector<SelectKey> rows = part();
-    keys.insert(keys.end(), rows.begin(), rows.end());
-  }
-  return keys;
-}
-
 std::string poseText(const Pose& X) {
   const Vec3 p = X.translation();
   return "position [" + formatDouble(p.x()) + ", " + formatDouble(p.y()) + ", " + formatDouble(p.z()) + "]";
@@ -84,13 +75,16 @@ std::string poseText(const Pose& X) {
 }  // namespace
 
 const std::vector<SelectKey>& selectKeys() {
-  static const std::vector<SelectKey> keys = makeSelectKeys();
+  static const std::vector<SelectKey> keys = [] {
+    std::vector<SelectKey> all = inputRows(), ring = ringRows(), search = searchRows();
+    all.insert(all.end(), ring.begin(), ring.end());
+    all.insert(all.end(), search.begin(), search.end());
+    return all;
+  }();
   return keys;
 }
 
 std::string selectKeyText(const SelectKey& k, const SelectJob& job) {
-  // the rows give write access; reading through them leaves the job as it is
-  const SelectKeyMember m = k.member(const_cast<SelectJob&>(job));
   return std::visit(
       [&](auto* v) -> std::string {
         using T = std::remove_pointer_t<decltype(v)>;
@@ -106,7 +100,7 @@ std::string selectKeyText(const SelectKey& k, const SelectJob& job) {
         else
           return std::to_string(*v);
       },
-      m);
+      k.member(const_cast<SelectJob&>(job)));  // the rows give write access; this only reads
 }
 
 std::string selectKeyTable() {
