@@ -176,7 +176,7 @@ void recheck(const Fixture& F, const SelectSolution& s) {
   // posed shapes
   std::vector<std::pair<int, fcl::CollisionObjectd>> arm, hand;  // (link, object)
   for (std::size_t l = 0; l < A.links.size(); ++l)
-    for (const ArmShape& sh : A.links[l].shapes) arm.emplace_back(int(l), object(sh.geometry, X_WA * d.X_BL[l] * sh.X_LS));
+    for (const ArmShape& sh : A.links[l].shapes) arm.emplace_back(int(l), object(sh.geometry, X_WA * d.X_PL[l] * sh.X_LS));
   HandData hd = makeHandData(H);
   VecX qh(H.nq());
   for (int i = 0; i < H.nq(); ++i)
@@ -476,6 +476,28 @@ TEST(Selector, ShapeBuriedInAMeshIsCaught) {
   auto across = object(small.geometry, X);
   across.computeAABB();
   EXPECT_TRUE(shapeHits(across, obs, &solid, X_WS));
+}
+
+// a mesh shape whose frame origin lies outside it (a link mesh drawn away from its joint): buried
+// in the ball it is caught by its witness point (a vertex), not by its origin, which is outside
+TEST(Selector, MeshShapeBuriedAwayFromItsOriginIsCaught) {
+  const ShapeGeometry ball = meshShape(makeIcosphere(0.2, 3));
+  const SurfaceQuery solid(ball.mesh);
+  const Pose X_WS = Pose::Identity();
+  auto obs = object(ball.geometry, X_WS);
+  obs.computeAABB();
+  Pose X_off = Pose::Identity();
+  X_off.translation() = Vec3(0.3, 0, 0);
+  const TriangleMesh far_mesh = makeIcosphere(0.02, 1).transformed(X_off);
+  const ShapeGeometry far = meshShape(far_mesh);
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(-0.25, 0, 0);  // origin outside the ball, the mesh at x = 0.05 inside it
+  auto shape = object(far.geometry, X);
+  shape.computeAABB();
+  ASSERT_FALSE(solid.inside(X.translation()));
+  EXPECT_FALSE(touch(shape, obs));
+  EXPECT_FALSE(shapeHits(shape, obs, &solid, X_WS));  // by the origin: missed
+  EXPECT_TRUE(shapeHits(shape, obs, &solid, X_WS, far_mesh.vertices.front()));
 }
 
 // clearance: a plate put 1 nm behind the mobile base of the first solution (a gap ~0, no
