@@ -71,6 +71,16 @@ PlannerOptions padOptions(double torsion = 0.0025) {
   return o;
 }
 
+// the grasp passes graspgen verify with the pads' stability parameters
+void expectVerifies(const Models& m, const Grasp& g, const PlannerOptions& o) {
+  VerifyOptions vo;
+  vo.torsional_friction = o.torsional_friction;
+  vo.min_contacts = 2;
+  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
+  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+}
+
+
 // the palm above a box centred at the origin, fingers pointing down (-z), closing along object x,
 // the pads' centre at (x_offset, 0, 0)
 Pose palmOverBox(double x_offset) {
@@ -159,11 +169,7 @@ TEST(PadContacts, ACentredBoxIsHeldByBothPadsOnItsFaces) {
     EXPECT_NEAR((fc.n_O - side * Vec3::UnitX()).norm(), 0.0, 1e-9) << fc.finger;
     EXPECT_EQ(fc.link, fc.finger == "left" ? "panda_leftfinger" : "panda_rightfinger");
   }
-  VerifyOptions vo;
-  vo.torsional_friction = o.torsional_friction;
-  vo.min_contacts = 2;
-  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
-  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+  expectVerifies(m, g, o);
   // point contacts: the same two pads are no force closure (no moment about their common normal)
   const PlannerOptions point = padOptions(0.0);
   const PlannerModel pm0 = makePlannerModel(*m.object, *m.hand, *m.workspace, point);
@@ -193,11 +199,7 @@ TEST(PadContacts, ATipSphereThatHoldsThePadTouchesWithThePadFace) {
   PlannerStats st;
   ASSERT_TRUE(planOne(pm, palmOverBox(0.0), g, st)) << "too few " << st.too_few_contacts << ", collisions " << st.finger_object_collisions;
   EXPECT_NEAR(joint(g, "panda_finger_joint1"), 0.02 - kFaceInset + kBackoff, 2e-6) << "the pads' faces on the box faces";
-  VerifyOptions vo;
-  vo.torsional_friction = o.torsional_friction;
-  vo.min_contacts = 2;
-  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
-  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+  expectVerifies(m, g, o);
 }
 
 TEST(PadContacts, AFourBarsPadsTouchWithTheFaceTowardEachOther) {
@@ -260,11 +262,7 @@ TEST(PadContacts, OffCentreTheMimicGripperCentresItselfOnTheBox) {
     EXPECT_TRUE(fc.in_contact) << fc.finger;
     EXPECT_NEAR(std::abs(fc.p_O.x()), 0.02, 1e-9) << fc.finger;
   }
-  VerifyOptions vo;
-  vo.torsional_friction = o.torsional_friction;
-  vo.min_contacts = 2;
-  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
-  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+  expectVerifies(m, g, o);
 }
 
 TEST(PadContacts, IndependentFingersEachCloseUntilTheirPadTouches) {
@@ -289,11 +287,7 @@ TEST(PadContacts, IndependentFingersEachCloseUntilTheirPadTouches) {
   EXPECT_NEAR((g.X_OP.translation() - palmOverBox(0.005).translation()).norm(), 0.0, 1e-12) << "the palm stays";
   EXPECT_NEAR(joint(g, "panda_finger_joint1"), 0.015 - kFaceInset + kBackoff, 2e-6);
   EXPECT_NEAR(joint(g, "panda_finger_joint2"), 0.025 - kFaceInset + kBackoff, 2e-6);
-  VerifyOptions vo;
-  vo.torsional_friction = o.torsional_friction;
-  vo.min_contacts = 2;
-  const GraspCheck c = verifyGrasp(*m.object, *m.hand, g, vo);
-  EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+  expectVerifies(m, g, o);
 }
 
 TEST(PadContacts, AWholeRunOnACylinderGivesGraspsThatVerifyAndAddUp) {
