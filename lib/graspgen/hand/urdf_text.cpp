@@ -81,9 +81,9 @@ constexpr int kMaxXmlDepth = 64;
 }  // namespace
 
 // one linear pass over the tags, before urdfdom sees the text: the nesting depth, the number of
-// links (both bound what the parser and the checks below cost), and joints that form a cycle (a
-// child that is its own ancestor: urdfdom accepts a cycle away from its root, and its links,
-// holding their children by shared_ptr, then leak)
+// links (both bound what the parser and the checks below cost), a link with two parent joints,
+// and joints that form a cycle (a child that is its own ancestor: urdfdom accepts a cycle away
+// from its root, and its links, holding their children by shared_ptr, then leak)
 UrdfText precheckUrdfText(const std::string& xml, const std::string& path) {
   const std::vector<Tag> tags = scanTags(xml, path);
   UrdfText text;
@@ -91,6 +91,7 @@ UrdfText precheckUrdfText(const std::string& xml, const std::string& path) {
   std::size_t links = 0;
   std::map<std::string, std::string> parent_of;  // child link -> parent link (first joint naming it)
   std::map<std::string, int> joint_line_of;      // child link -> line of that joint
+  std::map<std::string, std::string> joint_of;   // child link -> name of that joint
   std::string parent, child;
   const Tag* joint = nullptr;
   for (const Tag& t : tags) {
@@ -117,9 +118,18 @@ UrdfText precheckUrdfText(const std::string& xml, const std::string& path) {
         throw Error(path, at, "expected XML nested at most " + std::to_string(kMaxXmlDepth) + " elements deep, got more",
                     "check the file: a URDF needs a few levels");
     }
-    // a joint's parent and child are known once both were seen
+    // a joint's parent and child are known once both were seen. A second parent is refused here,
+    // before urdfdom: its tree building links the child to both (a self-loop to itself) by
+    // shared_ptr before it fails, and that cycle leaks
     if (joint && !parent.empty() && !child.empty()) {
-      if (!parent_of.count(child)) { parent_of[child] = parent; joint_line_of[child] = joint->line; }
+      const std::string jn = joint->attr.count("name") ? joint->attr.at("name") : "?";
+      if (parent_of.count(child))
+        throw Error(path, "line " + std::to_string(joint->line) + ", joint '" + jn + "'",
+                    "link '" + child + "' already has parent joint '" + joint_of[child] + "' (a URDF must be a tree: no cycles, one parent per link)",
+                    "remove one of the two joints");
+      parent_of[child] = parent;
+      joint_line_of[child] = joint->line;
+      joint_of[child] = jn;
       parent.clear();
       child.clear();
     }
