@@ -46,6 +46,32 @@ def axis_motion(jtype, axis, v):
     return T
 
 
+def read_dae(path):
+    """COLLADA triangles (every <mesh>, <triangles> and <polylist> of triangles, interleaved
+    inputs), in the file's own axes (no up-axis or node transforms, as ROS reads them), <unit> applied"""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(path).getroot()
+    ns = root.tag[: root.tag.index("}") + 1] if root.tag.startswith("{") else ""
+    unit = root.find(".//%sasset/%sunit" % (ns, ns))
+    scale = float(unit.get("meter", "1")) if unit is not None else 1.0
+    verts, faces = [], []
+    for mesh in root.iter(ns + "mesh"):
+        arrays = {src.get("id"): src.find(ns + "float_array") for src in mesh.findall(ns + "source")}
+        vx = mesh.find(ns + "vertices")
+        pos_id = [i.get("source")[1:] for i in vx.findall(ns + "input") if i.get("semantic") == "POSITION"][0]
+        pos = np.array([float(x) for x in arrays[pos_id].text.split()]).reshape(-1, 3)
+        base = sum(len(v) for v in verts)
+        verts.append(pos)
+        for prim in list(mesh.findall(ns + "triangles")) + list(mesh.findall(ns + "polylist")):
+            inputs = prim.findall(ns + "input")
+            stride = max(int(i.get("offset")) for i in inputs) + 1
+            voff = [int(i.get("offset")) for i in inputs if i.get("semantic") == "VERTEX"][0]
+            p = np.array([int(x) for x in prim.find(ns + "p").text.split()])
+            idx = p.reshape(-1, stride)[:, voff]
+            faces.append(idx.reshape(-1, 3) + base)
+    return np.vstack(verts) * scale, np.vstack(faces)
+
+
 def read_mesh(path):
     ext = os.path.splitext(path)[1].lower()
     if ext == ".obj":
@@ -72,12 +98,7 @@ def read_mesh(path):
         pts = np.asarray(pts, dtype=float)
         return pts, np.arange(len(pts)).reshape(-1, 3)
     if ext == ".dae":
-        text = open(path).read()
-        unit = re.search(r'<unit[^>]*meter="([^"]+)"', text)
-        scale = float(unit.group(1)) if unit else 1.0
-        v = np.array([float(x) for x in re.search(r"<float_array[^>]*>([^<]*)<", text).group(1).split()]).reshape(-1, 3)
-        f = np.array([int(x) for x in re.search(r"<p>([^<]*)</p>", text).group(1).split()]).reshape(-1, 3)
-        return v * scale, f
+        return read_dae(path)
     raise SystemExit("penetration_check: cannot read mesh %s" % path)
 
 
@@ -125,7 +146,11 @@ def shape_samples(geom, base_dir, spacing):
         if name.startswith("file://"):
             name = name[7:]
         elif name.startswith("package://"):
-            name = name[len("package://"):].split("/", 1)[1]
+            pkg, rest = name[len("package://"):].split("/", 1)
+            # ROS_PACKAGE_PATH folders (FOLDER/PKG/REST), else beside the URDF (REST)
+            found = [os.path.join(d, pkg, rest) for d in os.environ.get("ROS_PACKAGE_PATH", "").split(":") if d]
+            found = [x for x in found if os.path.exists(x)]
+            name = found[0] if found else rest
         v, f = read_mesh(name if os.path.isabs(name) else os.path.join(base_dir, name))
         s = np.array([float(x) for x in g.get("scale", "1 1 1").split()])
         return sample_triangles(v * s, f, spacing)
