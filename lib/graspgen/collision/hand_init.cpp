@@ -181,7 +181,8 @@ std::vector<int> fingersWithoutBars(const HandModel& H) {
   return kept;
 }
 
-// link pairs colliding at the hand's current pose in cd, besides those in `allowed`
+// link pairs colliding at the hand's current pose in cd, besides the hand's allowed pairs
+// (linksCollide skips them) and those in `allowed`
 int collidingPairs(const HandModel& H, HandCollisionData& cd, const std::vector<std::pair<int, int>>& allowed) {
   int n = 0;
   const int nl = int(H.links.size());
@@ -278,16 +279,17 @@ std::string handInitYaml(const HandInitRequest& r) {
     throw;
   }
   fs::remove(draft);
-  std::vector<std::pair<int, int>> allowed_pairs = H->allowed_pairs;
+  // the pairs to allow: those colliding in every sample (linksCollide skips the SRDF's already)
+  std::vector<std::pair<int, int>> always;
   std::vector<std::pair<std::string, std::string>> allowed;
   for (const auto& p : sampleSelfCollisions(*H, r.self_collision_samples, 1))
     if (p.colliding == r.self_collision_samples) {
       allowed.emplace_back(H->links[size_t(p.link_a)].name, H->links[size_t(p.link_b)].name);
-      allowed_pairs.emplace_back(p.link_a, p.link_b);
+      always.emplace_back(p.link_a, p.link_b);
     }
   std::vector<int> kept = fingersWithoutBars(*H);
   tooFew(kept.size());
-  const VecX q = openRest(*H, kept, allowed_pairs);
+  const VecX q = openRest(*H, kept, always);
   const int thumb = thumbOf(*H, kept);
   std::rotate(kept.begin(), kept.begin() + thumb, kept.begin() + thumb + 1);
   std::vector<FingerGuess> written;

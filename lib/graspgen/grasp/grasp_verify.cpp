@@ -67,7 +67,6 @@ bool isLinkGrasp(const Grasp& g) {
 void checkFingertips(const ObjectModel& object, const PosedHand& P, const Grasp& g, const VerifyOptions& o,
                      GraspCheck& c, std::vector<ContactPoint>& contacts) {
   const HandModel& hand = P.hand;
-  if (isLinkGrasp(g)) return;
   for (size_t f = 0; f < g.fingers.size() && f < hand.fingers.size(); ++f) {
     const FingerContact& fc = g.fingers[f];
     const Finger& F = hand.fingers[f];
@@ -108,10 +107,10 @@ void checkLinkContact(const ObjectModel& object, const PosedHand& P, const Finge
 
 // no link collides with the object (the fingertip spheres touching at their contacts aside, in a
 // grasp of fingertip contacts) or is buried in it, and no two links collide
-void checkCollisions(const ObjectModel& object, PosedHand& P, const Grasp& g, const VerifyOptions& o, GraspCheck& c) {
+void checkCollisions(const ObjectModel& object, PosedHand& P, const Grasp& g, bool link_grasp, const VerifyOptions& o, GraspCheck& c) {
   const HandModel& hand = P.hand;
   std::vector<int> tip_of_link(hand.links.size(), -1);
-  for (size_t f = 0; f < hand.fingers.size() && !isLinkGrasp(g); ++f) tip_of_link[hand.fingers[f].tip_link] = int(f);
+  for (size_t f = 0; f < hand.fingers.size() && !link_grasp; ++f) tip_of_link[hand.fingers[f].tip_link] = int(f);
   fcl::CollisionRequestd req(16, true);
   for (size_t l = 0; l < hand.links.size(); ++l) {
     for (size_t s = 0; s < P.hcd.objects[l].size(); ++s) {
@@ -144,11 +143,12 @@ GraspCheck verifyGrasp(const ObjectModel& object, const HandModel& hand, const G
   ensure(object.collision != nullptr, "verify needs the object's collision geometry (ObjectModelOptions::collision_geometry)");
 
   std::vector<ContactPoint> contacts;
-  checkFingertips(object, P, g, o, c, contacts);
+  const bool link_grasp = isLinkGrasp(g);
+  if (!link_grasp) checkFingertips(object, P, g, o, c, contacts);
   // a finger's entry in `fingers` may be a link contact too
   for (const FingerContact& fc : g.fingers) checkLinkContact(object, P, fc, o, c, contacts);
   for (const FingerContact& fc : g.link_contacts) checkLinkContact(object, P, fc, o, c, contacts);
-  checkCollisions(object, P, g, o, c);
+  checkCollisions(object, P, g, link_grasp, o, c);
   if (int(contacts.size()) != g.contact_count) fail(c, "contact count does not match the fingers in contact");
   if (int(contacts.size()) < o.min_contacts) fail(c, "fewer contacts than the minimum");
   WrenchOptions wo;
