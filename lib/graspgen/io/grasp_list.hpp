@@ -35,6 +35,26 @@ struct GraspHolding {
   double shake_drift_deg = 0.0;  // largest object rotation over the directions (deg)
 };
 
+// the way in and out of a grasp (list format /3, issue 22): a robot runs it open-loop as
+//   stand-off  = the pre-grasp palm pose moved back by approach_distance along approach_O, joints pregrasp
+//   approach   : the palm moves straight along approach_O to the pre-grasp palm pose (joints pregrasp)
+//   close      : the palm moves on by pregrasp_backoff along approach_O to X_OP while the joints go
+//                linearly from pregrasp to the grasp's joints (backoff 0: the fingers close in place)
+//   squeeze    : the joints are commanded to squeeze (position control: the fingers press the contacts)
+//   retreat    : the palm moves along retreat_O by retreat_distance, joints at squeeze (the object held)
+// so the pre-grasp palm pose is X_OP translated by -pregrasp_backoff x approach_O (same rotation).
+// Joint vectors hold every movable URDF joint by name, in the order of Grasp::joints.
+struct GraspMotion {
+  bool planned = false;                                  // set by the planner; unset: a /2 list
+  std::vector<std::pair<std::string, double>> pregrasp;  // open posture, every link clear of the object
+  std::vector<std::pair<std::string, double>> squeeze;   // joint targets that press each contact
+  Vec3 approach_O = Vec3::Zero();                        // unit direction of the palm's way in, object frame
+  double approach_distance = 0.0;                        // m, stand-off -> pre-grasp palm pose
+  double pregrasp_backoff = 0.0;                         // m, pre-grasp -> grasp palm pose (along approach_O)
+  Vec3 retreat_O = Vec3::Zero();                         // unit direction of the way out, object frame
+  double retreat_distance = 0.0;                         // m
+};
+
 struct Grasp {
   int rank = 0;                     // 1 = best
   std::uint64_t frame_index = 0;    // index of the grasp frame in the job's frame sequence
@@ -48,6 +68,7 @@ struct Grasp {
   // distal contact); counted in contact_count when in_contact
   std::vector<FingerContact> link_contacts;
   GraspHolding holding;                                 // robust quality and shake result
+  GraspMotion motion;                                   // pre-grasp, approach, squeeze, retreat
 };
 
 // the list format (lib/graspgen/io/format/grasp_list_format.md): "graspgen-grasp-list/MAJOR[.MINOR]"; a reader reads
