@@ -69,8 +69,18 @@ npy=/usr/bin/python3; [ -x "$npy" ] || npy=$py
 printf '%s\n' "hand: $src/hands/allegro/hand.yaml" "object: $src/objects/cylinder.yaml" "frames: surface" "surface_points: 30" "rolls: 4" \
   "contacts: links" "min_epsilon: 0" "output:" "  dir: $tmp/o_cyl" "  name: cyl" "  formats: [yaml]" "  scenes: 0" > "$tmp/cyl.yaml"
 "$bin/graspgen" "$tmp/cyl.yaml" --quiet > /dev/null 2>&1 || fail "allegro cylinder run"
-"$npy" "$src/tests/cli/common/penetration_check.py" "$tmp/o_cyl/cyl.yaml" --grasps 2 --spacing 0.003 > "$tmp/pen_cyl" ||
+"$npy" "$src/tests/cli/common/penetration_check.py" "$tmp/o_cyl/cyl.yaml" --grasps 2 --spacing 0.003 --self > "$tmp/pen_cyl" ||
   fail "allegro on the cylinder: $(cat "$tmp/pen_cyl")"
+grep -q '^0 of 2 grasps with a link deeper' "$tmp/pen_cyl" || fail "the self re-check did not run: $(tail -2 "$tmp/pen_cyl")"
+# the self re-check sees links inside another: the same grasps with a palm box grown to 20 cm
+mkdir -p "$tmp/allegro_big"
+cp "$src/hands/allegro/hand.yaml" "$tmp/allegro_big/"
+sed 's#<box size="0.0408 0.113 0.095"/>#<box size="0.2 0.2 0.2"/>#' "$src/hands/allegro/allegro.urdf" > "$tmp/allegro_big/allegro.urdf"
+cmp -s "$src/hands/allegro/allegro.urdf" "$tmp/allegro_big/allegro.urdf" && fail "allegro_big: the palm box was not grown"
+sed "s#urdf: \"[^\"]*allegro.urdf\"#urdf: \"$tmp/allegro_big/allegro.urdf\"#" "$tmp/o_cyl/cyl.yaml" > "$tmp/big.yaml"
+grep -q allegro_big "$tmp/big.yaml" || fail "big.yaml: the list's urdf was not replaced"
+"$npy" "$src/tests/cli/common/penetration_check.py" "$tmp/big.yaml" --grasps 2 --spacing 0.003 --self > "$tmp/pen_big"
+grep -q '^2 of 2 grasps with a link deeper' "$tmp/pen_big" || fail "the self re-check missed fingers inside a 20 cm palm: $(tail -3 "$tmp/pen_big")"
 "$npy" - "$tmp/o_cyl/cyl.yaml" "$tmp/pushed.yaml" <<'PY' || fail "could not write the pushed list"
 import sys, yaml
 d = yaml.safe_load(open(sys.argv[1]))

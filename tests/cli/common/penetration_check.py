@@ -6,7 +6,12 @@ axes, as ROS tools read them), poses every link by its own forward kinematics fr
 joint values and palm pose, samples each collision surface densely, and measures how deep any
 sample lies inside the object mesh (ray parity and brute-force point-triangle distance, numpy).
 
-usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N]
+With --self it also checks the hand against itself: every sample of a link inside another link's
+collision geometry (primitives analytically, meshes by ray parity against their triangles), for
+every pair of links that no joint joins directly and that hand.yaml's allowed_collisions does not
+name (the pairs ROS tools skip by default, and the ones the user allowed).
+
+usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N] [--self]
 Prints the deepest sample per grasp; exits 1 when one lies deeper than M (default 0.001 m)."""
 import argparse
 import math
@@ -142,19 +147,83 @@ def shape_samples(geom, base_dir, spacing):
                 pts.append(np.stack([rr * np.cos(ang), rr * np.sin(ang), np.full(na, z)], 1))
         return np.vstack(pts)
     if g.tag == "mesh":
-        name = g.get("filename")
-        if name.startswith("file://"):
-            name = name[7:]
-        elif name.startswith("package://"):
-            pkg, rest = name[len("package://"):].split("/", 1)
-            # ROS_PACKAGE_PATH folders (FOLDER/PKG/REST), else beside the URDF (REST)
-            found = [os.path.join(d, pkg, rest) for d in os.environ.get("ROS_PACKAGE_PATH", "").split(":") if d]
-            found = [x for x in found if os.path.exists(x)]
-            name = found[0] if found else rest
-        v, f = read_mesh(name if os.path.isabs(name) else os.path.join(base_dir, name))
+        v, f = read_mesh(mesh_path(g, base_dir))
         s = np.array([float(x) for x in g.get("scale", "1 1 1").split()])
         return sample_triangles(v * s, f, spacing)
     raise SystemExit("penetration_check: unknown geometry %s" % g.tag)
+
+
+def mesh_path(g, base_dir):
+    name = g.get("filename")
+    if name.startswith("file://"):
+        name = name[7:]
+    elif name.startswith("package://"):
+        pkg, rest = name[len("package://"):].split("/", 1)
+        found = [os.path.join(d, pkg, rest) for d in os.environ.get("ROS_PACKAGE_PATH", "").split(":") if d]
+        found = [x for x in found if os.path.exists(x)]
+        name = found[0] if found else rest
+    return name if os.path.isabs(name) else os.path.join(base_dir, name)
+
+
+def shape_solid(collision, base_dir):
+    """(kind, T_link_shape, data): box half sizes, sphere radius, cylinder (r, half length), or
+    mesh triangles in the shape frame"""
+    g = list(collision.find("geometry"))[0]
+    T = origin(collision)
+    if g.tag == "box":
+        return ("box", T, np.array([float(x) for x in g.get("size").split()]) / 2)
+    if g.tag == "sphere":
+        return ("sphere", T, float(g.get("radius")))
+    if g.tag == "cylinder":
+        return ("cylinder", T, (float(g.get("radius")), float(g.get("length")) / 2))
+    v, f = read_mesh(mesh_path(g, base_dir))
+    return ("mesh", T, (v * np.array([float(x) for x in g.get("scale", "1 1 1").split()]))[f])
+
+
+def solid_depth(points, kind, data):
+    """depth of each point inside the solid (0 outside), points in the shape frame"""
+    if kind == "box":
+        d = data - np.abs(points)
+        return np.where(np.all(d > 0, axis=1), d.min(axis=1), 0.0)
+    if kind == "sphere":
+        return np.maximum(data - np.linalg.norm(points, axis=1), 0.0)
+    if kind == "cylinder":
+        r, h = data
+        d = np.minimum(r - np.linalg.norm(points[:, :2], axis=1), h - np.abs(points[:, 2]))
+        return np.maximum(d, 0.0)
+    lo, hi = data.reshape(-1, 3).min(0), data.reshape(-1, 3).max(0)
+    out = np.zeros(len(points))
+    near = np.all((points >= lo) & (points <= hi), axis=1)
+    if near.any():
+        idx = np.nonzero(near)[0]
+        ins = inside(points[idx], data)
+        if ins.any():
+            out[idx[ins]] = distance(points[idx[ins]], data)
+    return out
+
+
+def hand_solids(urdf_path):
+    root = ET.parse(urdf_path).getroot()
+    base = os.path.dirname(urdf_path)
+    return {link.get("name"): [shape_solid(c, base) for c in link.findall("collision")] for link in root.findall("link")}
+
+
+def self_depth(samples, solids, poses, skip):
+    """the deepest sample of one link inside another's solid, over the pairs not skipped"""
+    worst, where = 0.0, ""
+    names = sorted(set(samples) & set(poses))
+    for a in names:
+        Pa = (poses[a][:3, :3] @ samples[a].T).T + poses[a][:3, 3]
+        for b in names:
+            if a == b or frozenset((a, b)) in skip:
+                continue
+            for kind, T, data in solids.get(b, []):
+                W = poses[b] @ T
+                P = (Pa - W[:3, 3]) @ W[:3, :3]
+                d = solid_depth(P, kind, data)
+                if len(d) and d.max() > worst:
+                    worst, where = d.max(), "%s in %s" % (a, b)
+    return worst, where
 
 
 def hand_samples(urdf_path, spacing):
@@ -243,14 +312,19 @@ def main():
     ap.add_argument("--max-depth", type=float, default=0.001)
     ap.add_argument("--grasps", type=int, default=10)
     ap.add_argument("--spacing", type=float, default=0.002)
+    ap.add_argument("--self", action="store_true", help="also check the hand against itself")
     a = ap.parse_args()
     doc = yaml.safe_load(open(a.list))
     hdr = doc["header"]
     v, f = read_mesh(hdr["object"]["mesh"])
     tri = (v * float(hdr["object"].get("scale", 1)))[f]
     samples, joints = hand_samples(hdr["hand"]["urdf"], a.spacing)
-    palm = yaml.safe_load(open(hdr["hand"]["yaml"]))["palm_link"]
-    worst_all, bad = 0.0, 0
+    hand_yaml = yaml.safe_load(open(hdr["hand"]["yaml"]))
+    palm = hand_yaml["palm_link"]
+    skip = {frozenset((j.find("parent").get("link"), child)) for child, j in joints.items()}
+    skip |= {frozenset(p) for p in hand_yaml.get("allowed_collisions") or []}
+    solids = hand_solids(hdr["hand"]["urdf"]) if a.self else {}
+    worst_all, bad, self_bad = 0.0, 0, 0
     for g in doc["grasps"][:a.grasps]:
         X = np.eye(4)
         X[:3, :3] = quat_matrix(*g["palm_quaternion_wxyz"])
@@ -274,9 +348,23 @@ def main():
                     worst, where = depth, link
         worst_all = max(worst_all, worst)
         bad += worst > a.max_depth
-        print("grasp %d: deepest %.5f m%s, %d samples inside" % (g["rank"], worst, " (" + where + ")" if where else "", inside_count))
-    print("%d of %d grasps deeper than %g m; deepest %.5f m" % (bad, min(a.grasps, len(doc["grasps"])), a.max_depth, worst_all))
-    sys.exit(1 if bad else 0)
+        line = "grasp %d: deepest %.5f m%s, %d samples inside" % (g["rank"], worst, " (" + where + ")" if where else "", inside_count)
+        if a.self:
+            poses = {palm: X}
+            for link in samples:
+                try:
+                    poses[link] = X @ link_pose(link, palm, joints, g["joints"], cache)
+                except KeyError:
+                    pass
+            sd, swhere = self_depth(samples, solids, poses, skip)
+            self_bad += sd > a.max_depth
+            line += "; self %.5f m%s" % (sd, " (" + swhere + ")" if swhere else "")
+        print(line)
+    n = min(a.grasps, len(doc["grasps"]))
+    print("%d of %d grasps deeper than %g m; deepest %.5f m" % (bad, n, a.max_depth, worst_all))
+    if a.self:
+        print("%d of %d grasps with a link deeper than %g m in another (pairs not joined or allowed)" % (self_bad, n, a.max_depth))
+    sys.exit(1 if bad or self_bad else 0)
 
 
 main()
