@@ -11,7 +11,10 @@ collision geometry (primitives analytically, meshes by ray parity against their 
 every pair of links that no joint joins directly and that hand.yaml's allowed_collisions does not
 name (the pairs ROS tools skip by default, and the ones the user allowed).
 
-usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N] [--self]
+--mesh PATH reads the object from PATH (OBJ, STL, DAE: e.g. a .3ds converted by assimp's own
+`assimp export`) instead of the list's mesh, in the same coordinates; the list's scale applies.
+
+usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N] [--self] [--mesh PATH]
 Prints the deepest sample per grasp; exits 1 when one lies deeper than M (default 0.001 m)."""
 import argparse
 import math
@@ -313,10 +316,11 @@ def main():
     ap.add_argument("--grasps", type=int, default=10)
     ap.add_argument("--spacing", type=float, default=0.002)
     ap.add_argument("--self", action="store_true", help="also check the hand against itself")
+    ap.add_argument("--mesh", help="the object mesh to read instead of the list's (same coordinates)")
     a = ap.parse_args()
     doc = yaml.safe_load(open(a.list))
     hdr = doc["header"]
-    v, f = read_mesh(hdr["object"]["mesh"])
+    v, f = read_mesh(a.mesh or hdr["object"]["mesh"])
     tri = (v * float(hdr["object"].get("scale", 1)))[f]
     samples, joints = hand_samples(hdr["hand"]["urdf"], a.spacing)
     hand_yaml = yaml.safe_load(open(hdr["hand"]["yaml"]))
