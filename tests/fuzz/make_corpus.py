@@ -129,6 +129,14 @@ grasps:
 out("grasp_list", "one_grasp.yaml", b"\x01" + glist.encode())
 out("grasp_list", "empty.yaml", b"\x01" + glist[:glist.index("grasps:")].encode() + b"grasps: []\n")
 out("grasp_list", "unsealed.yaml", b"\x00" + glist.encode())
+# format /3: a grasp's motion (issue 22)
+glist3 = glist.replace("graspgen-grasp-list/2", "graspgen-grasp-list/3") + """    motion:
+      pregrasp: {j1: 0.05, j2: 0}
+      squeeze: {j1: 0.12, j2: -0.25}
+      approach: {direction: [0, 0, -1], distance: 0.05, backoff: 0.01}
+      retreat: {direction: [0, 0, 1], distance: 0.1}
+"""
+out("grasp_list", "one_grasp_motion.yaml", b"\x01" + glist3.encode())
 
 # jobs
 out("job", "minimal.yaml", "hand: hand.yaml\nobject: mug.obj\n")

@@ -282,7 +282,7 @@ TEST(GraspList, HoldingFieldsRoundTripAndOldListsStayOld) {
   fs::remove_all(dir);
 }
 
-TEST(GraspList, ReadsMajorVersionTwoWithAnyMinorAndRefusesOtherMajors) {
+TEST(GraspList, ReadsMajorVersionsTwoAndThreeWithAnyMinorAndRefusesOtherMajors) {
   // lib/graspgen/io/format/grasp_list_format.md: a minor version only adds keys; another major is refused by name
   const fs::path dir = graspgen::test::scratchDir("list_versions");
   auto message = [&](const std::string& format) -> std::string {
@@ -293,7 +293,7 @@ TEST(GraspList, ReadsMajorVersionTwoWithAnyMinorAndRefusesOtherMajors) {
     try {
       const GraspList b = readGraspList(p.string());
       EXPECT_EQ(b.grasps.size(), a.grasps.size());
-      EXPECT_EQ(b.header.format, "graspgen-grasp-list/2");  // written again in this graspgen's format
+      EXPECT_EQ(b.header.format, "graspgen-grasp-list/3");  // written again in this graspgen's format
       return "";
     } catch (const Error& e) {
       return e.what();
@@ -301,17 +301,19 @@ TEST(GraspList, ReadsMajorVersionTwoWithAnyMinorAndRefusesOtherMajors) {
   };
   EXPECT_EQ(message("graspgen-grasp-list/2"), "");
   EXPECT_EQ(message("graspgen-grasp-list/2.7"), "");
-  EXPECT_NE(message("graspgen-grasp-list/3").find("format major version 3"), std::string::npos);
-  EXPECT_NE(message("graspgen-grasp-list/3.0").find("reads major version 2 only"), std::string::npos);
+  EXPECT_EQ(message("graspgen-grasp-list/3"), "");
+  EXPECT_EQ(message("graspgen-grasp-list/3.1"), "");
+  EXPECT_NE(message("graspgen-grasp-list/4").find("format major version 4"), std::string::npos);
+  EXPECT_NE(message("graspgen-grasp-list/4.0").find("reads major versions 2 to 3 only"), std::string::npos);
   EXPECT_NE(message("graspgen-grasp-list/1").find("older list"), std::string::npos);
   EXPECT_NE(message("graspgen-grasp-list/two").find("expected a graspgen grasp list"), std::string::npos);
   // an unknown major is named even when its body is nothing this reader knows
-  writeFileAtomic(dir / "v4.yaml", "format: \"graspgen-grasp-list/4\"\nitems: 3\n");
+  writeFileAtomic(dir / "v5.yaml", "format: \"graspgen-grasp-list/5\"\nitems: 3\n");
   try {
-    readGraspList((dir / "v4.yaml").string());
-    ADD_FAILURE() << "a list of major version 4 was read";
+    readGraspList((dir / "v5.yaml").string());
+    ADD_FAILURE() << "a list of major version 5 was read";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("format major version 4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("format major version 5"), std::string::npos) << e.what();
   }
 }
 

@@ -139,3 +139,46 @@ TEST(GraspPart, AMergeWithoutTheLastShardIsRefused) {
     EXPECT_NE(std::string(e.what()).find("shard 3/3 of this job is missing"), std::string::npos) << e.what();
   }
 }
+
+TEST(GraspPart, MotionsRoundTripAndABadOneIsRefused) {
+  // graspgen merge carries the planner's motions to the list, to the bit, and checks them as the list reader does
+  const fs::path dir = graspgen::test::scratchDir("part_motion");
+  GraspPart a = everyStatusPart();
+  a.grasps.push_back(a.grasps[0]);  // the second without a motion
+  a.grasps[1].rank = 2;
+  a.grasps[0].joints = {{"j2", 0.5}, {"j1", -0.25}};
+  a.grasps[1].joints = a.grasps[0].joints;
+  GraspMotion& m = a.grasps[0].motion;
+  m.planned = true;
+  m.pregrasp = {{"j2", 0.1 / 3.0}, {"j1", 0.0}};
+  m.squeeze = {{"j2", 0.6}, {"j1", -1.0 / 7.0}};
+  m.approach_O = Vec3(1, 2, 3).normalized();
+  m.approach_distance = 0.05;
+  m.pregrasp_backoff = 0.01;
+  m.retreat_O = Vec3(0, 0, 1);
+  m.retreat_distance = 0.1;
+  const std::string text = graspPartText(a);
+  writeFileAtomic(dir / "m.part", text);
+  const GraspPart b = readGraspPart((dir / "m.part").string());
+  ASSERT_EQ(b.grasps.size(), 2u);
+  const GraspMotion& r = b.grasps[0].motion;
+  EXPECT_TRUE(r.planned);
+  EXPECT_EQ(r.pregrasp, m.pregrasp);
+  EXPECT_EQ(r.squeeze, m.squeeze);
+  EXPECT_EQ(r.approach_O, m.approach_O);
+  EXPECT_EQ(r.pregrasp_backoff, m.pregrasp_backoff);
+  EXPECT_EQ(r.retreat_distance, m.retreat_distance);
+  EXPECT_FALSE(b.grasps[1].motion.planned);
+  EXPECT_EQ(graspPartText(b), text);
+
+  GraspPart bad = a;
+  bad.grasps[0].motion.approach_distance = -0.5;
+  writeFileAtomic(dir / "bad.part", graspPartText(bad));
+  try {
+    readGraspPart((dir / "bad.part").string());
+    ADD_FAILURE() << "a part with a negative approach distance was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected motion.approach.distance >= 0"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}

@@ -1,5 +1,7 @@
 # The list format (lib/graspgen/io/format/grasp_list_format.md) against its JSON Schemas: every shipped golden CSV,
-# and the YAML list the CLI writes beside it for the golden job, validates; so does a shaken list;
+# and the YAML list the CLI writes beside it for the golden job, validates against the schema of
+# its version (the YAML's format line: 3; a list of version 2 against the /2 schemas); so does a
+# shaken list (lists with motions: test_motion_lists.py);
 # documented invariants the schema cannot say (ranks in order, unit quaternions and normals, the
 # closing count) hold; and a list that breaks the format fails the validator.
 import copy
@@ -19,6 +21,11 @@ def validator(src, name):
     schema = json.loads((src / "lib" / "graspgen" / "io" / "format" / "schema" / name).read_text())
     jsonschema.Draft202012Validator.check_schema(schema)
     return jsonschema.Draft202012Validator(schema)
+
+
+def major(doc):
+    """the format's major version of a YAML list, e.g. 3 of graspgen-grasp-list/3.1"""
+    return int(doc["format"].split("/")[1].split(".")[0])
 
 
 def cell(text):
@@ -87,10 +94,12 @@ def lists(src, bindir, tmp_path_factory):
 
 
 @pytest.mark.parametrize("name", GOLDENS)
-def test_golden_csv_validates(src, name):
+def test_golden_csv_validates(src, lists, name):
+    # the CSV has no format line: its version is its YAML twin's (the run writes the golden's bytes)
     doc = read_csv(src / "tests" / "golden" / (name + ".csv"))
     assert doc["rows"], "golden %s has no grasp" % name
-    validator(src, "grasp_list-2.csv.schema.json").validate(doc)
+    version = major(yaml.safe_load((lists / (name + ".yaml")).read_text()))
+    validator(src, "grasp_list-%d.csv.schema.json" % version).validate(doc)
     check_csv_invariants(doc, name)
 
 
@@ -99,9 +108,11 @@ def test_golden_yaml_validates(src, lists, name):
     # the YAML twin of the shipped golden: the run writes the golden CSV's bytes beside it
     assert (lists / (name + ".csv")).read_bytes() == (src / "tests" / "golden" / (name + ".csv")).read_bytes()
     doc = yaml.safe_load((lists / (name + ".yaml")).read_text())
-    validator(src, "grasp_list-2.schema.json").validate(doc)
+    assert doc["format"] == "graspgen-grasp-list/3"
+    validator(src, "grasp_list-%d.schema.json" % major(doc)).validate(doc)
     check_yaml_invariants(doc, name)
-    assert doc["format"] == "graspgen-grasp-list/2"
+    # /2 is still read: a list without motions is a /2 list but for its format line
+    validator(src, "grasp_list-2.schema.json").validate(dict(doc, format="graspgen-grasp-list/2"))
 
 
 def test_shaken_list_validates(src, bindir, lists, tmp_path):
@@ -111,17 +122,19 @@ def test_shaken_list_validates(src, bindir, lists, tmp_path):
                    check=True, stdout=subprocess.DEVNULL, timeout=300)
     doc = yaml.safe_load(out.read_text())
     assert doc["grasps"] and all("shake" in g for g in doc["grasps"])
-    validator(src, "grasp_list-2.schema.json").validate(doc)
+    validator(src, "grasp_list-3.schema.json").validate(doc)
     csv_doc = read_csv(out.with_suffix(".csv"))
     assert "shake_pass" in csv_doc["columns"]
-    validator(src, "grasp_list-2.csv.schema.json").validate(csv_doc)
+    validator(src, "grasp_list-3.csv.schema.json").validate(csv_doc)
 
 
 def test_broken_lists_fail_the_schema(src, lists):
-    yv = validator(src, "grasp_list-2.schema.json")
+    yv = validator(src, "grasp_list-3.schema.json")
     good = yaml.safe_load((lists / "mug_sah_links.yaml").read_text())
+    assert yv.is_valid(good)
     breaks = [
-        lambda d: d.update(format="graspgen-grasp-list/3"),
+        lambda d: d.update(format="graspgen-grasp-list/4"),
+        lambda d: d.update(format="graspgen-grasp-list/2"),
         lambda d: d["grasps"][0].update(palm_quaternion_wxyz=[1, 0, 0]),
         lambda d: d["grasps"][0]["fingers"][0].update(status="touching"),
         lambda d: d["grasps"][0]["fingers"][0].pop("normal"),
@@ -134,7 +147,7 @@ def test_broken_lists_fail_the_schema(src, lists):
         d = copy.deepcopy(good)
         b(d)
         assert not yv.is_valid(d), "break %d passed the YAML schema" % i
-    cv = validator(src, "grasp_list-2.csv.schema.json")
+    cv = validator(src, "grasp_list-3.csv.schema.json")
     doc = read_csv(src / "tests" / "golden" / "mug_sah.csv")
     for b in [lambda d: d["columns"].__setitem__(5, "qx"),
               lambda d: d["rows"][0].update(thumb_contact=2),

@@ -12,6 +12,7 @@
 #include "graspgen/core/digest.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/input_file.hpp"
+#include "graspgen/io/grasp_motion_io.hpp"
 #include "graspgen/io/stability_keys.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/text_quote.hpp"
@@ -56,8 +57,9 @@ Vec3 readVec3(const YAML::Node& n, const std::string& file, const char* key) {
 std::string digestOf(const std::string& text) { return hex16(fnv1a64(text)); }
 constexpr const char* kCheckKey = "check: {grasps: ";
 
-// "graspgen-grasp-list/MAJOR[.MINOR]" (lib/graspgen/io/format/grasp_list_format.md): this reader reads major 2 with
-// any minor (a minor version only adds keys, which it skips) and refuses every other major
+// "graspgen-grasp-list/MAJOR[.MINOR]" (lib/graspgen/io/format/grasp_list_format.md): this reader reads majors
+// kGraspListOldestMajor..kGraspListMajor with any minor (a minor version only adds keys, which it
+// skips; /2 is /3 without motions) and refuses every other major
 void checkFormat(const std::string& path, const std::string& format) {
   const std::string stem = "graspgen-grasp-list/";
   int major = -1;
@@ -69,15 +71,16 @@ void checkFormat(const std::string& path, const std::string& format) {
     if (digits(M) && digits(m)) major = std::stoi(M);
   }
   const std::string want = "'" + stem + std::to_string(kGraspListMajor) + "'";
+  const std::string reads = "major versions " + std::to_string(kGraspListOldestMajor) + " to " + std::to_string(kGraspListMajor);
   if (major < 0)
     throw Error(path, "format", "expected a graspgen grasp list (format " + want + "), got format '" + format + "'",
                 "pass a YAML grasp list written by graspgen");
   if (major == 1)
     throw Error(path, "format", "expected a grasp list of format " + want + ", got an older list (no count or digest)",
                 "regenerate the list with this graspgen");
-  if (major != kGraspListMajor)
-    throw Error(path, "format", "the list has format major version " + std::to_string(major) + " ('" + format + "'); this graspgen reads major version " +
-                                    std::to_string(kGraspListMajor) + " only (lib/graspgen/io/format/grasp_list_format.md)",
+  if (major < kGraspListOldestMajor || major > kGraspListMajor)
+    throw Error(path, "format", "the list has format major version " + std::to_string(major) + " ('" + format + "'); this graspgen reads " +
+                                    reads + " only (lib/graspgen/io/format/grasp_list_format.md)",
                 major > kGraspListMajor ? "read it with the graspgen that wrote it, or a newer one" : "regenerate the list with this graspgen");
 }
 
@@ -231,6 +234,7 @@ Grasp readGrasp(const YAML::Node& gn, const std::string& path, int rank) {
   for (const YAML::Node& fn : gn["fingers"]) g.fingers.push_back(readContact(fn, path, g.rank));
   if (gn["link_contacts"])
     for (const YAML::Node& fn : gn["link_contacts"]) g.link_contacts.push_back(readContact(fn, path, g.rank));
+  readGraspMotionYaml(gn, path, g.motion);  // absent in /2 lists and grasps the planner gave no motion
   if (const std::string problem = graspValueProblem(g); !problem.empty())
     throw Error(path, lineOf(gn), "grasp " + std::to_string(g.rank) + ": " + problem, "regenerate the list with graspgen");
   return g;
@@ -299,7 +303,7 @@ std::string graspValueProblem(const Grasp& g) {
         return "finger '" + f.finger + "': expected a finite contact point, normal and curvature score";
       if (f.triangle < -1) return "finger '" + f.finger + "': expected a triangle index >= -1, got " + std::to_string(f.triangle);
     }
-  return {};
+  return graspMotionProblem(g);
 }
 
 std::string graspListYaml(const GraspList& list) {
@@ -351,6 +355,7 @@ std::string graspListYaml(const GraspList& list) {
       s << "    link_contacts:\n";
       for (const FingerContact& f : g.link_contacts) contact(f);
     }
+    writeGraspMotionYaml(s, g.motion);  // last: a grasp's /2 keys keep their lines
   }
   const std::string body = s.str();
   return body + kCheckKey + std::to_string(list.grasps.size()) + ", digest: \"" + digestOf(body) + "\"}\n";
@@ -360,8 +365,8 @@ std::string graspListCsv(const GraspList& list) {
   std::ostringstream s;
   s << "rank,frame,x,y,z,qw,qx,qy,qz,contacts,curvature_quality,epsilon";
   // the issue-9 columns, only when some grasp has them (lists without them keep their columns)
-  bool quality = false, shaken = false;
-  for (const Grasp& g : list.grasps) { quality |= g.holding.has_quality; shaken |= g.holding.shaken; }
+  bool quality = false, shaken = false, motion = false;
+  for (const Grasp& g : list.grasps) { quality |= g.holding.has_quality; shaken |= g.holding.shaken; motion |= g.motion.planned; }
   if (quality) s << ",epsilon_fine,robustness";
   if (shaken) s << ",shake_pass,shake_drift_mm,shake_drift_deg";
   const std::vector<std::pair<std::string, double>> none;
@@ -371,6 +376,7 @@ std::string graspListCsv(const GraspList& list) {
     for (const FingerContact& f : list.grasps.front().fingers)
       for (const char* c : {"contact", "px", "py", "pz", "nx", "ny", "nz", "triangle", "curvature_score"})
         s << "," << csvField(f.finger + "_" + c);
+  if (motion) s << graspMotionCsvHeader(joints0);  // last: the /2 columns keep their places
   s << "\n";
   for (const Grasp& g : list.grasps) {
     const Quat q(g.X_OP.rotation());
@@ -389,6 +395,7 @@ std::string graspListCsv(const GraspList& list) {
       for (int k = 0; k < 3; ++k) s << "," << num(f.n_O[k]);
       s << "," << f.triangle << "," << num(f.curvature_score);
     }
+    if (motion) s << graspMotionCsvCells(g, joints0.size());
     s << "\n";
   }
   return s.str();

@@ -72,11 +72,13 @@ struct Grasp {
 };
 
 // the list format (lib/graspgen/io/format/grasp_list_format.md): "graspgen-grasp-list/MAJOR[.MINOR]"; a reader reads
-// its major version with any minor (a minor only adds keys) and refuses every other major
-constexpr int kGraspListMajor = 2;
+// majors kGraspListOldestMajor..kGraspListMajor with any minor (a minor only adds keys) and refuses
+// every other major. 3 adds the grasps' motions (issue 22); a /2 list reads with no motion
+constexpr int kGraspListMajor = 3;
+constexpr int kGraspListOldestMajor = 2;
 
 struct GraspListHeader {
-  std::string format = "graspgen-grasp-list/2";  // 2: closing line with count and digest
+  std::string format = "graspgen-grasp-list/3";  // 2: closing line with count and digest; 3: motions
   std::string program_version;
   std::string job;            // job file path as given
   std::string hand_name;
@@ -97,13 +99,15 @@ struct GraspList {
 // what a reader refuses in a grasp's values, "" when nothing: a number that is not finite (palm
 // pose, qualities, joints, contacts), a palm rotation that is not one (orthonormal, det +1), a
 // contact count outside [0, 1000], a joint named twice, a finger whose in_contact does not match
-// its status, a triangle below -1. readGraspList and the shard part reader (graspgen merge) both
+// its status, a triangle below -1, a planned motion that graspMotionProblem refuses (io/grasp_motion_io.hpp:
+// a non-unit direction, a distance below 0, posture joints other than `joints`). readGraspList and the shard part reader (graspgen merge) both
 // apply it, so a merge never writes a list its own reader refuses.
 std::string graspValueProblem(const Grasp& g);
 
 // YAML text of a list (deterministic: fixed key order, 17 significant digits)
 std::string graspListYaml(const GraspList& list);
-// CSV text of a list; joint columns in the order of the first grasp's joints
+// CSV text of a list; joint columns in the order of the first grasp's joints; the motion columns
+// last, when any grasp has a motion
 std::string graspListCsv(const GraspList& list);
 // reads a YAML list written by graspListYaml; throws Error naming the file and line. A list
 // without its closing 'check: {grasps: N, digest: ...}' line, or whose bytes do not match the

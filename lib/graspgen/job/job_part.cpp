@@ -48,6 +48,20 @@ void writeContact(std::ostringstream& o, const FingerContact& c) {
   o << " " << c.triangle << " " << hx(c.curvature_score) << " " << q(c.link) << "\n";
 }
 
+// a planned motion's line (none when not planned: parts without motions read as before)
+void writeMotion(std::ostringstream& o, const GraspMotion& m) {
+  if (!m.planned) return;
+  o << "motion";
+  for (const auto* posture : {&m.pregrasp, &m.squeeze}) {
+    o << " " << posture->size();
+    for (const auto& [name, v] : *posture) o << " " << q(name) << " " << hx(v);
+  }
+  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.retreat_O.x(),
+                   m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
+    o << " " << hx(v);
+  o << "\n";
+}
+
 // reads the tokens of a part's body; any surprise is the same Error naming the file
 class Reader {
  public:
@@ -55,6 +69,15 @@ class Reader {
   std::string word() {
     std::string w;
     if (!(in_ >> std::quoted(w))) fail("the file ends early");
+    return w;
+  }
+  // the next word, left to be read (an optional line: "" at the end)
+  std::string peek() {
+    const std::streampos at = in_.tellg();
+    std::string w;
+    if (!(in_ >> std::quoted(w))) w.clear();
+    in_.clear();
+    in_.seekg(at);
     return w;
   }
   void expect(const std::string& key) {
@@ -173,6 +196,7 @@ std::string graspPartText(const GraspPart& p) {
     const GraspHolding& h = g.holding;
     o << "holding " << h.has_quality << " " << hx(h.epsilon_fine) << " " << hx(h.robustness) << " " << h.shaken << " "
       << h.shake_pass << " " << hx(h.shake_drift_mm) << " " << hx(h.shake_drift_deg) << "\n";
+    writeMotion(o, g.motion);
   }
   const std::string body = o.str();
   return body + kCheck + std::to_string(p.grasps.size()) + " digest " + hex16(fnv1a64(body)) + "\n";
@@ -242,6 +266,22 @@ void readPartStats(Reader& r, PlannerStats& st) {
   }
 }
 
+// the optional motion line (graspMotionProblem checks its values with the grasp's)
+void readPartMotion(Reader& r, GraspMotion& m) {
+  r.expect("motion");
+  m.planned = true;
+  for (auto* posture : {&m.pregrasp, &m.squeeze}) {
+    const std::uint64_t n = r.u64();
+    for (std::uint64_t j = 0; j < n; ++j) {
+      std::string name = r.word();
+      posture->emplace_back(std::move(name), r.dbl());
+    }
+  }
+  for (double* v : {&m.approach_O.x(), &m.approach_O.y(), &m.approach_O.z(), &m.approach_distance, &m.pregrasp_backoff, &m.retreat_O.x(),
+                    &m.retreat_O.y(), &m.retreat_O.z(), &m.retreat_distance})
+    *v = r.dbl();
+}
+
 // the i-th grasp (0-based), held to the list reader's rules (a merge must not write what its
 // reader refuses)
 Grasp readPartGrasp(Reader& r, std::uint64_t i) {
@@ -275,6 +315,7 @@ Grasp readPartGrasp(Reader& r, std::uint64_t i) {
   h.shake_pass = r.flag();
   h.shake_drift_mm = r.dbl();
   h.shake_drift_deg = r.dbl();
+  if (r.peek() == "motion") readPartMotion(r, g.motion);
   if (const std::string problem = graspValueProblem(g); !problem.empty())
     r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
   return g;

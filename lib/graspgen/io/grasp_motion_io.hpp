@@ -1,0 +1,31 @@
+#pragma once
+// The `motion:` record of a grasp in the list format /3 (lib/graspgen/io/format/grasp_list_format.md):
+// written, read and checked here so that grasp_list.cpp, the shard part files and the exports
+// hold one definition of its keys and CSV columns.
+#include <yaml-cpp/yaml.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "graspgen/io/grasp_list.hpp"
+
+namespace graspgen {
+
+// what a reader refuses in a planned motion, "" when nothing (or not planned): a number that is
+// not finite, a direction that is not unit within 1e-6, a distance below 0, pregrasp or squeeze
+// joints other than the grasp's `joints` (names and order)
+std::string graspMotionProblem(const Grasp& g);
+
+// the grasp's `motion:` block (4-space indented, one key a line), nothing when not planned
+void writeGraspMotionYaml(std::ostream& s, const GraspMotion& m);
+// reads `motion:` of grasp node gn when present (planned = true), else leaves m unplanned;
+// throws Error naming the file and line of a missing or mistyped key
+void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, GraspMotion& m);
+
+// the CSV columns of the motion, after the finger columns (joints: the first grasp's, in order)
+std::string graspMotionCsvHeader(const std::vector<std::pair<std::string, double>>& joints);
+// one row's motion cells (empty cells when the grasp has none), each preceded by a comma
+std::string graspMotionCsvCells(const Grasp& g, std::size_t joint_count);
+
+}  // namespace graspgen
