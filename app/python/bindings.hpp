@@ -70,6 +70,8 @@ inline Eigen::Matrix4d poseMatrix(const Pose& X) { return X.matrix(); }
 
 void registerJob(py::module_& m);         // Job, _plan (graspgen_module.cpp)
 void registerGraspLists(py::module_& m);  // Grasp, GraspList, read/write_grasp_list (grasp_list_bindings.cpp)
+// GraspList.pregrasp, .squeeze, .approach_*, .retreat_*, _dexgraspbench_arrays (motion_bindings.cpp)
+void registerListMotions(py::module_& m, py::class_<PyList>& list);
 void registerModels(py::module_& m);      // Hand, load_hand, Object, load_object (model_bindings.cpp)
 void registerSelect(py::module_& m);      // _select (select_bindings.cpp)
 

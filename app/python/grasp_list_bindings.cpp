@@ -229,6 +229,7 @@ void registerGraspLists(py::module_& m) {
   registerGrasp(m);
   py::class_<PyList> list = registerListSequence(m);
   registerListColumns(list);
+  registerListMotions(m, list);
   registerListFiles(m);
 }
 
