@@ -119,6 +119,20 @@ void registerGrasp(py::module_& m) {
         for (const auto& f : g.g().fingers) l.append(contactDict(f));
         return l;
       }, "per finger (thumb first): finger, status, in_contact, link, position, normal, triangle, curvature_score")
+      .def_property_readonly("motion", [](const PyGrasp& g) -> py::object {
+        const GraspMotion& m = g.g().motion;
+        if (!m.planned) return py::none();
+        py::dict d;
+        d["pregrasp"] = byName(m.pregrasp);
+        d["squeeze"] = byName(m.squeeze);
+        d["approach_direction"] = Eigen::Vector3d(m.approach_O);
+        d["approach_distance"] = m.approach_distance;
+        d["pregrasp_backoff"] = m.pregrasp_backoff;
+        d["retreat_direction"] = Eigen::Vector3d(m.retreat_O);
+        d["retreat_distance"] = m.retreat_distance;
+        return std::move(d);
+      }, "the way in and out (format /3): pregrasp, squeeze (by joint name), approach_direction, approach_distance, "
+         "pregrasp_backoff, retreat_direction, retreat_distance; None when the grasp has none")
       .def_property_readonly("link_contacts", [](const PyGrasp& g) {
         py::list l;
         for (const auto& f : g.g().link_contacts) l.append(contactDict(f));

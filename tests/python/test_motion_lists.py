@@ -120,6 +120,9 @@ def test_module_reads_the_motions_as_arrays(motion_list):
         assert grasps.pregrasp_backoffs[i] == m["approach"]["backoff"]
         assert np.array_equal(grasps.retreat_directions[i], m["retreat"]["direction"])
         assert grasps.retreat_distances[i] == m["retreat"]["distance"]
+    one = grasps[1].motion
+    assert list(one["pregrasp"]) == names and one["retreat_distance"] == doc["grasps"][1]["motion"]["retreat"]["distance"]
+    assert np.array_equal(one["approach_direction"], grasps.approach_directions[1])
     # written again by the module: format /3, the motions to the bit (the palm quaternions may move
     # in their last digit: the reader keeps a rotation matrix)
     again = yaml.safe_load(grasps.yaml())
@@ -129,7 +132,7 @@ def test_module_reads_the_motions_as_arrays(motion_list):
 
 def test_a_list_without_motions_reads_with_none(src, motion_list):
     plain = graspgen.read_grasp_list(str(motion_list.with_name("box_sah.yaml")))
-    assert not plain.has_motion.any()
+    assert not plain.has_motion.any() and plain[0].motion is None
     assert np.isnan(plain.pregrasp).all() and np.isnan(plain.approach_distances).all()
 
 
@@ -149,6 +152,18 @@ def test_thin_and_shake_carry_the_motions_unchanged(bindir, motion_list, tmp_pat
     assert all("shake" in g for g in by_frame(shaken).values())
     # and verify reads the shaken list
     subprocess.run([str(bindir / "graspgen"), "verify", str(shaken)], check=True, stdout=subprocess.DEVNULL, timeout=300)
+
+
+def test_a_bad_motion_is_bad_input_naming_file_line_and_fix(bindir, motion_list, tmp_path):
+    text = motion_list.read_text()
+    body = text[: text.rindex("check: {grasps: ")]
+    at = body.index("backoff: 0.01}")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(seal(body[:at] + "backoff: -0.01}" + body[at + len("backoff: 0.01}"):]))
+    r = subprocess.run([str(bindir / "graspgen"), "verify", str(bad)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert str(bad) + ":line " in r.stderr and "expected motion.approach.backoff >= 0" in r.stderr, r.stderr
+    assert "(fix: regenerate the list with graspgen" in r.stderr, r.stderr
 
 
 def test_lists_with_motions_validate_against_the_v3_schemas(src, motion_list):
@@ -269,3 +284,22 @@ def test_exports_refuse_a_list_without_motions(bindir, motion_list, tmp_path):
         assert "has no motion" in r.stderr and "regenerate the list with the planner's motions" in r.stderr, r.stderr
         assert str(plain) in r.stderr and "grasp 1" in r.stderr, r.stderr
         assert not out.exists()
+
+
+def test_graspselect_reads_a_list_with_motions(src, bindir, motion_list, tmp_path):
+    config = src / "config"
+    selection = tmp_path / "select.yaml"
+    selection.write_text("""grasps: %s
+robot: %s
+scene: %s
+object: {position: [0, 0, 0.8], rpy_deg: [0, 0, 0]}
+ring: {inner_radius: 0.5, outer_radius: 1.1, base_height: 0.0, yaw: face_object, yaw_jitter_deg: 20}
+base_samples: 10
+seed: 1
+solutions: 1
+threads: 2
+output: {dir: %s, name: box_select}
+""" % (motion_list, config / "robots" / "ur5_sah.yaml", config / "scenes" / "mug_table.yaml", tmp_path / "out"))
+    r = subprocess.run([str(bindir / "graspselect"), str(selection)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "1 solution(s) found" in r.stdout + r.stderr, r.stdout + r.stderr
