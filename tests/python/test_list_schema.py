@@ -58,7 +58,9 @@ def check_csv_invariants(doc, name):
     groups = [c[: -len("_contact")] for c in cols if c.endswith("_contact")]
     assert groups, name
     start = cols.index(groups[0] + "_contact")
-    assert len(cols) - start == 9 * len(groups), name
+    # the motion columns (version 3, when a grasp has a motion) come after the finger groups
+    end = cols.index("approach_x") if "approach_x" in cols else len(cols)
+    assert end - start == 9 * len(groups), name
     for g, finger in enumerate(groups):
         assert cols[start + 9 * g: start + 9 * g + 9] == [finger + "_" + c for c in FINGER_COLUMNS], name
         for r in doc["rows"]:

@@ -189,6 +189,8 @@ def test_lists_with_motions_validate_against_the_v3_schemas(src, motion_list):
     assert cols[-len(tail):] == tail
     table = {"columns": cols, "rows": [dict(zip(cols, map(cell, r))) for r in rows[1:]]}
     validator(src, "grasp_list-3.csv.schema.json").validate(table)
+    from test_list_schema import check_csv_invariants
+    check_csv_invariants(table, "box_sah with motions")
     for i, r in enumerate(table["rows"]):
         assert r["approach_distance"] == grasps.approach_distances[i]
         assert [r["squeeze_" + j] for j in names] == list(grasps.squeeze[i])
