@@ -81,7 +81,7 @@ TEST(SelectKeys, KeysAreUniqueAndDocumented) {
     names.insert(k.key);
   }
   EXPECT_EQ(names.size(), selectKeys().size()) << "a key is declared twice";
-  EXPECT_EQ(names.size(), 19u);
+  EXPECT_EQ(names.size(), 21u);
 }
 
 // every key without a default in words defaults to the selector's own (SelectOptions{}): the

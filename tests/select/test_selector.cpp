@@ -575,3 +575,97 @@ TEST(Selector, PandaOnTheShelfSceneFindsSolutions) {
     EXPECT_LT(Eigen::AngleAxisd(X_WP.linear().transpose() * s.X_WP.linear()).angle(), 1e-8);
   }
 }
+
+namespace {
+
+// the list's grasps with a way in: the open hand (pre-grasp = the grasp's rest joints) comes
+// from `distance` away along approach_O (object frame), or along its palm +z when approach_O is 0
+GraspList withApproach(const GraspList& list, double distance, const Vec3& approach_O = Vec3::Zero()) {
+  GraspList out = list;
+  for (Grasp& g : out.grasps) {
+    g.motion.planned = true;
+    g.motion.pregrasp = g.joints;
+    g.motion.squeeze = g.joints;
+    g.motion.approach_O = approach_O.norm() > 0 ? approach_O : Vec3(g.X_OP.linear() * Vec3::UnitZ());
+    g.motion.approach_distance = distance;
+    g.motion.retreat_O = -g.motion.approach_O;
+    g.motion.retreat_distance = distance;
+  }
+  return out;
+}
+
+std::vector<int> ranks(const SelectResult& r) {
+  std::vector<int> out;
+  for (const SelectSolution& s : r.solutions) out.push_back(s.grasp_rank);
+  return out;
+}
+
+}  // namespace
+
+// every solution of a list with motions reports the arm at the stand-off: its FK is the stand-off
+// flange pose, the palm there is the grasp's moved back along the approach, and the solution at
+// the grasp still passes the independent re-check
+TEST(Selector, TheArmWalksTheWayInToTheStandOff) {
+  const Fixture& F = fixture();
+  const GraspList list = withApproach(F.list, 0.08);
+  SelectProblem P = F.problem();
+  P.grasps = &list;
+  const SelectResult r = selectGrasps(P, F.options(1));
+  ASSERT_GE(r.solutions.size(), 3u) << verdict(r);
+  EXPECT_EQ(r.summary.grasps_without_motion, 0);
+  const RobotModel& R = *F.robot;
+  for (const SelectSolution& s : r.solutions) {
+    recheck(F, s);
+    ASSERT_TRUE(s.approach_checked);
+    ASSERT_EQ(s.q_arm_standoff.size(), R.arm->nq());
+    EXPECT_TRUE(R.arm->withinLimits(s.q_arm_standoff));
+    ArmData d = makeArmData(*R.arm);
+    forwardKinematics(*R.arm, d, s.q_arm_standoff);
+    const Pose X_WF = s.X_WA * flangePose(d);
+    EXPECT_LT((X_WF.translation() - s.X_WF_standoff.translation()).norm(), 1e-6);
+    const Grasp& g = list.grasps[std::size_t(s.grasp_index)];
+    const Vec3 a_W = P.X_WO.linear() * g.motion.approach_O;
+    EXPECT_LT((s.X_WP_standoff.translation() - (s.X_WP.translation() - 0.08 * a_W)).norm(), 1e-9);
+    EXPECT_LT((s.X_WP_standoff.translation() - s.X_WP.translation()).norm(), 0.08 + 1e-9);
+    EXPECT_EQ(s.hand_joints_standoff.size(), g.joints.size());
+    // the arm moved between the two: the stand-off is not the grasp configuration
+    EXPECT_GT((s.q_arm_standoff - s.q_arm).norm(), 1e-3);
+  }
+  // one or two threads: the same solutions and stand-offs
+  const SelectResult r2 = selectGrasps(P, F.options(2));
+  ASSERT_EQ(r2.solutions.size(), r.solutions.size());
+  for (std::size_t i = 0; i < r.solutions.size(); ++i)
+    EXPECT_EQ(r2.solutions[i].q_arm_standoff, r.solutions[i].q_arm_standoff);
+}
+
+// a box beside the top grasps, clear of the hand and the arm at the grasp, stands on the way in
+// of a sideways approach: with the way in checked those grasps are dropped and counted; with
+// approach_step 0 they are selected
+TEST(Selector, AnObstacleOnTheWayInDropsTheGrasp) {
+  const Fixture& F = fixture();
+  const GraspList list = withApproach(F.list, 0.16, Vec3::UnitX());
+  const double palm_z = list.grasps[0].X_OP.translation().z();
+  Scene scene = F.scene;
+  Obstacle post;
+  post.name = "post";
+  post.shape = boxShape(Vec3(0.03, 0.03, 0.03));
+  post.X_WS = F.problem().X_WO;
+  post.X_WS.translation() += Vec3(-0.13, 0, 0.5 * (palm_z + 0.12));  // beside the hanging fingers
+  scene.obstacles.push_back(post);
+  SelectProblem P = F.problem();
+  P.scene = &scene;
+  P.grasps = &list;
+  SelectOptions O = F.options(1);
+  O.approach_step = 0;
+  const SelectResult unchecked = selectGrasps(P, O);
+  const std::vector<int> before = ranks(unchecked);
+  ASSERT_TRUE(std::any_of(before.begin(), before.end(), [](int k) { return k <= 4; }))
+      << "precondition: a top grasp is selected when the way in is not checked; " << verdict(unchecked);
+  O.approach_step = 0.01;
+  const SelectResult checked = selectGrasps(P, O);
+  EXPECT_GE(checked.summary.grasps_approach_blocked, 1);
+  EXPECT_GE(checked.summary.reasons.at("approach_hand_vs_scene"), 1);
+  EXPECT_GE(checked.summary.obstacles.at("post"), 1);
+  for (const SelectSolution& s : checked.solutions) EXPECT_TRUE(s.approach_checked);
+  for (int k : ranks(checked)) EXPECT_GT(k, 4) << "a top grasp kept although its way in is blocked";
+}

@@ -153,9 +153,8 @@ RobotCollisionData makeRobotCollisionData(const RobotCollisionModel& model) {
   return d;
 }
 
-CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisionData& data,
-                                 const Pose& X_WP, const VecX& q, const Grasp& grasp,
-                                 std::vector<std::vector<Pose>>& X_WS) {
+CollisionVerdict checkHandVsScene(const RobotCollisionModel& model, RobotCollisionData& data, const Pose& X_WP,
+                                  const VecX& q, std::vector<std::vector<Pose>>& X_WS, bool with_object) {
   const HandModel& H = *model.robot->hand;
   forwardKinematics(H, data.hand_data, q);
   X_WS.resize(H.links.size());
@@ -169,6 +168,19 @@ CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisio
     for (std::size_t l = 0; l < H.links.size(); ++l)
       if (anyHits(data.hand.objects[l], H.links[l].shapes, data.scene[k], model.scene->obstacles[k].solid.get(), model.scene->obstacles[k].X_WS))
         return hit("hand_vs_scene", model.scene->obstacles[k].name, H.links[l].name);
+  if (with_object)
+    for (std::size_t l = 0; l < H.links.size(); ++l)
+      if (anyHits(data.hand.objects[l], H.links[l].shapes, *data.object, model.object_solid.get(), model.X_WO))
+        return hit("hand_vs_object", "object", H.links[l].name);
+  return {};
+}
+
+CollisionVerdict checkHandStatic(const RobotCollisionModel& model, RobotCollisionData& data,
+                                 const Pose& X_WP, const VecX& q, const Grasp& grasp,
+                                 std::vector<std::vector<Pose>>& X_WS) {
+  const HandModel& H = *model.robot->hand;
+  const CollisionVerdict scene = checkHandVsScene(model, data, X_WP, q, X_WS);
+  if (!scene.free) return scene;
   // fingertips touching at their contact points are the grasp itself
   std::vector<int> tip_finger(H.links.size(), -1);
   std::vector<Vec3> tip_contact(H.links.size(), Vec3::Zero());

@@ -63,6 +63,10 @@ RobotCollisionData makeRobotCollisionData(const RobotCollisionModel& model);
 bool shapeHits(const fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& obs, const SurfaceQuery* solid,
                const Pose& X_WS, const Vec3& p_S_witness = Vec3::Zero());
 
+// the hand at palm pose X_WP with actuated joints q against the scene only, or the scene and the
+// object (with_object: every link, no contact allowed: the hand on its way in); X_WS as below
+CollisionVerdict checkHandVsScene(const RobotCollisionModel& model, RobotCollisionData& data, const Pose& X_WP,
+                                  const VecX& q, std::vector<std::vector<Pose>>& X_WS, bool with_object = false);
 // the hand at palm pose X_WP with actuated joints q against the scene and the object; fingertip
 // links of fingers placed on the surface (status "contact" or "filtered:...") may touch the
 // object within tip_radius + tip_allowance of their recorded contact point p_O, nowhere else

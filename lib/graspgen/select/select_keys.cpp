@@ -60,6 +60,11 @@ std::vector<SelectKey> searchRows() {
     {"threads", GRASPGEN_SELECT_MEMBER(threads), 0, 1024, "worker threads (0 = every core); the result does not depend on it"},
     {"clearance", GRASPGEN_SELECT_MEMBER(clearance), 0.0, 1.0,
      "a collision-free configuration is kept only when its exact clearance is at least this (m; see below)"},
+    {"approach_step", GRASPGEN_SELECT_MEMBER(approach_step), 0.0, 1.0,
+     "grasps with a motion (list /3): the hand and the arm are checked along the stand-off, the approach and the close every "
+     "this many metres (0: the way in is not checked)"},
+    {"approach_joint_step", GRASPGEN_SELECT_MEMBER(approach_joint_step), 1e-4, 3.2,
+     "on the way in, no arm joint may move more than this (rad or m) from one step to the next"},
     {"output.dir", GRASPGEN_SELECT_MEMBER(out_dir), 0, 0, "where to write", "the selection file's folder", U::Path},
     {"output.name", GRASPGEN_SELECT_MEMBER(out_name), 0, 0, "file stem: NAME.yaml, NAME.csv, NAME.summary.json, NAME.scene.ply"},
   };

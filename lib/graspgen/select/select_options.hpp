@@ -26,6 +26,12 @@ struct SelectOptions {
   // a collision-free configuration is kept only when its exact clearance (robotClearance: robot
   // vs scene, object and itself; FCL distance queries) is at least this (m)
   double clearance = 0.002;
+  // the way in (grasps with a motion: list format /3): the hand and the arm are checked along the
+  // stand-off, the straight approach and the close at steps of at most approach_step (m; 0: the
+  // way in is not checked); between two steps no arm joint may move more than approach_joint_step
+  // (rad, or m), so that the arm follows the straight line without flipping its branch
+  double approach_step = 0.01;
+  double approach_joint_step = 0.2;
   int threads = 1;              // >= 1
   // set by another thread: selectGrasps throws Cancelled within a (base, grasp) pair (core/error.hpp)
   const std::atomic<bool>* cancel = nullptr;

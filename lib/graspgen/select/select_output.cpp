@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "graspgen/hand/kinematics.hpp"
@@ -77,7 +78,7 @@ std::string verdict(const SelectResult& r) {
 std::string solutionsYaml(const SelectResult& r, const SelectOutputInfo& info) {
   std::ostringstream s;
   s << "# graspselect solutions, in merge order (base index, grasp rank, IK branch)\n";
-  s << "format: \"graspselect-solutions/1\"\n";
+  s << "format: \"graspselect-solutions/1.1\"\n";
   s << "selection: " << quote(info.selection) << "\n";
   s << "grasps: " << quote(info.grasps) << "\n";
   s << "robot: " << quote(info.robot) << "\n";
@@ -102,6 +103,13 @@ std::string solutionsYaml(const SelectResult& r, const SelectOutputInfo& info) {
     s << "    clearance: {distance: " << num(x.clearance) << ", between: " << quote(x.clearance_between) << "}\n";
     s << "    joint_limit_margin: " << num(x.limit_margin) << "\n";
     s << "    ipopt_refined: " << (x.ipopt_refined ? "true" : "false") << "\n";
+    if (x.approach_checked) {
+      s << "    standoff:\n";
+      s << "      palm_pose: " << poseFlow(x.X_WP_standoff) << "\n";
+      s << "      flange_pose: " << poseFlow(x.X_WF_standoff) << "\n";
+      s << "      arm_joints: " << jointsFlow(x.arm_joints_standoff) << "\n";
+      s << "      hand_joints: " << jointsFlow(x.hand_joints_standoff) << "\n";
+    }
   }
   return s.str();
 }
@@ -110,9 +118,14 @@ std::string solutionsCsv(const SelectResult& r) {
   std::ostringstream s;
   s << "solution,base_index,base_x,base_y,base_yaw,grasp_rank,grasp_index,frame_index,ik_branch,"
        "palm_x,palm_y,palm_z,palm_qw,palm_qx,palm_qy,palm_qz,clearance,joint_limit_margin";
+  // the stand-off's arm joints when every solution has one (the way in was checked)
+  const bool standoff = !r.solutions.empty() &&
+                        std::all_of(r.solutions.begin(), r.solutions.end(), [](const SelectSolution& x) { return x.approach_checked; });
   if (!r.solutions.empty()) {
     for (const auto& j : r.solutions.front().arm_joints) s << "," << csvField(j.first);
     for (const auto& j : r.solutions.front().hand_joints) s << "," << csvField(j.first);
+    if (standoff)
+      for (const auto& j : r.solutions.front().arm_joints_standoff) s << "," << csvField("standoff_" + j.first);
   }
   s << "\n";
   for (std::size_t i = 0; i < r.solutions.size(); ++i) {
@@ -126,6 +139,8 @@ std::string solutionsCsv(const SelectResult& r) {
     s << "," << num(x.clearance) << "," << num(x.limit_margin);
     for (const auto& j : x.arm_joints) s << "," << num(j.second);
     for (const auto& j : x.hand_joints) s << "," << num(j.second);
+    if (standoff)
+      for (const auto& j : x.arm_joints_standoff) s << "," << num(j.second);
     s << "\n";
   }
   return s.str();
@@ -134,7 +149,7 @@ std::string solutionsCsv(const SelectResult& r) {
 std::string summaryJson(const SelectResult& r, const SelectOutputInfo& info) {
   const SelectSummary& S = r.summary;
   nlohmann::ordered_json j;
-  j["format"] = "graspselect-summary/1";
+  j["format"] = "graspselect-summary/1.1";
   j["selection"] = info.selection;
   j["grasps"] = info.grasps;
   j["robot"] = info.robot;
@@ -152,6 +167,8 @@ std::string summaryJson(const SelectResult& r, const SelectOutputInfo& info) {
                          {"checked", S.configurations}, {"too_close", S.clearance},
                          {"collision_free", S.valid}, {"ipopt_refined", S.ipopt_refined},
                          {"ipopt_no_gain", S.ipopt_no_gain}, {"ipopt_blocked", S.ipopt_blocked}};
+  j["approach"] = {{"grasps_without_motion", S.grasps_without_motion}, {"grasps_blocked", S.grasps_approach_blocked},
+                   {"unreachable", S.approach_unreachable}, {"collisions", S.approach_collision}};
   j["failures_by_reason"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : S.reasons) j["failures_by_reason"][k] = v;
   j["collisions_by_obstacle"] = nlohmann::ordered_json::object();

@@ -32,6 +32,14 @@ struct SelectSolution {
   std::string clearance_between;
   double limit_margin = 0;       // normalised joint-limit margin of q_arm (jointLimitMargin)
   bool ipopt_refined = false;    // ik: ipopt moved the DLS solution away from the limits
+  // the way in (grasps with a motion, approach_step > 0): the arm at the stand-off, reached from
+  // q_arm by the straight approach walked backwards in steps
+  bool approach_checked = false;
+  Pose X_WP_standoff = Pose::Identity();  // palm at the stand-off
+  Pose X_WF_standoff = Pose::Identity();  // flange at the stand-off
+  VecX q_arm_standoff;                    // [arm nq]
+  std::vector<std::pair<std::string, double>> arm_joints_standoff;  // by URDF name
+  std::vector<std::pair<std::string, double>> hand_joints_standoff; // the pre-grasp, every movable hand joint
   double seconds = 0;            // when it was found, since the start of the search (wall clock)
   double cpu_seconds = 0;        // ... in process CPU time (user + sys, every thread)
 };
@@ -53,6 +61,10 @@ struct SelectSummary {
   long ipopt_refined = 0;       // valid configurations improved by the Ipopt refinement
   long ipopt_no_gain = 0;       // Ipopt found no solution with a lower limit cost: DLS kept
   long ipopt_blocked = 0;       // the refined configuration collided or came too close: DLS kept
+  long grasps_without_motion = 0;  // grasps whose way in is not known (list /2): checked at the grasp only
+  long grasps_approach_blocked = 0;  // the hand on its way in hits the scene (or the object before the close)
+  long approach_unreachable = 0;  // valid configurations whose arm cannot follow the approach (IK, joint jump)
+  long approach_collision = 0;    // ... or collides on the way (arm, hand vs mobile base)
   std::map<std::string, long> reasons;    // failure reason -> count
   std::map<std::string, long> obstacles;  // obstacle name ("object", "mobile_base" too) -> collisions
   std::map<std::string, long> links;      // robot link or link pair -> collisions

@@ -11,6 +11,7 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/parallel.hpp"
+#include "graspgen/select/approach_path.hpp"
 #include "graspgen/select/robot_collision.hpp"
 
 namespace graspgen {
@@ -25,6 +26,8 @@ struct PreparedGrasp {
   Pose X_WP, X_WF;
   std::vector<std::vector<Pose>> X_WS;  // hand shapes in the world
   CollisionVerdict hand;
+  std::vector<ApproachStep> way_in;     // stand-off to grasp (empty: no motion, or not checked)
+  CollisionVerdict way;                 // the hand along way_in vs the scene (and the object)
 };
 
 // one base's share of the work, merged in base order
@@ -54,7 +57,7 @@ constexpr long SelectSummary::*kCounters[] = {
     &SelectSummary::unreachable,   &SelectSummary::hand_vs_mobile_base, &SelectSummary::ik_branches,
     &SelectSummary::joint_limits,  &SelectSummary::configurations,      &SelectSummary::valid,
     &SelectSummary::clearance,     &SelectSummary::ipopt_refined,       &SelectSummary::ipopt_no_gain,
-    &SelectSummary::ipopt_blocked};
+    &SelectSummary::ipopt_blocked, &SelectSummary::approach_unreachable, &SelectSummary::approach_collision};
 
 void addCounts(SelectSummary& a, const SelectSummary& b) {
   for (long SelectSummary::*c : kCounters) a.*c += b.*c;
@@ -193,8 +196,55 @@ bool reachGrasp(const RobotModel& R, Worker& w, const BaseFrame& f, const Pose& 
   return !w.branches.empty();
 }
 
-// every branch of grasp g on base f: collisions, clearance, refinement; false once the base has
-// its solutions
+// the arm from its grasp configuration q out to the stand-off along g's way in, each step an IK
+// solve seeded by the step before (one start: a restart could jump to another branch) that moves
+// no joint more than approach_joint_step, then the arm and the hand checked there. False, with the
+// reason counted, when the arm cannot follow or collides; the hand is placed back at the grasp.
+bool walkApproach(const SelectOptions& O, const RobotCollisionModel& CM, Worker& w, const BaseFrame& f,
+                  const PreparedGrasp& g, const VecX& q, Rng& rng, SelectSolution& s, SelectSummary& counts) {
+  const RobotModel& R = *CM.robot;
+  const Pose X_PF = R.X_FP.inverse();
+  NumericIkRequest request = R.ik.numeric;
+  request.max_starts = 1;
+  VecX prev = q;
+  bool ok = true;
+  for (int k = int(g.way_in.size()) - 1; k >= 0 && ok; --k) {
+    const ApproachStep& st = g.way_in[std::size_t(k)];
+    numericIk(*R.arm, w.ik.numeric, f.X_AW * st.X_WP * X_PF, prev, rng, request, w.ik.numeric_result);
+    const NumericIkResult& ik = w.ik.numeric_result;
+    if (!ik.success || (ik.q - prev).cwiseAbs().maxCoeff() > O.approach_joint_step) {
+      ++counts.approach_unreachable;
+      ++counts.reasons["approach_unreachable"];
+      ok = false;
+      break;
+    }
+    placeHand(w.collision, st.X_WS);
+    CollisionVerdict v = checkHandVsBase(CM, w.collision);
+    if (v.free) v = placeArm(CM, w, f.X_WA, ik.q);
+    if (!v.free) {
+      ++counts.approach_collision;
+      v.reason = "approach_" + v.reason;
+      countFailure(counts, v);
+      ok = false;
+    }
+    prev = ik.q;
+  }
+  placeHand(w.collision, g.X_WS);
+  if (!ok) return false;
+  s.approach_checked = true;
+  s.q_arm_standoff = prev;
+  s.X_WP_standoff = g.way_in.front().X_WP;
+  s.X_WF_standoff = s.X_WP_standoff * X_PF;
+  const auto names = R.arm->jointNames();
+  for (int i = 0; i < R.arm->nq(); ++i) s.arm_joints_standoff.emplace_back(names[std::size_t(i)], prev[i]);
+  const auto hand_names = R.hand->movableJointNames();
+  const VecX hand_values = R.hand->movableJointValues(g.way_in.front().q_hand);
+  for (std::size_t i = 0; i < hand_names.size(); ++i) s.hand_joints_standoff.emplace_back(hand_names[i], hand_values[Eigen::Index(i)]);
+  return true;
+}
+
+// every branch of grasp g on base f: collisions, clearance, refinement, the way in; false once the
+// base has its solutions
 bool tryBranches(const SelectProblem& P, const SelectOptions& O, const RobotCollisionModel& CM, Worker& w,
                  const BaseFrame& f, const PreparedGrasp& g, const Pose& X_AF, Rng& rng, BaseOutcome& out,
                  Clock::time_point t0, std::clock_t c0) {
@@ -214,8 +264,10 @@ bool tryBranches(const SelectProblem& P, const SelectOptions& O, const RobotColl
       continue;
     }
     const bool refined = P.robot->ik.method == IkMethod::NumericIpopt && refineBranch(O, CM, w, f, X_AF, rng, q, gap, out.counts);
+    SelectSolution s = makeSolution(P, f, out, g, int(k), q, gap, refined, t0, c0);
+    if (!g.way_in.empty() && !walkApproach(O, CM, w, f, g, q, rng, s, out.counts)) continue;
     ++out.counts.valid;
-    out.solutions.push_back(makeSolution(P, f, out, g, int(k), q, gap, refined, t0, c0));
+    out.solutions.push_back(std::move(s));
     if (int(out.solutions.size()) >= O.solutions_per_base) return false;
   }
   return true;
@@ -241,7 +293,7 @@ void runBase(const SelectProblem& P, const SelectOptions& O, const RobotCollisio
   f.ref = VecX::Zero(R.arm->nq());
   for (const PreparedGrasp& g : grasps) {
     throwIfCancelled(O.cancel);
-    if (!g.hand.free) continue;
+    if (!g.hand.free || !g.way.free) continue;
     ++out.counts.candidates;
     const Pose X_AF = f.X_AW * g.X_WF;
     Rng rng = Rng(O.seed ^ 0x5e1ec7ULL).split(std::uint64_t(b) * 1000003ULL + std::uint64_t(g.index));
@@ -290,10 +342,13 @@ std::vector<PreparedGrasp> prepareGrasps(const SelectProblem& P, const SelectOpt
   // joint checks first, in order, of every grasp of the list (also those past max_grasps): the
   // first bad grasp is named
   for (int i = 0; i < int(P.grasps->grasps.size()); ++i) {
-    const VecX q = handJoints(*R.hand, P.grasps->grasps[std::size_t(i)], P.grasps_path);
+    const Grasp& G = P.grasps->grasps[std::size_t(i)];
+    const VecX q = handJoints(*R.hand, G, P.grasps_path);
+    const std::vector<ApproachStep> way_in = approachSteps(*R.hand, G, q, P.X_WO, O.approach_step, P.grasps_path);
     if (i >= n_grasps) continue;
     grasps[i].index = i;
     grasps[i].q_hand = q;
+    grasps[i].way_in = way_in;
   }
   // a worker's exception is rethrown after the join (runThreads); the other workers stop at their
   // next item
@@ -306,6 +361,12 @@ std::vector<PreparedGrasp> prepareGrasps(const SelectProblem& P, const SelectOpt
       g.X_WP = P.X_WO * P.grasps->grasps[std::size_t(i)].X_OP;
       g.X_WF = g.X_WP * X_PF;
       g.hand = checkHandStatic(CM, w.collision, g.X_WP, g.q_hand, P.grasps->grasps[std::size_t(i)], g.X_WS);
+      // the way in: the open hand before the close also clear of the object
+      for (std::size_t k = 0; k < g.way_in.size() && g.hand.free && g.way.free; ++k) {
+        ApproachStep& st = g.way_in[k];
+        g.way = checkHandVsScene(CM, w.collision, st.X_WP, st.q_hand, st.X_WS, !st.closing);
+        if (!g.way.free) g.way.reason = "approach_" + g.way.reason;
+      }
     }
   });
   return grasps;
@@ -362,11 +423,16 @@ SelectResult selectGrasps(const SelectProblem& P, const SelectOptions& O) {
   S.threads = threads;
   S.grasps_in_list = long(P.grasps->grasps.size());
   S.grasps_tried = n_grasps;
-  for (const PreparedGrasp& g : grasps)
+  for (const PreparedGrasp& g : grasps) {
     if (!g.hand.free) {
       ++S.grasps_hand_in_collision;
       countFailure(S, g.hand);
+    } else if (!g.way.free) {
+      ++S.grasps_approach_blocked;
+      countFailure(S, g.way);
     }
+    S.grasps_without_motion += !P.grasps->grasps[std::size_t(g.index)].motion.planned;
+  }
   for (int b = 0; b < end; ++b) {
     addCounts(S, outcomes[std::size_t(b)].counts);
     for (SelectSolution& s : outcomes[std::size_t(b)].solutions)
