@@ -1,4 +1,5 @@
 #include "graspgen/physics/shake.hpp"
+#include "graspgen/physics/shake_internal.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -144,10 +145,6 @@ std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const 
   return tau;
 }
 
-double rotationDeg(const Mat3& R) {
-  return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI;
-}
-
 }  // namespace
 
 void checkShakeOptions(const ShakeOptions& o, const std::string& file) {
@@ -174,9 +171,14 @@ void checkShakeOptions(const ShakeOptions& o, const std::string& file) {
   need(o.settle_spin_deg_s >= 0, "settle_spin_deg_s", "use e.g. 2 (deg/s)");
   need(o.settle_checks >= 0 && o.settle_checks <= 1000, "settle_checks", "use e.g. 4, or 0 to run every trial to its end");
   need(o.threads >= 0 && o.threads <= 1024, "threads", "use 0 (all cores) or a count");
+  need(o.approach_speed > 0 && o.approach_speed <= 10, "approach_speed", "use m/s, e.g. 0.25");
+  need(o.close_time >= 0 && o.close_time <= 10, "close_time", "use seconds, e.g. 0.1");
+  need(o.squeeze_ramp_time >= 0 && o.squeeze_ramp_time <= 10, "squeeze_ramp_time", "use seconds, e.g. 0.1");
+  need(o.pushed_limit_mm > 0, "pushed_limit_mm", "use e.g. 10 (mm)");
+  need(o.max_penetration_mm >= 0, "max_penetration_mm", "use e.g. 10 (mm), or 0 not to check");
 }
 
-std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o) {
+std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o, bool replay) {
   auto f = [](double v) { return formatDouble(v); };
   std::vector<std::pair<std::string, std::string>> l{{"mass", f(o.mass)}, {"friction", f(o.friction)}};
   if (o.torsional_friction > 0) l.emplace_back("torsional_friction", f(o.torsional_friction));  // soft contacts only
@@ -198,51 +200,54 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
           {"settle_spin_deg_s", f(o.settle_spin_deg_s)},
           {"settle_checks", std::to_string(o.settle_checks)}};
   l.insert(l.end(), rest.begin(), rest.end());
+  // the protocol's newer values: only where they shape the result (a list shaken as before keeps
+  // its header and summary)
+  if (o.preset != "graspgen") l.emplace_back("preset", o.preset);
+  if (o.load_frame == LoadFrame::Object) l.emplace_back("load_frame", "object");
+  if (o.from_grasp) l.emplace_back("from_grasp", "true");
+  if (replay) {
+    const std::vector<std::pair<std::string, std::string>> motion{
+            {"approach_speed", f(o.approach_speed)},
+            {"close_time", f(o.close_time)},
+            {"squeeze_ramp_time", f(o.squeeze_ramp_time)},
+            {"replay_approach", o.replay_approach ? "true" : "false"},
+            {"max_penetration_mm", f(o.max_penetration_mm)},
+            {"pushed_limit_mm", f(o.pushed_limit_mm)}};
+    l.insert(l.end(), motion.begin(), motion.end());
+  }
   return l;
+}
+
+namespace shake_detail {
+
+VecX namedJoints(const HandModel& hand, VecX q, const std::vector<std::pair<std::string, double>>& values) {
+  for (const auto& [name, value] : values)
+    for (int i = 0; i < hand.nq(); ++i)
+      if (hand.q_names[i] == name) q[i] = value;
+  return q;
 }
 
 namespace {
 
-constexpr int kRestCheckSteps = 5;  // steps between two rest checks
-
-// the object's mean speed and spin since the previous check: the mean over the interval, not the
-// instantaneous velocity, since a body held by stiff contacts jitters about a pose it keeps
-struct RestCheck {
-  Pose last;             // object pose at the previous check
-  Vec3 com_O;            // its centre of mass
-  double interval;       // s between checks
-  double speed_mm_s = 0, spin_deg_s = 0;  // over the last interval
-  void measure(const Pose& X) {
-    speed_mm_s = 1000.0 * (X * com_O - last * com_O).norm() / interval;
-    spin_deg_s = rotationDeg(X.linear() * last.linear().transpose()) / interval;
-    last = X;
-  }
-  bool below(double mm_s, double deg_s) const { return speed_mm_s < mm_s && spin_deg_s < deg_s; }
-};
-
-
-// what every phase of one grasp's shake reads
-struct ShakeRun {
-  const ShakeModel& model;
-  ShakeScratch& scratch;
-  const ShakeOptions& o;
-  VecX q;                   // the grasp's joints
-  Pose X_PO;                // the planned object pose in the palm frame
-  Vec3 com_P;               // its centre of mass there
-  std::vector<double> tau;  // the squeeze's feed-forward torques
-  WorldOptions wo;
-  int squeeze_steps, load_steps, ramp_steps;
-};
-
-ShakeRun makeShakeRun(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
+// replay: the grasp's motion is run before the load (its squeeze posture, when it has one,
+// replaces the feed-forward squeeze: position control only, as DexGraspBench does)
+ShakeRun makeShakeRun(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o, bool replay) {
   const HandModel& hand = *model.hand;
   const VecX q = graspJoints(hand, g);
   const Pose X_PO = g.X_OP.inverse();
   const Vec3 com_P = X_PO * model.mass.com_O;
-  return ShakeRun{model, scratch, o, q, X_PO, com_P, squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction),
-                  worldOptions(o), int(std::lround(o.squeeze_time / o.time_step)),
-                  int(std::lround(o.load_time / o.time_step)), int(std::lround(o.ramp_time / o.time_step))};
+  const bool posture = replay && !g.motion.squeeze.empty();
+  ShakeRun r{model, scratch, o, q, X_PO, com_P,
+             posture ? std::vector<double>{} : squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction),
+             worldOptions(o), int(std::lround(o.squeeze_time / o.time_step)),
+             int(std::lround(o.load_time / o.time_step)), int(std::lround(o.ramp_time / o.time_step)),
+             posture ? namedJoints(hand, q, g.motion.squeeze) : q, {}};
+  r.tau_hold = r.tau;
+  if (o.load_frame == LoadFrame::Object) r.R_load = X_PO.linear();
+  return r;
 }
+
+}  // namespace
 
 // the drift of the object in world w from its planned pose into t; true once it has left the hand
 bool measureDrift(const ShakeRun& r, const ShakeWorld& w, ShakeTrial& t) {
@@ -253,24 +258,12 @@ bool measureDrift(const ShakeRun& r, const ShakeWorld& w, ShakeTrial& t) {
   return t.drift_mm > 3 * o.max_drift_mm || t.drift_deg > 3 * o.max_drift_deg;
 }
 
-// the end of the squeeze: what every load trial starts from
-struct Squeezed {
-  ShakeTrial trial;
-  ShakeWorld::State state;
-  Pose pose;          // the object's
-  bool left = false;  // it left the hand before any load
-};
-
-// the squeeze has no load, so it is the same for the six directions: it runs once, until
-// squeeze_time or until hand and object are at rest (the grip is made)
-Squeezed squeeze(const ShakeRun& r) {
+void settle(const ShakeRun& r, ShakeWorld& world, int steps, const Pose& start, Squeezed& out) {
   const ShakeOptions& o = r.o;
-  Squeezed out;
-  ShakeWorld world(r.model, r.scratch, r.wo, r.q, r.tau, r.X_PO);
-  RestCheck rest{r.X_PO, r.model.mass.com_O, kRestCheckSteps * o.time_step};
+  RestCheck rest{start, r.model.mass.com_O, kRestCheckSteps * o.time_step};
   int calm = 0;
   bool gripped = false;
-  for (int s = 0; s < r.squeeze_steps && !out.left && !gripped; ++s) {
+  for (int s = 0; s < steps && !out.left && !gripped; ++s) {
     world.step();
     if (s % 10 == 9) out.left = measureDrift(r, world, out.trial);  // checked every 10th step
     if (s % kRestCheckSteps == kRestCheckSteps - 1) {
@@ -287,6 +280,16 @@ Squeezed squeeze(const ShakeRun& r) {
   out.trial.speed_mm_s = 1000.0 * world.objectVelocity().norm();
   out.trial.spin_deg_s = world.objectSpin().norm() * 180.0 / M_PI;
   out.state = world.state();
+}
+
+namespace {
+
+// the squeeze has no load, so it is the same for the six directions: it runs once, until
+// squeeze_time or until hand and object are at rest (the grip is made)
+Squeezed squeeze(const ShakeRun& r) {
+  Squeezed out;
+  ShakeWorld world(r.model, r.scratch, r.wo, r.q, r.tau, r.X_PO);
+  settle(r, world, r.squeeze_steps, r.X_PO, out);
   return out;
 }
 
@@ -302,7 +305,7 @@ bool verdictKept(const ShakeTrial& t, const RestCheck& rest, double left_s, cons
 // starts as the squeeze's and gets the trial's drift, speeds and verdict
 void loadTrial(const ShakeRun& r, const Squeezed& sq, const Vec3& dir, ShakeTrial& t) {
   const ShakeOptions& o = r.o;
-  ShakeWorld world(r.model, r.scratch, r.wo, r.q, r.tau, r.X_PO);
+  ShakeWorld world(r.model, r.scratch, r.wo, r.q_hold, r.tau_hold, r.X_PO);
   world.restore(sq.state);
   RestCheck rest{sq.pose, r.model.mass.com_O, kRestCheckSteps * o.time_step};
   bool gone = false;
@@ -333,11 +336,14 @@ void loadTrial(const ShakeRun& r, const Squeezed& sq, const Vec3& dir, ShakeTria
 }
 
 }  // namespace
+}  // namespace shake_detail
 
 ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
-  const ShakeRun r = makeShakeRun(model, scratch, g, o);
-  const Squeezed sq = squeeze(r);
+  using namespace shake_detail;
+  const bool replay = g.motion.planned && !o.from_grasp;
+  const ShakeRun r = makeShakeRun(model, scratch, g, o, replay);
   ShakeOutcome out;
+  const Squeezed sq = replay ? replaySqueeze(r, g, out) : squeeze(r);
   out.pass = true;
   for (size_t d = 0; d < kShakeDirections.size() && (out.pass || o.all_directions); ++d) {
     ShakeTrial& t = out.trials[d];
@@ -349,13 +355,20 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
     } else {
       Vec3 dir = Vec3::Zero();
       dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
-      loadTrial(r, sq, dir, t);
+      loadTrial(r, sq, r.R_load * dir, t);
     }
     out.pass = out.pass && t.pass;
     out.drift_mm = std::max(out.drift_mm, t.drift_mm);
     out.drift_deg = std::max(out.drift_deg, t.drift_deg);
   }
   return out;
+}
+
+bool replaysMotions(const std::vector<Grasp>& grasps, const ShakeOptions& o) {
+  if (o.from_grasp) return false;
+  for (const Grasp& g : grasps)
+    if (g.motion.planned) return true;
+  return false;
 }
 
 std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o) {

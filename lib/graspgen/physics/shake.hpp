@@ -34,10 +34,16 @@ namespace graspgen {
 
 // throws Error (bad input) naming the option when a value is out of range
 void checkShakeOptions(const ShakeOptions& o, const std::string& file = {});
-// the options as written in the summary and the list header (name, value)
-std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o);
+// the options as written in the summary and the list header (name, value); replay: some grasp is
+// replayed from its motion (the replay's options are written too)
+std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOptions& o, bool replay = false);
+// does a shake with o replay a motion of these grasps (one has motion.planned, o.from_grasp unset)?
+bool replaysMotions(const std::vector<Grasp>& grasps, const ShakeOptions& o);
 
-// one grasp, six trials (scratch: the calling thread's)
+// one grasp, six trials (scratch: the calling thread's); a grasp with motion.planned (and
+// o.from_grasp unset) first replays its motion: stand-off, approach, close, squeeze
+// (shake_replay.cpp), the squeeze by position control to its squeeze posture; the outcome records
+// how far the object was pushed on the way in
 ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& grasp, const ShakeOptions& o);
 // every grasp, in parallel over grasps (o.threads); outcome i belongs to grasps[i]
 std::vector<ShakeOutcome> shakeGrasps(const ShakeModel& model, const std::vector<Grasp>& grasps, const ShakeOptions& o);

@@ -2,8 +2,14 @@
 // The options of the shake test (shake.hpp): plain values, so that the job (job/job_options.hpp) and
 // `graspgen shake` take their defaults from here.
 #include <atomic>
+#include <string>
+#include <vector>
 
 namespace graspgen {
+
+// the frame of the six load directions: the palm's (graspgen's protocol) or the object's, the
+// world the object rests in (DexGraspBench pulls along its world axes)
+enum class LoadFrame { Palm, Object };
 
 // how a shake's world steps and how the fingers are driven (ShakeWorld, shake_world.hpp): the
 // part of the shake's options a world reads, so that a world is built from them as they are
@@ -43,9 +49,28 @@ struct ShakeOptions : WorldOptions {
   double settle_speed_mm_s = 10.0;
   double settle_spin_deg_s = 10.0;
   int settle_checks = 2;
+  // a grasp with a planned motion (GraspMotion, io/grasp_list.hpp) is replayed before the load:
+  // stand-off -> approach -> close -> squeeze (physics/shake_replay.hpp)
+  double approach_speed = 0.25;       // m/s, the palm along its approach (a fast robot: few steps)
+  double close_time = 0.1;            // s, joints pregrasp -> grasp (no faster than approach_speed for the palm)
+  double squeeze_ramp_time = 0.1;     // s, joint targets grasp -> squeeze; then squeeze_time at most to settle
+  bool replay_approach = true;        // false: start at the pre-grasp pose, no stand-off (DexGraspBench)
+  bool from_grasp = false;            // start every grasp at its grasp posture, motions or not (today's shake)
+  double pushed_limit_mm = 10.0;      // a replay that pushes the object further on the way in is counted
+  double max_penetration_mm = 0.0;    // a replay starting deeper in the object fails at once (0: unchecked)
+  LoadFrame load_frame = LoadFrame::Palm;
+  std::string preset = "graspgen";    // the protocol these values came from (shakePreset)
+  bool preset_friction = false;       // friction and torsional friction are the preset's, not the list's
   bool all_directions = false;        // run all six trials even after one failed (--details)
   int threads = 1;                    // 0 = all cores
   const std::atomic<bool>* cancel = nullptr;  // set: shakeGrasps throws Cancelled within a grasp (core/error.hpp)
 };
+
+// the named load protocols: "graspgen" (the values above) and "dexgraspbench" (that benchmark's
+// published numbers, docs/physics-check.md); throws Error naming `where` for another name
+ShakeOptions shakePreset(const std::string& name, const std::string& where = "command line");
+std::vector<std::string> shakePresetNames();
+// the preset's protocol values into o (threads, cancel and all_directions kept)
+void applyShakePreset(ShakeOptions& o, const std::string& name, const std::string& where = "command line");
 
 }  // namespace graspgen

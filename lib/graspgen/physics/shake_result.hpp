@@ -32,17 +32,25 @@ struct ShakeOutcome {
   std::array<ShakeTrial, 6> trials;  // kShakeDirections order
   bool pass = false;                 // every trial passed
   double drift_mm = 0, drift_deg = 0;  // largest over the trials
+  // the replay of a planned motion (shake_replay.hpp), when it ran
+  bool replayed = false;
+  double pushed_mm = 0;              // the object's largest displacement during the approach and close (mm)
+  bool pushed = false;               // pushed_mm above the options' pushed_limit_mm
+  bool penetrating = false;          // the replay started deeper in the object than max_penetration_mm: failed
 };
 
 struct ShakeSummary {
   std::uint64_t shaken = 0, passed = 0, failed = 0, written = 0;
   std::array<std::uint64_t, 6> failed_by_direction{};  // trials that failed, per direction (of those run)
+  std::uint64_t replayed = 0, pushed = 0;              // grasps replayed from their motion; of those, pushed on the way in
+  double pushed_limit_mm = 10;                         // the limit of `pushed` (written with the counts)
+  std::vector<double> pushed_mm;                       // per outcome, replayed or not (0)
   double seconds = 0;                                  // wall clock of the shaking
   int threads = 1;
 };
 
-// counts of outcomes
-ShakeSummary summarizeShake(const std::vector<ShakeOutcome>& outcomes);
+// counts of outcomes (pushed_limit_mm: only written with the counts of replays)
+ShakeSummary summarizeShake(const std::vector<ShakeOutcome>& outcomes, double pushed_limit_mm = 10);
 // the summary as JSON (with the options as written), for NAME.shake.json
 std::string shakeSummaryJson(const ShakeSummary& s, const std::vector<std::pair<std::string, std::string>>& options,
                              const std::string& input, const std::string& output);

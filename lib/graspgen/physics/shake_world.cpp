@@ -178,8 +178,9 @@ struct ShakeWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<int> motor_link;         // [motors] multibody link
+  std::vector<int> motor_joint;        // [motors] hand joint
   std::vector<double> motor_target, motor_stiffness, motor_feed;  // [motors]
-  double max_torque = 0;
+  double max_torque = 0, motor_gain = 0;
   std::unique_ptr<btRigidBody> object;
   Pose X_OB = Pose::Identity();
   double dt = 0;
@@ -291,10 +292,12 @@ void ShakeWorld::Impl::addMotors(const ShakeModel& m, const WorldOptions& o, con
     if (!L.driven) continue;
     auto motor = std::make_unique<btMultiBodyJointMotor>(I.hand.get(), i, 0.0, o.max_torque * o.time_step);
     I.motor_link.push_back(i);
+    I.motor_joint.push_back(L.joint);
     I.motor_target.push_back(jointValue(H.joints[size_t(L.joint)], q));
     I.motor_feed.push_back(size_t(L.joint) < tau.size() ? tau[size_t(L.joint)] : 0.0);
     I.motor_stiffness.push_back(L.prismatic ? o.stiffness_linear : o.stiffness);
     motor->setPositionTarget(I.motor_target.back(), o.motor_gain);
+    I.motor_gain = o.motor_gain;
     motor->setVelocityTarget(0.0, 1.0);
     I.world->addMultiBodyConstraint(motor.get());
     I.motors.push_back(std::move(motor));
@@ -344,6 +347,37 @@ ShakeWorld::~ShakeWorld() {
 }
 
 void ShakeWorld::setGravity(const Vec3& g_P) { impl_->object->setGravity(bt(g_P)); }
+
+void ShakeWorld::setDriveTargets(const VecX& q) {
+  Impl& I = *impl_;
+  const HandModel& H = *I.model->hand;
+  for (size_t k = 0; k < I.motors.size(); ++k) {
+    I.motor_target[k] = jointValue(H.joints[size_t(I.motor_joint[k])], q);
+    I.motors[k]->setPositionTarget(I.motor_target[k], I.motor_gain);
+  }
+}
+
+void ShakeWorld::setFeedTorques(const std::vector<double>& tau) {
+  Impl& I = *impl_;
+  for (size_t k = 0; k < I.motors.size(); ++k) {
+    const size_t j = size_t(I.motor_joint[k]);
+    I.motor_feed[k] = j < tau.size() ? tau[j] : 0.0;
+  }
+}
+
+void ShakeWorld::setObjectVelocity(const Vec3& v_P) { impl_->object->setLinearVelocity(bt(v_P)); }
+
+double ShakeWorld::penetration() {
+  Impl& I = *impl_;
+  I.world->performDiscreteCollisionDetection();
+  double deepest = 0;
+  btDispatcher* d = I.world->getDispatcher();
+  for (int i = 0; i < d->getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d->getManifoldByIndexInternal(i);
+    for (int c = 0; c < m->getNumContacts(); ++c) deepest = std::max(deepest, -double(m->getContactPoint(c).getDistance()));
+  }
+  return deepest;
+}
 
 void ShakeWorld::step() {
   Impl& I = *impl_;

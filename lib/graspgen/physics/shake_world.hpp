@@ -80,6 +80,12 @@ class ShakeWorld {
   ShakeWorld& operator=(const ShakeWorld&) = delete;
 
   void setGravity(const Vec3& g_P);  // acceleration on the object, palm frame (m/s^2)
+  // the replay's controls (shake_replay.hpp): the motors' targets from the hand's q, their
+  // feed-forward torques ([hand joints], as in the constructor), the object's velocity
+  void setDriveTargets(const VecX& q);
+  void setFeedTorques(const std::vector<double>& tau);
+  void setObjectVelocity(const Vec3& v_P);
+  double penetration();              // deepest hand-object penetration now (m, >= 0; runs the collision detection)
   void step();                       // one fixed time step
   Pose objectPose() const;           // X_PO now (object frame in the palm frame)
   Vec3 objectVelocity() const;       // of its centre of mass now (m/s, palm frame)
