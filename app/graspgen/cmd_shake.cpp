@@ -3,6 +3,8 @@
 // CSV beside it) and a summary NAME.shake.json.
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 
@@ -20,17 +22,43 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// the defaults are the shake test's (ShakeOptions), as a job's are; friction < 0, time_step 0,
-// iterations 0 and settle < 0 leave the list's friction and ShakeOptions' own values
+// the defaults are the preset's (graspgen: ShakeOptions), as a job's are; a number not given (NaN), time_step
+// 0, iterations 0 and settle < 0 leave the preset's value (friction: the list's, unless the preset has its own)
 struct ShakeArgs {
-  std::string list, out;
-  bool keep = false, quiet = false, no_csv = false, details = false;
+  std::string list, out, preset = "graspgen";
+  bool keep = false, quiet = false, no_csv = false, details = false, from_grasp = false;
   int threads = graspgen::ShakeOptions{}.threads, first = 0;
-  double mass = graspgen::ShakeOptions{}.mass, friction = -1, torque = graspgen::ShakeOptions{}.max_torque,
-         stiffness = graspgen::ShakeOptions{}.stiffness, squeeze = graspgen::ShakeOptions{}.squeeze_force,
-         acceleration = graspgen::ShakeOptions{}.acceleration, time_step = 0;
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  double mass = kUnset, friction = kUnset, torque = kUnset, stiffness = kUnset, squeeze = kUnset, acceleration = kUnset,
+         time_step = 0, approach_speed = kUnset;
   int iterations = 0, settle = -1;
 };
+
+// the options: the preset's, the list's friction unless the preset brings its own, then the flags given
+graspgen::ShakeOptions shakeOptions(const ShakeArgs& a, const graspgen::GraspList& list) {
+  graspgen::ShakeOptions o = graspgen::shakePreset(a.preset, "command line");
+  if (!o.preset_friction) {
+    o.friction = graspgen::listFriction(list, o.friction);
+    o.torsional_friction = graspgen::listTorsionalFriction(list);
+  }
+  const auto set = [](double& v, double given) {
+    if (!std::isnan(given)) v = given;
+  };
+  set(o.mass, a.mass);
+  set(o.friction, a.friction);
+  set(o.max_torque, a.torque);
+  set(o.stiffness, a.stiffness);
+  set(o.squeeze_force, a.squeeze);
+  set(o.acceleration, a.acceleration);
+  set(o.approach_speed, a.approach_speed);
+  o.threads = a.threads;
+  if (a.time_step > 0) o.time_step = a.time_step;
+  if (a.iterations > 0) o.solver_iterations = a.iterations;
+  if (a.settle >= 0) o.settle_checks = a.settle;
+  o.all_directions = a.details;
+  o.from_grasp = a.from_grasp;
+  return o;
+}
 
 int run(const ShakeArgs& a) {
   fs::path out = a.out.empty() ? fs::path(a.list).replace_extension(".shaken.yaml") : fs::path(a.out);
@@ -41,19 +69,7 @@ int run(const ShakeArgs& a) {
   const graspgen::app::ListModels models = graspgen::app::loadListModels(list, a.list);
   const auto& hand = models.hand;
   const auto& object = models.object;
-  graspgen::ShakeOptions o;
-  o.mass = a.mass;
-  o.friction = a.friction >= 0 ? a.friction : graspgen::listFriction(list, o.friction);
-  o.torsional_friction = graspgen::listTorsionalFriction(list);
-  o.max_torque = a.torque;
-  o.stiffness = a.stiffness;
-  o.squeeze_force = a.squeeze;
-  o.acceleration = a.acceleration;
-  o.threads = a.threads;
-  if (a.time_step > 0) o.time_step = a.time_step;
-  if (a.iterations > 0) o.solver_iterations = a.iterations;
-  if (a.settle >= 0) o.settle_checks = a.settle;
-  o.all_directions = a.details;
+  const graspgen::ShakeOptions o = shakeOptions(a, list);
   graspgen::checkShakeOptions(o, "command line");
   // the inputs are good (no folder is made for bad ones); one writer of the list, CSV and summary
   // at a time, before the heavy part
@@ -65,6 +81,9 @@ int run(const ShakeArgs& a) {
   if (a.details)  // per grasp and direction, before --keep drops any
     for (size_t i = 0; i < outcomes.size(); ++i) {
       std::cout << "grasp " << list.grasps[i].rank << " (frame " << list.grasps[i].frame_index << "):";
+      if (outcomes[i].replayed)
+        std::cout << "  replayed, pushed " << outcomes[i].pushed_mm << " mm on the way in"
+                  << (outcomes[i].penetrating ? " (starts in the object)" : "");
       for (size_t d = 0; d < outcomes[i].trials.size(); ++d) {
         const graspgen::ShakeTrial& t = outcomes[i].trials[d];
         if (!t.run) continue;
@@ -74,19 +93,25 @@ int run(const ShakeArgs& a) {
       }
       std::cout << "\n";
     }
+  const bool replay = graspgen::replaysMotions(list.grasps, o);
   graspgen::ShakeSummary s = graspgen::applyShake(list, outcomes, a.keep);
+  s.pushed_limit_mm = o.pushed_limit_mm;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.threads = o.threads;
-  for (const auto& kv : graspgen::shakeOptionList(o)) list.header.parameters.emplace_back("shake." + kv.first, kv.second);
+  const auto options = graspgen::shakeOptionList(o, replay);
+  for (const auto& kv : options) list.header.parameters.emplace_back("shake." + kv.first, kv.second);
   const fs::path csv = fs::path(out).replace_extension(".csv");
   const fs::path json = fs::path(out).replace_extension(".shake.json");
   graspgen::writeFileAtomic(out, graspgen::graspListYaml(list));
   if (!a.no_csv) graspgen::writeFileAtomic(csv, graspgen::graspListCsv(list));
-  graspgen::writeFileAtomic(json, graspgen::shakeSummaryJson(s, graspgen::shakeOptionList(o), a.list, out.string()));
+  graspgen::writeFileAtomic(json, graspgen::shakeSummaryJson(s, options, a.list, out.string()));
   if (!a.quiet)
     std::cerr << "graspgen shake: " << s.shaken << " grasps, " << s.passed << " hold, " << s.failed << " slip ("
               << o.mass << " kg, friction " << o.friction << ", " << s.seconds << " s; object " << model->indices.size() / 3
               << " of " << model->triangles_mesh << " triangles, deviation " << 1000 * model->simplify_deviation << " mm)\n";
+  if (!a.quiet && s.replayed > 0)
+    std::cerr << "graspgen shake: " << s.replayed << " replayed from their motion, " << s.pushed << " pushed the object more than "
+              << o.pushed_limit_mm << " mm on the way in\n";
   std::cout << a.list << ": " << s.passed << " of " << s.shaken << " grasps hold\nwrote:\n  " << out.string() << "\n";
   if (!a.no_csv) std::cout << "  " << csv.string() << "\n";
   std::cout << "  " << json.string() << "\n";
@@ -99,12 +124,16 @@ graspgen::app::Register reg({"shake", "physics test of every grasp of a list: do
   app.add_option("--out", a->out, "output list (YAML; CSV and .shake.json beside it); default LIST.shaken.yaml");
   app.add_flag("--keep", a->keep, "write only the grasps that hold (ranks renumbered)");
   app.add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
-  app.add_option("--mass", a->mass, "object mass in kg")->capture_default_str();
-  app.add_option("--friction", a->friction, "friction coefficient (default: the list's)");
-  app.add_option("--torque", a->torque, "torque limit of the joint springs in N m")->capture_default_str();
-  app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad")->capture_default_str();
-  app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N")->capture_default_str();
-  app.add_option("--acceleration", a->acceleration, "load in m/s^2")->capture_default_str();
+  app.add_option("--preset", a->preset, "load protocol: graspgen or dexgraspbench (docs/physics-check.md); the options below override it")
+      ->capture_default_str();
+  app.add_option("--mass", a->mass, "object mass in kg (graspgen: 0.2)");
+  app.add_option("--friction", a->friction, "friction coefficient (default: the list's; dexgraspbench: 0.6)");
+  app.add_option("--torque", a->torque, "torque limit of the joint springs in N m (graspgen: 1)");
+  app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad (graspgen: 10)");
+  app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N, grasps without a squeeze posture (graspgen: 5)");
+  app.add_option("--acceleration", a->acceleration, "load in m/s^2 (graspgen: 9.81)");
+  app.add_option("--approach-speed", a->approach_speed, "palm speed of a replayed approach in m/s (graspgen: 0.25)");
+  app.add_flag("--from-grasp", a->from_grasp, "start every grasp at its grasp posture, as lists without motions (no replay)");
   app.add_option("--time-step", a->time_step, "simulation time step in s (default: ShakeOptions)");
   app.add_option("--iterations", a->iterations, "constraint solver iterations per step (default: ShakeOptions)");
   app.add_option("--settle", a->settle, "end a trial after N calm checks in a row under the full load (0 = never)");

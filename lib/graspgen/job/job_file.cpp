@@ -8,6 +8,7 @@
 #include "graspgen/core/error.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/io/yaml_reader.hpp"
+#include "graspgen/physics/shake_options.hpp"
 
 namespace graspgen {
 namespace {
@@ -123,6 +124,26 @@ void recordParameters(Job& j) {
     if (k.header && jobKeyApplies(k, j)) j.parameters.emplace_back(k.key, jobKeyText(k, j));
 }
 
+// shake.preset: the preset's values, then the shake keys given in the file over them
+void applyPreset(YamlMap& shake, Job& j) {
+  const std::string name = j.shake.preset;
+  if (name == "graspgen") return;
+  std::string names;
+  bool known = false;
+  for (const std::string& n : shakePresetNames()) {
+    names += (names.empty() ? "" : " or ") + n;
+    known |= n == name;
+  }
+  if (!known) throw Error(j.path, shake.where("preset"), "unknown shake preset '" + name + "'", "use " + names);
+  Job given = j;
+  applyShakePreset(j.shake, name, j.path);
+  for (const JobKey& k : jobKeys()) {
+    const std::string key = k.key;
+    if (key.rfind("shake.", 0) != 0 || !shake.has(key.substr(6))) continue;
+    std::visit([&](auto* to) { *to = *std::get<decltype(to)>(k.member(given)); }, k.member(j));
+  }
+}
+
 Job readJobMap(YamlMap top, const std::string& path) {
   Job j;
   j.path = path;
@@ -139,6 +160,7 @@ Job readJobMap(YamlMap top, const std::string& path) {
     if (it == sections.end()) it = sections.emplace(section, top.map(section)).first;
     readKey(it->second, key.substr(dot + 1), k, j);
   }
+  applyPreset(sections.at("shake"), j);
   for (const JobKey& k : jobKeys()) checkScope(top, k, j);
   checkJob(top, j);
   // contacts: pads: a gripper's grasp is its two pads; the torsional friction stays derived unless given

@@ -117,6 +117,13 @@ std::vector<JobKey> listKeys() {
 std::vector<JobKey> shakeKeys() {
   return {
     {"shake.enabled", GRASPGEN_MEMBER(list.shake), 0, 0, "run the shake test on the written list (see below)", nullptr, U::Plain, S::Always, false},
+    {"shake.preset", GRASPGEN_MEMBER(shake.preset), 0, 0,
+     "load protocol: `graspgen` or `dexgraspbench` (that benchmark's numbers, docs/physics-check.md); the other shake keys given "
+     "override it",
+     nullptr, U::Plain, S::Always, false},
+    {"shake.from_grasp", GRASPGEN_MEMBER(shake.from_grasp), 0, 0,
+     "start every grasp at its grasp posture; false: a grasp with a planned motion replays it (stand-off, approach, close, squeeze)",
+     nullptr, U::Plain, S::Always, false},
     {"shake.mass", GRASPGEN_MEMBER(shake.mass), 1e-4, 1000.0, "object mass (kg)", nullptr, U::Plain, S::Always, false},
     {"shake.max_torque", GRASPGEN_MEMBER(shake.max_torque), 1e-4, 100.0, "holding torque limit (N m per finger joint)", nullptr, U::Plain,
      S::Always, false},

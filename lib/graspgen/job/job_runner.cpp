@@ -128,7 +128,7 @@ RobustOptions robustOptions(const Job& job, const JobModels& models) {
 
 ShakeOptions shakeOptions(const Job& job) {
   ShakeOptions so = job.shake;
-  so.friction = job.planner.friction;
+  if (!so.preset_friction) so.friction = job.planner.friction;  // a preset's own friction stays (dexgraspbench)
   so.threads = job.run.threads;
   return so;
 }
@@ -254,7 +254,7 @@ std::vector<Grasp> listStages(const Job& job, JobReport& r, const std::atomic<bo
 void shakeList(const Job& job, JobReport& r, const std::atomic<bool>* cancel) {
   const auto t_shake = Clock::now();
   ShakeOptions so = shakeOptions(job);
-  so.torsional_friction = r.models.torsional_friction;  // derived from the hand, as the planner's
+  if (!so.preset_friction) so.torsional_friction = r.models.torsional_friction;  // derived from the hand, as the planner's
   so.cancel = cancel;
   checkShakeOptions(so, job.path);
   const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
@@ -265,8 +265,9 @@ void shakeList(const Job& job, JobReport& r, const std::atomic<bool>* cancel) {
   r.shake = applyShake(r.list, shakeGrasps(*model, best, so), job.list.shake_keep, candidates > 0);
   r.shake.seconds = since(t_shake);
   r.shake.threads = so.threads;
+  r.shake.pushed_limit_mm = so.pushed_limit_mm;
   r.shaken = true;
-  for (const auto& kv : shakeOptionList(so)) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
+  for (const auto& kv : shakeOptionList(so, replaysMotions(best, so))) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
 }
 
 }  // namespace
@@ -301,7 +302,11 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
     << formatDouble(run.object_scale) << "|" << formatDouble(run.object_target_size) << "|seed=" << run.seed;
   for (const auto& [k, v] : job.parameters) s << "|" << k << "=" << v;
   s << "|shake=" << job.list.shake << "," << formatDouble(job.shake.mass) << "," << formatDouble(job.shake.max_torque) << ","
-    << formatDouble(job.shake.squeeze_force) << "," << job.list.shake_keep << "|csv=" << run.formats.csv
+    << formatDouble(job.shake.squeeze_force) << "," << job.list.shake_keep;
+  // the shake's protocol, where it is not the default (the digests of earlier jobs stay)
+  if (job.shake.preset != "graspgen") s << "|shake.preset=" << job.shake.preset;
+  if (job.shake.from_grasp) s << "|shake.from_grasp=1";
+  s << "|csv=" << run.formats.csv
     << "|yaml=" << run.formats.yaml << "|scenes=" << run.scene_exports;
   std::uint64_t h = fnv1a64(s.str());
   h = fnv1a64(readInputFile(run.object, "an object file", kMaxMeshBytes), h);
@@ -336,6 +341,10 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
     counts["shaken"] = r.shake.shaken;
     counts["shake_passed"] = r.shake.passed;
     counts["shake_failed"] = r.shake.failed;
+    if (r.shake.replayed > 0) {  // grasps replayed from their motion; of those, pushed on the way in
+      counts["shake_replayed"] = r.shake.replayed;
+      counts["shake_pushed"] = r.shake.pushed;
+    }
   }
   counts["written"] = r.list.grasps.size();
   j["counts"] = counts;
