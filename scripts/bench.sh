@@ -33,5 +33,7 @@ for o in mug sphere; do
   build/bin/graspgen "$tmp/$o.yaml" --quiet > /dev/null
   build/bin/graspgen shake "$tmp/$o/$o.yaml" --threads 1 --quiet > "$tmp/$o.out"
   echo "  $o: $(head -1 "$tmp/$o.out" | sed 's/.*: //'), $(grep -o '"seconds": [0-9.]*' "$tmp/$o/$o.shaken.shake.json") (object load excluded)"
+  # CPU per grasp, from the grasp against replaying a motion made by the bench (both presets)
+  build/bin/bench_shake_replay "$tmp/$o/$o.yaml" 20 | sed 's/^/  /'
 done
 rm -rf "$tmp"

@@ -16,6 +16,8 @@
 //   3. verdict: the drift of the object from its planned pose at the end (centre-of-mass
 //      displacement, rotation angle); the trial passes when both are below the thresholds. A
 //      trial stops early once the drift exceeds 3 x a threshold (the object has left the hand).
+// A grasp with a planned motion first replays it (stand-off, approach, close, squeeze to its squeeze
+// posture by position control; shake_replay.cpp) and its trials start from that end instead.
 // The grasp passes when all six trials pass; it stops at its first failed trial (the verdict is
 // known) unless all_directions asks for every trial. Fixed time step, no clock, no randomness: the same
 // grasp gives the same result in any thread and order.
