@@ -61,7 +61,15 @@ grep -q "nope.yaml" "$tmp/bad1.err" || fail "missing list: message does not name
 "$bin/graspgen" shake "$list" --mass -1 --out "$tmp/bad2/x.yaml" 2> "$tmp/bad2.err" > /dev/null
 [ $? -eq 2 ] || fail "negative mass: expected exit 2"
 grep -q "mass" "$tmp/bad2.err" || fail "negative mass: message does not name the option"
-[ ! -e "$tmp/bad1" ] && [ ! -e "$tmp/bad2" ] || fail "output written despite bad input"
+"$bin/graspgen" shake "$list" --preset mujoco --out "$tmp/bad4/x.yaml" 2> "$tmp/bad4.err" > /dev/null
+[ $? -eq 2 ] || fail "unknown preset: expected exit 2"
+grep -q "dexgraspbench" "$tmp/bad4.err" || fail "unknown preset: message does not name the presets"
+[ ! -e "$tmp/bad1" ] && [ ! -e "$tmp/bad2" ] && [ ! -e "$tmp/bad4" ] || fail "output written despite bad input"
+# the dexgraspbench preset: its numbers in the summary, a flag given over them
+"$bin/graspgen" shake "$list" --first 1 --preset dexgraspbench --mass 0.3 --out "$tmp/dgb/cyl.yaml" --quiet > /dev/null || fail "shake --preset dexgraspbench"
+json="$tmp/dgb/cyl.shake.json"
+grep -q '"preset": "dexgraspbench"' "$json" && grep -q '"load_frame": "object"' "$json" && grep -q '"max_drift_mm": "50"' "$json" \
+  && grep -q '"friction": "0.6"' "$json" && grep -q '"mass": "0.3"' "$json" || fail "dexgraspbench preset: its values not in $json"
 printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/cylinder.yaml" "shake: {enabld: true}" > "$tmp/badjob.yaml"
 "$bin/graspgen" "$tmp/badjob.yaml" --out "$tmp/bad3" --quiet 2> "$tmp/bad3.err" > /dev/null
 [ $? -eq 2 ] || fail "unknown shake key: expected exit 2"
