@@ -69,9 +69,14 @@ void addMotion(const HandModel& hand, Grasp& g, double depth) {
     for (int i = 0; i < hand.nq(); ++i)
       if (hand.q_names[i] == name) q[i] = value;
   const VecX sq = squeezePosture(hand, g, q, depth);
-  for (int i = 0; i < hand.nq(); ++i) {
-    m.pregrasp.emplace_back(hand.q_names[i], q[i] + 0.7 * (hand.q_rest[i] - q[i]));
-    m.squeeze.emplace_back(hand.q_names[i], sq[i]);
+  // every movable joint in the order of the grasp's (the list's contract); the shake reads the
+  // actuated ones (a mimic joint follows its leader)
+  for (const auto& [name, value] : g.joints) {
+    double pre = value, squeezed = value;
+    for (int i = 0; i < hand.nq(); ++i)
+      if (hand.q_names[i] == name) pre = q[i] + 0.7 * (hand.q_rest[i] - q[i]), squeezed = sq[i];
+    m.pregrasp.emplace_back(name, pre);
+    m.squeeze.emplace_back(name, squeezed);
   }
 }
 

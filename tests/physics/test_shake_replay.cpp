@@ -196,12 +196,13 @@ TEST_F(ShakeReplay, DexGraspBenchPresetStartsAtThePregrasp) {
   EXPECT_TRUE(held.replayed);
   EXPECT_LT(held.pushed_mm, 1.0);
   EXPECT_TRUE(held.pass) << held.drift_mm << " mm";
-  Grasp deep = pinch(0.025);  // the tips 5 mm into the box's sides
-  deep.motion.pregrasp_backoff = 0.0;
+  Grasp deep = pinch(0.025);  // the tips 5 mm into the box's sides (1 cm below the grasp: the backoff)
   o.max_penetration_mm = 3.0;
   const ShakeOutcome inside = shakeGrasp(*model_, scratch, deep, o);
   EXPECT_TRUE(inside.penetrating);
   EXPECT_FALSE(inside.pass);
+  EXPECT_EQ(inside.pushed_mm, 0.0) << "nothing moved: no push to report";
+  EXPECT_FALSE(inside.pushed);
   o.max_penetration_mm = 0.0;  // unchecked: it is simulated
   EXPECT_FALSE(shakeGrasp(*model_, scratch, deep, o).penetrating);
 }

@@ -51,8 +51,11 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   Squeezed sq;
   ShakeWorld world(r.model, r.scratch, r.wo, q_pre, {}, X_start);
   if (o.max_penetration_mm > 0 && 1000 * world.penetration() > o.max_penetration_mm) {
-    out.penetrating = true;  // fails before any motion, as the benchmark's initial check
-    sq.left = true;
+    out.penetrating = true;  // fails before any motion, as the benchmark's initial check: nothing
+    sq.left = true;          // moved, no drift or push to report
+    sq.state = world.state();
+    sq.pose = world.objectPose();
+    return sq;
   }
   const Vec3 com_O = r.model.mass.com_O;
   const auto track = [&] {
@@ -60,7 +63,7 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   };
   double u = approach.steps > 0 ? approach.speed : 0.0;  // the palm's speed now
   world.setObjectVelocity(-u * a_P);
-  for (int s = 0; s < approach.steps && !sq.left; ++s) {
+  for (int s = 0; s < approach.steps; ++s) {
     world.step();
     to_go -= approach.speed * dt;
     track();
@@ -68,7 +71,7 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   // close: the palm on by the backoff, the joints linearly pregrasp -> grasp
   world.setObjectVelocity(world.objectVelocity() - (close.speed - u) * a_P);
   u = close.speed;
-  for (int s = 0; s < close.steps && !sq.left; ++s) {
+  for (int s = 0; s < close.steps; ++s) {
     world.setDriveTargets(q_pre + (r.q - q_pre) * (double(s + 1) / close.steps));
     world.step();
     to_go -= close.speed * dt;
@@ -80,18 +83,12 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   out.pushed = out.pushed_mm > o.pushed_limit_mm;
   // squeeze: the targets from the grasp to the squeeze posture, then held until at rest
   const int ramp = int(std::lround(o.squeeze_ramp_time / dt));
-  for (int s = 0; s < ramp && !sq.left; ++s) {
+  for (int s = 0; s < ramp; ++s) {
     world.setDriveTargets(r.q + (r.q_hold - r.q) * (double(s + 1) / ramp));
     world.step();
   }
   world.setDriveTargets(r.q_hold);
   world.setFeedTorques(r.tau_hold);  // a motion without a squeeze posture: today's squeeze
-  if (sq.left) {
-    measureDrift(r, world, sq.trial);
-    sq.state = world.state();
-    sq.pose = world.objectPose();
-    return sq;
-  }
   settle(r, world, r.squeeze_steps, world.objectPose(), sq);
   return sq;
 }
