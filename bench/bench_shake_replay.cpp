@@ -84,7 +84,7 @@ double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: bench_shake_replay LIST.yaml [N]\n";
     return 2;
@@ -118,4 +118,13 @@ int main(int argc, char** argv) {
                 << cpu / double(std::max<size_t>(1, s.shaken)) << " s/grasp\n" << std::defaultfloat;
     }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // a bad list: its message, not an abort
+    std::cerr << "bench_shake_replay: " << e.what() << "\n";
+    return 2;
+  }
 }
