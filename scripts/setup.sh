@@ -7,7 +7,8 @@ PKGS=(build-essential cmake pkg-config git libgtest-dev
       glmark2-data libchealpix-dev clang libclang-rt-dev libbullet-dev
       jq slurm-wlm munge
       pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-yaml python3-jsonschema
-      libmeshoptimizer-dev)
+      libmeshoptimizer-dev
+      libmujoco-dev)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -38,6 +38,8 @@ endforeach()
 # alone (RUN_SERIAL) so its daemons and array tasks do not compete with other tests
 add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" RUN_SERIAL TRUE TIMEOUT 400)
+# The independent MuJoCo replay of lists (no graspgen code; built when libmujoco is found)
+add_subdirectory(independent/mujoco_replay)
 # Fuzz harnesses: replayed on their corpus and regressions here; fuzzed by scripts/fuzz.sh.
 add_subdirectory(fuzz)
 # The installed CMake package, used by a project of its own (tests/consumer)

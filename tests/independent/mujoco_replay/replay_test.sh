@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The independent MuJoCo replay (mujoco_replay): the Franka gripper squeezing the box holds it;
+# the same grasp with the hand moved 30 cm away (fingers close on air) does not; an edited list is
+# refused unless --unsealed; --start pregrasp refuses a list without motion (exit 2); a mug grasp
+# of the SAH replays in every mode; the results do not depend on the thread count.
+# usage: replay_test.sh BIN_DIR SOURCE_DIR
+set -uo pipefail
+bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+export GRASPGEN_CACHE="$tmp/cache"
+[ -x "$bin/mujoco_replay" ] || fail "no $bin/mujoco_replay"
+
+# the gripper on the box (lists from graspgen; the replay reads only the files)
+printf '%s\n' "hand: $src/hands/franka_hand/hand.yaml" "object: $src/objects/box.yaml" "contacts: pads" \
+  "surface_points: 40" "rolls: 4" "seed: 1" "threads: 2" "output: {dir: $tmp/out, name: box, scenes: 0}" > "$tmp/box.yaml"
+"$bin/graspgen" "$tmp/box.yaml" --quiet > "$tmp/plan.out" 2>&1 || { cat "$tmp/plan.out"; fail "planning the box"; }
+"$bin/mujoco_replay" "$tmp/out/box.yaml" --first 2 --csv "$tmp/box.csv" --json "$tmp/box.json" > "$tmp/box.out" 2>&1 \
+  || { cat "$tmp/box.out"; fail "replay of the box list"; }
+grep -q '^held 2/2 replayed, moved>10mm 0$' "$tmp/box.out" || { cat "$tmp/box.out"; fail "the squeezing gripper grasps should hold"; }
+[ "$(sed -n 2p "$tmp/box.csv" | cut -d, -f1,2)" = "1,1" ] || fail "CSV row 1 should be rank 1, held 1"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['summary']=={'replayed':2,'held':2,'moved_over_10mm':0}, j['summary']" \
+  "$tmp/box.json" || fail "JSON summary"
+
+# fingers that do not touch: the palm 30 cm off along x
+python3 - "$tmp/out/box.yaml" "$tmp/air.yaml" <<'PY' || fail "editing the list"
+import re, sys
+text = open(sys.argv[1]).read()
+def shift(m):
+    x = float(m.group(1)) + 0.3
+    return "palm_position: [%r," % x
+open(sys.argv[2], "w").write(re.sub(r"palm_position: \[([-0-9.e]+),", shift, text, count=1))
+PY
+"$bin/mujoco_replay" "$tmp/air.yaml" --first 1 > "$tmp/air.out" 2>&1
+[ $? -eq 2 ] || { cat "$tmp/air.out"; fail "an edited list should be refused (seal) with exit 2"; }
+grep -q 'seal' "$tmp/air.out" || fail "the refusal should name the seal"
+"$bin/mujoco_replay" "$tmp/air.yaml" --first 1 --unsealed --csv "$tmp/air.csv" > "$tmp/air.out" 2>&1 || { cat "$tmp/air.out"; fail "replay of the edited list"; }
+grep -q '^held 0/1 replayed' "$tmp/air.out" || { cat "$tmp/air.out"; fail "fingers closing on air must not hold"; }
+
+# --start pregrasp needs the list's own motion
+"$bin/mujoco_replay" "$tmp/out/box.yaml" --start pregrasp > "$tmp/pre.out" 2>&1
+[ $? -eq 2 ] || { cat "$tmp/pre.out"; fail "--start pregrasp on a list without motion: expected exit 2"; }
+grep -q 'has no motion' "$tmp/pre.out" || fail "the refusal should say the list has no motion"
+[ ! -e "$tmp/pre.csv" ] || fail "output written for a refused run"
+
+# the SAH on the mug (the golden job's list), each start mode; the same results on 2 threads
+sed "s|\.\./\.\./\.\./|$src/|; s|dir: .*|dir: $tmp/mug|" "$src/tests/golden/jobs/mug_sah.yaml" > "$tmp/mug.yaml"
+"$bin/graspgen" "$tmp/mug.yaml" --quiet > "$tmp/plan.out" 2>&1 || { cat "$tmp/plan.out"; fail "planning the mug"; }
+"$bin/mujoco_replay" "$tmp/mug/mug_sah.yaml" --first 2 --csv "$tmp/mug1.csv" > "$tmp/mug.out" 2>&1 || { cat "$tmp/mug.out"; fail "mug replay"; }
+grep -q '^held 2/2 replayed' "$tmp/mug.out" || { cat "$tmp/mug.out"; fail "the golden mug grasps 1 and 2 held in the replay (2/2)"; }
+"$bin/mujoco_replay" "$tmp/mug/mug_sah.yaml" --first 2 --threads 2 --csv "$tmp/mug2.csv" > /dev/null 2>&1 || fail "mug replay, 2 threads"
+cmp -s "$tmp/mug1.csv" "$tmp/mug2.csv" || fail "the results depend on the thread count"
+"$bin/mujoco_replay" "$tmp/mug/mug_sah.yaml" --first 1 --start made-pregrasp --csv "$tmp/mugm.csv" > "$tmp/mugm.out" 2>&1 \
+  || { cat "$tmp/mugm.out"; fail "mug replay from the made pre-grasp"; }
+[ "$(wc -l < "$tmp/mugm.csv")" -eq 2 ] || fail "one row per grasp"
+echo "ok"
