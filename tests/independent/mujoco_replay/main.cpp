@@ -29,16 +29,23 @@ struct Options {
 
 std::string startName(Start s) { return s == Start::Grasp ? "grasp" : s == Start::Pregrasp ? "pregrasp" : "made-pregrasp"; }
 
-// written beside and renamed over: a reader never sees half a file
+// written beside and renamed over: a reader never sees half a file; "-" is stdout, and a path
+// that exists but is no regular file (a pipe, /dev/stdout) is written in place, never replaced
 void writeAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".part";
+  std::error_code ec;
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return;
+  }
+  const bool in_place = std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec);
+  const std::string tmp = in_place ? path : path + ".part";
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw InputError(path + ": cannot write the output (does its folder exist?)");
     out << text;
     if (!out.flush()) throw std::runtime_error(path + ": write failed");
   }
-  std::filesystem::rename(tmp, path);
+  if (!in_place) std::filesystem::rename(tmp, path);
 }
 
 std::string csvText(const std::vector<GraspResult>& rs) {
@@ -137,7 +144,7 @@ int main(int argc, char** argv) {
                                      "made-pregrasp: flexion joints opened 70 %, palm backed 3 cm")
       ->check(CLI::IsMember({"grasp", "pregrasp", "made-pregrasp"}));
   app.add_option("--first", o.first, "replay only the first N grasps");
-  app.add_option("--csv", o.csv, "per-grasp results (CSV)");
+  app.add_option("--csv", o.csv, "per-grasp results (CSV; - for stdout)");
   app.add_option("--json", o.json, "per-grasp results and the summary (JSON)");
   app.add_option("--threads", o.threads, "grasps replayed at once (results do not depend on it)");
   app.add_option("--protocol", o.protocol, "main: DexGraspBench main (0.1 kg, kp 5); paper: the BODex paper (0.03 kg, kp 1)");

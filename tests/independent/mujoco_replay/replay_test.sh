@@ -43,6 +43,29 @@ grep -q '^held 0/1 replayed' "$tmp/air.out" || { cat "$tmp/air.out"; fail "finge
 grep -q 'has no motion' "$tmp/pre.out" || fail "the refusal should say the list has no motion"
 [ ! -e "$tmp/pre.csv" ] || fail "output written for a refused run"
 
+# the list's own motion (format /3 keys, added here to the first box grasp): a straight approach
+# along the fingers holds and pushes nothing; one that sweeps a finger through the box pushes it
+python3 - "$tmp/out/box.yaml" "$tmp" <<'PY' || fail "adding motion to the list"
+import math, re, sys
+text = open(sys.argv[1]).read()
+head, first, rest = re.split(r"(?m)^(?=  - rank: )", text, maxsplit=2)[0], *re.split(r"(?m)^(?=  - rank: )", text)[1:3]
+w, x, y, z = map(float, re.search(r"palm_quaternion_wxyz: \[([^\]]*)\]", first).group(1).split(","))
+zaxis = [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]  # the fingers' direction
+def motion(direction, distance):
+    return ("    motion:\n      pregrasp: {panda_finger_joint1: 0.04, panda_finger_joint2: 0.04}\n"
+            "      squeeze: {panda_finger_joint1: 0.02, panda_finger_joint2: 0.02}\n"
+            "      approach: {direction: [%r, %r, %r], distance: %r, backoff: 0.02}\n"
+            "      retreat: {direction: [0, 0, -1], distance: 0.05}\n" % (*direction, distance))
+for name, direction, distance in (("along", zaxis, 0.05), ("sweep", [-1.0, 0.0, 0.0], 0.10)):
+    open("%s/%s.yaml" % (sys.argv[2], name), "w").write(head + first + motion(direction, distance) + "check: {}\n")
+PY
+"$bin/mujoco_replay" "$tmp/along.yaml" --unsealed --start pregrasp --csv "$tmp/along.csv" > "$tmp/along.out" 2>&1 \
+  || { cat "$tmp/along.out"; fail "replay of the list's own motion"; }
+grep -q '^held 1/1 replayed, moved>10mm 0$' "$tmp/along.out" || { cat "$tmp/along.out"; fail "the straight approach along the fingers should hold and push nothing"; }
+[ "$(sed -n 2p "$tmp/along.csv" | cut -d, -f9)" = "0" ] || fail "the list's squeeze should be used (made_squeeze 0)"
+"$bin/mujoco_replay" "$tmp/sweep.yaml" --unsealed --start pregrasp > "$tmp/sweep.out" 2>&1 || { cat "$tmp/sweep.out"; fail "replay of the sweep"; }
+grep -q 'moved>10mm 1$' "$tmp/sweep.out" || { cat "$tmp/sweep.out"; fail "a finger swept through the box should push it more than 10 mm"; }
+
 # the SAH on the mug (the golden job's list), each start mode; the same results on 2 threads
 sed "s|\.\./\.\./\.\./|$src/|; s|dir: .*|dir: $tmp/mug|" "$src/tests/golden/jobs/mug_sah.yaml" > "$tmp/mug.yaml"
 "$bin/graspgen" "$tmp/mug.yaml" --quiet > "$tmp/plan.out" 2>&1 || { cat "$tmp/plan.out"; fail "planning the mug"; }
