@@ -111,9 +111,22 @@ struct Builder {
   // its palm held: link masses only set how fast the fingers follow their targets)
   static std::string inertial(const urdf::Link& l) {
     if (l.inertial && l.inertial->mass > 1e-6) {
+      // MJCF takes fullinertia without an orientation: the URDF's inertia rotated into the link frame
       const auto& i = *l.inertial;
-      return "<inertial " + poseAttrs(i.origin) + " mass=\"" + num(i.mass) + "\" fullinertia=\"" + num(i.ixx) + " " +
-             num(i.iyy) + " " + num(i.izz) + " " + num(i.ixy) + " " + num(i.ixz) + " " + num(i.iyz) + "\"/>\n";
+      double w, x, y, z;
+      i.origin.rotation.getQuaternion(x, y, z, w);
+      const Eigen::Matrix3d R = Quat(w, x, y, z).normalized().toRotationMatrix();
+      Eigen::Matrix3d In;
+      In << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+      Eigen::Matrix3d Ib = R * In * R.transpose();
+      // a URDF inertia that is no inertia (a zero or negative principal moment: public hands have
+      // them on massless tip links) is replaced by a sphere's of 1 cm radius
+      const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Ib).eigenvalues();
+      if (!(ev.minCoeff() > 1e-12) || ev(0) + ev(1) < ev(2)) Ib = Eigen::Matrix3d::Identity() * 0.4 * i.mass * 1e-4;
+      const auto& p = i.origin.position;
+      return "<inertial pos=\"" + num(p.x) + " " + num(p.y) + " " + num(p.z) + "\" mass=\"" + num(i.mass) + "\" fullinertia=\"" +
+             num(Ib(0, 0)) + " " + num(Ib(1, 1)) + " " + num(Ib(2, 2)) + " " + num(Ib(0, 1)) + " " + num(Ib(0, 2)) + " " +
+             num(Ib(1, 2)) + "\"/>\n";
     }
     return "<inertial pos=\"0 0 0\" mass=\"0.02\" diaginertia=\"2e-6 2e-6 2e-6\"/>\n";
   }
@@ -126,7 +139,10 @@ struct Builder {
     if (hj.limited) hj.lower = j.limits->lower, hj.upper = j.limits->upper;
     if (j.mimic) hj.mimic_of = j.mimic->joint_name, hj.multiplier = j.mimic->multiplier, hj.offset = j.mimic->offset;
     out.joints.push_back(hj);
-    const std::string range = hj.limited ? " limited=\"true\" range=\"" + num(hj.lower) + " " + num(hj.upper) + "\"" : " limited=\"false\"";
+    // a mimic joint follows its source, whose limits hold: its own are not enforced (the Robotiq's
+    // inner fingers mimic x -1 with limits [0, 0.8757] that leave the source no range; MoveIt too
+    // ignores mimic limits)
+    const std::string range = hj.limited && hj.mimic_of.empty() ? " limited=\"true\" range=\"" + num(hj.lower) + " " + num(hj.upper) + "\"" : " limited=\"false\"";
     const std::string dyn = hj.prismatic ? " damping=\"" + num(gains.damping_prismatic) + "\"" : "";
     std::string xml = "<joint name=\"" + j.name + "\" type=\"" + (hj.prismatic ? "slide" : "hinge") + "\" axis=\"" +
                       num(j.axis.x) + " " + num(j.axis.y) + " " + num(j.axis.z) + "\"" + range + dyn + "/>\n";
