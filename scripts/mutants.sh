@@ -150,7 +150,9 @@ for t in tests:
     if not cmd: continue
     exe = os.path.realpath(cmd[0])
     name = os.path.basename(exe) if exe.startswith(build + os.sep) else None
-    for x in ([name] if name else ["graspgen", "graspselect"]):
+    # a script test needs the apps (and the independent replay, when it is built)
+    apps = ["graspgen", "graspselect"] + (["mujoco_replay"] if os.path.exists(os.path.join(build, "bin", "mujoco_replay")) else [])
+    for x in ([name] if name else apps):
         if x not in out: out.append(x)
 print(" ".join(out))' "$build"
 }
