@@ -25,6 +25,7 @@ struct Options {
   int first = 0, threads = 1;
   bool unsealed = false;
   double shell_depth = 0.002;
+  std::vector<double> probe;  // x y z r: report the object pieces this sphere overlaps, replay nothing
 };
 
 std::string startName(Start s) { return s == Start::Grasp ? "grasp" : s == Start::Pregrasp ? "pregrasp" : "made-pregrasp"; }
@@ -105,6 +106,10 @@ int run(const Options& o) {
   const Replayer replayer(list, hand, o.urdf.empty() ? list.hand_urdf : o.urdf, o.object.empty() ? list.object_mesh : o.object,
                           protocolFor(o));
   if (!o.model_out.empty()) writeAtomically(o.model_out, replayer.modelXml());
+  if (!o.probe.empty()) {
+    std::printf("probe touches %d object pieces\n", replayer.probe(Vec3(o.probe[0], o.probe[1], o.probe[2]), o.probe[3]));
+    return 0;
+  }
   std::vector<GraspResult> results(list.grasps.size());
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
@@ -153,6 +158,8 @@ int main(int argc, char** argv) {
   app.add_option("--object", o.object, "object mesh (default: the list header's; scaled by the header's scale)");
   app.add_option("--shell-depth", o.shell_depth, "object prisms' depth below the surface (m)");
   app.add_option("--model-out", o.model_out, "write the MJCF model built (for a look in MuJoCo's viewer)");
+  app.add_option("--probe", o.probe, "X Y Z R: count the object pieces a sphere (object frame) overlaps, replay nothing")
+      ->expected(4);
   app.add_flag("--unsealed", o.unsealed, "read a list whose seal does not match (edited on purpose)");
   try {
     app.parse(argc, argv);

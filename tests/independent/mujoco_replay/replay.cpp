@@ -229,7 +229,6 @@ void Replayer::Impl::loads(mjData* d, const Vec3& com0, GraspResult& r) const {
 Replayer::Replayer(const GraspListFile& list, const HandYaml& hand, const std::string& urdf, const std::string& object_mesh,
                    const Protocol& protocol)
     : impl_(std::make_unique<Impl>()) {
-  (void)list;
   Impl& I = *impl_;
   I.pr = protocol;
   I.hand = hand;
@@ -272,6 +271,27 @@ Replayer::Replayer(const GraspListFile& list, const HandYaml& hand, const std::s
 }
 
 Replayer::~Replayer() = default;
+
+int Replayer::probe(const Vec3& centre, double radius) const {
+  const std::string sphere = "<geom name=\"replay_probe\" type=\"sphere\" class=\"hand\" pos=\"" + num(centre.x()) + " " +
+                             num(centre.y()) + " " + num(centre.z()) + "\" size=\"" + num(radius) + "\"/>\n";
+  std::string xml = xml_;
+  xml.insert(xml.find("<body name=\"replay_mocap\""), sphere);
+  mjModel* m = compile(xml);
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  const int probe_geom = mj_name2id(m, mjOBJ_GEOM, "replay_probe");
+  const int obj = mj_name2id(m, mjOBJ_BODY, "replay_object");
+  int touched = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& k = d->contact[c];
+    const int other = k.geom1 == probe_geom ? k.geom2 : k.geom2 == probe_geom ? k.geom1 : -1;
+    if (other >= 0 && m->geom_bodyid[other] == obj) ++touched;
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return touched;
+}
 
 GraspResult Replayer::run(const ListGrasp& g, Start start) const {
   const Impl& I = *impl_;

@@ -59,6 +59,9 @@ class Replayer {
   GraspResult run(const ListGrasp& g, Start start) const;
   int objectPieces() const { return pieces_; }
   std::string modelXml() const { return xml_; }
+  // object pieces a sphere (centre in the object frame, radius) overlaps: a look at the
+  // decomposition (a sphere inside the mug's cavity must touch none)
+  int probe(const Vec3& centre, double radius) const;
 
  private:
   struct Impl;

@@ -2,7 +2,8 @@
 # The independent MuJoCo replay (mujoco_replay): the Franka gripper squeezing the box holds it;
 # the same grasp with the hand moved 30 cm away (fingers close on air) does not; an edited list is
 # refused unless --unsealed; --start pregrasp refuses a list without motion (exit 2); a mug grasp
-# of the SAH replays in every mode; the results do not depend on the thread count.
+# of the SAH replays in every mode; the results do not depend on the thread count; the mug's
+# pieces keep its cavity and its handle's hole.
 # usage: replay_test.sh BIN_DIR SOURCE_DIR
 set -uo pipefail
 bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
@@ -10,6 +11,9 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 export GRASPGEN_CACHE="$tmp/cache"
 [ -x "$bin/mujoco_replay" ] || fail "no $bin/mujoco_replay"
+# independent: no graspgen header, no graspgen library
+! grep -l '#include [<"]graspgen' "$src"/tests/independent/mujoco_replay/*.[ch]pp || fail "the replay includes graspgen code"
+! grep -q 'graspgen_' "$src/tests/independent/mujoco_replay/CMakeLists.txt" || fail "the replay links a graspgen library"
 
 # the gripper on the box (lists from graspgen; the replay reads only the files)
 printf '%s\n' "hand: $src/hands/franka_hand/hand.yaml" "object: $src/objects/box.yaml" "contacts: pads" \
@@ -76,4 +80,10 @@ cmp -s "$tmp/mug1.csv" "$tmp/mug2.csv" || fail "the results depend on the thread
 "$bin/mujoco_replay" "$tmp/mug/mug_sah.yaml" --first 1 --start made-pregrasp --csv "$tmp/mugm.csv" > "$tmp/mugm.out" 2>&1 \
   || { cat "$tmp/mugm.out"; fail "mug replay from the made pre-grasp"; }
 [ "$(wc -l < "$tmp/mugm.csv")" -eq 2 ] || fail "one row per grasp"
+# the mug keeps its concavities: a 3 cm sphere in the cavity (inner radius 3.4 cm) and a 6 mm one
+# in the handle's hole touch nothing; one across the wall does (a convex hull would fill both)
+probe() { "$bin/mujoco_replay" "$tmp/mug/mug_sah.yaml" --probe "$@" | sed -n 's/^probe touches \([0-9]*\) object pieces$/\1/p'; }
+[ "$(probe 0 0 0.06 0.03)" = "0" ] || fail "a sphere inside the mug's cavity touches the object"
+[ "$(probe 0.06 0 0.05 0.006)" = "0" ] || fail "a sphere in the handle's hole touches the object"
+n=$(probe 0 0 0.06 0.036); [ -n "$n" ] && [ "$n" -gt 0 ] || fail "a sphere across the mug's wall touches nothing"
 echo "ok"
