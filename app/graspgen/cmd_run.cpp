@@ -88,7 +88,8 @@ int run(const RunArgs& a) {
               << r.models.object->samples.size() << " surface samples, " << s.frames << " frames\n"
               << "  frames " << s.frames << " -> past early rejection " << s.frames - s.rejected_early
               << " -> palm free " << s.frames - s.rejected_early - s.palm_collisions << " -> >= min contacts "
-              << s.with_min_contacts << " -> force closure " << s.force_closure << " -> written "
+              << s.with_min_contacts << " -> force closure " << s.force_closure + s.no_way_in
+              << (s.no_way_in > 0 ? " -> with a way in " + std::to_string(s.force_closure) : std::string()) << " -> written "
               << r.list.grasps.size() << "\n"
               << "  candidates " << s.candidates << " (IK failed " << s.ik_failures << ", closing sweeps "
               << s.closing_sweeps << "), finger collisions "

@@ -34,6 +34,7 @@ set(GRASPGEN_INSTALLED_HEADERS
   mesh/mesh_validation.hpp  # MeshReport (ObjectModel::report)
   mesh/surface_sampling.hpp # SurfaceSample (ObjectModel::samples)
   grasp/planner_options.hpp # PlannerOptions, SurfaceFrameOptions (the job's defaults)
+  grasp/motion/motion_options.hpp  # MotionOptions (PlannerOptions::motion)
   hand/workspace_options.hpp  # WorkspaceOptions (the job's defaults)
   physics/shake_options.hpp # ShakeOptions (the job's defaults)
   io/output_name.hpp        # checkOutputName (the job's output.name)

@@ -65,8 +65,9 @@ for hand in allegro barrett; do
   r_ship=$(grep -m1 'tip_radius:' "$SRC/hands/$hand/hand.yaml" | sed -E 's/.*tip_radius: ([0-9.]+).*/\1/')
   r_init=$(grep -m1 'tip_radius:' "$TMP/init_$hand/hand.yaml" | sed -E 's/.*tip_radius: ([0-9.]+).*/\1/')
   awk -v a="$r_ship" -v b="$r_init" 'BEGIN { d = a - b; exit !(d < 0.001 && d > -0.001) }' || fail "hand-init $hand: tip radius $r_init, shipped $r_ship"
+  # no motions: the Barrett's link grasps get no way in (docs/method.md, "The way in and out")
   printf '%s\n' "hand: $TMP/init_$hand/hand.yaml" "object: $SRC/objects/mug.yaml" "frames: surface" "surface_points: 60" "rolls: 8" \
-    "min_epsilon: 0" "contacts: links" "output:" "  dir: $TMP/init_out_$hand" "  name: mug" "  formats: [yaml]" "  scenes: 0" > "$TMP/init_$hand.job.yaml"
+    "min_epsilon: 0" "contacts: links" "motion: {plan: false}" "output:" "  dir: $TMP/init_out_$hand" "  name: mug" "  formats: [yaml]" "  scenes: 0" > "$TMP/init_$hand.job.yaml"
   GRASPGEN_CACHE="$TMP/cache" "$BIN" "$TMP/init_$hand.job.yaml" --quiet > /dev/null 2>"$TMP/init_$hand.err" || fail "job with hand-init's $hand: $(cat "$TMP/init_$hand.err")"
   n=$(sed -nE 's/.*"written": ([0-9]+).*/\1/p' "$TMP/init_out_$hand/mug.summary.json")
   [ "${n:-0}" -ge 1 ] || fail "hand-init $hand: no grasp planned"

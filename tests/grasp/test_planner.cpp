@@ -75,7 +75,7 @@ TEST(Planner, CylinderGraspsAreValidAndIdenticalForOneAndTwoThreads) {
   // the funnel adds up
   const PlannerStats& s = r1.stats;
   EXPECT_EQ(s.frames, s.rejected_early + s.palm_collisions + s.rest_finger_collisions + s.too_few_contacts +
-                          s.not_force_closure + s.force_closure);
+                          s.not_force_closure + s.no_way_in + s.force_closure);
   EXPECT_EQ(s.force_closure, r1.grasps.size());
   // per finger: every frame that reached a finger ends in exactly one outcome; the thumb sees
   // every palm-free frame; later fingers see no more frames than earlier ones

@@ -269,7 +269,8 @@ TEST(PlannerStages, EveryFrameEndsOnceAtTheStageItsCounterBelongsTo) {
   // oracle: the counters' definitions (grasp_planner.hpp): a frame ends exactly once, in one of
   // rejected_early (sample frame), palm_collisions (place palm; pads: also the centring),
   // rest_finger_collisions (place fingers), too_few_contacts (place fingers or the filters),
-  // not_force_closure or force_closure (stability), and gives a grasp exactly when force closure
+  // not_force_closure (stability), no_way_in (motion) or force_closure (stability, or motion when
+  // motions are planned), and gives a grasp exactly when force_closure
   using Counter = std::uint64_t PlannerStats::*;
   const std::vector<std::pair<Counter, std::vector<FrameStage>>> ends = {
       {&PlannerStats::rejected_early, {FrameStage::SampleFrame}},
@@ -277,7 +278,8 @@ TEST(PlannerStages, EveryFrameEndsOnceAtTheStageItsCounterBelongsTo) {
       {&PlannerStats::rest_finger_collisions, {FrameStage::PlaceFingers}},
       {&PlannerStats::too_few_contacts, {FrameStage::PlaceFingers, FrameStage::ContactFilters}},
       {&PlannerStats::not_force_closure, {FrameStage::Stability}},
-      {&PlannerStats::force_closure, {FrameStage::Stability}}};
+      {&PlannerStats::no_way_in, {FrameStage::Motion}},
+      {&PlannerStats::force_closure, {FrameStage::Stability, FrameStage::Motion}}};
   struct Case {
     std::string hand;
     ContactKind contacts;

@@ -104,6 +104,7 @@ TEST(LinkContacts, BarrettWrapsACylinderAndEveryGraspVerifies) {
   o.surface.points = 24;
   o.surface.rolls = 4;
   o.contacts = ContactKind::Links;
+  o.motion.plan = false;  // these power grasps get no way in (docs/method.md, "The way in and out")
   const PlannerResult r = planGrasps(*m.object, *m.hand, *m.workspace, o);
   ASSERT_GT(r.grasps.size(), 0u) << "the Barrett found no power grasp on a 6 cm cylinder";
   VerifyOptions vo;

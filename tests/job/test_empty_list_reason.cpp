@@ -27,6 +27,12 @@ TEST(EmptyListReason, NamesTheStageThatLeftNothing) {
   EXPECT_TRUE(says(emptyListReason(report(100, 40, 60, 0, 0)), "palm collision removed all 60"));
   EXPECT_TRUE(says(emptyListReason(report(100, 40, 20, 0, 0)), "no frame kept enough contacts"));
   EXPECT_TRUE(says(emptyListReason(report(100, 40, 20, 30, 0)), "force-closure test rejected all 30"));
+  // force closure, but the motion stage found no way in for any: it is named, not stability
+  JobReport no_way = report(100, 40, 20, 30, 0);
+  no_way.result.stats.no_way_in = 12;
+  no_way.result.stats.motion_approach_blocked = 12;
+  EXPECT_TRUE(says(emptyListReason(no_way), "motion stage found no free way in and out for any of the 12")) << emptyListReason(no_way);
+  EXPECT_TRUE(says(emptyListReason(no_way), "approach blocked 12")) << emptyListReason(no_way);
   // the Shadow hand on the mug: 1355 force-closure grasps, none of the 100 shaken held; palm
   // collision had removed the most frames, and was named
   JobReport shaken = report(5000, 1000, 3000, 1400, 1355);

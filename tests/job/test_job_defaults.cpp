@@ -188,6 +188,12 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
       {"shake.max_torque", formatDouble(j.shake.max_torque)}, {"shake.squeeze_force", formatDouble(j.shake.squeeze_force)},
       {"shake.keep", b(j.list.shake_keep)}, {"shake.candidates", i(j.list.shake_candidates)},
       {"shake.max_drift_mm", formatDouble(j.shake.max_drift_mm)}, {"shake.max_drift_deg", formatDouble(j.shake.max_drift_deg)},
+      {"motion.plan", b(j.planner.motion.plan)}, {"motion.clearance", formatDouble(j.planner.motion.clearance)},
+      {"motion.approach_distance", formatDouble(j.planner.motion.approach_distance)},
+      {"motion.retreat_distance", formatDouble(j.planner.motion.retreat_distance)},
+      {"motion.squeeze_force", formatDouble(j.planner.motion.squeeze_force)},
+      {"motion.stiffness", formatDouble(j.planner.motion.stiffness)},
+      {"motion.stiffness_linear", formatDouble(j.planner.motion.stiffness_linear)},
   };
   // keys whose default the README says in words: required, or derived when the run starts (the
   // job holds the marker checked here)

@@ -11,6 +11,7 @@ const char* frameStageName(FrameStage s) {
     case FrameStage::PlaceFingers: return "place_fingers";
     case FrameStage::ContactFilters: return "contact_filters";
     case FrameStage::Stability: return "stability";
+    case FrameStage::Motion: return "motion";
   }
   return "unknown";
 }
@@ -32,8 +33,8 @@ bool FrameOutcome::end(FrameStage s, std::uint64_t PlannerStats::*counter) {
   return false;
 }
 
-bool FrameOutcome::accept() {
-  stage = FrameStage::Stability;
+bool FrameOutcome::accept(FrameStage s) {
+  stage = s;
   grasp = true;
   ++counts.force_closure;
   return true;

@@ -30,6 +30,8 @@ void PlannerStats::add(const PlannerStats& o) {
   rest_finger_collisions += o.rest_finger_collisions; filtered_force_ellipsoid += o.filtered_force_ellipsoid;
   filtered_sharp_edge += o.filtered_sharp_edge; too_few_contacts += o.too_few_contacts;
   with_min_contacts += o.with_min_contacts; not_force_closure += o.not_force_closure; force_closure += o.force_closure;
+  no_way_in += o.no_way_in; motion_no_pregrasp += o.motion_no_pregrasp; motion_closing_blocked += o.motion_closing_blocked;
+  motion_approach_blocked += o.motion_approach_blocked; motion_retreat_blocked += o.motion_retreat_blocked;
   for (size_t i = 0; i < placed_histogram.size(); ++i) {
     placed_histogram[i] += o.placed_histogram[i];
     contact_histogram[i] += o.contact_histogram[i];
@@ -42,7 +44,7 @@ void PlannerStats::add(const PlannerStats& o) {
     fingers[f].at_rest += o.fingers[f].at_rest;
   }
   t_rejection += o.t_rejection; t_search += o.t_search; t_ik += o.t_ik; t_collision += o.t_collision;
-  t_filters += o.t_filters; t_stability += o.t_stability;
+  t_filters += o.t_filters; t_stability += o.t_stability; t_motion += o.t_motion;
 }
 
 const std::vector<std::pair<const char*, std::uint64_t PlannerStats::*>>& statCounters() {
@@ -64,7 +66,12 @@ const std::vector<std::pair<const char*, std::uint64_t PlannerStats::*>>& statCo
       {"too_few_contacts", &PlannerStats::too_few_contacts},
       {"with_min_contacts", &PlannerStats::with_min_contacts},
       {"not_force_closure", &PlannerStats::not_force_closure},
-      {"force_closure", &PlannerStats::force_closure}};
+      {"force_closure", &PlannerStats::force_closure},
+      {"no_way_in", &PlannerStats::no_way_in},
+      {"motion_no_pregrasp", &PlannerStats::motion_no_pregrasp},
+      {"motion_closing_blocked", &PlannerStats::motion_closing_blocked},
+      {"motion_approach_blocked", &PlannerStats::motion_approach_blocked},
+      {"motion_retreat_blocked", &PlannerStats::motion_retreat_blocked}};
   return kCounters;
 }
 

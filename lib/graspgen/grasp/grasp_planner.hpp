@@ -47,12 +47,19 @@ struct PlannerStats {
   std::uint64_t too_few_contacts = 0;     // frames with fewer than min_contacts after filtering
   std::uint64_t with_min_contacts = 0;    // frames reaching the stability test
   std::uint64_t not_force_closure = 0;
-  std::uint64_t force_closure = 0;        // grasps kept
+  std::uint64_t force_closure = 0;        // grasps kept (force closure, and a way in when motions are planned)
+  // the motion stage (grasp/motion/plan_motion.hpp): force-closure grasps dropped for want of a
+  // free way in or out, and the farthest part that failed for each (they sum to no_way_in)
+  std::uint64_t no_way_in = 0;
+  std::uint64_t motion_no_pregrasp = 0;       // no posture clear by the clearance, in place or backed off
+  std::uint64_t motion_closing_blocked = 0;   // the closing touches the object or the hand itself
+  std::uint64_t motion_approach_blocked = 0;  // the approach touches the object
+  std::uint64_t motion_retreat_blocked = 0;   // a way in, but no free way out
   // frames reaching the filters, by number of fingers placed / contacts left after the filters
   std::array<std::uint64_t, 6> placed_histogram{}, contact_histogram{};  // index min(n, 5)
   std::vector<FingerStats> fingers;  // [fingers], planning order
   // thread-seconds spent per stage (summed over threads)
-  double t_rejection = 0, t_search = 0, t_ik = 0, t_collision = 0, t_filters = 0, t_stability = 0;
+  double t_rejection = 0, t_search = 0, t_ik = 0, t_collision = 0, t_filters = 0, t_stability = 0, t_motion = 0;
   void add(const PlannerStats& o);
 };
 

@@ -11,6 +11,7 @@
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/grasp/frame_outcome.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
+#include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/grasp/planner_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/contact_status.hpp"
@@ -105,6 +106,7 @@ struct PlannerData {
   std::vector<std::vector<int>> nearest_triangle;
 
   PadScratch pad;                        // contacts: pads
+  MotionScratch motion;                  // the motion stage (grasp/motion/plan_motion.hpp)
 };
 
 // a thread's data for the model (which must outlive it). Builds FCL collision objects: call it

@@ -10,6 +10,7 @@
 #include "graspgen/collision/shape_core.hpp"
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/contact_strategy.hpp"
+#include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/grasp/strategies/pad_contacts.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -158,6 +159,7 @@ PlannerModel makePlannerModel(const ObjectModel& object, const HandModel& hand, 
   if (options.contacts == ContactKind::Links) addLinkContactData(m);
   if (options.contacts == ContactKind::Pads) m.pads = std::make_shared<const PadModel>(makePadModel(hand));
   m.strategy = makeContactStrategy(options.contacts);
+  if (options.motion.plan) m.motion = std::make_shared<const MotionModel>(makeMotionModel(m));
   return m;
 }
 

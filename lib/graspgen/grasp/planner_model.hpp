@@ -19,6 +19,7 @@ struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
 struct PadModel;
+struct MotionModel;
 struct ObjectCollision;
 class ContactStrategy;
 
@@ -72,6 +73,9 @@ struct PlannerModel {
 
   // contacts: pads (strategies/pad_contacts.hpp); null otherwise
   std::shared_ptr<const PadModel> pads;
+
+  // options.motion.plan: what the motion stage reads off the hand (grasp/motion/motion_model.hpp); null otherwise
+  std::shared_ptr<const MotionModel> motion;
 };
 
 // how the run's contacts become wrenches (3.6.2): its friction, cone edges and torsional

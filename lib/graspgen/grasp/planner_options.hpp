@@ -8,6 +8,8 @@
 #include <functional>
 #include <vector>
 
+#include "graspgen/grasp/motion/motion_options.hpp"
+
 namespace graspgen {
 
 struct SurfaceFrameOptions {
@@ -55,6 +57,8 @@ struct PlannerOptions {
   int thumb_candidates = 8, finger_candidates = 16;
   bool use_hierarchy = true;     // false: IK on every surface point, no early rejection (benchmark)
   double contact_tolerance = 5e-4;  // fingertip sphere may sink this far into the surface (m)
+  // the way in and out of every kept grasp (grasp/motion/plan_motion.hpp)
+  MotionOptions motion;
   int threads = 1;
   // shards: plan only the frames f with f % shards == shard (a fixed split by frame
   // index, so the shards' grasps together are exactly the unsharded run's)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "graspgen/grasp/contact_strategy.hpp"
+#include "graspgen/grasp/motion/plan_motion.hpp"
 #include "graspgen/grasp/stage_timer.hpp"
 #include "graspgen/hand/hand_model.hpp"
 
@@ -72,7 +73,11 @@ const FrameOutcome& planFrame(const PlannerModel& m, PlannerData& d, std::uint64
       !filterContacts(m, d) || !evaluateStability(m, d, quality))
     return d.outcome;
   g = makePlannedGrasp(m, d, f, quality);
-  d.outcome.accept();
+  if (!m.motion) {
+    d.outcome.accept();
+    return d.outcome;
+  }
+  if (planGraspMotion(m, d, g)) d.outcome.accept(FrameStage::Motion);
   return d.outcome;
 }
 

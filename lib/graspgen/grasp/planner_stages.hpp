@@ -1,7 +1,7 @@
 #pragma once
 // The planner's stages for one frame (paper Fig. 1), free functions over the shared model and the
 // thread's data: sample frame -> place palm -> place fingers (the contact strategy) -> contact
-// filters -> stability. Each returns false when it ends the frame (d.outcome says where and why)
+// filters -> stability -> motion (options.motion.plan: grasp/motion/plan_motion.hpp). Each returns false when it ends the frame (d.outcome says where and why)
 // and can be called alone once the stages before it have run.
 #include <cstdint>
 #include <vector>

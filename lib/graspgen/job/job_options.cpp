@@ -95,6 +95,26 @@ std::vector<JobKey> stabilityKeys() {
   };
 }
 
+// the way in and out of every kept grasp (MotionOptions, grasp/motion/plan_motion.hpp)
+std::vector<JobKey> motionKeys() {
+  return {
+    {"motion.plan", GRASPGEN_MEMBER(planner.motion.plan), 0, 0,
+     "plan each force-closure grasp's pre-grasp posture, approach, squeeze posture and retreat (swept free of the object); a grasp "
+     "with no free way in is dropped (summary: no_way_in)"},
+    {"motion.clearance", GRASPGEN_MEMBER(planner.motion.clearance), 1e-4, 0.1,
+     "every link of the pre-grasp posture at least this far from the object (m); the palm backs off in steps of it"},
+    {"motion.approach_distance", GRASPGEN_MEMBER(planner.motion.approach_distance), 1e-3, 1.0,
+     "stand-off -> pre-grasp palm pose along the approach (m)"},
+    {"motion.retreat_distance", GRASPGEN_MEMBER(planner.motion.retreat_distance), 1e-3, 1.0, "the way out from the grasp (m)"},
+    {"motion.squeeze_force", GRASPGEN_MEMBER(planner.motion.squeeze_force), 0.0, 1000.0,
+     "the squeeze posture presses each contact with about this (N) along its inward normal"},
+    {"motion.stiffness", GRASPGEN_MEMBER(planner.motion.stiffness), 1e-3, 1e6,
+     "joint stiffness of the position-controlled fingers the squeeze posture is for (N m/rad; the shake's finger drives)"},
+    {"motion.stiffness_linear", GRASPGEN_MEMBER(planner.motion.stiffness_linear), 1e-3, 1e8,
+     "the same for prismatic joints (N/m)"},
+  };
+}
+
 // the list (ListOptions)
 std::vector<JobKey> listKeys() {
   return {
@@ -153,7 +173,7 @@ std::vector<JobKey> runKeys() {
 // the rows in the order of the list header's parameters
 std::vector<JobKey> makeJobKeys() {
   std::vector<JobKey> keys;
-  for (auto part : {inputKeys, frameKeys, modelKeys, stabilityKeys, listKeys, shakeKeys, runKeys}) {
+  for (auto part : {inputKeys, frameKeys, modelKeys, stabilityKeys, motionKeys, listKeys, shakeKeys, runKeys}) {
     const std::vector<JobKey> rows = part();
     keys.insert(keys.end(), rows.begin(), rows.end());
   }

@@ -26,12 +26,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-constexpr const char* kFormat = "graspgen-part/1";
+constexpr const char* kFormat = "graspgen-part/2";  // 2: the motion stage (counts, times, each grasp's motion)
 constexpr const char* kCheck = "check grasps ";
 
 // the counters (statCounters) are written by name; the histograms, fingers and seconds apart
 constexpr double PlannerStats::*kSeconds[] = {&PlannerStats::t_rejection, &PlannerStats::t_search, &PlannerStats::t_ik,
-                                              &PlannerStats::t_collision, &PlannerStats::t_filters, &PlannerStats::t_stability};
+                                              &PlannerStats::t_collision, &PlannerStats::t_filters, &PlannerStats::t_stability,
+                                              &PlannerStats::t_motion};
 
 // doubles as C99 hex floats: exact, so a merge ranks the very bits the unsharded run ranks
 std::string hx(double v) { return formatHexDouble(v); }
@@ -173,6 +174,16 @@ std::string graspPartText(const GraspPart& p) {
     const GraspHolding& h = g.holding;
     o << "holding " << h.has_quality << " " << hx(h.epsilon_fine) << " " << hx(h.robustness) << " " << h.shaken << " "
       << h.shake_pass << " " << hx(h.shake_drift_mm) << " " << hx(h.shake_drift_deg) << "\n";
+    const GraspMotion& mo = g.motion;  // the way in and out (a merge writes what the unsharded run writes)
+    o << "motion " << mo.planned;
+    for (const Vec3* v : {&mo.approach_O, &mo.retreat_O})
+      for (int i = 0; i < 3; ++i) o << " " << hx((*v)[i]);
+    o << " " << hx(mo.approach_distance) << " " << hx(mo.pregrasp_backoff) << " " << hx(mo.retreat_distance);
+    for (const auto* joints : {&mo.pregrasp, &mo.squeeze}) {
+      o << " " << joints->size();
+      for (const auto& [name, v] : *joints) o << " " << q(name) << " " << hx(v);
+    }
+    o << "\n";
   }
   const std::string body = o.str();
   return body + kCheck + std::to_string(p.grasps.size()) + " digest " + hex16(fnv1a64(body)) + "\n";
@@ -275,6 +286,22 @@ Grasp readPartGrasp(Reader& r, std::uint64_t i) {
   h.shake_pass = r.flag();
   h.shake_drift_mm = r.dbl();
   h.shake_drift_deg = r.dbl();
+  r.expect("motion");
+  GraspMotion& mo = g.motion;
+  mo.planned = r.flag();
+  for (Vec3* v : {&mo.approach_O, &mo.retreat_O})
+    for (int k = 0; k < 3; ++k) (*v)[k] = r.dbl();
+  mo.approach_distance = r.dbl();
+  mo.pregrasp_backoff = r.dbl();
+  mo.retreat_distance = r.dbl();
+  for (auto* joints : {&mo.pregrasp, &mo.squeeze}) {
+    const std::uint64_t n = r.u64();
+    if (n > nj) r.fail("more motion joints than grasp joints");
+    for (std::uint64_t j = 0; j < n; ++j) {
+      std::string name = r.word();
+      joints->emplace_back(std::move(name), r.dbl());
+    }
+  }
   if (const std::string problem = graspValueProblem(g); !problem.empty())
     r.fail("grasp " + std::to_string(i + 1) + " (frame " + std::to_string(g.frame_index) + "): " + problem);
   return g;

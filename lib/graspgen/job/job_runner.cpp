@@ -207,6 +207,11 @@ std::string emptyListReason(const JobReport& r) {
   if (s.with_min_contacts == 0)
     return "no frame kept enough contacts (" + n(palm_free) + " palm-free frames; " + n(s.rest_finger_collisions) +
            " with a stretched finger in the object, the rest lost contacts to IK, collision and filters)";
+  if (s.force_closure == 0 && s.no_way_in > 0)
+    return "the motion stage found no free way in and out for any of the " + n(s.no_way_in) + " force-closure grasps (no pre-grasp " +
+           n(s.motion_no_pregrasp) + ", closing blocked " + n(s.motion_closing_blocked) + ", approach blocked " +
+           n(s.motion_approach_blocked) + ", retreat blocked " + n(s.motion_retreat_blocked) +
+           "; lower motion.clearance or motion.approach_distance, or set motion.plan: false)";
   if (s.force_closure == 0) return "the force-closure test rejected all " + n(s.with_min_contacts) + " frames with enough contacts";
   const std::uint64_t planned = r.result.grasps.size();
   if (planned > 0 && r.below_min_epsilon == planned)
@@ -372,7 +377,8 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
                   {"total", r.seconds_total}};
   j["thread_seconds"] = {{"early_rejection", s.t_rejection}, {"contact_search", s.t_search},
                          {"finger_ik", s.t_ik},            {"collision", s.t_collision},
-                         {"contact_filters", s.t_filters}, {"stability", s.t_stability}};
+                         {"contact_filters", s.t_filters}, {"stability", s.t_stability},
+                         {"motion", s.t_motion}};
   j["outputs"] = r.outputs;
   // every file the outputs depend on (a Makefile's dependencies: scripts/dataset)
   std::vector<std::string> inputs{fs::absolute(job.path).lexically_normal().string(), r.models.hand->yaml_path, r.models.hand->urdf_path};

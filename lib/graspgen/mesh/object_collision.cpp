@@ -11,6 +11,7 @@
 #include <fcl/geometry/shape/utility.h>
 #include <fcl/math/geometry.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <algorithm>
@@ -134,6 +135,13 @@ int ObjectCollision::buildNode(const std::vector<fcl::Triangle>& tris, int begin
 const fcl::CollisionObjectd& ObjectCollision::rssTree() const {
   std::call_once(rss_once_, [&] { rss_object_ = std::make_unique<const fcl::CollisionObjectd>(makeCollisionMesh(mesh_)); });
   return *rss_object_;
+}
+
+double ObjectCollision::distance(const fcl::CollisionObjectd& shape) const {
+  // the mesh first: FCL's distance table has (BVH, shape) pairs, not (shape, BVH)
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  return fcl::distance(&rssTree(), &shape, request, result);
 }
 
 std::size_t ObjectCollision::collideFcl(const fcl::CollisionObjectd& shape, const fcl::CollisionRequestd& request,

@@ -52,6 +52,10 @@ class ObjectCollision {
   // order (each contact's o1, the mesh, is null). Thread-safe.
   std::size_t collide(const fcl::CollisionObjectd& shape, const fcl::CollisionRequestd& request,
                       fcl::CollisionResultd& result) const;
+  // fcl::distance from the shape to the mesh through FCL's OBBRSS tree (built on first use): the
+  // least distance, <= 0 when they touch. Thread-safe. (The motion stage's clearances: shapes
+  // that are neither spheres nor clear by their bounding ball.)
+  double distance(const fcl::CollisionObjectd& shape) const;
   // FCL's triangle order (FCL's primitive_indices after its build), for tests
   const std::vector<unsigned>& fclOrder() const { return order_; }
 

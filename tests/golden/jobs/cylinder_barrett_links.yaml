@@ -6,6 +6,10 @@ frames: surface
 surface_points: 80
 rolls: 8
 contacts: links
+# no motion planning: the Barrett's power grasps here hold the can between the palm and almost
+# straight fingers, and no linear closing from an open pre-grasp (the list's motion contract) gets
+# there without a distal link sweeping through the can: with motion.plan all 28 are dropped
+motion: {plan: false}
 seed: 3
 threads: 2
 output:

@@ -1,0 +1,74 @@
+#include "graspgen/grasp/motion/approach.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "graspgen/grasp/motion/motion_model.hpp"
+#include "graspgen/grasp/motion/swept_clearance.hpp"
+#include "graspgen/hand/hand_model.hpp"
+
+namespace graspgen {
+
+std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g) {
+  const Mat3 R = g.X_OP.linear();
+  const Vec3 a = (R * m.motion->approach_P).normalized();
+  Vec3 u = R * m.motion->axis_P;
+  u = (u - u.dot(a) * a).normalized();
+  const Vec3 v = a.cross(u);
+  std::vector<Vec3> out;
+  auto add = [&](const Vec3& c) {
+    if (!(c.norm() > 0.5)) return;
+    for (const Vec3& o : out)
+      if (o.dot(c) > std::cos(10 * M_PI / 180)) return;
+    out.push_back(c.normalized());
+  };
+  add(a);
+  Vec3 centroid = Vec3::Zero();
+  int n = 0;
+  for (const auto* list : {&g.fingers, &g.link_contacts})
+    for (const FingerContact& c : *list)
+      if (c.status != ContactStatus::Rest) { centroid += c.p_O; ++n; }
+  if (n > 0 && (centroid / n - g.X_OP.translation()).norm() > 1e-6) add((centroid / n - g.X_OP.translation()).normalized());
+  const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
+  for (const Vec3& w : {u, Vec3(-u), v, Vec3(-v)}) add(c30 * a + s30 * w);
+  return out;
+}
+
+Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back) {
+  Pose X = X_grasp;
+  X.translation() -= back * a_O;
+  return X;
+}
+
+bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+  MotionScratch& s = d.motion;
+  const int links = int(m.hand.links.size());
+  const double c = m.options.motion.clearance;
+  HandSweep sweep;
+  sweep.pose = [&](double t) {
+    s.q = s.q_pre + t * (s.q_grasp - s.q_pre);
+    poseMotionHand(m, d, s.q, palmBackedOff(s.X_grasp, a_O, (1 - t) * backoff));
+  };
+  std::vector<double> joint_speed(links, 0.0);  // relative to the palm
+  for (int l = 0; l < links; ++l)
+    for (int j = 0; j < m.hand.nq(); ++j) joint_speed[l] += std::abs(s.q_grasp[j] - s.q_pre[j]) * m.motion->reach[j][l];
+  sweep.speed = joint_speed;
+  for (double& v : sweep.speed) v += backoff;
+  sweep.until.assign(links, 1.0);
+  for (int l = 0; l < links; ++l)
+    if (s.contact[l]) sweep.until[l] = sweep.speed[l] > c ? 1 - c / sweep.speed[l] : -1.0;
+  return sweepFree(m, d, sweep, m.options.contact_tolerance) && sweepSelfFree(m, d, sweep, joint_speed, c);
+}
+
+bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+  const double D = m.options.motion.approach_distance;
+  const Pose X_pre = palmBackedOff(d.motion.X_grasp, a_O, backoff);
+  forwardKinematics(m.hand, d.hand, d.motion.q_pre);
+  HandSweep sweep;
+  sweep.pose = [&](double t) { movePalm(d, palmBackedOff(X_pre, a_O, (1 - t) * D)); };
+  sweep.speed.assign(m.hand.links.size(), D);
+  sweep.until.assign(m.hand.links.size(), 1.0);
+  return sweepFree(m, d, sweep, m.options.contact_tolerance);
+}
+
+}  // namespace graspgen

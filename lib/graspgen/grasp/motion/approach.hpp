@@ -1,0 +1,28 @@
+#pragma once
+// The way in: the straight approach of the open hand from its stand-off to the pre-grasp palm
+// pose, then the closing from the pre-grasp posture to the grasp (GraspMotion's sequence,
+// io/grasp_list.hpp). Both are swept checks (swept_clearance.hpp), not tests of their end poses.
+#include <vector>
+
+#include "graspgen/grasp/planner_data.hpp"
+#include "graspgen/grasp/planner_model.hpp"
+#include "graspgen/io/grasp_list.hpp"
+
+namespace graspgen {
+
+// the directions tried, object frame, unit: the hand's approach axis at the grasp (R_OP
+// MotionModel::approach_P), the palm origin -> the contacts' centroid, then the axis tilted by
+// 30 deg toward +-axis_P and +-(approach x axis); one within 10 deg of an earlier one is left out
+std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g);
+// the palm pose `back` metres before the grasp's along the approach a (same rotation)
+Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back);
+// the closing: the joints go linearly from d.motion.q_pre to q_grasp while the palm moves on by
+// backoff along a to the grasp pose. Links that do not touch at the grasp stay free of the object
+// all the way; contact links (d.motion.contact) until their last step, the stretch over which
+// they move at most the clearance; no link pair collides that does not at the grasp
+bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);
+// the approach: the hand at d.motion.q_pre moves by approach_distance along a to the pre-grasp
+// palm pose (backoff before the grasp's) with every link free of the object
+bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);
+
+}  // namespace graspgen

@@ -1,0 +1,43 @@
+#pragma once
+// What the motion stage (plan_motion.hpp) reads off the hand once per run, shared by the planning
+// threads, and its scratch in each thread's PlannerData.
+#include <utility>
+#include <vector>
+
+#include "graspgen/core/types.hpp"
+
+namespace graspgen {
+
+struct PlannerModel;
+
+struct MotionModel {
+  // the hand's approach axis (palm origin -> where its fingers reach together, across the
+  // thumb-to-fingers axis: HandGraspAxis::approach_P, the pads' for a gripper), unit, palm frame;
+  // the first candidate way in. axis_P: that thumb-to-fingers axis (the other candidates tilt about it)
+  Vec3 approach_P = Vec3::UnitZ(), axis_P = Vec3::UnitX();
+  // how far the palm may back off for a pre-grasp: the hand's length at rest (a hand whose open
+  // fingers reach past the object, as the straight Barrett's do round a can, clears it so)
+  double max_backoff = 0.1;
+  std::vector<bool> opens;  // [nq] the pre-grasp opens the joint toward the rest (abduction joints keep the grasp's value)
+  // [nq][links] how far the link's points move at most per unit of the joint (revolute: their
+  // largest distance from its axis, any configuration; prismatic: 1), couplings folded in
+  std::vector<std::vector<double>> reach;
+  std::vector<std::vector<int>> chain;  // [links] the joints from the palm to the link, base first
+  // link pairs (a < b) the closing checks for self-collision: not allowed (hand.yaml, SRDF, parent
+  // and child) and apart at the open rest, at least one of them moved by a joint
+  std::vector<std::pair<int, int>> self_pairs;
+};
+
+// needs the model's link balls and (pads, links) its grasp axis: call it last in makePlannerModel
+MotionModel makeMotionModel(const PlannerModel& m);
+
+// a thread's scratch of the motion stage
+struct MotionScratch {
+  VecX q_grasp, q_pre, q;               // the grasp's joints, the pre-grasp's, a sweep's current
+  Pose X_grasp = Pose::Identity();      // the grasp's palm pose
+  std::vector<char> contact;            // [links] the link touches the object at the grasp
+  std::vector<double> free_until;       // [links] the sweep parameter up to which the link is certified free
+  int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing
+};
+
+}  // namespace graspgen

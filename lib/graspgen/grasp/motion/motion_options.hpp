@@ -1,0 +1,18 @@
+#pragma once
+// The options of the motion stage (grasp/motion/plan_motion.hpp): plain values, so that the job
+// (job/job_options.cpp, motion.*) takes its defaults from here.
+namespace graspgen {
+
+struct MotionOptions {
+  bool plan = true;                // false: no motion is planned, no grasp dropped for want of one
+  double clearance = 0.01;         // m: every link of the pre-grasp posture is at least this far from the object
+  double approach_distance = 0.1;  // m: stand-off -> pre-grasp palm pose
+  double retreat_distance = 0.1;   // m: the way out, joints at the grasp
+  double squeeze_force = 5.0;      // N per contact, along its inward normal (the shake's squeeze_force)
+  // joint stiffness of position-controlled fingers: the shake's finger drives
+  // (physics/shake_options.hpp, WorldOptions::stiffness and stiffness_linear; a test checks they agree)
+  double stiffness = 10.0;          // N m/rad, revolute joints
+  double stiffness_linear = 1000.0; // N/m, prismatic joints
+};
+
+}  // namespace graspgen

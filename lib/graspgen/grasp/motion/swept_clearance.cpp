@@ -1,0 +1,154 @@
+#include "graspgen/grasp/motion/swept_clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "graspgen/collision/hand_collision.hpp"
+#include "graspgen/grasp/hand_object_tests.hpp"
+#include "graspgen/grasp/motion/motion_model.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/object_queries.hpp"
+
+namespace graspgen {
+namespace {
+
+// a certificate keeps this much (m) in hand against rounding in the distance queries
+constexpr double kMargin = 1e-6;
+
+}  // namespace
+
+void poseMotionHand(const PlannerModel& m, PlannerData& d, const VecX& q, const Pose& X_OP) {
+  forwardKinematics(m.hand, d.hand, q);
+  movePalm(d, X_OP);
+}
+
+void movePalm(PlannerData& d, const Pose& X_OP) {
+  d.X_OP = X_OP;
+  d.X_PO = X_OP.inverse();
+}
+
+void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l) {
+  const Pose X_OL = d.X_OP * d.hand.X_PL[l];
+  const auto& shapes = m.hand.links[l].shapes;
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    fcl::CollisionObjectd& o = *d.collision.objects[l][i];
+    o.setTransform(X_OL * shapes[i].X_LS);
+    o.computeAABB();
+  }
+}
+
+double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling) {
+  const Pose X_OL = d.X_OP * d.hand.X_PL[l];
+  const SurfaceQuery& surface = m.object.surface();
+  double clear = std::numeric_limits<double>::infinity();
+  bool posed = false;
+  for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
+    // the bounding ball: exact for a sphere, a lower bound for any shape
+    const auto& [c_L, r] = m.link_balls[l][i];
+    double bound = surface.distanceBeyond(X_OL * c_L, r + floor, &d.nearest_triangle[l][i]) - r;
+    const ShapeBounds& sb = m.shape_bounds[l][i];
+    if (bound > ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
+    } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
+      // its outer capsule (which holds it) clear of the surface by ceiling, half of it, ...
+      // down to floor: a bound within a factor 2, at the cost of a few tree walks (FCL's distance
+      // of a cylinder to a mesh costs far more)
+      const Vec3 a = X_OL * sb.a, b = X_OL * sb.b;
+      for (double delta = ceiling; delta > floor; delta *= 0.5)
+        if (!surface.segmentWithin(a, b, sb.r + delta)) {
+          bound = std::max(bound, delta);
+          break;
+        }
+    } else {
+      if (!posed) poseLinkShapes(m, d, l);
+      posed = true;
+      bound = std::max(bound, m.object_collision.distance(*d.collision.objects[l][i]));
+    }
+    clear = std::min(clear, bound);
+  }
+  return clear;
+}
+
+double linkDistance(const PlannerModel& m, PlannerData& d, int l) {
+  const Pose X_OL = d.X_OP * d.hand.X_PL[l];
+  double dist = std::numeric_limits<double>::infinity();
+  poseLinkShapes(m, d, l);
+  for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
+    const ShapeBounds& sb = m.shape_bounds[l][i];
+    dist = std::min(dist, sb.kind == ShapeBounds::Kind::Sphere ? m.object.surface().surfaceDistance(X_OL * sb.a) - sb.r
+                                                               : m.object_collision.distance(*d.collision.objects[l][i]));
+  }
+  return dist;
+}
+
+bool handClearBy(const PlannerModel& m, PlannerData& d, double c) {
+  // the link that failed last first (the next opening or palm pose is usually stopped by it),
+  // and the inside tests only once every link is clear. A link whose bounds do not show it clear
+  // is measured exactly (FCL)
+  const int links = int(m.hand.links.size());
+  int& last = d.motion.last_blocker;
+  auto clear = [&](int l) { return linkClearance(m, d, l, c, c) >= c || linkDistance(m, d, l) >= c; };
+  if (last >= 0 && last < links && !clear(last)) return false;
+  for (int l = 0; l < links; ++l)
+    if (l != last && !clear(l)) {
+      last = l;
+      return false;
+    }
+  for (int l = 0; l < links; ++l)
+    if (linkBuried(m, d, l)) return false;
+  return true;
+}
+
+bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
+  const int links = int(m.hand.links.size());
+  std::vector<double>& free_until = d.motion.free_until;
+  free_until.assign(links, -1.0);
+  double t = 0;
+  for (;;) {
+    s.pose(t);
+    double next = 1;
+    for (int l = 0; l < links; ++l) {
+      if (s.until[l] < t) continue;
+      if (free_until[l] < t) {
+        const double v = std::max(s.speed[l], 1e-12);
+        const double D = linkClearance(m, d, l, resolution, m.options.motion.clearance);
+        if (D > resolution) {
+          free_until[l] = t + (D - kMargin) / v;
+        } else {
+          poseLinkShapes(m, d, l);
+          if (linkTouchesObject(m, d, l)) return false;
+          free_until[l] = t + resolution / v;
+        }
+      }
+      if (free_until[l] < s.until[l]) next = std::min(next, free_until[l]);
+    }
+    if (t >= 1) return true;
+    t = std::min(1.0, std::max(next, t + 1e-9));
+  }
+}
+
+bool sweepSelfFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, const std::vector<double>& joint_speed, double step) {
+  const auto& pairs = m.motion->self_pairs;
+  double fastest = 0;
+  for (double v : joint_speed) fastest = std::max(fastest, v);
+  if (fastest <= 0) return true;  // a rigid motion: the hand as it is at the grasp
+  const int n = std::max(1, int(std::ceil(fastest / step)));
+  std::vector<char> touched(pairs.size(), 0);
+  bool any = false;
+  for (int k = 0; k <= n; ++k) {
+    s.pose(double(k) / n);
+    for (int l = 0; l < int(m.hand.links.size()); ++l) poseLinkShapes(m, d, l);
+    for (size_t p = 0; p < pairs.size(); ++p) {
+      const auto [a, b] = pairs[p];
+      if (joint_speed[a] <= 0 && joint_speed[b] <= 0) continue;  // neither moves: as it is at the grasp
+      const bool hit = linksTouch(m, d, a, b);
+      if (k < n && hit) touched[p] = any = true;
+      if (k == n && !hit && touched[p]) return false;  // touching on the way, apart at the end
+    }
+    if (k == n - 1 && !any) return true;  // nothing touched before the end: the end decides nothing
+  }
+  return true;
+}
+
+}  // namespace graspgen

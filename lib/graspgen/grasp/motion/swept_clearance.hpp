@@ -1,0 +1,50 @@
+#pragma once
+// How far the hand is from the object, and whether it stays free along a motion: the tests of the
+// motion stage (pre-grasp clearance, approach, closing, retreat). Free functions over the planner
+// model and a thread's data, as hand_object_tests.hpp; the hand is the one posed in d (d.hand,
+// d.collision, palm at d.X_OP).
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "graspgen/grasp/planner_data.hpp"
+#include "graspgen/grasp/planner_model.hpp"
+
+namespace graspgen {
+
+// the hand at joints q (FK of every link) and palm pose X_OP. The links' collision objects are
+// posed when a test needs them (poseLinkShapes): most links of a sweep are certified free
+void poseMotionHand(const PlannerModel& m, PlannerData& d, const VecX& q, const Pose& X_OP);
+// only the palm moved (a rigid sweep): FK kept
+void movePalm(PlannerData& d, const Pose& X_OP);
+// link l's collision objects at d.X_OP and d.hand
+void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l);
+// a lower bound on the distance from link l's shapes to the object surface when it exceeds floor,
+// else a value <= floor (the link may touch): bounding balls (exact for a sphere); for a shape
+// whose ball is within `ceiling` of the surface, a cylinder's capsule tested at ceiling, half of
+// it, ... down to floor, and FCL's distance for any other shape. Says nothing of a link buried in
+// the object.
+double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling);
+// the exact distance of link l's shapes to the object surface (a sphere's, FCL's for the others)
+double linkDistance(const PlannerModel& m, PlannerData& d, int l);
+// every link is at least c from the object and none is inside it (the pre-grasp test)
+bool handClearBy(const PlannerModel& m, PlannerData& d, double c);
+
+// a motion of the hand over t in [0, 1]: pose(t) poses it (poseMotionHand or movePalm); no point of
+// link l moves more than speed[l] per unit of t; link l is checked for t <= until[l] (< 0: never)
+struct HandSweep {
+  std::function<void(double)> pose;
+  std::vector<double> speed, until;
+};
+// no checked link touches the object over the motion, which must start outside it (a link
+// cannot be buried without crossing the surface first). Conservative advancement: a link at
+// distance D is free while its points move less than D; nearer than `resolution` it is tested
+// (FCL) at steps of that length. Uses d.motion.free_until.
+// A pose of a sweep must leave the collision objects to poseLinkShapes (poseMotionHand, movePalm).
+bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution);
+// no link pair of MotionModel::self_pairs touches along the motion at samples where no link
+// moves more than step between them relative to the palm (joint_speed[l], per unit t), unless the
+// pair touches at its end as well (t = 1); pairs of links the joints do not move are left out
+bool sweepSelfFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, const std::vector<double>& joint_speed, double step);
+
+}  // namespace graspgen

@@ -1,0 +1,264 @@
+// The motion stage (grasp/motion/): pre-grasp clearance, swept approach, squeeze posture and the
+// dropping of grasps with no way in, each against an oracle of its own (the geometry of a slide
+// hand and boxes, the closed form of a planar finger, FCL's own distance).
+#include <gtest/gtest.h>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "../slide_hand.hpp"
+#include "../test_temp.hpp"
+#include "graspgen/grasp/grasp_planner.hpp"
+#include "graspgen/grasp/motion/approach.hpp"
+#include "graspgen/grasp/motion/motion_model.hpp"
+#include "graspgen/grasp/motion/plan_motion.hpp"
+#include "graspgen/grasp/motion/pregrasp_posture.hpp"
+#include "graspgen/grasp/motion/squeeze_posture.hpp"
+#include "graspgen/grasp/motion/swept_clearance.hpp"
+#include "graspgen/grasp/planner_data.hpp"
+#include "graspgen/grasp/planner_stages.hpp"
+#include "graspgen/hand/finger_workspace.hpp"
+#include "graspgen/hand/hand_model.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/primitives.hpp"
+
+using namespace graspgen;
+
+namespace {
+
+struct Setup {
+  PlannerOptions options;
+  std::shared_ptr<const HandModel> hand;
+  std::shared_ptr<const HandWorkspace> workspace;
+  std::shared_ptr<const ObjectModel> object;
+  std::optional<PlannerModel> model;
+  std::optional<PlannerData> data;
+};
+
+std::unique_ptr<Setup> setup(const TriangleMesh& mesh, const std::string& hand_yaml, double sample_step, const PlannerOptions& options = {}) {
+  auto s = std::make_unique<Setup>();
+  s->hand = loadHand(hand_yaml);
+  ObjectModelOptions oo;
+  oo.sample_step = sample_step;
+  s->object = buildObjectModel(mesh, "test mesh", oo);
+  WorkspaceOptions wo;
+  wo.cache_dir = test::scratchDir("cache").string();
+  s->workspace = buildHandWorkspace(*s->hand, wo);
+  s->options = options;
+  s->model.emplace(makePlannerModel(*s->object, *s->hand, *s->workspace, s->options));
+  s->data.emplace(makePlannerData(*s->model));
+  return s;
+}
+
+std::string shipped(const std::string& hand) { return std::string(GRASPGEN_SOURCE_DIR) + "/hands/" + hand + "/hand.yaml"; }
+
+TriangleMesh boxAt(const Vec3& size, const Vec3& centre) {
+  Pose X = Pose::Identity();
+  X.translation() = centre;
+  return makeBox(size).transformed(X);
+}
+
+// the slide hand (tests/slide_hand.hpp) holding the 4 cm box at z = 0.1 between its fingertips
+// (q = 0.02: the tips' spheres on the faces x = -+0.02), palm at the object origin
+struct SlideGrasp {
+  std::unique_ptr<Setup> s;
+  Grasp g;
+};
+
+SlideGrasp slideGrasp(const TriangleMesh& extra) {
+  TriangleMesh mesh = boxAt(Vec3(0.04, 0.04, 0.04), Vec3(0, 0, 0.1));
+  mesh.append(extra);
+  SlideGrasp sg;
+  PlannerOptions o;
+  o.motion.clearance = 0.011;  // half open leaves the tips 1 cm from the box: too near; 3/4 open, 1.5 cm
+  sg.s = setup(mesh, test::writeSlideHand(test::scratchDir("slide"), "slide"), 0.005, o);
+  PlannerData& d = *sg.s->data;
+  sampleFrame(*sg.s->model, d, Pose::Identity());
+  d.q = VecX::Constant(2, 0.02);
+  for (int side : {-1, 1}) {
+    FingerContact c;
+    c.finger = side < 0 ? "left" : "right";
+    c.in_contact = true;
+    c.status = ContactStatus::Contact;
+    c.p_O = Vec3(0.02 * side, 0, 0.1);
+    c.n_O = Vec3(side, 0, 0);
+    sg.g.fingers.push_back(c);
+  }
+  sg.g.joints = sg.s->hand->namedJointValues(d.q);
+  return sg;
+}
+
+}  // namespace
+
+TEST(Motion, SweptApproachCatchesAnObstacleInTheMiddleThatTheEndPosesMiss) {
+  // oracle: the left fingertip (r 1 cm, at x = -0.045 when 3/4 open) passes z = 0.05 on its way
+  // from the stand-off (z = 0) to the pre-grasp (z = 0.1); a 2 mm plate there is clear of both ends
+  const TriangleMesh plate = boxAt(Vec3(0.03, 0.03, 0.002), Vec3(-0.045, 0, 0.05));
+  for (bool blocked : {false, true}) {
+    SlideGrasp sg = slideGrasp(blocked ? plate : TriangleMesh());
+    const PlannerModel& m = *sg.s->model;
+    PlannerData& d = *sg.s->data;
+    d.motion.q_grasp = d.q;
+    d.motion.X_grasp = d.X_OP;
+    d.motion.contact.assign(m.hand.links.size(), 0);
+    ASSERT_TRUE(clearPregrasp(m, d, Pose::Identity()));
+    EXPECT_NEAR(d.motion.q_pre[0], 0.005, 1e-12) << "3/4 open";
+    const Vec3 a = Vec3::UnitZ();
+    const double D = m.options.motion.approach_distance;
+    for (double back : {0.0, D}) {  // both end poses clear, with or without the plate
+      poseMotionHand(m, d, d.motion.q_pre, palmBackedOff(Pose::Identity(), a, back));
+      EXPECT_TRUE(handClearBy(m, d, 0.01)) << "end pose " << back;
+    }
+    EXPECT_EQ(approachFree(m, d, a, 0.0), !blocked);
+  }
+}
+
+TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {
+  // oracle: a wide plate at z = 0.05 between the palm (top z = 0.02) and the fingertips (bottom
+  // z = 0.09) leaves the grasp itself free, but every candidate approach comes from below (+z
+  // within 30 deg) and drives the tips through it, backed off or not
+  const TriangleMesh plate = boxAt(Vec3(0.4, 0.4, 0.002), Vec3(0, 0, 0.05));
+  for (bool blocked : {false, true}) {
+    SlideGrasp sg = slideGrasp(blocked ? plate : TriangleMesh());
+    PlannerData& d = *sg.s->data;
+    const bool planned = planGraspMotion(*sg.s->model, d, sg.g);
+    EXPECT_EQ(planned, !blocked);
+    EXPECT_EQ(sg.g.motion.planned, !blocked);
+    EXPECT_EQ(d.outcome.counts.no_way_in, blocked ? 1u : 0u);
+    EXPECT_EQ(d.outcome.counts.motion_approach_blocked, blocked ? 1u : 0u);
+    if (blocked) {
+      EXPECT_EQ(d.outcome.stage, FrameStage::Motion);
+      EXPECT_STREQ(frameStageName(d.outcome.stage), "motion");
+      continue;
+    }
+    const GraspMotion& mo = sg.g.motion;
+    EXPECT_NEAR(mo.approach_O.z(), 1.0, 1e-9) << "the slide hand's approach axis: palm -> between its fingertips";
+    EXPECT_DOUBLE_EQ(mo.pregrasp_backoff, 0.0);
+    EXPECT_NEAR(mo.retreat_O.z(), -1.0, 1e-9) << "the reverse of the approach";
+    ASSERT_EQ(mo.pregrasp.size(), 2u);
+    EXPECT_NEAR(mo.pregrasp[0].second, 0.005, 1e-12);
+    EXPECT_NEAR(mo.pregrasp[1].second, 0.005, 1e-12);
+    // squeeze: each slide pushes its tip inward by force / stiffness_linear (J = the slide axis)
+    const MotionOptions& o = sg.s->options.motion;
+    ASSERT_EQ(mo.squeeze.size(), 2u);
+    EXPECT_NEAR(mo.squeeze[0].second, 0.02 + o.squeeze_force / o.stiffness_linear, 1e-12);
+    EXPECT_NEAR(mo.squeeze[1].second, 0.02 + o.squeeze_force / o.stiffness_linear, 1e-12);
+  }
+}
+
+TEST(Motion, ClosingThatSweepsALinkThroughTheObjectIsBlocked) {
+  // oracle: closing from the open rest with the palm backed off 4 cm along +z, the left tip's
+  // centre runs straight from (-0.05, 0.06) to (-0.03, 0.1) (x, z); a 4 mm cube at the middle,
+  // (-0.04, 0.08), is 2 cm from both ends (clear of the 1 cm tip there) and in the tip's way.
+  // Moved out to x = -0.1 it is in nobody's way.
+  for (double x : {-0.1, -0.04}) {
+    SlideGrasp sg = slideGrasp(boxAt(Vec3(0.004, 0.004, 0.004), Vec3(x, 0, 0.08)));
+    const PlannerModel& m = *sg.s->model;
+    PlannerData& d = *sg.s->data;
+    d.motion.q_grasp = d.q;
+    d.motion.X_grasp = d.X_OP;
+    d.motion.contact.assign(m.hand.links.size(), 1);  // both tips touch at the grasp
+    d.motion.q_pre = m.hand.q_rest;
+    const Vec3 a = Vec3::UnitZ();
+    poseMotionHand(m, d, d.motion.q_pre, palmBackedOff(d.motion.X_grasp, a, 0.04));
+    EXPECT_TRUE(handClearBy(m, d, 0.005)) << "the start is clear";
+    EXPECT_EQ(closingFree(m, d, a, 0.04), x < -0.05) << x;
+  }
+}
+
+TEST(Motion, SqueezeOfAPlanarTwoLinkFingerIsTheClosedForm) {
+  // oracle: q_s = q + K^-1 J^T F for a planar finger of links L1, L2 about z, F = -f n at its tip:
+  // J = [[-L1 s1 - L2 s12, -L2 s12], [L1 c1 + L2 c12, L2 c12]]; and the tip moves along -n
+  const auto dir = test::scratchDir("planar");
+  std::ofstream(dir / "planar.urdf") << R"(<robot name="planar">
+  <link name="palm"/>
+  <link name="l1"><collision><origin xyz="0.025 0 0" rpy="0 1.5707963 0"/><geometry><cylinder radius="0.005" length="0.05"/></geometry></collision></link>
+  <link name="l2"><collision><origin xyz="0.04 0 0"/><geometry><sphere radius="0.005"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="palm"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.05 0 0"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+</robot>
+)";
+  std::ofstream(dir / "hand.yaml") << "name: planar\nurdf: planar.urdf\npalm_link: palm\nfingers:\n"
+                                      "  - {name: a, tip_link: l2, tip_offset: [0.04, 0, 0], tip_radius: 0.005}\n";
+  const auto hand = loadHand((dir / "hand.yaml").string());
+  const double L1 = 0.05, L2 = 0.04, f = 5.0, K = 10.0;
+  const VecX q = (VecX(2) << 0.3, 0.7).finished();
+  HandData data = makeHandData(*hand);
+  forwardKinematics(*hand, data, q);
+  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]), s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
+  const Vec3 tip(L1 * c1 + L2 * c12, L1 * s1 + L2 * s12, 0);
+  ASSERT_NEAR((data.X_PL[hand->linkIndex("l2")] * Vec3(L2, 0, 0) - tip).norm(), 0, 1e-12);
+  const Vec3 n = Vec3(1, 2, 0).normalized();  // the object's outward normal there
+  const VecX qs = squeezePosture(*hand, data, q, {{hand->linkIndex("l2"), tip, n}}, f, K, 1000.0);
+  const Eigen::Vector2d F(-f * n.x(), -f * n.y());
+  Eigen::Matrix2d J;
+  J << -L1 * s1 - L2 * s12, -L2 * s12, L1 * c1 + L2 * c12, L2 * c12;
+  const Eigen::Vector2d want = q + J.transpose() * F / K;
+  EXPECT_NEAR(qs[0], want[0], 1e-12);
+  EXPECT_NEAR(qs[1], want[1], 1e-12);
+  forwardKinematics(*hand, data, qs);
+  EXPECT_LT((data.X_PL[hand->linkIndex("l2")] * Vec3(L2, 0, 0) - tip).dot(n), 0.0) << "the tip moves into the object";
+  // a force no joint range can take: the targets stop at the limits
+  const VecX big = squeezePosture(*hand, data, q, {{hand->linkIndex("l2"), tip, n}}, 1e5, K, 1000.0);
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(big[i] == hand->q_lower[i] || big[i] == hand->q_upper[i]) << big[i];
+}
+
+TEST(Motion, PregraspIsClearByTheClearanceOnShippedHands) {
+  // oracle: FCL's own distance from every link shape to the object's mesh (a BVH of its own),
+  // for every planned grasp's pre-grasp posture at its backed-off palm pose
+  struct Case {
+    std::string hand;
+    ContactKind contacts;
+  };
+  // (the Barrett's link grasps of the can get no way in: the golden job cylinder_barrett_links says why)
+  for (const Case& k : {Case{"sah", ContactKind::Fingertips}, Case{"allegro", ContactKind::Fingertips}, Case{"sah", ContactKind::Links},
+                        Case{"franka_hand", ContactKind::Pads}}) {
+    PlannerOptions o;
+    o.contacts = k.contacts;
+    o.frames = FrameKind::Surface;
+    o.surface.points = 40;
+    o.surface.rolls = 4;
+    if (k.contacts == ContactKind::Pads) {
+      o.min_contacts = 2;
+      o.torsional_friction = 0.01;
+    }
+    const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);  // objects/cylinder.yaml's
+    const auto s = setup(mesh, shipped(k.hand), 0.0065, o);
+    const PlannerResult r = planGrasps(*s->object, *s->hand, *s->workspace, o);
+    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+    bvh->beginModel();
+    for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    bvh->endModel();
+    const fcl::CollisionObjectd object(bvh);
+    ASSERT_GT(r.grasps.size(), 0u) << k.hand << ": " << r.stats.no_way_in << " without a way in (pre-grasp " << r.stats.motion_no_pregrasp
+                                   << ", closing " << r.stats.motion_closing_blocked << ", approach " << r.stats.motion_approach_blocked
+                                   << ", retreat " << r.stats.motion_retreat_blocked << ")";
+    HandData data = makeHandData(*s->hand);
+    HandCollisionData cd = makeHandCollisionData(*s->hand);
+    for (const Grasp& g : r.grasps) {
+      ASSERT_TRUE(g.motion.planned) << k.hand << " frame " << g.frame_index;
+      VecX q = s->hand->q_rest;
+      for (const auto& [name, v] : g.motion.pregrasp)
+        for (int a = 0; a < s->hand->nq(); ++a)
+          if (s->hand->q_names[a] == name) q[a] = v;
+      forwardKinematics(*s->hand, data, q);
+      poseHand(*s->hand, data, palmBackedOff(g.X_OP, g.motion.approach_O, g.motion.pregrasp_backoff), cd);
+      double least = 1e9;
+      for (const auto& shapes : cd.objects)
+        for (const auto& shape : shapes) {
+          fcl::DistanceResultd res;
+          least = std::min(least, fcl::distance(&object, shape.get(), fcl::DistanceRequestd(), res));
+        }
+      EXPECT_GE(least, o.motion.clearance - 1e-9) << k.hand << " frame " << g.frame_index;
+      EXPECT_NEAR(g.motion.approach_O.norm(), 1.0, 1e-12);
+      EXPECT_NEAR(g.motion.retreat_O.norm(), 1.0, 1e-12);
+    }
+    EXPECT_EQ(r.stats.force_closure, r.grasps.size());
+    std::cout << k.hand << ": " << r.grasps.size() << " with a way in, " << r.stats.no_way_in << " without\n";
+  }
+}
