@@ -139,3 +139,31 @@ TEST(GraspPart, AMergeWithoutTheLastShardIsRefused) {
     EXPECT_NE(std::string(e.what()).find("shard 3/3 of this job is missing"), std::string::npos) << e.what();
   }
 }
+
+TEST(GraspPart, AGraspsMotionRoundTripsExactly) {
+  // a merge writes what the unsharded run writes: the way in and out travels in the part, bit
+  // for bit (hex floats)
+  const fs::path dir = graspgen::test::scratchDir("part_motion");
+  GraspPart a = everyStatusPart();
+  Grasp& g = a.grasps[0];
+  g.joints = {{"j1", 0.1}, {"j2", 0.2}};
+  GraspMotion& m = g.motion;
+  m.planned = true;
+  m.pregrasp = {{"j1", 1.0 / 3}, {"j2", -0.25}};
+  m.squeeze = {{"j1", 0.125}, {"j2", 2.0 / 7}};
+  m.approach_O = Vec3(0.6, 0.0, 0.8);
+  m.retreat_O = Vec3(0, 0, 1);
+  m.approach_distance = 0.1;
+  m.pregrasp_backoff = 0.04;
+  m.retreat_distance = 0.07;
+  writeFileAtomic(dir / "a.part", graspPartText(a));
+  const Grasp b = readGraspPart((dir / "a.part").string()).grasps.at(0);
+  EXPECT_TRUE(b.motion.planned);
+  EXPECT_EQ(b.motion.pregrasp, m.pregrasp);
+  EXPECT_EQ(b.motion.squeeze, m.squeeze);
+  EXPECT_EQ(b.motion.approach_O, m.approach_O);
+  EXPECT_EQ(b.motion.retreat_O, m.retreat_O);
+  EXPECT_EQ(b.motion.approach_distance, m.approach_distance);
+  EXPECT_EQ(b.motion.pregrasp_backoff, m.pregrasp_backoff);
+  EXPECT_EQ(b.motion.retreat_distance, m.retreat_distance);
+}

@@ -4,6 +4,7 @@
 #include <fcl/narrowphase/collision_object.h>
 
 #include "graspgen/grasp/link_certificates.hpp"
+#include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
@@ -21,6 +22,7 @@ PlannerData makePlannerData(const PlannerModel& model) {
   d.nearest_triangle.resize(links);
   for (size_t l = 0; l < links; ++l) d.nearest_triangle[l].assign(model.hand.links[l].shapes.size(), -1);
   clearCertificates(d);
+  if (model.motion) d.motion = makeMotionScratch(*model.motion);
   if (model.pads) d.pad.probe = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(1e-9, 1e-9, 1e-9));
   return d;
 }

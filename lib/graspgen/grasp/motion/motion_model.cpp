@@ -1,5 +1,8 @@
 #include "graspgen/grasp/motion/motion_model.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision_object.h>
+
 #include <algorithm>
 
 #include "graspgen/collision/hand_collision.hpp"
@@ -69,7 +72,27 @@ MotionModel makeMotionModel(const PlannerModel& m) {
     for (size_t b = a + 1; b < hand.links.size(); ++b)
       if ((moved(a) || moved(b)) && !hand.collisionAllowed(int(a), int(b)) && !linksCollide(hand, cd, int(a), int(b)))
         mm.self_pairs.emplace_back(int(a), int(b));
+  for (double level = m.options.motion.clearance; level > m.options.contact_tolerance; level *= 0.5) mm.levels.push_back(level);
+  mm.grown_boxes.resize(hand.links.size());
+  for (size_t l = 0; l < hand.links.size(); ++l)
+    for (const LinkShape& s : hand.links[l].shapes) {
+      auto& grown = mm.grown_boxes[l].emplace_back();
+      if (s.geometry->getNodeType() != fcl::GEOM_BOX) continue;
+      const Vec3 side = static_cast<const fcl::Boxd&>(*s.geometry).side;
+      for (double level : mm.levels) grown.push_back(std::make_shared<fcl::Boxd>(side + Vec3::Constant(2 * level)));
+    }
   return mm;
+}
+
+MotionScratch makeMotionScratch(const MotionModel& mm) {
+  MotionScratch s;
+  s.grown_boxes.resize(mm.grown_boxes.size());
+  for (size_t l = 0; l < mm.grown_boxes.size(); ++l)
+    for (const auto& levels : mm.grown_boxes[l]) {
+      auto& objects = s.grown_boxes[l].emplace_back();
+      for (const auto& g : levels) objects.push_back(std::make_shared<fcl::CollisionObjectd>(g));
+    }
+  return s;
 }
 
 }  // namespace graspgen

@@ -1,10 +1,16 @@
 #pragma once
 // What the motion stage (plan_motion.hpp) reads off the hand once per run, shared by the planning
 // threads, and its scratch in each thread's PlannerData.
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "graspgen/core/types.hpp"
+
+namespace fcl {
+template <typename S> class CollisionGeometry;
+template <typename S> class CollisionObject;
+}
 
 namespace graspgen {
 
@@ -26,6 +32,11 @@ struct MotionModel {
   // link pairs (a < b) the closing checks for self-collision: not allowed (hand.yaml, SRDF, parent
   // and child) and apart at the open rest, at least one of them moved by a joint
   std::vector<std::pair<int, int>> self_pairs;
+  // [links][shapes][k] a box shape grown by levels[k] on every side (empty for other shapes): a
+  // box clear of the object when grown by d is at least d from it, and FCL's boolean test of a
+  // box costs far less than its distance
+  std::vector<double> levels;  // clearance, clearance / 2, ... down to contact_tolerance
+  std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>>>> grown_boxes;
 };
 
 // needs the model's link balls and (pads, links) its grasp axis: call it last in makePlannerModel
@@ -38,6 +49,11 @@ struct MotionScratch {
   std::vector<char> contact;            // [links] the link touches the object at the grasp
   std::vector<double> free_until;       // [links] the sweep parameter up to which the link is certified free
   int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing
+  // [links][shapes][k] collision objects of MotionModel::grown_boxes (built before the threads start)
+  std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>>> grown_boxes;
 };
+
+// a thread's scratch for the model (makePlannerData calls it, before the threads start)
+MotionScratch makeMotionScratch(const MotionModel& mm);
 
 }  // namespace graspgen

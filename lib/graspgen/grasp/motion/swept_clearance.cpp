@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fcl/narrowphase/collision.h>
+
 #include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/grasp/hand_object_tests.hpp"
 #include "graspgen/grasp/motion/motion_model.hpp"
@@ -39,9 +41,25 @@ void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l) {
   }
 }
 
+namespace {
+
+// shape i of link l grown by MotionModel::levels[k] touches the object (link l posed at d.X_OP)
+bool grownBoxTouches(const PlannerModel& m, PlannerData& d, int l, size_t i, size_t k) {
+  fcl::CollisionObjectd& o = *d.motion.grown_boxes[l][i][k];
+  o.setTransform(d.X_OP * d.hand.X_PL[l] * m.hand.links[l].shapes[i].X_LS);
+  o.computeAABB();
+  if (!o.getAABB().overlap(m.object_collision.aabb())) return false;
+  fcl::CollisionResultd res;
+  m.object_collision.collide(o, fcl::CollisionRequestd(), res);
+  return res.isCollision();
+}
+
+}  // namespace
+
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling) {
   const Pose X_OL = d.X_OP * d.hand.X_PL[l];
   const SurfaceQuery& surface = m.object.surface();
+  const std::vector<double>& levels = m.motion->levels;
   double clear = std::numeric_limits<double>::infinity();
   bool posed = false;
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
@@ -60,6 +78,13 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
           bound = std::max(bound, delta);
           break;
         }
+    } else if (!m.motion->grown_boxes[l][i].empty()) {
+      // a box: the same ladder of grown boxes (the levels at or below ceiling)
+      for (size_t k = 0; k < levels.size(); ++k)
+        if (levels[k] <= ceiling * (1 + 1e-9) && levels[k] > floor && !grownBoxTouches(m, d, l, i, k)) {
+          bound = std::max(bound, levels[k]);
+          break;
+        }
     } else {
       if (!posed) poseLinkShapes(m, d, l);
       posed = true;
@@ -70,25 +95,29 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
   return clear;
 }
 
-double linkDistance(const PlannerModel& m, PlannerData& d, int l) {
+bool linkClearBy(const PlannerModel& m, PlannerData& d, int l, double c) {
   const Pose X_OL = d.X_OP * d.hand.X_PL[l];
-  double dist = std::numeric_limits<double>::infinity();
   poseLinkShapes(m, d, l);
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
     const ShapeBounds& sb = m.shape_bounds[l][i];
-    dist = std::min(dist, sb.kind == ShapeBounds::Kind::Sphere ? m.object.surface().surfaceDistance(X_OL * sb.a) - sb.r
-                                                               : m.object_collision.distance(*d.collision.objects[l][i]));
+    if (sb.kind == ShapeBounds::Kind::Sphere) {
+      if (m.object.surface().surfaceDistance(X_OL * sb.a) - sb.r < c) return false;
+    } else if (!m.motion->grown_boxes[l][i].empty() && std::abs(m.motion->levels[0] - c) < 1e-12) {
+      if (grownBoxTouches(m, d, l, i, 0)) return false;
+    } else if (m.object_collision.distance(*d.collision.objects[l][i]) < c) {
+      return false;
+    }
   }
-  return dist;
+  return true;
 }
 
 bool handClearBy(const PlannerModel& m, PlannerData& d, double c) {
   // the link that failed last first (the next opening or palm pose is usually stopped by it),
   // and the inside tests only once every link is clear. A link whose bounds do not show it clear
-  // is measured exactly (FCL)
+  // is tested exactly (FCL)
   const int links = int(m.hand.links.size());
   int& last = d.motion.last_blocker;
-  auto clear = [&](int l) { return linkClearance(m, d, l, c, c) >= c || linkDistance(m, d, l) >= c; };
+  auto clear = [&](int l) { return linkClearance(m, d, l, c, c) >= c || linkClearBy(m, d, l, c); };
   if (last >= 0 && last < links && !clear(last)) return false;
   for (int l = 0; l < links; ++l)
     if (l != last && !clear(l)) {

@@ -22,11 +22,13 @@ void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l);
 // a lower bound on the distance from link l's shapes to the object surface when it exceeds floor,
 // else a value <= floor (the link may touch): bounding balls (exact for a sphere); for a shape
 // whose ball is within `ceiling` of the surface, a cylinder's capsule tested at ceiling, half of
-// it, ... down to floor, and FCL's distance for any other shape. Says nothing of a link buried in
+// it, ... down to floor, a box grown by the MotionModel::levels, and FCL's distance for any other
+// shape (a mesh). Says nothing of a link buried in
 // the object.
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling);
-// the exact distance of link l's shapes to the object surface (a sphere's, FCL's for the others)
-double linkDistance(const PlannerModel& m, PlannerData& d, int l);
+// every shape of link l is at least c from the object surface: a sphere's exact distance, a box
+// grown by c (the clearance) not touching it, FCL's distance for the others
+bool linkClearBy(const PlannerModel& m, PlannerData& d, int l, double c);
 // every link is at least c from the object and none is inside it (the pre-grasp test)
 bool handClearBy(const PlannerModel& m, PlannerData& d, double c);
 
