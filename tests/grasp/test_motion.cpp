@@ -208,7 +208,7 @@ TEST(Motion, SqueezeOfAPlanarTwoLinkFingerIsTheClosedForm) {
   for (int i = 0; i < 2; ++i) EXPECT_TRUE(big[i] == hand->q_lower[i] || big[i] == hand->q_upper[i]) << big[i];
 }
 
-TEST(Motion, PregraspIsClearByTheClearanceOnShippedHands) {
+TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
   // oracle: FCL's own distance from every link shape to the object's mesh (a BVH of its own),
   // for every planned grasp's pre-grasp posture at its backed-off palm pose
   struct Case {
@@ -259,6 +259,18 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHands) {
       EXPECT_NEAR(g.motion.retreat_O.norm(), 1.0, 1e-12);
     }
     EXPECT_EQ(r.stats.force_closure, r.grasps.size());
+    // the same motions, bit for bit, whatever the thread count (each thread's scratch keeps only
+    // search hints between grasps)
+    PlannerOptions o2 = o;
+    o2.threads = 2;
+    const PlannerResult r2 = planGrasps(*s->object, *s->hand, *s->workspace, o2);
+    ASSERT_EQ(r2.grasps.size(), r.grasps.size()) << k.hand;
+    for (size_t i = 0; i < r.grasps.size(); ++i) {
+      const GraspMotion &x = r.grasps[i].motion, &y = r2.grasps[i].motion;
+      EXPECT_TRUE(x.pregrasp == y.pregrasp && x.squeeze == y.squeeze && x.approach_O == y.approach_O && x.retreat_O == y.retreat_O &&
+                  x.pregrasp_backoff == y.pregrasp_backoff)
+          << k.hand << " grasp " << i;
+    }
     std::cout << k.hand << ": " << r.grasps.size() << " with a way in, " << r.stats.no_way_in << " without\n";
   }
 }
