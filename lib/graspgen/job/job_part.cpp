@@ -26,12 +26,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-constexpr const char* kFormat = "graspgen-part/1";
+constexpr const char* kFormat = "graspgen-part/2";  // 2: the motion stage (counts, times, each grasp's motion)
 constexpr const char* kCheck = "check grasps ";
 
 // the counters (statCounters) are written by name; the histograms, fingers and seconds apart
 constexpr double PlannerStats::*kSeconds[] = {&PlannerStats::t_rejection, &PlannerStats::t_search, &PlannerStats::t_ik,
-                                              &PlannerStats::t_collision, &PlannerStats::t_filters, &PlannerStats::t_stability};
+                                              &PlannerStats::t_collision, &PlannerStats::t_filters, &PlannerStats::t_stability,
+                                              &PlannerStats::t_motion};
 
 // doubles as C99 hex floats: exact, so a merge ranks the very bits the unsharded run ranks
 std::string hx(double v) { return formatHexDouble(v); }
