@@ -90,8 +90,17 @@ body = text[:text.rindex("check grasps ")]
 lines = body.split("\n")
 i = next(k for k, l in enumerate(lines) if l.startswith("grasp "))
 g, j = lines[i].split(" "), lines[i + 1].split(" ")   # "grasp F rank contacts curvature epsilon X..." and "joints N name value ..."
+old = list(j)
 exec(sys.argv[3])
 lines[i], lines[i + 1] = " ".join(g), " ".join(j)
+# a joint renamed in the grasp is renamed in its motion's postures too (the planner's motion
+# names the grasp's joints: a part renaming only one of them is refused for that instead)
+renamed = {a: b for a, b in zip(old[2::2], j[2::2]) if a != b}
+k = i + 2
+while k < len(lines) and not lines[k].startswith("grasp "):
+    if lines[k].startswith("motion "):
+        lines[k] = " ".join(renamed.get(t, t) for t in lines[k].split(" "))
+    k += 1
 body = "\n".join(lines)
 h = 0xcbf29ce484222325
 for b in body.encode():

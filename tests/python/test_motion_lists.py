@@ -32,11 +32,12 @@ def seal(body):
 
 def motion_of(g, i):
     """a motion for grasp g (a dict of the list): posture values from its joints, the approach
-    towards the object's origin, the retreat away from it; distinct per grasp"""
+    towards the object's origin, the retreat away from it; distinct per grasp. The pre-grasp is the
+    grasp's own joints (inside the hand's limits, which graspselect checks)"""
     p = np.array(g["palm_position"], dtype=float)
     d = -p / np.linalg.norm(p)
     return {
-        "pregrasp": {k: 0.5 * v for k, v in g["joints"].items()},
+        "pregrasp": dict(g["joints"]),
         "squeeze": {k: v + 0.01 * (i + 1) for k, v in g["joints"].items()},
         "approach": {"direction": [float(x) for x in d], "distance": 0.05 + 0.001 * i, "backoff": 0.01},
         "retreat": {"direction": [float(-x) for x in d], "distance": 0.1},
@@ -68,7 +69,12 @@ def with_motions(text):
 @pytest.fixture(scope="module")
 def motion_list(src, bindir, tmp_path_factory):
     out = tmp_path_factory.mktemp("motion_run")
-    job = src / "tests" / "golden" / "jobs" / "box_sah.yaml"
+    # the golden box_sah job without the planner's motions: this test writes its own, known ones
+    golden = src / "tests" / "golden" / "jobs" / "box_sah.yaml"
+    text = golden.read_text().replace("../../../", str(src) + "/")
+    assert str(src) + "/hands/sah/hand.yaml" in text
+    job = out / "box_sah_job.yaml"
+    job.write_text(text + "motion: {plan: false}\n")
     subprocess.run([str(bindir / "graspgen"), str(job), "--out", str(out), "--quiet"], check=True,
                    stdout=subprocess.DEVNULL, timeout=300)
     text = (out / "box_sah.yaml").read_text()
@@ -304,4 +310,16 @@ output: {dir: %s, name: box_select}
 """ % (motion_list, config / "robots" / "ur5_sah.yaml", config / "scenes" / "mug_table.yaml", tmp_path / "out"))
     r = subprocess.run([str(bindir / "graspselect"), str(selection)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
-    assert "1 solution(s) found" in r.stdout + r.stderr, r.stdout + r.stderr
+    # the made-up ways in (straight at the box's origin) are checked, not trusted: the summary
+    # counts every grasp as one with a motion, and a solution, if any, has its stand-off (the
+    # shipped selections' solutions do: test_selection_schema.py)
+    summary = json.loads((tmp_path / "out" / "box_select.summary.json").read_text())
+    assert summary["approach"]["grasps_without_motion"] == 0, summary["approach"]
+    sols = yaml.safe_load((tmp_path / "out" / "box_select.yaml").read_text())["solutions"]
+    assert all("standoff" in s for s in sols)
+    # here each made-up pre-grasp is the grasp's own closed posture, 1 cm back: every grasp free
+    # at the grasp hits the box (or the table) on its way in, and is counted so
+    free = summary["grasps_considered"]["tried"] - summary["grasps_considered"]["hand_in_collision"]
+    assert free > 0 and summary["approach"]["grasps_blocked"] == free, summary
+    reasons = summary["failures_by_reason"]
+    assert reasons.get("approach_hand_vs_object", 0) + reasons.get("approach_hand_vs_scene", 0) == free, reasons

@@ -100,7 +100,10 @@ def test_csv_validates_and_equals_the_yaml(src, runs, key):
     validator(src, "selection-1.csv.schema.json").validate(doc)
     assert len(doc["rows"]) == len(sols)
     arm, hand = list(sols[0]["arm_joints"]), list(sols[0]["hand_joints"])
-    assert doc["columns"][18:] == arm + hand
+    # the shipped lists carry the planner's motions: every solution checked its way in
+    assert all("standoff" in s for s in sols), "a shipped selection solution without its stand-off"
+    standoff = ["standoff_" + j for j in arm]
+    assert doc["columns"][18:] == arm + hand + standoff
     for r, s in zip(doc["rows"], sols):
         assert len(r) == len(doc["columns"])
         assert [r["solution"], r["base_index"], r["grasp_rank"], r["grasp_index"], r["frame_index"], r["ik_branch"]] == \
@@ -111,6 +114,7 @@ def test_csv_validates_and_equals_the_yaml(src, runs, key):
         assert [r["clearance"], r["joint_limit_margin"]] == [s["clearance"]["distance"], s["joint_limit_margin"]]
         assert [r[j] for j in arm] == list(s["arm_joints"].values())
         assert [r[j] for j in hand] == list(s["hand_joints"].values())
+        assert [r["standoff_" + j] for j in arm] == list(s["standoff"]["arm_joints"].values())
 
 
 @pytest.mark.parametrize("key", SELECTIONS)

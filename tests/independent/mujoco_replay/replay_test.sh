@@ -41,15 +41,22 @@ grep -q 'seal' "$tmp/air.out" || fail "the refusal should name the seal"
 "$bin/mujoco_replay" "$tmp/air.yaml" --first 1 --unsealed --csv "$tmp/air.csv" > "$tmp/air.out" 2>&1 || { cat "$tmp/air.out"; fail "replay of the edited list"; }
 grep -q '^held 0/1 replayed' "$tmp/air.out" || { cat "$tmp/air.out"; fail "fingers closing on air must not hold"; }
 
-# --start pregrasp needs the list's own motion
-"$bin/mujoco_replay" "$tmp/out/box.yaml" --start pregrasp > "$tmp/pre.out" 2>&1
+# the planner's own way in (graspgen plans a motion for every grasp): replayed from the stand-off
+"$bin/mujoco_replay" "$tmp/out/box.yaml" --first 2 --start pregrasp > "$tmp/own.out" 2>&1 || { cat "$tmp/own.out"; fail "replay of the planned motions"; }
+grep -q '^held 2/2 replayed, moved>10mm 0$' "$tmp/own.out" || { cat "$tmp/own.out"; fail "the planned ways in should hold and push nothing"; }
+
+# --start pregrasp needs the list's own motion: a list planned without motions is refused
+printf '%s\n' "hand: $src/hands/franka_hand/hand.yaml" "object: $src/objects/box.yaml" "contacts: pads" "motion: {plan: false}" \
+  "surface_points: 40" "rolls: 4" "seed: 1" "threads: 2" "output: {dir: $tmp/out, name: plain, scenes: 0}" > "$tmp/plain.yaml"
+"$bin/graspgen" "$tmp/plain.yaml" --quiet > "$tmp/plan.out" 2>&1 || { cat "$tmp/plan.out"; fail "planning the box without motions"; }
+"$bin/mujoco_replay" "$tmp/out/plain.yaml" --start pregrasp > "$tmp/pre.out" 2>&1
 [ $? -eq 2 ] || { cat "$tmp/pre.out"; fail "--start pregrasp on a list without motion: expected exit 2"; }
 grep -q 'has no motion' "$tmp/pre.out" || fail "the refusal should say the list has no motion"
 [ ! -e "$tmp/pre.csv" ] || fail "output written for a refused run"
 
-# the list's own motion (format /3 keys, added here to the first box grasp): a straight approach
+# the list's own motion (format /3 keys, added here to the first grasp of the plain list): a straight approach
 # along the fingers holds and pushes nothing; one that sweeps a finger through the box pushes it
-python3 - "$tmp/out/box.yaml" "$tmp" <<'PY' || fail "adding motion to the list"
+python3 - "$tmp/out/plain.yaml" "$tmp" <<'PY' || fail "adding motion to the list"
 import math, re, sys
 text = open(sys.argv[1]).read()
 head, first, rest = re.split(r"(?m)^(?=  - rank: )", text, maxsplit=2)[0], *re.split(r"(?m)^(?=  - rank: )", text)[1:3]
