@@ -14,7 +14,10 @@ name (the pairs ROS tools skip by default, and the ones the user allowed).
 --mesh PATH reads the object from PATH (OBJ, STL, DAE: e.g. a .3ds converted by assimp's own
 `assimp export`) instead of the list's mesh, in the same coordinates; the list's scale applies.
 
-usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N] [--self] [--mesh PATH]
+With --way-in it also sweeps each grasp's motion (list format /3): the open hand along the
+approach from the stand-off, then the close, every link no deeper than M at any step.
+
+usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N] [--self] [--mesh PATH] [--way-in]
 Prints the deepest sample per grasp; exits 1 when one lies deeper than M (default 0.001 m)."""
 import argparse
 import math
@@ -309,6 +312,31 @@ def distance(points, tri):
     return best
 
 
+def way_in_depth(g, X, hand_depth, spacing):
+    """the deepest sample over the grasp's way in (list format /3 motion): the open hand along the
+    approach from the stand-off every 2.5 spacings, then the close (palm on by the backoff, joints
+    from the pre-grasp to the grasp) at nine steps before the grasp itself"""
+    m = g["motion"]
+    a = np.asarray(m["approach"]["direction"], dtype=float)
+    d, b = float(m["approach"]["distance"]), float(m["approach"]["backoff"])
+    pre, grasp = m["pregrasp"], g["joints"]
+    poses = []
+    n = max(1, int(math.ceil(d / (2.5 * spacing))))
+    for k in range(n + 1):
+        poses.append((b + d * (1 - k / n), pre, "approach"))
+    for k in range(1, 10):
+        t = k / 10
+        poses.append((b * (1 - t), {j: pre[j] + t * (grasp[j] - pre[j]) for j in grasp}, "close"))
+    worst, where = 0.0, ""
+    for back, values, phase in poses:
+        Y = X.copy()
+        Y[:3, 3] = X[:3, 3] - back * a
+        depth, link, _ = hand_depth(Y, values)
+        if depth > worst:
+            worst, where = depth, "%s, %s" % (link, phase)
+    return worst, where
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("list")
@@ -317,6 +345,7 @@ def main():
     ap.add_argument("--spacing", type=float, default=0.002)
     ap.add_argument("--self", action="store_true", help="also check the hand against itself")
     ap.add_argument("--mesh", help="the object mesh to read instead of the list's (same coordinates)")
+    ap.add_argument("--way-in", action="store_true", help="also check each grasp's motion: the approach and the close, swept")
     a = ap.parse_args()
     doc = yaml.safe_load(open(a.list))
     hdr = doc["header"]
@@ -329,27 +358,35 @@ def main():
     skip |= {frozenset(p) for p in hand_yaml.get("allowed_collisions") or []}
     solids = hand_solids(hdr["hand"]["urdf"]) if a.self else {}
     worst_all, bad, self_bad = 0.0, 0, 0
-    for g in doc["grasps"][:a.grasps]:
-        X = np.eye(4)
-        X[:3, :3] = quat_matrix(*g["palm_quaternion_wxyz"])
-        X[:3, 3] = g["palm_position"]
-        cache, worst, where, inside_count = {}, 0.0, "", 0
+    lo, hi = tri.reshape(-1, 3).min(0) - 1e-9, tri.reshape(-1, 3).max(0) + 1e-9
+
+    def hand_depth(X, values):
+        """the deepest hand sample inside the object, its link and the samples inside"""
+        cache, worst, where, count = {}, 0.0, "", 0
         for link, pts in samples.items():
             try:
-                T = X @ link_pose(link, palm, joints, g["joints"], cache)
+                T = X @ link_pose(link, palm, joints, values, cache)
             except KeyError:
                 continue  # above the palm
             P = (T[:3, :3] @ pts.T).T + T[:3, 3]
-            lo, hi = tri.reshape(-1, 3).min(0) - 1e-9, tri.reshape(-1, 3).max(0) + 1e-9
             P = P[np.all((P >= lo) & (P <= hi), axis=1)]
             if not len(P):
                 continue
             ins = inside(P, tri)
-            inside_count += int(ins.sum())
+            count += int(ins.sum())
             if ins.any():
                 depth = distance(P[ins], tri).max()
                 if depth > worst:
                     worst, where = depth, link
+        return worst, where, count
+
+    way_bad, way_checked = 0, 0
+    for g in doc["grasps"][:a.grasps]:
+        X = np.eye(4)
+        X[:3, :3] = quat_matrix(*g["palm_quaternion_wxyz"])
+        X[:3, 3] = g["palm_position"]
+        cache = {}
+        worst, where, inside_count = hand_depth(X, g["joints"])
         worst_all = max(worst_all, worst)
         bad += worst > a.max_depth
         line = "grasp %d: deepest %.5f m%s, %d samples inside" % (g["rank"], worst, " (" + where + ")" if where else "", inside_count)
@@ -363,12 +400,19 @@ def main():
             sd, swhere = self_depth(samples, solids, poses, skip)
             self_bad += sd > a.max_depth
             line += "; self %.5f m%s" % (sd, " (" + swhere + ")" if swhere else "")
+        if a.way_in and "motion" in g:
+            way_checked += 1
+            wd, wwhere = way_in_depth(g, X, hand_depth, a.spacing)
+            way_bad += wd > a.max_depth
+            line += "; way in %.5f m%s" % (wd, " (" + wwhere + ")" if wwhere else "")
         print(line)
     n = min(a.grasps, len(doc["grasps"]))
     print("%d of %d grasps deeper than %g m; deepest %.5f m" % (bad, n, a.max_depth, worst_all))
     if a.self:
         print("%d of %d grasps with a link deeper than %g m in another (pairs not joined or allowed)" % (self_bad, n, a.max_depth))
-    sys.exit(1 if bad or self_bad else 0)
+    if a.way_in:
+        print("%d of %d grasps with a motion sink a link deeper than %g m on the way in" % (way_bad, way_checked, a.max_depth))
+    sys.exit(1 if bad or self_bad or way_bad or (a.way_in and not way_checked) else 0)
 
 
 main()
