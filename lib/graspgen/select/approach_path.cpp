@@ -6,35 +6,31 @@
 #include "graspgen/core/error.hpp"
 
 namespace graspgen {
-namespace {
 
-// the pre-grasp's actuated joints, by name (mimic and fixed joints follow from them)
-VecX pregraspJoints(const HandModel& H, const Grasp& g, const std::string& path) {
+VecX actuatedJoints(const HandModel& H, const std::vector<std::pair<std::string, double>>& named, const std::string& path,
+                    const std::string& where) {
   VecX q(H.nq());
-  const std::string where = "grasp rank " + std::to_string(g.rank) + ", motion.pregrasp";
   for (int i = 0; i < H.nq(); ++i) {
-    const auto it = std::find_if(g.motion.pregrasp.begin(), g.motion.pregrasp.end(),
-                                 [&](const auto& j) { return j.first == H.q_names[i]; });
-    if (it == g.motion.pregrasp.end())
-      throw Error(path, where, "expected a value for hand joint '" + H.q_names[i] + "', got none",
+    const auto it = std::find_if(named.begin(), named.end(), [&](const auto& j) { return j.first == H.q_names[i]; });
+    if (it == named.end())
+      throw Error(path, where, "expected a value for hand joint '" + H.q_names[i] + "' of hand '" + H.name + "', got none",
                   "use a grasp list made for this hand");
     q[i] = it->second;
+    // a damaged or hand-made list must not carry a joint outside the hand's limits into a solution
     if (!std::isfinite(q[i]) || q[i] < H.q_lower[i] - 1e-6 || q[i] > H.q_upper[i] + 1e-6)
-      throw Error(path, where, "joint '" + H.q_names[i] + "' is " + std::to_string(q[i]) + ", outside its limits [" +
-                                   std::to_string(H.q_lower[i]) + ", " + std::to_string(H.q_upper[i]) + "]",
+      throw Error(path, where, "joint '" + H.q_names[i] + "' is " + std::to_string(q[i]) + ", outside the limits [" +
+                                   std::to_string(H.q_lower[i]) + ", " + std::to_string(H.q_upper[i]) + "] of hand '" + H.name + "'",
                   "regenerate the list with graspgen for this hand");
   }
   return q;
 }
-
-}  // namespace
 
 std::vector<ApproachStep> approachSteps(const HandModel& H, const Grasp& g, const VecX& q_grasp, const Pose& X_WO,
                                         double step, const std::string& path) {
   std::vector<ApproachStep> steps;
   const GraspMotion& m = g.motion;
   if (!m.planned || step <= 0) return steps;
-  const VecX q_pre = pregraspJoints(H, g, path);
+  const VecX q_pre = actuatedJoints(H, m.pregrasp, path, "grasp rank " + std::to_string(g.rank) + ", motion.pregrasp");
   const Vec3 a = m.approach_O.normalized();
   const Pose X_WP_grasp = X_WO * g.X_OP;
   const Vec3 a_W = X_WO.linear() * a;

@@ -19,6 +19,11 @@ struct ApproachStep {
   std::vector<std::vector<Pose>> X_WS;   // hand shapes in the world (filled by the hand check)
 };
 
+// the hand's actuated joints from joints by name (a grasp's joints, its pre-grasp), each within the
+// hand's limits; throws Error(path, where) naming the missing or out-of-range joint
+VecX actuatedJoints(const HandModel& H, const std::vector<std::pair<std::string, double>>& named, const std::string& path,
+                    const std::string& where);
+
 // stand-off first, then towards the grasp; the grasp pose itself is not a step. Empty when the
 // grasp has no motion or step <= 0. Throws Error(path) when the pre-grasp lacks an actuated joint
 // of the hand or puts one outside its limits.

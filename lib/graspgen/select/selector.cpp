@@ -69,20 +69,8 @@ void addCounts(SelectSummary& a, const SelectSummary& b) {
 // actuated hand joints of a grasp from its joints-by-name; the grasp's other movable joints must
 // match the hand model's fixed/mimic values
 VecX handJoints(const HandModel& H, const Grasp& g, const std::string& path) {
-  VecX q(H.nq());
   const std::string where = "grasp rank " + std::to_string(g.rank);
-  for (int i = 0; i < H.nq(); ++i) {
-    auto it = std::find_if(g.joints.begin(), g.joints.end(), [&](const auto& j) { return j.first == H.q_names[i]; });
-    if (it == g.joints.end())
-      throw Error(path, where, "expected a value for hand joint '" + H.q_names[i] + "' of hand '" + H.name + "', got none",
-                  "use a grasp list made for this hand");
-    q[i] = it->second;
-    // a damaged or hand-made list must not carry a joint outside the hand's limits into a solution
-    if (!std::isfinite(q[i]) || q[i] < H.q_lower[i] - 1e-6 || q[i] > H.q_upper[i] + 1e-6)
-      throw Error(path, where, "joint '" + H.q_names[i] + "' is " + std::to_string(q[i]) + ", outside the limits [" +
-                                   std::to_string(H.q_lower[i]) + ", " + std::to_string(H.q_upper[i]) + "] of hand '" + H.name + "'",
-                  "regenerate the list with graspgen for this hand");
-  }
+  const VecX q = actuatedJoints(H, g.joints, path, where);
   const auto names = H.movableJointNames();
   const VecX values = H.movableJointValues(q);
   for (const std::string& n : names)
