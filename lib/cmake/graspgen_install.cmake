@@ -37,6 +37,7 @@ set(GRASPGEN_INSTALLED_HEADERS
   grasp/motion/motion_options.hpp  # MotionOptions (PlannerOptions::motion)
   hand/workspace_options.hpp  # WorkspaceOptions (the job's defaults)
   physics/shake_options.hpp # ShakeOptions (the job's defaults)
+  core/finger_drives.hpp    # FingerDrives (the shake's and the squeeze posture's defaults)
   io/output_name.hpp        # checkOutputName (the job's output.name)
   io/stability_keys.hpp     # StabilityKeys (the job's stability keys)
   grasp/surface_frames.hpp  # SurfaceFrameSampler (PlannerResult::frames)

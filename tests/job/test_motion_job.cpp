@@ -12,8 +12,7 @@
 using namespace graspgen;
 
 TEST(MotionJob, SqueezeDefaultsAreTheShakesFingerDrives) {
-  // the squeeze posture is for the fingers the shake drives: grasp/ cannot include physics/, so
-  // the numbers are written twice and held equal here
+  // the squeeze posture is for the fingers the shake drives: both take core/finger_drives.hpp
   EXPECT_EQ(MotionOptions{}.stiffness, WorldOptions{}.stiffness);
   EXPECT_EQ(MotionOptions{}.stiffness_linear, WorldOptions{}.stiffness_linear);
   EXPECT_EQ(MotionOptions{}.squeeze_force, ShakeOptions{}.squeeze_force);

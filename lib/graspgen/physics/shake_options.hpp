@@ -2,6 +2,8 @@
 // The options of the shake test (shake.hpp): plain values, so that the job (job/job_options.hpp) and
 // `graspgen shake` take their defaults from here.
 #include <atomic>
+
+#include "graspgen/core/finger_drives.hpp"
 #include <string>
 #include <vector>
 
@@ -24,15 +26,15 @@ struct WorldOptions {
   // finger drives: a position servo at the grasp joints whose torque is bounded by
   // stiffness x |q_grasp - q| (a spring) and never more than max_torque
   double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
-  double stiffness = 10.0;            // N m/rad: joint spring of every revolute finger joint
-  double stiffness_linear = 1000.0;   // N/m: the same for a prismatic joint
+  double stiffness = FingerDrives::stiffness;            // N m/rad: joint spring of every revolute finger joint
+  double stiffness_linear = FingerDrives::stiffness_linear;   // N/m: the same for a prismatic joint
   double motor_gain = 0.1;            // share of the position error a motor removes per step
 };
 
 struct ShakeOptions : WorldOptions {
   double mass = 0.2;                  // object mass (kg)
   double acceleration = 9.81;         // load (m/s^2), one g
-  double squeeze_force = 5.0;         // N per touching finger (before balancing)
+  double squeeze_force = FingerDrives::squeeze_force;         // N per touching finger (before balancing)
   double squeeze_time = 0.15;         // s
   double ramp_time = 0.1;             // s
   double load_time = 0.35;            // s, ramp included

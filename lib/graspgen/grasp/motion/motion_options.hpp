@@ -1,6 +1,8 @@
 #pragma once
 // The options of the motion stage (grasp/motion/plan_motion.hpp): plain values, so that the job
 // (job/job_options.cpp, motion.*) takes its defaults from here.
+#include "graspgen/core/finger_drives.hpp"
+
 namespace graspgen {
 
 struct MotionOptions {
@@ -8,11 +10,10 @@ struct MotionOptions {
   double clearance = 0.01;         // m: every link of the pre-grasp posture is at least this far from the object
   double approach_distance = 0.1;  // m: stand-off -> pre-grasp palm pose
   double retreat_distance = 0.1;   // m: the way out, joints at the grasp
-  double squeeze_force = 5.0;      // N per contact, along its inward normal (the shake's squeeze_force)
-  // joint stiffness of position-controlled fingers: the shake's finger drives
-  // (physics/shake_options.hpp, WorldOptions::stiffness and stiffness_linear; a test checks they agree)
-  double stiffness = 10.0;          // N m/rad, revolute joints
-  double stiffness_linear = 1000.0; // N/m, prismatic joints
+  double squeeze_force = FingerDrives::squeeze_force;  // N per contact, along its inward normal
+  // joint stiffness of the position-controlled fingers: the shake's finger drives
+  double stiffness = FingerDrives::stiffness;                // N m/rad, revolute joints
+  double stiffness_linear = FingerDrives::stiffness_linear;  // N/m, prismatic joints
 };
 
 }  // namespace graspgen
