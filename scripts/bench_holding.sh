@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# bench_holding.sh OUT_DIR [JOB_LINE...]: issue 23's table. Four hand set-ups (SAH fingertips, SAH
+# links, Allegro fingertips, Barrett links) x six objects (the shipped mug and horse, glmark2's
+# cat and two asteroids, a capsule made here) plus the six meshes of scripts/unseen_objects.py
+# (spool, mushroom, handle, fandisk-like part, bottle, ring), each a default job (surface frames,
+# 640 chords x 8 rolls, seed 1, one thread) with the shake on and only the grasps that hold
+# written (`shake: {enabled: true, keep: true}`; SHAKE_CANDIDATES=N shakes the best N, default 100
+# as the default job; 0 = every candidate). Extra arguments are appended to every job as YAML
+# lines (e.g. 'ranking: holding'). Prints per job: force-closure grasps, shaken, held (= written),
+# distinct at 10 mm / 10 deg, CPU seconds of the whole process (user + sys) and held per CPU
+# second; then the totals of the 4 x 6 table, of the unseen meshes and of both. The workspace
+# spheres are built into the cache before any job (not counted). Not part of the tests.
+# Env: HANDS (e.g. "sah:fingertips barrett:links"), OBJECTS (names), GRASPGEN (binary).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+src=$PWD
+out=${1:?usage: bench_holding.sh OUT_DIR [JOB_LINE...]}
+shift
+bin=${GRASPGEN:-$src/build/bin/graspgen}
+[ -x "$bin" ] || { echo "$0: no $bin (build first: bash scripts/build.sh release)" >&2; exit 2; }
+mkdir -p "$out/objects"
+export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
+m=/usr/share/glmark2/models
+[ -d "$m" ] || { echo "$0: no $m (apt-get install glmark2-data)" >&2; exit 2; }
+printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
+printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
+printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+"$bin" make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.09 > /dev/null
+printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/capsule.yaml"
+/usr/bin/python3 scripts/unseen_objects.py "$out/objects" > /dev/null
+declare -A path=([mug]=$src/objects/mug.yaml [horse]=$src/objects/horse.yaml)
+for o in cat asteroid_low asteroid_high capsule spool mushroom handle fandisk bottle ring; do path[$o]=$out/objects/$o.yaml; done
+table=(mug horse cat asteroid_low asteroid_high capsule)
+unseen=(spool mushroom handle fandisk bottle ring)
+read -r -a objects <<< "${OBJECTS:-${table[*]} ${unseen[*]}}"
+read -r -a setups <<< "${HANDS:-sah:fingertips sah:links allegro:fingertips barrett:links}"
+candidates=${SHAKE_CANDIDATES:-100}
+for s in "${setups[@]}"; do "$bin" hand-info "$src/hands/${s%%:*}/hand.yaml" > /dev/null 2>&1 || true; done
+field() { grep -o "\"$1\": [0-9.]*" "$2" | head -1 | grep -o '[0-9.]*$' || echo 0; }
+echo "== $(nproc) cores,$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); shake candidates $candidates; extra: $*"
+printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9s\n' hand contacts object fc shaken held distinct cpu_s held/cpu_s
+rows=$out/rows.txt
+: > "$rows"
+for s in "${setups[@]}"; do
+  hand=${s%%:*} contacts=${s#*:}
+  for o in "${objects[@]}"; do
+    name=${hand}_${contacts}_$o d=$out/runs/$name
+    mkdir -p "$d"
+    { printf 'hand: %s\nobject: %s\ncontacts: %s\nseed: 1\nthreads: 1\n' "$src/hands/$hand/hand.yaml" "${path[$o]}" "$contacts"
+      printf 'shake: {enabled: true, candidates: %s, keep: true}\noutput: {dir: %s, name: %s, scenes: 0}\n' "$candidates" "$d" "$name"
+      for l in "$@"; do echo "$l"; done; } > "$d/job.yaml"
+    if ! /usr/bin/time -f '%U %S' -o "$d/time" "$bin" "$d/job.yaml" --quiet > "$d/log" 2>&1; then
+      echo "$name: graspgen failed (see $d/log)"; continue
+    fi
+    j=$d/$name.summary.json
+    cpu=$(awk '{printf "%.2f", $1 + $2}' "$d/time")
+    fc=$(field force_closure "$j") sh=$(field shaken "$j") held=$(field written "$j") dist=$(field within_10mm_10deg "$j")
+    group=table; [[ " ${unseen[*]} " == *" $o "* ]] && group=unseen
+    echo "$group $hand $contacts $o $fc $sh $held $dist $cpu" >> "$rows"
+    printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9.2f\n' "$hand" "$contacts" "$o" "$fc" "$sh" "$held" "$dist" "$cpu" \
+      "$(awk -v h="$held" -v c="$cpu" 'BEGIN {print (c > 0) ? h / c : 0}')"
+  done
+done
+awk '{n[$1] += $7; c[$1] += $9; n["all"] += $7; c["all"] += $9; if ($7 + 0 == 0) {z[$1]++; z["all"]++}}
+     END {for (g in n) printf "total %-7s held %6d  cpu_s %8.1f  held/cpu_s %6.2f  empty lists %d\n", g, n[g], c[g], (c[g] > 0 ? n[g] / c[g] : 0), z[g] + 0}' "$rows" | sort
