@@ -109,8 +109,10 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
   result.frames = makeFrameSampler(object, hand, workspace, options);
   const std::uint64_t all = result.frames->size();
   ensure(options.shards >= 1 && options.shard < options.shards, "shard outside 0..shards-1");
-  // this shard's frames: the j-th is frame shard + j * shards
-  const std::uint64_t n = all > options.shard ? (all - options.shard + options.shards - 1) / options.shards : 0;
+  // this shard's frames from frame_begin on: the j-th is frame shard + (j0 + j) * shards
+  const std::uint64_t j0 = options.frame_begin > options.shard ? (options.frame_begin - options.shard + options.shards - 1) / options.shards : 0;
+  const std::uint64_t n_all = all > options.shard ? (all - options.shard + options.shards - 1) / options.shards : 0;
+  const std::uint64_t n = n_all > j0 ? n_all - j0 : 0;
   const int threads = workerCount(options.threads, std::size_t(n));
   result.threads = threads;
 
@@ -137,7 +139,7 @@ PlannerResult planGrasps(const ObjectModel& object, const HandModel& hand, const
       const std::uint64_t end = std::min(n, begin + kChunk);
       for (std::uint64_t j = begin; j < end; ++j) {
         throwIfCancelled(options.cancel);
-        const std::uint64_t f = options.shard + j * options.shards;
+        const std::uint64_t f = options.shard + (j0 + j) * options.shards;
         Grasp g;
         Vec3 target[2];  // the chord ends, when the frame has them
         const bool has_target = result.frames->contactTargets(f, target[0], target[1]);

@@ -17,6 +17,10 @@ struct SurfaceFrameOptions {
   int rolls = 8;                       // rotations about the thumb-to-fingers axis
   std::vector<double> standoffs{0.0};  // palm moved back along its approach (m)
   std::uint64_t seed = 1;              // start of the farthest-point order
+  // the chords x rolls x standoffs frames again, each pass with its rolls turned on by a further
+  // van der Corput fraction of a roll step (pass 1: half a step, 2: a quarter, 3: three quarters):
+  // more frames, the earlier ones unchanged (a densifying job's later rounds, job/dense_rounds.hpp)
+  std::uint64_t passes = 1;
   // true: the thumb's fingertip just outside p at HandGraspAxis::thumbTip (fingertip contacts);
   // false: the hand's centre at the chord's midpoint (link contacts, whose palm then retreats)
   bool thumb_at_surface = true;
@@ -63,6 +67,9 @@ struct PlannerOptions {
   // shards: plan only the frames f with f % shards == shard (a fixed split by frame
   // index, so the shards' grasps together are exactly the unsharded run's)
   std::uint64_t shard = 0, shards = 1;
+  // plan only the frames f >= frame_begin (a densifying job's later rounds plan only the frames
+  // the earlier ones did not)
+  std::uint64_t frame_begin = 0;
   // called now and then from a worker thread (serialised): frames done, frames in all, grasps so far
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
   // set by another thread: planGrasps throws Cancelled within a frame (core/error.hpp)

@@ -17,6 +17,15 @@ namespace {
 // a far side closer than this is the ray grazing its own triangle, not the object's thickness
 constexpr double kMinThickness = 1e-5;
 
+// the base-2 radical inverse of k: 0, 1/2, 1/4, 3/4, 1/8, ... (each pass's rolls fall between
+// those of the passes before)
+double vanDerCorput(std::uint64_t k) {
+  double v = 0, scale = 0.5;
+  for (; k > 0; k >>= 1, scale *= 0.5)
+    if (k & 1) v += scale;
+  return v;
+}
+
 }  // namespace
 
 SurfaceFrameSampler::SurfaceFrameSampler(const ObjectModel& object, const HandModel& hand, const HandWorkspace& workspace,
@@ -28,7 +37,7 @@ SurfaceFrameSampler::SurfaceFrameSampler(const ObjectModel& object, const HandMo
     : options_(options), axis_(axis) {
   tip_thumb_ = hand.fingers.front().tip_radius;
   for (size_t f = 1; f < hand.fingers.size(); ++f) tip_fingers_ += hand.fingers[f].tip_radius / double(hand.fingers.size() - 1);
-  ensure(options.points > 0 && options.rolls > 0 && !options.standoffs.empty(), "surface frames need counts");
+  ensure(options.points > 0 && options.rolls > 0 && !options.standoffs.empty() && options.passes > 0, "surface frames need counts");
   // every sample whose inward ray leaves the object somewhere
   std::vector<Chord> all;
   all.reserve(object.samples.size());
@@ -68,7 +77,7 @@ SurfaceFrameSampler::SurfaceFrameSampler(const ObjectModel& object, const HandMo
 }
 
 std::uint64_t SurfaceFrameSampler::size() const {
-  return chords_.size() * std::uint64_t(options_.rolls) * options_.standoffs.size();
+  return chords_.size() * std::uint64_t(options_.rolls) * options_.standoffs.size() * options_.passes;
 }
 
 Pose SurfaceFrameSampler::palmPose(std::uint64_t f) const {
@@ -77,7 +86,7 @@ Pose SurfaceFrameSampler::palmPose(std::uint64_t f) const {
   const Chord& c = chordOf(f);
   const std::uint64_t j = (f / ns) % nr;
   const double standoff = options_.standoffs[f % ns];
-  const double roll = 2.0 * M_PI * (double(j) + c.phase) / double(nr);
+  const double roll = 2.0 * M_PI * (double(j) + c.phase + vanDerCorput(passOf(f))) / double(nr);
   // the hand's thumb-to-fingers axis onto the chord, then rolled about it
   const Mat3 R = Eigen::AngleAxisd(roll, c.u).toRotationMatrix() *
                  Quat::FromTwoVectors(axis_.axis_P, c.u).toRotationMatrix();
@@ -108,6 +117,7 @@ std::vector<std::pair<std::string, double>> SurfaceFrameSampler::describe() cons
                                                 {"standoffs", double(options_.standoffs.size())},
                                                 {"hand_opening", axis_.opening}};
   for (size_t i = 0; i < options_.standoffs.size(); ++i) d.emplace_back("standoff_" + std::to_string(i), options_.standoffs[i]);
+  if (options_.passes > 1) d.emplace_back("passes", double(options_.passes));
   return d;
 }
 

@@ -49,7 +49,13 @@ class SurfaceFrameSampler : public GraspFrameSampler {
   std::uint64_t candidates_ = 0;          // chords of all samples (reported by describe)
   double tip_thumb_ = 0, tip_fingers_ = 0;  // fingertip radii: thumb, mean of the others
   // frame f = (chord, roll, standoff), standoff fastest: f's chord
-  const Chord& chordOf(std::uint64_t f) const { return chords_[f / (std::uint64_t(options_.rolls) * options_.standoffs.size())]; }
+  const Chord& chordOf(std::uint64_t f) const {
+    return chords_[(f / (std::uint64_t(options_.rolls) * options_.standoffs.size())) % chords_.size()];
+  }
+  // the pass of frame f (SurfaceFrameOptions::passes)
+  std::uint64_t passOf(std::uint64_t f) const {
+    return f / (chords_.size() * std::uint64_t(options_.rolls) * options_.standoffs.size());
+  }
 };
 
 }  // namespace graspgen

@@ -114,6 +114,13 @@ void checkJob(YamlMap& m, const Job& j) {
   if (double(p.surface.points) * p.surface.rolls * double(p.surface.standoffs.size()) > double(kMaxFrames))
     throw Error(j.path, m.where("surface_points"), "expected surface_points x rolls x standoffs of at most " + std::to_string(kMaxFrames) + " frames",
                 "ask for fewer surface points or rolls (docs/robustness.md, 'Input limits')");
+  if (j.list.target_grasps > 0 && j.list.shake && j.list.shake_candidates > 0)
+    throw Error(j.path, m.where("target_grasps"), "target_grasps counts the grasps that held, but shake.candidates shakes only the best " +
+                                                      std::to_string(j.list.shake_candidates),
+                "set shake.candidates: 0 (every candidate is shaken), or leave target_grasps out");
+  if (j.list.max_frames > 0 && double(j.list.max_frames) > double(kMaxFrames))
+    throw Error(j.path, m.where("max_frames"), "expected max_frames of at most " + std::to_string(kMaxFrames),
+                "ask for fewer frames (docs/robustness.md, 'Input limits')");
   if (m.has("sample_step") && j.object.sample_step < 1e-4)
     throw Error(j.path, m.where("sample_step"), "expected a sample step of at least 0.1 mm", "use e.g. 0.0065 (half the fingertip radius)");
 }

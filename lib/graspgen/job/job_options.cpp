@@ -130,6 +130,12 @@ std::vector<JobKey> listKeys() {
      "pose distance of the thinning sqrt(|dp|^2 + (thin_length * angle)^2), in m/rad; 0 = median palm-to-contacts distance of the list"},
     {"ranking", GRASPGEN_MEMBER(list.ranking), 0, 0, "`paper` (3.6.3 comparison, exactly) or `robust` (see \"Grasps that hold\")"},
     {"min_epsilon", GRASPGEN_MEMBER(list.min_epsilon), 0.0, 1.0, "grasps whose fine (16-edge) epsilon is lower are not written"},
+    {"target_grasps", GRASPGEN_MEMBER(list.target_grasps), 0, kBig,
+     "surface frames: while the list would write fewer grasps (past min_epsilon; with shake.keep: that held), plan as many frames "
+     "again (more chords, then the rolls turned between the earlier ones) up to max_frames; the grasps are those of one run of the "
+     "final size (summary: rounds); 0 = plan the job's frames once", nullptr, U::Plain, S::SurfaceFrames, false},
+    {"max_frames", GRASPGEN_MEMBER(list.max_frames), 0, kBig, "target_grasps: the most frames planned in all", "16 x the job's frames",
+     U::Plain, S::SurfaceFrames, false},
   };
 }
 

@@ -345,6 +345,9 @@ ShardReport runJobShard(const Job& job, std::uint64_t shard, std::uint64_t shard
     throw Error("", "--shard", "shard " + std::to_string(shard) + "/" + std::to_string(shards) + " is outside 1..N",
                 "give K/N with 1 <= K <= N");
   ShardReport rep;
+  if (job.list.target_grasps > 0)
+    throw Error(job.path, "target_grasps", "target_grasps plans rounds that depend on the grasps found so far, which a shard cannot know",
+                "run the job whole (no --shard), or leave target_grasps out and set surface_points");
   rep.part_path = (fs::path(job.run.out_dir) / (job.run.name + partSuffix(shard, shards))).string();
   {  // an unwritable folder fails before any heavy work
     std::error_code ec;

@@ -23,6 +23,7 @@
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/number_format.hpp"
+#include "graspgen/job/dense_rounds.hpp"
 #include "graspgen/io/ply_writer.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/object_spec.hpp"
@@ -177,7 +178,8 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
   PlannerOptions po = plannerOptions(job, r.models);
   po.progress = progress;
   po.cancel = cancel;
-  r.result = planGrasps(*r.models.object, *r.models.hand, *r.models.workspace, po);
+  if (job.list.target_grasps > 0) planDenseRounds(job, r, po, cancel);
+  else r.result = planGrasps(*r.models.object, *r.models.hand, *r.models.workspace, po);
   r.job_digest = jobDigest(job, r.models.hand->digest);
   finishJob(job, r, outputs, t_start, cancel);
   return r;
@@ -255,27 +257,48 @@ std::vector<Grasp> listStages(const Job& job, JobReport& r, const std::atomic<bo
   return grasps;
 }
 
-// the physics check of the list as it will be written (shake.enabled)
+// the physics check of the list as it will be written (shake.enabled); verdicts known already
+// (a densifying job's rounds) are reused
 void shakeList(const Job& job, JobReport& r, const std::atomic<bool>* cancel) {
   const auto t_shake = Clock::now();
-  ShakeOptions so = shakeOptions(job);
-  if (!so.preset_friction) so.torsional_friction = r.models.torsional_friction;  // derived from the hand, as the planner's
-  so.cancel = cancel;
-  checkShakeOptions(so, job.path);
-  const auto model = makeShakeModel(r.models.hand, *r.models.object, so.mass, so.link_mass);
+  const JobShake shake = makeJobShake(job, r.models, cancel);
   // the best candidates only (shake.candidates); the grasps that hold then come first
   const int candidates = job.list.shake_candidates;
   const size_t n = candidates > 0 ? std::min(r.list.grasps.size(), size_t(candidates)) : r.list.grasps.size();
   const std::vector<Grasp> best(r.list.grasps.begin(), r.list.grasps.begin() + long(n));
-  r.shake = applyShake(r.list, shakeGrasps(*model, best, so), job.list.shake_keep, candidates > 0);
-  r.shake.seconds = since(t_shake);
-  r.shake.threads = so.threads;
-  r.shake.pushed_limit_mm = so.pushed_limit_mm;
+  r.shake = applyShake(r.list, shakeCached(shake, best, r.shake_cache), job.list.shake_keep, candidates > 0);
+  r.shake.seconds = since(t_shake) + r.rounds.seconds_shake;  // with the rounds' shakes of the same grasps
+  r.shake.threads = shake.options.threads;
+  r.shake.pushed_limit_mm = shake.options.pushed_limit_mm;
   r.shaken = true;
-  for (const auto& kv : shakeOptionList(so, replaysMotions(best, so))) r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
+  for (const auto& kv : shakeOptionList(shake.options, replaysMotions(best, shake.options)))
+    r.list.header.parameters.emplace_back("shake." + kv.first, kv.second);
 }
 
 }  // namespace
+
+JobShake makeJobShake(const Job& job, const JobModels& models, const std::atomic<bool>* cancel) {
+  JobShake s;
+  s.options = shakeOptions(job);
+  if (!s.options.preset_friction) s.options.torsional_friction = models.torsional_friction;  // derived from the hand, as the planner's
+  s.options.cancel = cancel;
+  checkShakeOptions(s.options, job.path);
+  s.model = makeShakeModel(models.hand, *models.object, s.options.mass, s.options.link_mass);
+  return s;
+}
+
+std::vector<ShakeOutcome> shakeCached(const JobShake& shake, const std::vector<Grasp>& grasps,
+                                      std::map<std::uint64_t, ShakeOutcome>& cache) {
+  std::vector<Grasp> todo;
+  for (const Grasp& g : grasps)
+    if (!cache.count(g.frame_index)) todo.push_back(g);
+  const std::vector<ShakeOutcome> fresh = shakeGrasps(*shake.model, todo, shake.options);
+  for (size_t i = 0; i < todo.size(); ++i) cache[todo[i].frame_index] = fresh[i];
+  std::vector<ShakeOutcome> out;
+  out.reserve(grasps.size());
+  for (const Grasp& g : grasps) out.push_back(cache.at(g.frame_index));
+  return out;
+}
 
 void finishJob(const Job& job, JobReport& r, OutputSet& outputs, std::chrono::steady_clock::time_point t_start,
                const std::atomic<bool>* cancel) {
@@ -311,6 +334,7 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   // the shake's protocol, where it is not the default (the digests of earlier jobs stay)
   if (job.shake.preset != "graspgen") s << "|shake.preset=" << job.shake.preset;
   if (job.shake.from_grasp) s << "|shake.from_grasp=1";
+  if (job.list.target_grasps > 0) s << "|target_grasps=" << job.list.target_grasps << "," << job.list.max_frames;
   s << "|csv=" << run.formats.csv
     << "|yaml=" << run.formats.yaml << "|scenes=" << run.scene_exports;
   std::uint64_t h = fnv1a64(s.str());
@@ -358,6 +382,9 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   j["distinct"] = {{"within_10mm_10deg", distinctGrasps(r.list.grasps, 0.010, 10 * M_PI / 180)},
                    {"within_20mm_20deg", distinctGrasps(r.list.grasps, 0.020, 20 * M_PI / 180)}};
   // frames that reached the filters, by fingers placed and by contacts left (last bin: 5 or more)
+  if (r.rounds.rounds > 0)
+    j["rounds"] = {{"rounds", r.rounds.rounds}, {"frames", r.rounds.frames}, {"target_grasps", job.list.target_grasps},
+                   {"kept", r.rounds.kept}, {"reached", r.rounds.reached}, {"stop", r.rounds.stop}};
   j["fingers_placed_histogram"] = r.result.stats.placed_histogram;
   j["contacts_histogram"] = r.result.stats.contact_histogram;
   std::vector<nlohmann::ordered_json> spheres;
@@ -380,7 +407,7 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
                   {"workspace", r.models.seconds_workspace},
                   {"planning_wall", r.result.seconds},
                   {"planning_cpu", r.result.cpu_seconds},
-                  {"robust_quality", r.seconds_quality},
+                  {"robust_quality", r.seconds_quality + r.rounds.seconds_quality},
                   {"shake", r.shake.seconds},
                   {"write", r.seconds_write},
                   {"total", r.seconds_total}};

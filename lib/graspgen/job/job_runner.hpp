@@ -5,12 +5,14 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/job/job_file.hpp"
+#include "graspgen/physics/shake_options.hpp"
 #include "graspgen/physics/shake_result.hpp"
 
 namespace graspgen {
@@ -19,6 +21,7 @@ struct ObjectModel;
 struct HandModel;
 struct HandWorkspace;
 struct RobustOptions;
+struct ShakeModel;
 
 struct JobModels {
   std::shared_ptr<const HandModel> hand;
@@ -60,6 +63,16 @@ double jobTorsionalFriction(const Job& job, const HandModel& hand);
 // the ranked list of a finished run as written to disk (header + grasps after dedupe and cap)
 GraspList makeGraspList(const Job& job, const JobModels& models, std::vector<Grasp> grasps);
 
+// how a densifying job's rounds went (target_grasps, dense_rounds.hpp; the summary's "rounds")
+struct DenseRounds {
+  int rounds = 0;              // 0: the job planned its frames once
+  std::uint64_t frames = 0;    // frames planned in all
+  std::uint64_t kept = 0;      // grasps the list would write after the last round
+  bool reached = false;        // kept >= target_grasps
+  std::string stop;            // why the rounds stopped: "target", "max_frames", "frames exhausted"
+  double seconds_quality = 0, seconds_shake = 0;  // wall clock of the rounds' quality and shake
+};
+
 struct JobReport {
   JobModels models;
   PlannerResult result;
@@ -69,6 +82,8 @@ struct JobReport {
   bool shaken = false;                  // job.list.shake: the written list went through the shake test
   ShakeSummary shake;                   // its counts
   double seconds_quality = 0;           // robust quality measures
+  DenseRounds rounds;                   // target_grasps
+  std::map<std::uint64_t, ShakeOutcome> shake_cache;  // verdicts known before the list's shake, by frame index
   std::vector<std::string> outputs;  // files written
   double seconds_write = 0, seconds_total = 0;
   std::string job_digest;            // jobDigest of the run
@@ -90,6 +105,17 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
                  const std::atomic<bool>* cancel = nullptr);
 
 class OutputSet;
+
+// the shake of a job (shake.enabled): the options as the job sets them and the model, built once
+struct JobShake {
+  ShakeOptions options;
+  std::shared_ptr<const ShakeModel> model;
+};
+JobShake makeJobShake(const Job& job, const JobModels& models, const std::atomic<bool>* cancel = nullptr);
+// the verdict of every grasp: from the cache (by frame index) where it is there, else shaken now
+// (in parallel) and added to it
+std::vector<ShakeOutcome> shakeCached(const JobShake& shake, const std::vector<Grasp>& grasps,
+                                      std::map<std::uint64_t, ShakeOutcome>& cache);
 
 // the per-grasp measures of the robust ranking (robust_quality.hpp), when the job ranks robustly
 // or has a min_epsilon floor and some grasp lacks them: a shard measures its own grasps (they
