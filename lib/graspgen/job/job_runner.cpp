@@ -343,6 +343,30 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   return hex16(h);
 }
 
+namespace {
+
+// the wall clock per stage (the rounds' quality and shake included) and the planner's thread
+// seconds per stage
+nlohmann::ordered_json secondsJson(const JobReport& r) {
+  return {{"load_hand", r.models.seconds_hand},
+          {"object_model", r.models.seconds_object},
+          {"workspace", r.models.seconds_workspace},
+          {"planning_wall", r.result.seconds},
+          {"planning_cpu", r.result.cpu_seconds},
+          {"robust_quality", r.seconds_quality + r.rounds.seconds_quality},
+          {"shake", r.shake.seconds},
+          {"write", r.seconds_write},
+          {"total", r.seconds_total}};
+}
+
+nlohmann::ordered_json threadSecondsJson(const PlannerStats& s) {
+  return {{"early_rejection", s.t_rejection}, {"contact_search", s.t_search}, {"finger_ik", s.t_ik},
+          {"collision", s.t_collision},       {"contact_filters", s.t_filters}, {"stability", s.t_stability},
+          {"motion", s.t_motion}};
+}
+
+}  // namespace
+
 std::string runSummaryJson(const Job& job, const JobReport& r) {
   nlohmann::ordered_json j;
   j["program_version"] = GRASPGEN_VERSION;
@@ -401,20 +425,8 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
                        {"contact", s.contact}, {"filtered", s.filtered}, {"at_rest", s.at_rest}});
   }
   j["fingers"] = fingers;
-  const PlannerStats& s = r.result.stats;
-  j["seconds"] = {{"load_hand", r.models.seconds_hand},
-                  {"object_model", r.models.seconds_object},
-                  {"workspace", r.models.seconds_workspace},
-                  {"planning_wall", r.result.seconds},
-                  {"planning_cpu", r.result.cpu_seconds},
-                  {"robust_quality", r.seconds_quality + r.rounds.seconds_quality},
-                  {"shake", r.shake.seconds},
-                  {"write", r.seconds_write},
-                  {"total", r.seconds_total}};
-  j["thread_seconds"] = {{"early_rejection", s.t_rejection}, {"contact_search", s.t_search},
-                         {"finger_ik", s.t_ik},            {"collision", s.t_collision},
-                         {"contact_filters", s.t_filters}, {"stability", s.t_stability},
-                         {"motion", s.t_motion}};
+  j["seconds"] = secondsJson(r);
+  j["thread_seconds"] = threadSecondsJson(r.result.stats);
   j["outputs"] = r.outputs;
   // every file the outputs depend on (a Makefile's dependencies: scripts/dataset)
   std::vector<std::string> inputs{fs::absolute(job.path).lexically_normal().string(), r.models.hand->yaml_path, r.models.hand->urdf_path};
