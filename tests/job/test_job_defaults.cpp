@@ -183,7 +183,7 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
       {"output.dir", fs::path(j.run.out_dir).filename().string()},
       {"output.formats", std::string(j.run.formats.csv && j.run.formats.yaml ? "[csv, yaml]" : "?")},
       {"output.scenes", i(j.run.scene_exports)},
-      {"min_epsilon", formatDouble(j.list.min_epsilon)},
+      {"min_epsilon", formatDouble(j.list.min_epsilon)}, {"target_grasps", i(j.list.target_grasps)},
       {"shake.enabled", b(j.list.shake)}, {"shake.preset", j.shake.preset}, {"shake.from_grasp", b(j.shake.from_grasp)},
       {"shake.mass", formatDouble(j.shake.mass)},
       {"shake.max_torque", formatDouble(j.shake.max_torque)}, {"shake.squeeze_force", formatDouble(j.shake.squeeze_force)},
@@ -204,8 +204,10 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
   EXPECT_LT(j.planner.sharp_edge_distance, 0.0);  // the contact patch radius (jobSharpEdgeDistance)
   EXPECT_LT(j.planner.torsional_friction, 0.0);   // 0, or the pads' patch (jobTorsionalFriction)
   EXPECT_EQ(j.run.name, "empty");             // the job name
+  EXPECT_EQ(j.list.max_frames, 0);            // 16 x the job's frames (planDenseRounds)
   const std::set<std::string> in_words = {"hand", "object", "object_scale", "object_target_size", "sample_step",
-                                          "sharp_edge_distance", "torsional_friction", "output.name", "cache_dir"};
+                                          "sharp_edge_distance", "torsional_friction", "output.name", "cache_dir",
+                                          "max_frames"};
   const auto rows = readmeJobTable();
   ASSERT_GE(rows.size(), 20u) << "docs/job-reference.md: the job file table was not found";
   std::set<std::string> documented;
