@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
@@ -120,9 +121,11 @@ TEST(Motion, SweptApproachCatchesAnObstacleInTheMiddleThatTheEndPosesMiss) {
 
 TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {
   // oracle: a wide plate at z = 0.05 between the palm (top z = 0.02) and the fingertips (bottom
-  // z = 0.09) leaves the grasp itself free, but every candidate approach comes from below (+z
-  // within 30 deg) and drives the tips through it, backed off or not
-  const TriangleMesh plate = boxAt(Vec3(0.4, 0.4, 0.002), Vec3(0, 0, 0.05));
+  // z = 0.09) leaves the grasp itself free, but every candidate approach within 30 deg of +z
+  // drives the tips through it, backed off or not; the steep side tilts (toward +-y) slide the
+  // floating tips over it and the palm under it, so walls at y = +-0.04 close the sides
+  TriangleMesh plate = boxAt(Vec3(0.4, 0.4, 0.002), Vec3(0, 0, 0.05));
+  for (double y : {-0.04, 0.04}) plate.append(boxAt(Vec3(0.4, 0.002, 0.4), Vec3(0, y, 0)));
   for (bool blocked : {false, true}) {
     SlideGrasp sg = slideGrasp(blocked ? plate : TriangleMesh());
     PlannerData& d = *sg.s->data;
@@ -215,9 +218,8 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
     std::string hand;
     ContactKind contacts;
   };
-  // (the Barrett's link grasps of the can get no way in: the golden job cylinder_barrett_links says why)
   for (const Case& k : {Case{"sah", ContactKind::Fingertips}, Case{"allegro", ContactKind::Fingertips}, Case{"sah", ContactKind::Links},
-                        Case{"franka_hand", ContactKind::Pads}}) {
+                        Case{"franka_hand", ContactKind::Pads}, Case{"barrett", ContactKind::Links}}) {
     PlannerOptions o;
     o.contacts = k.contacts;
     o.frames = FrameKind::Surface;
@@ -273,4 +275,75 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
     }
     std::cout << k.hand << ": " << r.grasps.size() << " with a way in, " << r.stats.no_way_in << " without\n";
   }
+}
+
+TEST(Motion, BarrettLinkGraspsOfTheCanSlideInFromTheSide) {
+  // the Barrett's fingertips, bent 42 deg in at rest (its open limit), leave 2.6 cm between them:
+  // the can (7 cm) cannot come in along the palm's axis nor 30 deg off it, only through the side
+  // openings between the thumb and the fingers. Oracle: the list's own way in re-sampled (the
+  // approach every mm, the close at 100 steps), every link shape tested by FCL's boolean
+  // collision against a BVH of its own of the mesh; a link that touches at the grasp may touch in
+  // the close's last 10 % only
+  PlannerOptions o;
+  o.contacts = ContactKind::Links;
+  o.frames = FrameKind::Surface;
+  o.surface.points = 40;
+  o.surface.rolls = 4;
+  const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);  // objects/cylinder.yaml's
+  const auto s = setup(mesh, shipped("barrett"), 0.0065, o);
+  const PlannerResult r = planGrasps(*s->object, *s->hand, *s->workspace, o);
+  ASSERT_GT(r.grasps.size(), 0u) << r.stats.no_way_in << " without a way in (closing " << r.stats.motion_closing_blocked << ", approach "
+                                 << r.stats.motion_approach_blocked << ")";
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  bvh->beginModel();
+  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  bvh->endModel();
+  const fcl::CollisionObjectd object(bvh);
+  const HandModel& hand = *s->hand;
+  HandData data = makeHandData(hand);
+  HandCollisionData cd = makeHandCollisionData(hand);
+  auto jointsOf = [&](const std::vector<std::pair<std::string, double>>& named) {
+    VecX q = hand.q_rest;
+    for (const auto& [name, v] : named)
+      for (int a = 0; a < hand.nq(); ++a)
+        if (hand.q_names[a] == name) q[a] = v;
+    return q;
+  };
+  // the first link that touches the object at (q, X), -1 if none; contact links skipped if asked
+  auto touching = [&](const VecX& q, const Pose& X, const std::vector<char>* skip) {
+    forwardKinematics(hand, data, q);
+    poseHand(hand, data, X, cd);
+    for (size_t l = 0; l < cd.objects.size(); ++l)
+      for (const auto& shape : cd.objects[l]) {
+        if (skip && (*skip)[l]) continue;
+        fcl::CollisionResultd res;
+        if (fcl::collide(&object, shape.get(), fcl::CollisionRequestd(), res) > 0) return int(l);
+      }
+    return -1;
+  };
+  int sideways = 0;
+  for (const Grasp& g : r.grasps) {
+    const GraspMotion& mo = g.motion;
+    ASSERT_TRUE(mo.planned);
+    std::vector<char> contact(hand.links.size(), 0);
+    for (const auto* list : {&g.fingers, &g.link_contacts})
+      for (const FingerContact& c : *list)
+        if (c.status != ContactStatus::Rest && !c.link.empty()) contact[hand.linkIndex(c.link)] = 1;
+    const VecX q_pre = jointsOf(mo.pregrasp), q_grasp = jointsOf(g.joints);
+    const Vec3& a = mo.approach_O;
+    const double b = mo.pregrasp_backoff, D = mo.approach_distance;
+    for (int k = 0; k <= int(D / 0.001); ++k) {
+      const int hit = touching(q_pre, palmBackedOff(g.X_OP, a, b + D - k * 0.001), nullptr);
+      ASSERT_LT(hit, 0) << "frame " << g.frame_index << ": " << hand.links[hit].name << " touches " << D - k * 0.001 << " m before the pre-grasp";
+    }
+    for (int k = 0; k < 100; ++k) {
+      const double t = k / 100.0;
+      const int hit = touching(q_pre + t * (q_grasp - q_pre), palmBackedOff(g.X_OP, a, (1 - t) * b), t >= 0.9 ? &contact : nullptr);
+      ASSERT_LT(hit, 0) << "frame " << g.frame_index << ": " << hand.links[hit].name << " touches at t = " << t << " of the close";
+    }
+    // the way in is off the palm's axis by more than the 30 deg tilts
+    sideways += (g.X_OP.linear() * s->model->motion->approach_P).normalized().dot(a) < std::cos(M_PI / 4);
+  }
+  EXPECT_GT(sideways, 0);
+  std::cout << r.grasps.size() << " Barrett link grasps with a way in, " << sideways << " from the side, " << r.stats.no_way_in << " without\n";
 }

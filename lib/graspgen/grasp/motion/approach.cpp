@@ -29,8 +29,12 @@ std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g) {
     for (const FingerContact& c : *list)
       if (c.status != ContactStatus::Rest) { centroid += c.p_O; ++n; }
   if (n > 0 && (centroid / n - g.X_OP.translation()).norm() > 1e-6) add((centroid / n - g.X_OP.translation()).normalized());
-  const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
-  for (const Vec3& w : {u, Vec3(-u), v, Vec3(-v)}) add(c30 * a + s30 * w);
+  auto tilted = [&](double deg, const Vec3& w) { add(std::cos(deg * M_PI / 180) * a + std::sin(deg * M_PI / 180) * w); };
+  for (const Vec3& w : {u, Vec3(-u), v, Vec3(-v)}) tilted(30, w);
+  // steeper, toward the side openings between the thumb and the fingers only (across u a hand
+  // comes in through its own fingers): the way in of an object wider than the open fingers' cage
+  for (const double deg : kSideTilts)
+    for (const Vec3& w : {v, Vec3(-v)}) tilted(deg, w);
   return out;
 }
 

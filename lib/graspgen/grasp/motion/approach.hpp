@@ -10,9 +10,14 @@
 
 namespace graspgen {
 
+// deg: the steep tilts of the approach toward the side openings, short of 90 (a palm that touches
+// at the grasp only comes off it with some of the backoff along its own axis)
+inline constexpr double kSideTilts[] = {60, 80};
+
 // the directions tried, object frame, unit: the hand's approach axis at the grasp (R_OP
 // MotionModel::approach_P), the palm origin -> the contacts' centroid, then the axis tilted by
-// 30 deg toward +-axis_P and +-(approach x axis); one within 10 deg of an earlier one is left out
+// 30 deg toward +-axis_P and +-(approach x axis), then kSideTilts toward +-(approach x axis); one
+// within 10 deg of an earlier one is left out
 std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g);
 // the palm pose `back` metres before the grasp's along the approach a (same rotation)
 Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back);

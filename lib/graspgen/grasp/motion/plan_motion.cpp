@@ -53,7 +53,8 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, Vec3& a_O,
   auto advance = [&](Reached r) { reached = std::max(reached, r); };
   // in place: the posture and its closing do not depend on the approach
   bool in_place = false;
-  if (clearPregrasp(m, d, s.X_grasp)) {
+  const bool clear_in_place = clearPregrasp(m, d, s.X_grasp);
+  if (clear_in_place) {
     advance(Reached::Pregrasp);
     in_place = closingFree(m, d, Vec3::Zero(), 0.0);
     if (in_place) advance(Reached::Closing);
@@ -78,9 +79,11 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, Vec3& a_O,
     }
     // backing off moves the closing along the approach: where a posture in place is clear, tried
     // along the first two candidates only (the hand's axis and toward the contacts; the tilted
-    // ones are for a blocked approach), else along all (a palm touching at the grasp: the Barrett's
-    // power grasps); clearance x 1, 2, 4, ... up to the first past the hand's length
-    if (k >= 2 && reached >= Reached::Pregrasp) continue;
+    // ones are for a blocked approach), else along all: a palm touching at the grasp is never
+    // clear in place, and when the open fingers cage less than the object (the Barrett's tips,
+    // bent in at rest, leave 2.6 cm) only a steep tilt slides it in past them. Clearance x 1, 2,
+    // 4, ... up to the first past the hand's length
+    if (k >= 2 && clear_in_place) continue;
     for (double b = m.options.motion.clearance;; b *= 2) {
       if (backedOff(a, b)) {
         a_O = a;
