@@ -6,10 +6,9 @@ frames: surface
 surface_points: 80
 rolls: 8
 contacts: links
-# no motion planning: the Barrett's power grasps here hold the can between the palm and almost
-# straight fingers, and no linear closing from an open pre-grasp (the list's motion contract) gets
-# there without a distal link sweeping through the can: with motion.plan all 28 are dropped
-motion: {plan: false}
+# motions planned: the can (7 cm) is wider than the open tips' cage (2.6 cm), so the hand slides
+# on from the side between the thumb and the fingers (docs/method.md, "The way in and out"); 11 of
+# the 28 force-closure grasps get a way in
 seed: 3
 threads: 2
 output:
