@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 // 0, iterations 0 and settle < 0 leave the preset's value (friction: the list's, unless the preset has its own)
 struct ShakeArgs {
   std::string list, out, preset = "graspgen";
-  bool keep = false, quiet = false, no_csv = false, details = false, from_grasp = false;
+  bool keep = false, quiet = false, no_csv = false, details = false, from_grasp = false, fast = false;
   int threads = graspgen::ShakeOptions{}.threads, first = 0;
   static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   double mass = kUnset, friction = kUnset, torque = kUnset, stiffness = kUnset, squeeze = kUnset, acceleration = kUnset,
@@ -57,6 +57,7 @@ graspgen::ShakeOptions shakeOptions(const ShakeArgs& a, const graspgen::GraspLis
   if (a.settle >= 0) o.settle_checks = a.settle;
   o.all_directions = a.details;
   o.from_grasp = a.from_grasp;
+  o.fast = a.fast;
   return o;
 }
 
@@ -134,6 +135,7 @@ graspgen::app::Register reg({"shake", "physics test of every grasp of a list: do
   app.add_option("--acceleration", a->acceleration, "load in m/s^2 (graspgen: 9.81)");
   app.add_option("--approach-speed", a->approach_speed, "palm speed of a replayed approach in m/s (graspgen: 0.25)");
   app.add_flag("--from-grasp", a->from_grasp, "start every grasp at its grasp posture, as lists without motions (no replay)");
+  app.add_flag("--fast", a->fast, "the fast protocol: trials weakest direction first, a trial ends at its first calm check (docs/physics-check.md)");
   app.add_option("--time-step", a->time_step, "simulation time step in s (default: ShakeOptions)");
   app.add_option("--iterations", a->iterations, "constraint solver iterations per step (default: ShakeOptions)");
   app.add_option("--settle", a->settle, "end a trial after N calm checks in a row under the full load (0 = never)");

@@ -467,3 +467,39 @@ TEST(ShakeModel, DenseMeshSimplifiedWithinTheDeviation) {
     EXPECT_GT(c.norm(), 0.04 - 4e-4) << "triangle " << t / 3;
   }
 }
+
+// the fast protocol's order (shakeTrialOrder): the directions whose load the touching contacts'
+// inward normals oppose least come first, ties in kShakeDirections order; a finger at rest counts
+// for nothing; the load frame turns the directions
+TEST_F(ShakePinch, FastOrderTriesTheLeastOpposedLoadsFirst) {
+  Grasp g = pinch();  // the pinch along x: +-x are opposed by one finger each, +-y and +-z by none
+  EXPECT_EQ(shakeTrialOrder(g, Mat3::Identity()), (std::array<int, 6>{2, 3, 4, 5, 0, 1}));
+  // a third contact under the box (outward normal -z) opposes a load along -z as well
+  g.fingers.push_back(FingerContact{"left", true, ContactStatus::Contact, Vec3(0, 0, -0.02), Vec3(0, 0, -1), 0, 1.0, ""});
+  EXPECT_EQ(shakeTrialOrder(g, Mat3::Identity()), (std::array<int, 6>{2, 3, 4, 0, 1, 5}));
+  g.fingers.back().status = ContactStatus::Rest;
+  EXPECT_EQ(shakeTrialOrder(g, Mat3::Identity()), (std::array<int, 6>{2, 3, 4, 5, 0, 1}));
+  // the palm turned 90 deg about z: the pinch axis is the palm's y
+  g = pinch();
+  g.X_OP.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  EXPECT_EQ(shakeTrialOrder(g, Mat3::Identity()), (std::array<int, 6>{0, 1, 4, 5, 2, 3}));
+}
+
+// the fast protocol gives the full one's verdicts on the pinch: every direction holds with
+// friction 1, and with friction 0.05 it fails at its first trial, a direction across the pinch
+// (the first in its order), where the full protocol first held along +-x
+TEST_F(ShakePinch, FastGivesTheVerdictsOfTheFullProtocol) {
+  const auto model = makeShakeModel(hand_, *object_, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  for (const double mu : {1.0, 0.05}) {
+    const ShakeOutcome full = shakeGrasp(*model, scratch, pinch(), options(mu));
+    ShakeOptions o = options(mu);
+    o.fast = true;
+    const ShakeOutcome fast = shakeGrasp(*model, scratch, pinch(), o);
+    EXPECT_EQ(fast.pass, full.pass) << "friction " << mu;
+    EXPECT_EQ(fast.pass, mu > 0.5) << "friction " << mu;
+    int run = 0;
+    for (const ShakeTrial& t : fast.trials) run += t.run;
+    EXPECT_EQ(run, mu > 0.5 ? 6 : 1) << "friction " << mu << ": the failing grasp should stop at its first trial";
+  }
+}

@@ -311,6 +311,7 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   // the shake's protocol, where it is not the default (the digests of earlier jobs stay)
   if (job.shake.preset != "graspgen") s << "|shake.preset=" << job.shake.preset;
   if (job.shake.from_grasp) s << "|shake.from_grasp=1";
+  if (job.shake.fast) s << "|shake.fast=1";
   s << "|csv=" << run.formats.csv
     << "|yaml=" << run.formats.yaml << "|scenes=" << run.scene_exports;
   std::uint64_t h = fnv1a64(s.str());

@@ -205,6 +205,7 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
   if (o.preset != "graspgen") l.emplace_back("preset", o.preset);
   if (o.load_frame == LoadFrame::Object) l.emplace_back("load_frame", "object");
   if (o.from_grasp) l.emplace_back("from_grasp", "true");
+  if (o.fast) l.emplace_back("fast", "true");
   if (replay) {
     const std::vector<std::pair<std::string, std::string>> motion{
             {"approach_speed", f(o.approach_speed)},
@@ -310,6 +311,7 @@ void loadTrial(const ShakeRun& r, const Squeezed& sq, const Vec3& dir, ShakeTria
   RestCheck rest{sq.pose, r.model.mass.com_O, kRestCheckSteps * o.time_step};
   bool gone = false;
   int calm = 0;
+  const int checks = o.fast ? std::min(o.settle_checks, 1) : o.settle_checks;  // 0 stays: run to the end
   for (int s = 0; s < r.load_steps && !gone && !t.settled; ++s) {
     const double ramp = r.ramp_steps > 0 ? std::min(1.0, double(s + 1) / r.ramp_steps) : 1.0;
     world.setGravity(o.acceleration * ramp * dir);
@@ -325,7 +327,7 @@ void loadTrial(const ShakeRun& r, const Squeezed& sq, const Vec3& dir, ShakeTria
     if (s + 1 < r.ramp_steps) continue;  // at rest only counts under the full load
     // settled: at rest, and the verdict could not change if the object kept its speed to the end
     calm = !moving && verdictKept(t, rest, (r.load_steps - 1 - s) * o.time_step, o) ? calm + 1 : 0;
-    t.settled = o.settle_checks > 0 && calm >= o.settle_checks;
+    t.settled = checks > 0 && calm >= checks;
   }
   measureDrift(r, world, t);
   // at the end: the instantaneous speeds, reported
@@ -338,6 +340,24 @@ void loadTrial(const ShakeRun& r, const Squeezed& sq, const Vec3& dir, ShakeTria
 }  // namespace
 }  // namespace shake_detail
 
+std::array<int, 6> shakeTrialOrder(const Grasp& g, const Mat3& R_load) {
+  // per direction the share of the touching contacts' inward normals that faces against its load
+  // (the part of each unit push that resists it without friction): least first, ties by index
+  std::array<double, 6> opposed{};
+  const Mat3 R_PO = g.X_OP.linear().transpose();
+  for (size_t d = 0; d < opposed.size(); ++d) {
+    Vec3 dir = Vec3::Zero();
+    dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
+    const Vec3 load = R_load * dir;
+    for (const FingerContact& c : g.fingers)
+      if (c.status != ContactStatus::Rest) opposed[d] += std::max(0.0, (R_PO * c.n_O).normalized().dot(load));
+    opposed[d] = std::round(opposed[d] * 1e9);  // rounding noise (a normal at 90 deg: 6e-17) is a tie
+  }
+  std::array<int, 6> order{0, 1, 2, 3, 4, 5};
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return opposed[size_t(a)] < opposed[size_t(b)]; });
+  return order;
+}
+
 ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o) {
   using namespace shake_detail;
   const bool replay = g.motion.planned && !o.from_grasp;
@@ -345,7 +365,9 @@ ShakeOutcome shakeGrasp(const ShakeModel& model, ShakeScratch& scratch, const Gr
   ShakeOutcome out;
   const Squeezed sq = replay ? replaySqueeze(r, g, out) : squeeze(r);
   out.pass = true;
-  for (size_t d = 0; d < kShakeDirections.size() && (out.pass || o.all_directions); ++d) {
+  const std::array<int, 6> order = o.fast ? shakeTrialOrder(g, r.R_load) : std::array<int, 6>{0, 1, 2, 3, 4, 5};
+  for (size_t k = 0; k < order.size() && (out.pass || o.all_directions); ++k) {
+    const size_t d = size_t(order[k]);
     ShakeTrial& t = out.trials[d];
     t = sq.trial;
     t.run = true;

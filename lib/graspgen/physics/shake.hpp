@@ -21,6 +21,7 @@
 // The grasp passes when all six trials pass; it stops at its first failed trial (the verdict is
 // known) unless all_directions asks for every trial. Fixed time step, no clock, no randomness: the same
 // grasp gives the same result in any thread and order.
+#include <array>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -42,6 +43,10 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
 // does a shake with o replay a motion of these grasps (one has motion.planned, o.from_grasp unset)?
 bool replaysMotions(const std::vector<Grasp>& grasps, const ShakeOptions& o);
 
+// the order of the six trials of the fast protocol (kShakeDirections indices; R_load: the load
+// directions into the palm frame): weakest first, the direction whose load the inward normals of
+// the touching contacts oppose least; a failing grasp stops at its first failed trial
+std::array<int, 6> shakeTrialOrder(const Grasp& grasp, const Mat3& R_load);
 // one grasp, six trials (scratch: the calling thread's); a grasp with motion.planned (and
 // o.from_grasp unset) first replays its motion: stand-off, approach, close, squeeze
 // (shake_replay.cpp), the squeeze by position control to its squeeze posture; the outcome records

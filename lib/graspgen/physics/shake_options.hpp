@@ -64,6 +64,12 @@ struct ShakeOptions : WorldOptions {
   std::string preset = "graspgen";    // the protocol these values came from (shakePreset)
   bool preset_friction = false;       // friction and torsional friction are the preset's, not the list's
   bool all_directions = false;        // run all six trials even after one failed (--details)
+  // the fast protocol (issue 23): the six trials weakest first (the load the touching contacts'
+  // normals oppose least, shakeTrialOrder) so that a failing grasp stops sooner, and a trial under
+  // its full load ends at its first calm check, not its settle_checks-th. Each trial is its own
+  // world from the same squeeze, so the order alone changes no verdict; the one check gave the
+  // verdicts of the full protocol on the lists of scripts/shake_agreement.sh (docs/physics-check.md)
+  bool fast = false;
   int threads = 1;                    // 0 = all cores
   const std::atomic<bool>* cancel = nullptr;  // set: shakeGrasps throws Cancelled within a grasp (core/error.hpp)
 };
