@@ -184,7 +184,7 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
       {"output.formats", std::string(j.run.formats.csv && j.run.formats.yaml ? "[csv, yaml]" : "?")},
       {"output.scenes", i(j.run.scene_exports)},
       {"min_epsilon", formatDouble(j.list.min_epsilon)},
-      {"shake.enabled", b(j.list.shake)}, {"shake.preset", j.shake.preset}, {"shake.from_grasp", b(j.shake.from_grasp)},
+      {"shake.enabled", b(j.list.shake)}, {"shake.preset", j.shake.preset}, {"shake.from_grasp", b(j.shake.from_grasp)}, {"shake.fast", b(j.shake.fast)},
       {"shake.mass", formatDouble(j.shake.mass)},
       {"shake.max_torque", formatDouble(j.shake.max_torque)}, {"shake.squeeze_force", formatDouble(j.shake.squeeze_force)},
       {"shake.keep", b(j.list.shake_keep)}, {"shake.candidates", i(j.list.shake_candidates)},
