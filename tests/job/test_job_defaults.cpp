@@ -185,6 +185,7 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
       {"output.scenes", i(j.run.scene_exports)},
       {"min_epsilon", formatDouble(j.list.min_epsilon)}, {"target_grasps", i(j.list.target_grasps)},
       {"shake.enabled", b(j.list.shake)}, {"shake.preset", j.shake.preset}, {"shake.from_grasp", b(j.shake.from_grasp)},
+      {"shake.fast", b(j.shake.fast)},
       {"shake.mass", formatDouble(j.shake.mass)},
       {"shake.max_torque", formatDouble(j.shake.max_torque)}, {"shake.squeeze_force", formatDouble(j.shake.squeeze_force)},
       {"shake.keep", b(j.list.shake_keep)}, {"shake.candidates", i(j.list.shake_candidates)},
