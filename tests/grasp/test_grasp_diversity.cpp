@@ -186,3 +186,79 @@ TEST(GraspDiversity, ThinningMatchesBruteForceFarthestPointsWithTies) {
     EXPECT_EQ(thinIndices(g, n, 0.1), chosen) << "n = " << n;
   }
 }
+
+namespace {
+
+// n points uniform by area on a sphere of radius R (Fibonacci lattice)
+std::vector<Vec3> fibonacciSphere(int n, double R) {
+  std::vector<Vec3> p;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(1.0 - z * z);
+    p.push_back(R * Vec3(r * std::cos(golden * i), r * std::sin(golden * i), z));
+  }
+  return p;
+}
+
+Grasp touching(const std::vector<Vec3>& contacts, bool as_links = false) {
+  Grasp g;
+  for (const Vec3& c : contacts) {
+    FingerContact f;
+    f.in_contact = true;
+    f.p_O = c;
+    (as_links ? g.link_contacts : g.fingers).push_back(f);
+  }
+  return g;
+}
+
+}  // namespace
+
+TEST(ContactCoverage, ASphereCapIsRSquaredOverFourRSquared) {
+  // the points within chord distance r of a point of a sphere of radius R form a cap of height
+  // h = r^2 / (2R): area 2 pi R h, a share h / (2R) = r^2 / (4 R^2) of the sphere
+  const double R = 0.05, r = 0.01;
+  const std::vector<Vec3> sphere = fibonacciSphere(40000, R);
+  const double cap = r * r / (4 * R * R);  // 0.01
+  ContactCoverage c = contactCoverage({touching({Vec3(0, 0, R)})}, sphere, r);
+  EXPECT_NEAR(c.surface_share, cap, 0.02 * cap);
+  EXPECT_EQ(c.regions, 1u);
+  EXPECT_EQ(c.contacts, 1u);
+  // antipodal contacts in two grasps, a third near the first (same region), a filtered one not counted
+  Grasp a = touching({Vec3(0, 0, R), Vec3(0, 0, -R)});
+  Grasp b = touching({Vec3(0.004, 0, std::sqrt(R * R - 0.004 * 0.004))}, true);
+  FingerContact filtered;
+  filtered.p_O = Vec3(R, 0, 0);
+  b.fingers.push_back(filtered);
+  c = contactCoverage({a, b}, sphere, r);
+  EXPECT_EQ(c.contacts, 3u);
+  EXPECT_EQ(c.regions, 2u);
+  // the third cap overlaps the first: more than two caps' worth, less than three
+  EXPECT_GT(c.surface_share, 2 * cap * 1.02);
+  EXPECT_LT(c.surface_share, 3 * cap);
+  // six contacts at the octahedron's vertices: six disjoint caps
+  std::vector<Vec3> six;
+  for (int k = 0; k < 3; ++k) { six.push_back(R * Vec3::Unit(k)); six.push_back(-R * Vec3::Unit(k)); }
+  c = contactCoverage({touching(six)}, sphere, r);
+  EXPECT_NEAR(c.surface_share, 6 * cap, 0.02 * 6 * cap);
+  EXPECT_EQ(c.regions, 6u);
+}
+
+TEST(ContactCoverage, ADiscOnABoxFaceAndTheRegionCount) {
+  // a 0.1 m square face sampled every 0.5 mm; a contact in its middle covers pi r^2 of 0.01 m^2
+  std::vector<Vec3> face;
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) face.push_back(Vec3(-0.05 + (i + 0.5) * 5e-4, -0.05 + (j + 0.5) * 5e-4, 0.02));
+  const double r = 0.01;
+  ContactCoverage c = contactCoverage({touching({Vec3(0, 0, 0.02)})}, face, r);
+  EXPECT_NEAR(c.surface_share, M_PI * r * r / 0.01, 0.01 * M_PI * r * r / 0.01);
+  // contacts 15 mm apart along a line: each more than r from the one kept before it
+  std::vector<Vec3> row;
+  for (int i = 0; i < 5; ++i) row.push_back(Vec3(-0.03 + 0.015 * i, 0, 0.02));
+  EXPECT_EQ(contactCoverage({touching(row)}, face, r).regions, 5u);
+  // 4 mm apart (0, 4, ... 24 mm): 0 kept, 4 and 8 within r of it, 12 kept, 16 and 20 near 12, 24 kept
+  row.clear();
+  for (int i = 0; i < 7; ++i) row.push_back(Vec3(-0.03 + 0.004 * i, 0, 0.02));
+  EXPECT_EQ(contactCoverage({touching(row)}, face, r).regions, 3u);
+  EXPECT_EQ(contactCoverage({}, face, r).surface_share, 0.0);
+  EXPECT_EQ(contactCoverage({touching(row)}, {}, r).surface_share, 0.0);
+}

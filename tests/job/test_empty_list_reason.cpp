@@ -50,3 +50,44 @@ TEST(EmptyListReason, NamesTheStageThatLeftNothing) {
   full.list.grasps.resize(3);
   EXPECT_EQ(emptyListReason(full), "");
 }
+
+TEST(ShortListReason, NamesTheStageThatRemovedTheMost) {
+  // not short: no reason; empty: the empty list's reason
+  JobReport full = report(1000, 0, 0, 300, 200);
+  full.list.grasps.resize(100);
+  EXPECT_EQ(shortListReason(full, 100), "");
+  EXPECT_EQ(shortListReason(report(100, 100, 0, 0, 0), 100), emptyListReason(report(100, 100, 0, 0, 0)));
+  // few force-closure grasps: the planner stage that removed the most frames is named
+  JobReport few = report(1000, 100, 700, 60, 30);
+  few.result.stats.not_force_closure = 30;
+  few.list.grasps.resize(12);
+  std::string s = shortListReason(few, 100);
+  EXPECT_TRUE(says(s, "12 written, fewer than 100")) << s;
+  EXPECT_TRUE(says(s, "only 30 force-closure grasps in 1000 frames; most frames were lost to palm collision (700)")) << s;
+  EXPECT_TRUE(says(s, "too few contacts")) << s;
+  // contacts lost: 1000 - 100 - 100 = 800 palm-free frames, 60 kept enough contacts
+  few.result.stats.palm_collisions = 100;
+  s = shortListReason(few, 100);
+  EXPECT_TRUE(says(s, "most frames were lost to too few contacts (740)")) << s;
+  // plenty of force closure, every grasp shaken, most failed: the shake is named, with its pushes
+  JobReport shaken = report(5000, 1000, 3000, 800, 500);
+  shaken.shaken = true;
+  shaken.shake.shaken = 500;
+  shaken.shake.failed = 490;
+  shaken.shake.pushed = 300;
+  shaken.list.grasps.resize(10);
+  s = shortListReason(shaken, 100);
+  EXPECT_TRUE(says(s, "500 force-closure grasps; most were lost to the shake (490)")) << s;
+  EXPECT_TRUE(says(s, "300 pushed on the way in")) << s;
+  // only the best 100 shaken: the 400 never shaken are the largest loss
+  shaken.shake.shaken = 100;
+  shaken.shake.failed = 90;
+  s = shortListReason(shaken, 100);
+  EXPECT_TRUE(says(s, "most were lost to not shaken (400), and the shake failed 90 of 100 shaken")) << s;
+  // min_epsilon removed the most
+  JobReport floor = report(1000, 0, 0, 300, 200);
+  floor.below_min_epsilon = 150;
+  floor.list.grasps.resize(50);
+  s = shortListReason(floor, 100);
+  EXPECT_TRUE(says(s, "most were lost to below min_epsilon (150)")) << s;
+}

@@ -43,4 +43,16 @@ std::vector<size_t> thinIndices(const std::vector<Grasp>& grasps, size_t n, doub
 // keeps the grasps of thinIndices (in list order) and re-numbers ranks 1..n
 void thinGrasps(std::vector<Grasp>& grasps, size_t n, double length);
 
+// how much of the object the list's contacts touch (the run summary's coverage): the contacts are
+// the in-contact entries of every grasp (fingers and link_contacts)
+struct ContactCoverage {
+  double surface_share = 0.0;  // share of the surface points within radius of some contact
+  size_t regions = 0;          // contacts pairwise farther apart than radius (greedy, in list order)
+  size_t contacts = 0;         // in-contact entries counted
+};
+
+// surface_points: uniform over the surface area (the object's samples), so surface_share estimates
+// the share of the surface area within radius (Euclidean) of a contact
+ContactCoverage contactCoverage(const std::vector<Grasp>& grasps, const std::vector<Vec3>& surface_points, double radius);
+
 }  // namespace graspgen

@@ -78,6 +78,16 @@ struct JobReport {
 // min_epsilon and shake) that left nothing, with its counts; "" when the list is not empty
 std::string emptyListReason(const JobReport& r);
 
+// a written list shorter than this is short (the summary's short_list_reason; issue 23's target)
+constexpr std::uint64_t kShortList = 100;
+// the summary's coverage: contact regions and the surface reached within this distance (m)
+constexpr double kCoverageRadius = 0.010;
+// why a written list is shorter than `wanted`: "" when it is not, emptyListReason when it is
+// empty; else the cause in words (fewer force-closure grasps than wanted: the planner stage that
+// removed the most frames; otherwise the later stage, min_epsilon to the shake, that removed the
+// most grasps), then every stage's loss in funnel order
+std::string shortListReason(const JobReport& r, std::uint64_t wanted);
+
 // true for the suffixes of a job's outputs (NAME + suffix): .csv, .yaml, .summary.json, .graspK.ply
 bool isJobOutputSuffix(const std::string& suffix);
 
