@@ -319,6 +319,25 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   return hex16(h);
 }
 
+namespace {
+
+// the written list's spread: distinct palm poses and the surface its contacts reach
+void addDiversity(nlohmann::ordered_json& j, const JobReport& r) {
+  // greedy cover of the written list in rank order (grasp_diversity.hpp): two grasps are the same
+  // when their palm origins are within d and their palm orientations within the angle
+  j["distinct"] = {{"within_10mm_10deg", distinctGrasps(r.list.grasps, 0.010, 10 * M_PI / 180)},
+                   {"within_20mm_20deg", distinctGrasps(r.list.grasps, 0.020, 20 * M_PI / 180)}};
+  // the surface the written contacts reach: the share of the object's samples within 10 mm of one
+  std::vector<Vec3> surface;
+  surface.reserve(r.models.object->samples.size());
+  for (const SurfaceSample& sm : r.models.object->samples) surface.push_back(sm.p);
+  const ContactCoverage cover = contactCoverage(r.list.grasps, surface, kCoverageRadius);
+  j["coverage"] = {{"radius", kCoverageRadius}, {"surface_share", cover.surface_share}, {"contact_regions", cover.regions},
+                   {"contacts", cover.contacts}};
+}
+
+}  // namespace
+
 std::string runSummaryJson(const Job& job, const JobReport& r) {
   nlohmann::ordered_json j;
   j["program_version"] = GRASPGEN_VERSION;
@@ -353,17 +372,7 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   }
   counts["written"] = r.list.grasps.size();
   j["counts"] = counts;
-  // greedy cover of the written list in rank order (grasp_diversity.hpp): two grasps are the same
-  // when their palm origins are within d and their palm orientations within the angle
-  j["distinct"] = {{"within_10mm_10deg", distinctGrasps(r.list.grasps, 0.010, 10 * M_PI / 180)},
-                   {"within_20mm_20deg", distinctGrasps(r.list.grasps, 0.020, 20 * M_PI / 180)}};
-  // the surface the written contacts reach: the share of the object's samples within 10 mm of one
-  std::vector<Vec3> surface;
-  surface.reserve(r.models.object->samples.size());
-  for (const SurfaceSample& sm : r.models.object->samples) surface.push_back(sm.p);
-  const ContactCoverage cover = contactCoverage(r.list.grasps, surface, kCoverageRadius);
-  j["coverage"] = {{"radius", kCoverageRadius}, {"surface_share", cover.surface_share}, {"contact_regions", cover.regions},
-                   {"contacts", cover.contacts}};
+  addDiversity(j, r);
   j["short_list_reason"] = shortListReason(r, kShortList);
   // frames that reached the filters, by fingers placed and by contacts left (last bin: 5 or more)
   j["fingers_placed_histogram"] = r.result.stats.placed_histogram;
