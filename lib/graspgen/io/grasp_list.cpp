@@ -186,6 +186,10 @@ void readHolding(const YAML::Node& gn, const std::string& path, Grasp& g) {
     g.holding.epsilon_fine = finite(qn2["epsilon_fine"], path, "epsilon_fine");
     g.holding.robustness = finite(qn2["robustness"], path, "robustness");
   }
+  if (const YAML::Node ln = gn["load_capacity"]) {  // absent unless ranking: holding measured it
+    g.holding.has_load_capacity = true;
+    g.holding.load_capacity = finite(ln, path, "load_capacity");
+  }
   if (const YAML::Node sn = gn["shake"]) {  // absent until graspgen shake ran
     g.holding.shaken = true;
     g.holding.shake_pass = sn["pass"].as<bool>();
@@ -288,6 +292,7 @@ std::string graspValueProblem(const Grasp& g) {
   if (g.contact_count < 0 || g.contact_count > 1000) return "expected a contact count in [0, 1000], got " + std::to_string(g.contact_count);
   for (const auto& [name, v] : {std::pair<const char*, double>{"curvature_quality", g.curvature_quality}, {"epsilon", g.epsilon},
                                 {"epsilon_fine", g.holding.epsilon_fine}, {"robustness", g.holding.robustness},
+                                {"load_capacity", g.holding.load_capacity},
                                 {"drift_mm", g.holding.shake_drift_mm}, {"drift_deg", g.holding.shake_drift_deg}})
     if (bad(v)) return std::string("expected a finite ") + name + ", got " + text(v);
   for (std::size_t i = 0; i < g.joints.size(); ++i) {
@@ -334,6 +339,7 @@ std::string graspListYaml(const GraspList& list) {
     s << "    epsilon: " << num(g.epsilon) << "\n";
     if (g.holding.has_quality)
       s << "    quality: {epsilon_fine: " << num(g.holding.epsilon_fine) << ", robustness: " << num(g.holding.robustness) << "}\n";
+    if (g.holding.has_load_capacity) s << "    load_capacity: " << num(g.holding.load_capacity) << "\n";
     if (g.holding.shaken)
       s << "    shake: {pass: " << (g.holding.shake_pass ? "true" : "false") << ", drift_mm: " << num(g.holding.shake_drift_mm)
         << ", drift_deg: " << num(g.holding.shake_drift_deg) << "}\n";
@@ -365,9 +371,15 @@ std::string graspListCsv(const GraspList& list) {
   std::ostringstream s;
   s << "rank,frame,x,y,z,qw,qx,qy,qz,contacts,curvature_quality,epsilon";
   // the issue-9 columns, only when some grasp has them (lists without them keep their columns)
-  bool quality = false, shaken = false, motion = false;
-  for (const Grasp& g : list.grasps) { quality |= g.holding.has_quality; shaken |= g.holding.shaken; motion |= g.motion.planned; }
+  bool quality = false, shaken = false, motion = false, load = false;
+  for (const Grasp& g : list.grasps) {
+    quality |= g.holding.has_quality;
+    shaken |= g.holding.shaken;
+    motion |= g.motion.planned;
+    load |= g.holding.has_load_capacity;
+  }
   if (quality) s << ",epsilon_fine,robustness";
+  if (load) s << ",load_capacity";
   if (shaken) s << ",shake_pass,shake_drift_mm,shake_drift_deg";
   const std::vector<std::pair<std::string, double>> none;
   const auto& joints0 = list.grasps.empty() ? none : list.grasps.front().joints;
@@ -385,6 +397,7 @@ std::string graspListCsv(const GraspList& list) {
       << num(q.w()) << "," << num(q.x()) << "," << num(q.y()) << "," << num(q.z()) << "," << g.contact_count
       << "," << num(g.curvature_quality) << "," << num(g.epsilon);
     if (quality) s << "," << num(g.holding.epsilon_fine) << "," << num(g.holding.robustness);
+    if (load) s << "," << (g.holding.has_load_capacity ? num(g.holding.load_capacity) : std::string());
     if (shaken && !g.holding.shaken) s << ",,,";  // beyond shake.candidates: not shaken
     else if (shaken)
       s << "," << (g.holding.shake_pass ? 1 : 0) << "," << num(g.holding.shake_drift_mm) << "," << num(g.holding.shake_drift_deg);

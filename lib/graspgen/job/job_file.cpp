@@ -80,7 +80,7 @@ void readKey(YamlMap& m, const std::string& key, const JobKey& k, Job& j) {
                       [&](ContactKind* v) {
                         *v = readMode(m, key, *v, {ContactKind::Fingertips, ContactKind::Links, ContactKind::Pads}, contactKindName);
                       },
-                      [&](Ranking* v) { *v = readMode(m, key, *v, {Ranking::Paper, Ranking::Robust}, rankingName); },
+                      [&](Ranking* v) { *v = readMode(m, key, *v, {Ranking::Paper, Ranking::Robust, Ranking::Holding}, rankingName); },
                       [&](OutputFormats* v) { *v = readFormats(m, key, *v); }},
              k.member(j));
 }

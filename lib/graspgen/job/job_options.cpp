@@ -12,7 +12,7 @@ namespace graspgen {
 constexpr long long kMaxPositions = 10'000'000;
 constexpr long long kMaxOrientations = 1'000'000;
 
-const char* rankingName(Ranking r) { return r == Ranking::Paper ? "paper" : "robust"; }
+const char* rankingName(Ranking r) { return r == Ranking::Paper ? "paper" : r == Ranking::Robust ? "robust" : "holding"; }
 
 namespace {
 
@@ -128,7 +128,10 @@ std::vector<JobKey> listKeys() {
      "thin the list to N grasps spread in palm pose (farthest-point sampling from the best grasp; kept in rank order); 0 = off"},
     {"thin_length", GRASPGEN_MEMBER(list.thin_length), 0.0, 10.0,
      "pose distance of the thinning sqrt(|dp|^2 + (thin_length * angle)^2), in m/rad; 0 = median palm-to-contacts distance of the list"},
-    {"ranking", GRASPGEN_MEMBER(list.ranking), 0, 0, "`paper` (3.6.3 comparison, exactly) or `robust` (see \"Grasps that hold\")"},
+    {"ranking", GRASPGEN_MEMBER(list.ranking), 0, 0,
+     "`paper` (3.6.3 comparison, exactly), `robust` (see \"Grasps that hold\") or `holding`: the load capacity (the load the "
+     "contacts resist in the shake's six directions within the joint torque limits, shake.mass/acceleration/max_torque), ties "
+     "by the robust order"},
     {"min_epsilon", GRASPGEN_MEMBER(list.min_epsilon), 0.0, 1.0, "grasps whose fine (16-edge) epsilon is lower are not written"},
   };
 }

@@ -18,8 +18,9 @@
 
 namespace graspgen {
 
-// grasps that hold: the paper's comparison (3.6.3) or the robust order (grasp/robust_quality.hpp)
-enum class Ranking { Paper, Robust };
+// grasps that hold: the paper's comparison (3.6.3), the robust order (grasp/robust_quality.hpp) or
+// the load capacity, ties by the robust order (grasp/load_capacity.hpp)
+enum class Ranking { Paper, Robust, Holding };
 
 // the list's own stage (finishJob, job_runner.hpp): which planned grasps are written, in which order
 struct ListOptions {

@@ -18,6 +18,7 @@
 #include "graspgen/grasp/frame_sampler.hpp"
 #include "graspgen/grasp/grasp_diversity.hpp"
 #include "graspgen/grasp/ranking.hpp"
+#include "graspgen/grasp/load_capacity.hpp"
 #include "graspgen/grasp/robust_quality.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -27,6 +28,7 @@
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/object_spec.hpp"
 #include "graspgen/mesh/primitives.hpp"
+#include "graspgen/physics/mass_properties.hpp"
 #include "graspgen/physics/shake.hpp"
 
 namespace graspgen {
@@ -126,6 +128,22 @@ RobustOptions robustOptions(const Job& job, const JobModels& models) {
   return ro;
 }
 
+LoadCapacityOptions loadCapacityOptions(const Job& job, const JobModels& models, const std::atomic<bool>* cancel) {
+  LoadCapacityOptions lo;  // the planner's contacts under the shake's load and torque limit
+  const ShakeOptions so = shakeOptions(job);
+  lo.friction = so.friction;
+  lo.cone_edges = job.planner.cone_edges;
+  lo.torsional_friction = models.torsional_friction;
+  lo.mass = so.mass;
+  lo.acceleration = so.acceleration;
+  lo.max_torque = so.max_torque;
+  lo.has_com = true;  // the shake's centre of mass
+  lo.com_O = massProperties(models.object->mesh, models.object->report.closed, so.mass).com_O;
+  lo.threads = job.run.threads;
+  lo.cancel = cancel;
+  return lo;
+}
+
 ShakeOptions shakeOptions(const Job& job) {
   ShakeOptions so = job.shake;
   if (!so.preset_friction) so.friction = job.planner.friction;  // a preset's own friction stays (dexgraspbench)
@@ -184,7 +202,7 @@ JobReport runJob(const Job& job, const std::function<void(std::uint64_t, std::ui
 }
 
 void computeJobQuality(const Job& job, const JobModels& models, std::vector<Grasp>& grasps, const std::atomic<bool>* cancel) {
-  if (job.list.ranking != Ranking::Robust && job.list.min_epsilon <= 0) return;
+  if (job.list.ranking == Ranking::Paper && job.list.min_epsilon <= 0) return;
   RobustOptions ro = robustOptions(job, models);
   ro.cancel = cancel;
   // each grasp's measures depend on that grasp alone (its perturbations come from its frame
@@ -230,11 +248,15 @@ std::vector<Grasp> listStages(const Job& job, JobReport& r, const std::atomic<bo
   std::vector<Grasp> grasps = r.result.grasps;
   // the measures of the robust ranking, the quality floor, and the robust order (the
   // planner's list comes in the paper's order)
-  if (L.ranking == Ranking::Robust || L.min_epsilon > 0) {
+  if (L.ranking != Ranking::Paper || L.min_epsilon > 0) {
     const auto t_quality = Clock::now();
     computeJobQuality(job, r.models, grasps, cancel);
     r.below_min_epsilon = removeBelowEpsilon(grasps, L.min_epsilon);
     if (L.ranking == Ranking::Robust) rankGraspsRobust(grasps);
+    if (L.ranking == Ranking::Holding) {  // the load capacity of every grasp past the floor
+      computeLoadCapacity(*r.models.hand, *r.models.object, grasps, loadCapacityOptions(job, r.models, cancel));
+      rankGraspsHolding(grasps);
+    }
     for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);
     r.seconds_quality = since(t_quality);
   }
