@@ -41,7 +41,6 @@ int run(int argc, char** argv) {
   LoadCapacityOptions base;
   base.friction = listFriction(list, so.friction);
   base.torsional_friction = listTorsionalFriction(list);
-  base.cone_edges = int(parameter(list, "cone_edges", base.cone_edges));
   base.mass = parameter(list, "shake.mass", so.mass);
   base.acceleration = parameter(list, "shake.acceleration", so.acceleration);
   base.max_torque = parameter(list, "shake.max_torque", so.max_torque);
@@ -54,11 +53,9 @@ int run(int argc, char** argv) {
     change(o);
     variants.emplace_back(name, o);
   };
-  add("mu08", [](LoadCapacityOptions& o) { o.friction_scale = 0.8; });
+  add("cone8", [](LoadCapacityOptions& o) { o.cone_edges = 8; });
   add("fn10", [](LoadCapacityOptions& o) { o.max_normal_force = 10.0; });
-  add("fn5", [](LoadCapacityOptions& o) { o.max_normal_force = 5.0; });
   add("box_com", [](LoadCapacityOptions& o) { o.has_com = false; });
-  add("cone16", [](LoadCapacityOptions& o) { o.cone_edges = 16; });
   add("torque05", [](LoadCapacityOptions& o) { o.max_torque *= 0.5; });
   std::cout << "rank\tframe\tshaken\tpass\tdrift_mm\tepsilon_fine\tcurvature_quality\trobustness\tcontacts";
   for (const auto& v : variants) std::cout << "\t" << v.first;

@@ -72,6 +72,11 @@ def load(out):
         # the holding order as one score: the capacity, ties by the robust score
         rr = ranks(q["robust"])
         q["holding"] = [a + 1e-9 * b / len(rows) for a, b in zip(q["base"], rr)]
+        # combinations tried: the product with the robust score; the capacity saturated at c
+        # (beyond it, the robust order decides)
+        q["x_robust"] = [a * b for a, b in zip(q["base"], q["robust"])]
+        for c in (1.0, 2.0):
+            q["sat%g" % c] = [min(a, c) + 1e-9 * b / len(rows) for a, b in zip(q["base"], rr)]
         lists.append((case, obj, y, q))
     return variants, lists
 
@@ -82,11 +87,14 @@ def fmt(s):
 
 def main(out):
     variants, lists = load(out)
-    names = ["robust", "holding"] + [v for v in variants if v != "base"]
+    names = ["robust", "holding"] + [v for v in variants if v != "base"] + ["x_robust", "sat1", "sat2", "ceiling"]
     print("%-20s %-14s %5s %5s " % ("hand", "object", "n", "hold") + " ".join("%8s" % n for n in names))
     per = {n: {} for n in names}
     for case, obj, y, q in lists:
         cells = []
+        # a perfect predictor without ties (the holding grasps all above, in any order): the largest
+        # correlation a continuous quality can reach at the list's survival rate, sqrt(3 p (1 - p))
+        q["ceiling"] = [b + 1e-6 * i / len(y) for i, b in enumerate(y)]
         for n in names:
             s = spearman(q[n], y)
             cells.append(fmt(s))
@@ -116,6 +124,14 @@ def main(out):
         print("  %-9s threshold %.4g: loses %d of %d holding grasps (%.1f %%), rejects %.1f %% of all; %.1f %% of the rest hold"
               % (n, t, lost, len(held), 100.0 * lost / len(held), 100.0 * sum(1 for a in x if a < t) / len(x),
                  100.0 * mean(above) if above else 0))
+    for case in sorted({l[0] for l in lists}):
+        x = [v for l in lists if l[0] == case for v in l[3]["base"]]
+        yc = [v for l in lists if l[0] == case for v in l[2]]
+        held = sorted(a for a, b in zip(x, yc) if b == 1)
+        if held:
+            t = held[int(math.floor(0.02 * len(held)))]
+            print("  %-20s base threshold %.4g rejects %.1f %% of its %d grasps, loses %d of %d holding" % (
+                case, t, 100.0 * sum(1 for a in x if a < t) / len(x), len(x), sum(1 for a in held if a < t), len(held)))
     x = [v for l in lists for v in l[3]["base"]]
     for t in (0.5, 1.0, 2.0):
         hi = [b for a, b in zip(x, y) if a >= t]

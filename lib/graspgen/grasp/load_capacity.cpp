@@ -87,7 +87,7 @@ struct CapacityLp {
 void buildLp(CapacityLp& L, const HandModel& hand, const HandData& data, const Pose& X_OP, const Vec3& com,
              const std::vector<LoadContact>& contacts, const LoadCapacityOptions& o) {
   WrenchOptions wo;
-  wo.mu = o.friction * o.friction_scale;
+  wo.mu = o.friction;
   wo.cone_edges = o.cone_edges;
   wo.torsion = o.torsional_friction;
   wo.torque_origin = com;

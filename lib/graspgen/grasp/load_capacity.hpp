@@ -25,11 +25,12 @@ struct HandModel;
 struct ObjectModel;
 
 struct LoadCapacityOptions {
-  // contacts: the planner's friction model (a job passes its own)
+  // contacts: the planner's friction (a job passes its own) in a cone of 16 edges, as epsilon_fine
+  // (robust_quality.hpp): the same correlation with the shake as 8 edges, but a threshold that
+  // loses 2 % of the holding grasps rejects 21 % of all instead of 15 % (scripts/quality_study.sh)
   double friction = PlannerOptions{}.friction;
-  int cone_edges = PlannerOptions{}.cone_edges;
+  int cone_edges = 16;
   double torsional_friction = 0.0;  // m, soft-finger moment per newton (grasp_wrench.hpp); 0: point contacts
-  double friction_scale = 1.0;      // the LP's friction is friction_scale x friction (a margin)
   // the load and the hand: the shake's defaults (physics/shake_options.hpp; grasp/ may not
   // include physics/, a test holds them equal); a job passes its shake keys
   double mass = 0.2;                // kg

@@ -129,10 +129,9 @@ RobustOptions robustOptions(const Job& job, const JobModels& models) {
 }
 
 LoadCapacityOptions loadCapacityOptions(const Job& job, const JobModels& models, const std::atomic<bool>* cancel) {
-  LoadCapacityOptions lo;  // the planner's contacts under the shake's load and torque limit
+  LoadCapacityOptions lo;  // the planner's friction under the shake's load and torque limit
   const ShakeOptions so = shakeOptions(job);
   lo.friction = so.friction;
-  lo.cone_edges = job.planner.cone_edges;
   lo.torsional_friction = models.torsional_friction;
   lo.mass = so.mass;
   lo.acceleration = so.acceleration;

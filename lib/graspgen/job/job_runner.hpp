@@ -45,7 +45,7 @@ ObjectModelOptions objectModelOptions(const Job& job, const HandModel& hand);
 WorkspaceOptions workspaceOptions(const Job& job);
 PlannerOptions plannerOptions(const Job& job, const JobModels& models);
 RobustOptions robustOptions(const Job& job, const JobModels& models);
-// the load capacity's contacts (the planner's friction) under the shake's load and torque limit
+// the load capacity's contacts (the planner's friction, 16 cone edges) under the shake's load and torque limit
 LoadCapacityOptions loadCapacityOptions(const Job& job, const JobModels& models, const std::atomic<bool>* cancel = nullptr);
 ShakeOptions shakeOptions(const Job& job);
 // the derived defaults (the job's markers kDerivedSampleStep, kDerivedSharpEdgeDistance), or the job's values
