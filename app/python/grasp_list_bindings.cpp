@@ -101,6 +101,7 @@ void registerGrasp(py::module_& m) {
         d["epsilon"] = g.g().epsilon;
         d["curvature_quality"] = g.g().curvature_quality;
         if (h.has_quality) { d["epsilon_fine"] = h.epsilon_fine; d["robustness"] = h.robustness; }
+        if (h.has_load_capacity) d["load_capacity"] = h.load_capacity;
         if (h.shaken) { d["shake_pass"] = h.shake_pass; d["shake_drift_mm"] = h.shake_drift_mm; d["shake_drift_deg"] = h.shake_drift_deg; }
         return d;
       }, "every quality measure the list carries")
@@ -207,6 +208,9 @@ void registerListColumns(py::class_<PyList>& c) {
       .def_property_readonly("robustness", [](const PyList& l) {
         return column(*l.list, [](const Grasp& g) { return g.holding.has_quality ? g.holding.robustness : std::nan(""); });
       })
+      .def_property_readonly("load_capacity", [](const PyList& l) {
+        return column(*l.list, [](const Grasp& g) { return g.holding.has_load_capacity ? g.holding.load_capacity : std::nan(""); });
+      }, "NaN where the list has no load capacity (ranking other than holding)")
       .def_property_readonly("joint_names", [](const PyList& l) { return jointNames(*l.list); })
       .def_property_readonly("joints", [](const PyList& l) {
         const auto names = jointNames(*l.list);

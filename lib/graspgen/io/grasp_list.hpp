@@ -29,12 +29,13 @@ struct GraspHolding {
   bool has_quality = false;      // the robust-ranking measures below are set
   double epsilon_fine = 0.0;     // Ferrari-Canny L1 with the fine friction cone (16 edges)
   double robustness = 0.0;       // fraction of perturbed contact sets that stay force closure
-  bool has_load_capacity = false;  // load_capacity below is set (ranking: holding)
-  double load_capacity = 0.0;    // loads the contacts resist in every direction (grasp/load_capacity.hpp)
   bool shaken = false;           // the shake test ran (graspgen shake, physics/shake.hpp)
   bool shake_pass = false;       // held in every direction
   double shake_drift_mm = 0.0;   // largest object drift over the directions (mm)
   double shake_drift_deg = 0.0;  // largest object rotation over the directions (deg)
+  // last, so that aggregate initialisers of the fields above stay valid
+  bool has_load_capacity = false;  // load_capacity below is set (ranking: holding)
+  double load_capacity = 0.0;    // loads the contacts resist in every direction (grasp/load_capacity.hpp)
 };
 
 // the way in and out of a grasp (list format /3, issue 22): a robot runs it open-loop as
