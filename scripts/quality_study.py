@@ -49,7 +49,7 @@ def read(path):
     return [r for r in rows if r["shaken"] == "1"]
 
 
-FIXED = ("rank", "frame", "shaken", "pass", "drift_mm", "epsilon_fine", "curvature_quality", "robustness", "contacts")
+FIXED = ("fuse", "ftau", "rank", "frame", "shaken", "pass", "drift_mm", "epsilon_fine", "curvature_quality", "robustness", "contacts")
 
 
 def load(out):
@@ -75,6 +75,13 @@ def load(out):
         # combinations tried: the product with the robust score; the capacity saturated at c
         # (beyond it, the robust order decides)
         q["x_robust"] = [a * b for a, b in zip(q["base"], q["robust"])]
+        if "fuse" in rows[0]:  # the spring model's friction use and torque (bench experiment)
+            fu = [float(r["fuse"]) for r in rows]
+            ft = [float(r["ftau"]) for r in rows]
+            q["-fuse"] = [-a if a < 1e300 else -1e300 for a in fu]
+            q["spring"] = [min(1 / a if a > 0 else 1e9, 1.0 / b if b > 0 else 1e9) for a, b in zip(fu, ft)]
+            q["cap_spr"] = [min(c, m) for c, m in zip(q["base"], q["spring"])]
+            q["capxspr"] = [c * m for c, m in zip(q["base"], q["spring"])]
         for c in (1.0, 2.0):
             q["sat%g" % c] = [min(a, c) + 1e-9 * b / len(rows) for a, b in zip(q["base"], rr)]
         lists.append((case, obj, y, q))
@@ -87,7 +94,7 @@ def fmt(s):
 
 def main(out):
     variants, lists = load(out)
-    names = ["robust", "holding"] + [v for v in variants if v != "base"] + ["x_robust", "sat1", "sat2", "ceiling"]
+    names = ["robust", "holding"] + [v for v in variants if v != "base"] + ["x_robust", "sat1", "sat2"] + (["-fuse", "spring", "cap_spr", "capxspr"] if "-fuse" in lists[0][3] else []) + ["ceiling"]
     print("%-20s %-14s %5s %5s " % ("hand", "object", "n", "hold") + " ".join("%8s" % n for n in names))
     per = {n: {} for n in names}
     for case, obj, y, q in lists:
