@@ -33,6 +33,9 @@ struct GraspHolding {
   bool shake_pass = false;       // held in every direction
   double shake_drift_mm = 0.0;   // largest object drift over the directions (mm)
   double shake_drift_deg = 0.0;  // largest object rotation over the directions (deg)
+  // last, so that aggregate initialisers of the fields above stay valid
+  bool has_load_capacity = false;  // load_capacity below is set (ranking: holding)
+  double load_capacity = 0.0;    // loads the contacts resist in every direction (grasp/load_capacity.hpp)
 };
 
 // the way in and out of a grasp (list format /3, issue 22): a robot runs it open-loop as
