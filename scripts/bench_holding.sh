@@ -10,7 +10,8 @@
 # distinct at 10 mm / 10 deg, CPU seconds of the whole process (user + sys) and held per CPU
 # second; then the totals of the 4 x 6 table, of the unseen meshes and of both. The workspace
 # spheres are built into the cache before any job (not counted). Not part of the tests.
-# Env: HANDS (e.g. "sah:fingertips barrett:links"), OBJECTS (names), GRASPGEN (binary).
+# Env: HANDS (e.g. "sah:fingertips barrett:links"), OBJECTS (names), GRASPGEN (binary), SHAKE_KEYS
+# (more keys of the shake map, e.g. "fast: true").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -37,7 +38,7 @@ read -r -a setups <<< "${HANDS:-sah:fingertips sah:links allegro:fingertips barr
 candidates=${SHAKE_CANDIDATES:-100}
 for s in "${setups[@]}"; do "$bin" hand-info "$src/hands/${s%%:*}/hand.yaml" > /dev/null 2>&1 || true; done
 field() { grep -o "\"$1\": [0-9.]*" "$2" | head -1 | grep -o '[0-9.]*$' || echo 0; }
-echo "== $(nproc) cores,$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); shake candidates $candidates; extra: $*"
+echo "== $(nproc) cores,$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); shake candidates $candidates ${SHAKE_KEYS:-}; extra: $*"
 printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9s\n' hand contacts object fc shaken held distinct cpu_s held/cpu_s
 rows=$out/rows.txt
 : > "$rows"
@@ -47,7 +48,8 @@ for s in "${setups[@]}"; do
     name=${hand}_${contacts}_$o d=$out/runs/$name
     mkdir -p "$d"
     { printf 'hand: %s\nobject: %s\ncontacts: %s\nseed: 1\nthreads: 1\n' "$src/hands/$hand/hand.yaml" "${path[$o]}" "$contacts"
-      printf 'shake: {enabled: true, candidates: %s, keep: true}\noutput: {dir: %s, name: %s, scenes: 0}\n' "$candidates" "$d" "$name"
+      printf 'shake: {enabled: true, candidates: %s, keep: true%s}\noutput: {dir: %s, name: %s, scenes: 0}\n' "$candidates" \
+        "${SHAKE_KEYS:+, $SHAKE_KEYS}" "$d" "$name"
       for l in "$@"; do echo "$l"; done; } > "$d/job.yaml"
     if ! /usr/bin/time -f '%U %S' -o "$d/time" "$bin" "$d/job.yaml" --quiet > "$d/log" 2>&1; then
       echo "$name: graspgen failed (see $d/log)"; continue
