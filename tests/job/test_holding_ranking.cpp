@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "../test_temp.hpp"
+#include "graspgen/core/error.hpp"
 #include "graspgen/grasp/load_capacity.hpp"
+#include "graspgen/io/number_format.hpp"
 #include "graspgen/job/job_file.hpp"
 #include "graspgen/job/job_runner.hpp"
 #include "graspgen/physics/shake_options.hpp"
@@ -69,4 +71,33 @@ TEST(HoldingRanking, RobustListsHaveNoLoadCapacity) {
   list.grasps[0].holding.has_load_capacity = true;
   list.grasps[0].holding.load_capacity = 1.5;
   EXPECT_NE(graspListYaml(list).find("    load_capacity: 1.5\n"), std::string::npos);
+}
+
+TEST(HoldingRanking, TheLoadFloorDropsTheWeakGraspsBeforeTheShake) {
+  // the median capacity of the unfloored list as the floor: about half the grasps are dropped,
+  // and in a densifying job's rounds they are not shaken
+  const auto dir = test::scratchDir("holding_floor");
+  const std::string base = "hand: " + std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml\nobject: " + GRASPGEN_SOURCE_DIR +
+                           "/objects/sphere.yaml\nsurface_points: 12\nrolls: 4\nmotion: {plan: false}\nranking: holding\nthreads: 1\n"
+                           "output: {name: s, scenes: 0}\n";
+  auto run = [&](const std::string& extra, const std::string& name) {
+    Job job = readJobText(base + extra, (dir / (name + ".yaml")).string());
+    job.run.out_dir = (dir / name).string();
+    job.workspace.cache_dir = test::scratchDir("cache").string();
+    return runJob(job);
+  };
+  const JobReport all = run("", "all");
+  ASSERT_GT(all.list.grasps.size(), 10u);
+  const double floor = all.list.grasps[all.list.grasps.size() / 2].holding.load_capacity;
+  ASSERT_GT(floor, 0.0);
+  std::size_t above = 0;
+  for (const Grasp& g : all.list.grasps) above += g.holding.load_capacity >= floor ? 1 : 0;
+  const JobReport kept = run("min_load_capacity: " + formatDouble(floor) + "\n", "kept");
+  EXPECT_EQ(kept.list.grasps.size(), above);
+  EXPECT_EQ(kept.below_min_load, all.list.grasps.size() - above);
+  for (const Grasp& g : kept.list.grasps) EXPECT_GE(g.holding.load_capacity, floor);
+  const JobReport dense = run("min_load_capacity: " + formatDouble(floor) + "\ntarget_grasps: 1000000\nmax_frames: 48\n"
+                              "shake: {enabled: true, keep: true}\n", "dense");
+  EXPECT_EQ(dense.shake_cache.size(), above) << "only the grasps above the floor are shaken";
+  EXPECT_THROW(readJobText("hand: h.yaml\nobject: o.yaml\nmin_load_capacity: 1\n", (dir / "bad.yaml").string()), Error);
 }

@@ -184,6 +184,7 @@ TEST(JobDefaults, ReadmeTableMatchesAnEmptyJob) {
       {"output.formats", std::string(j.run.formats.csv && j.run.formats.yaml ? "[csv, yaml]" : "?")},
       {"output.scenes", i(j.run.scene_exports)},
       {"min_epsilon", formatDouble(j.list.min_epsilon)}, {"target_grasps", i(j.list.target_grasps)},
+      {"min_load_capacity", formatDouble(j.list.min_load_capacity)},
       {"shake.enabled", b(j.list.shake)}, {"shake.preset", j.shake.preset}, {"shake.from_grasp", b(j.shake.from_grasp)},
       {"shake.fast", b(j.shake.fast)},
       {"shake.mass", formatDouble(j.shake.mass)},

@@ -6,6 +6,7 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/grasp/frame_sampler.hpp"
+#include "graspgen/grasp/load_capacity.hpp"
 #include "graspgen/physics/shake.hpp"
 
 namespace graspgen {
@@ -30,6 +31,10 @@ std::uint64_t keptOfRound(const Job& job, JobReport& r, std::vector<Grasp>& gras
   std::vector<Grasp> candidates;
   for (const Grasp& g : grasps)
     if (!(g.holding.has_quality && g.holding.epsilon_fine < job.list.min_epsilon)) candidates.push_back(g);
+  if (job.list.ranking == Ranking::Holding && job.list.min_load_capacity > 0) {  // the list's floor, before the shake
+    computeLoadCapacity(*r.models.hand, *r.models.object, candidates, loadCapacityOptions(job, r.models, cancel));
+    removeBelowLoadCapacity(candidates, job.list.min_load_capacity);
+  }
   if (!shake || !job.list.shake_keep) return candidates.size();
   const auto t_shake = Clock::now();
   std::uint64_t held = 0;

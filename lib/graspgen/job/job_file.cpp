@@ -114,6 +114,9 @@ void checkJob(YamlMap& m, const Job& j) {
   if (double(p.surface.points) * p.surface.rolls * double(p.surface.standoffs.size()) > double(kMaxFrames))
     throw Error(j.path, m.where("surface_points"), "expected surface_points x rolls x standoffs of at most " + std::to_string(kMaxFrames) + " frames",
                 "ask for fewer surface points or rolls (docs/robustness.md, 'Input limits')");
+  if (j.list.min_load_capacity > 0 && j.list.ranking != Ranking::Holding)
+    throw Error(j.path, m.where("min_load_capacity"), "min_load_capacity needs the load capacity, which only ranking: holding measures",
+                "add 'ranking: holding', or leave min_load_capacity out");
   if (j.list.target_grasps > 0 && j.list.shake && j.list.shake_candidates > 0)
     throw Error(j.path, m.where("target_grasps"), "target_grasps counts the grasps that held, but shake.candidates shakes only the best " +
                                                       std::to_string(j.list.shake_candidates),

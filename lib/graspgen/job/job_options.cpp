@@ -133,6 +133,10 @@ std::vector<JobKey> listKeys() {
      "contacts resist in the shake's six directions within the joint torque limits, shake.mass/acceleration/max_torque), ties "
      "by the robust order"},
     {"min_epsilon", GRASPGEN_MEMBER(list.min_epsilon), 0.0, 1.0, "grasps whose fine (16-edge) epsilon is lower are not written"},
+    {"min_load_capacity", GRASPGEN_MEMBER(list.min_load_capacity), 0.0, 100.0,
+     "ranking: holding: grasps whose load capacity (the smallest multiple of the shake's load its contacts resist within the torque "
+     "limit) is lower are not written, nor shaken (docs/physics-check.md: below 0.5, 2 % held); 0 = off",
+     nullptr, U::Plain, S::Always, false},
     {"target_grasps", GRASPGEN_MEMBER(list.target_grasps), 0, kBig,
      "surface frames: while the list would write fewer grasps (past min_epsilon; with shake.keep: that held), plan as many frames "
      "again (more chords, then the rolls turned between the earlier ones) up to max_frames; the grasps are those of one run of the "

@@ -35,6 +35,9 @@ struct ListOptions {
   bool shake = false;                  // shake.enabled: shake the written list (ShakeOptions)
   bool shake_keep = false;             // shake.keep: write only the grasps that hold
   int shake_candidates = 0;            // shake.candidates: shake the best N (0 = all); holding first
+  // ranking: holding: grasps whose load capacity (grasp/load_capacity.hpp) is lower are not written
+  // nor shaken; 0 = off
+  double min_load_capacity = 0.0;
   // > 0: plan more frames in rounds until the list would write this many grasps (job/dense_rounds.hpp)
   long long target_grasps = 0;
   long long max_frames = 0;            // target_grasps: at most this many frames (0 = 16 x the job's frames)

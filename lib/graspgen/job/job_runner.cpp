@@ -256,6 +256,7 @@ std::vector<Grasp> listStages(const Job& job, JobReport& r, const std::atomic<bo
     if (L.ranking == Ranking::Robust) rankGraspsRobust(grasps);
     if (L.ranking == Ranking::Holding) {  // the load capacity of every grasp past the floor
       computeLoadCapacity(*r.models.hand, *r.models.object, grasps, loadCapacityOptions(job, r.models, cancel));
+      r.below_min_load = removeBelowLoadCapacity(grasps, L.min_load_capacity);
       rankGraspsHolding(grasps);
     }
     for (size_t i = 0; i < grasps.size(); ++i) grasps[i].rank = int(i + 1);
@@ -297,6 +298,15 @@ void shakeList(const Job& job, JobReport& r, const std::atomic<bool>* cancel) {
 }
 
 }  // namespace
+
+std::size_t removeBelowLoadCapacity(std::vector<Grasp>& grasps, double min_load_capacity) {
+  if (!(min_load_capacity > 0)) return 0;
+  const size_t before = grasps.size();
+  grasps.erase(std::remove_if(grasps.begin(), grasps.end(),
+                              [&](const Grasp& g) { return g.holding.load_capacity < min_load_capacity; }),
+               grasps.end());
+  return before - grasps.size();
+}
 
 JobShake makeJobShake(const Job& job, const JobModels& models, const std::atomic<bool>* cancel) {
   JobShake s;
@@ -356,6 +366,7 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   if (job.shake.preset != "graspgen") s << "|shake.preset=" << job.shake.preset;
   if (job.shake.from_grasp) s << "|shake.from_grasp=1";
   if (job.shake.fast) s << "|shake.fast=1";
+  if (job.list.min_load_capacity > 0) s << "|min_load_capacity=" << formatDouble(job.list.min_load_capacity);
   if (job.list.target_grasps > 0) s << "|target_grasps=" << job.list.target_grasps << "," << job.list.max_frames;
   s << "|csv=" << run.formats.csv
     << "|yaml=" << run.formats.yaml << "|scenes=" << run.scene_exports;
@@ -427,6 +438,7 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
   counts["thinned"] = r.thinned;
   counts["capped"] = r.capped;
   counts["below_min_epsilon"] = r.below_min_epsilon;
+  if (job.list.min_load_capacity > 0) counts["below_min_load_capacity"] = r.below_min_load;
   if (r.shaken) {
     counts["shaken"] = r.shake.shaken;
     counts["shake_passed"] = r.shake.passed;

@@ -82,6 +82,7 @@ struct JobReport {
   GraspList list;
   std::uint64_t duplicates_removed = 0, thinned = 0, capped = 0;
   std::uint64_t below_min_epsilon = 0;  // dropped by min_epsilon (fine epsilon)
+  std::uint64_t below_min_load = 0;     // dropped by min_load_capacity
   bool shaken = false;                  // job.list.shake: the written list went through the shake test
   ShakeSummary shake;                   // its counts
   double seconds_quality = 0;           // robust quality measures
@@ -135,6 +136,10 @@ std::vector<ShakeOutcome> shakeCached(const JobShake& shake, const std::vector<G
 // depend on each grasp alone), so a merge only ranks
 void computeJobQuality(const Job& job, const JobModels& models, std::vector<Grasp>& grasps,
                        const std::atomic<bool>* cancel = nullptr);
+
+// drops the grasps below min_load_capacity (ranking: holding; computeLoadCapacity first); returns
+// how many were dropped
+std::size_t removeBelowLoadCapacity(std::vector<Grasp>& grasps, double min_load_capacity);
 
 // the stages after planning, on r.result (the planner's ranked list): robust quality, min_epsilon,
 // robust order, duplicates, thinning, cap, shake; then writes the outputs into the staged set and
