@@ -344,13 +344,13 @@ std::array<int, 6> shakeTrialOrder(const Grasp& g, const Mat3& R_load) {
   // per direction the share of the touching contacts' inward normals that faces against its load
   // (the part of each unit push that resists it without friction): least first, ties by index
   std::array<double, 6> opposed{};
-  const Mat3 R_PO = g.X_OP.linear().transpose();
+  const Mat3 R_OP = g.X_OP.linear();  // (a transposed block copy here made GCC's sanitizer build warn)
   for (size_t d = 0; d < opposed.size(); ++d) {
     Vec3 dir = Vec3::Zero();
     dir[int(d / 2)] = d % 2 == 0 ? 1.0 : -1.0;
     const Vec3 load = R_load * dir;
     for (const FingerContact& c : g.fingers)
-      if (c.status != ContactStatus::Rest) opposed[d] += std::max(0.0, (R_PO * c.n_O).normalized().dot(load));
+      if (c.status != ContactStatus::Rest) opposed[d] += std::max(0.0, (R_OP.transpose() * c.n_O).normalized().dot(load));
     opposed[d] = std::round(opposed[d] * 1e9);  // rounding noise (a normal at 90 deg: 6e-17) is a tie
   }
   std::array<int, 6> order{0, 1, 2, 3, 4, 5};
