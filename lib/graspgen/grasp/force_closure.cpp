@@ -9,6 +9,7 @@
 #include <string>
 
 #include "graspgen/core/error.hpp"
+#include "graspgen/grasp/glpk_thread.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
 
 namespace graspgen {
@@ -16,12 +17,6 @@ namespace {
 
 // swallows GLPK's terminal output (GLPK switches the terminal back on to report an error)
 int glpkSilence(void*, const char*) { return 1; }
-
-// frees the thread's GLPK environment at thread exit (GLPK allocates it lazily in thread-local
-// storage and never frees it itself)
-struct GlpkThreadEnv {
-  ~GlpkThreadEnv() { glp_free_env(); }
-};
 
 // where an internal GLPK error (glp_error, normally abort()) jumps back to
 struct GlpkErrorJump {
@@ -93,8 +88,7 @@ ForceClosureResult forceClosureLP(const MatX& W) {
   res.rank = wrenchRank(W);
   if (res.rank < d) return res;  // the wrenches span a subspace: no closure (e.g. 2 contacts)
 
-  thread_local GlpkThreadEnv env;  // constructed on this thread's first LP
-  (void)env;
+  freeGlpkAtThreadExit();
   const VecX P = W.rowwise().mean();
   const VecX obj = -P;
   const MatX A = W.colwise() - P;  // rows of the LP: (w_j - P)^T

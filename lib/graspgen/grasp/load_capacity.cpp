@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "graspgen/core/parallel.hpp"
+#include "graspgen/grasp/glpk_thread.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
 #include "graspgen/grasp/robust_quality.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -15,25 +16,11 @@
 namespace graspgen {
 namespace {
 
-// GLPK allocates an environment per thread and never frees it: free it when the thread exits
-// (grasp/force_closure.cpp does the same for its LPs)
-struct GlpkThreadEnv {
-  ~GlpkThreadEnv() { glp_free_env(); }
-};
-
 // one touching contact: its point and normal (object frame) and the hand link it is on
 struct LoadContact {
   ContactPoint c;
   int link = -1;
 };
-
-VecX graspJoints(const HandModel& hand, const Grasp& g) {
-  VecX q = hand.q_rest;
-  for (const auto& [name, value] : g.joints)
-    for (int i = 0; i < hand.nq(); ++i)
-      if (hand.q_names[size_t(i)] == name) q[i] = value;
-  return q;
-}
 
 // the link a contact is on: its named link, else the finger's tip link (fingertip sphere)
 int contactLink(const HandModel& hand, const FingerContact& f, int finger) {
@@ -178,9 +165,8 @@ double capacityWith(const HandModel& hand, HandData& data, const ObjectModel& ob
   if (contacts.empty() || !(load > 0) || !g.X_OP.matrix().allFinite()) return 0.0;
   for (const LoadContact& c : contacts)
     if (!c.c.p.allFinite() || !c.c.n.allFinite()) return 0.0;
-  forwardKinematics(hand, data, graspJoints(hand, g));
-  thread_local GlpkThreadEnv env;  // constructed on this thread's first LP
-  (void)env;
+  forwardKinematics(hand, data, namedJointValues(hand, hand.q_rest, g.joints));
+  freeGlpkAtThreadExit();
   glp_term_out(GLP_OFF);
   CapacityLp L;
   const Vec3 com = o.has_com ? o.com_O : object.bounds.centre();

@@ -50,4 +50,11 @@ int HandModel::jointIndex(const std::string& n) const {
   return -1;
 }
 
+VecX namedJointValues(const HandModel& hand, VecX q, const std::vector<std::pair<std::string, double>>& values) {
+  for (const auto& [name, value] : values)
+    for (int i = 0; i < hand.nq(); ++i)
+      if (hand.q_names[size_t(i)] == name) q[i] = value;
+  return q;
+}
+
 }  // namespace graspgen

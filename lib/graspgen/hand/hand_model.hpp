@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "graspgen/core/types.hpp"
@@ -93,5 +94,9 @@ struct HandModel : KinematicTree {
 
 // reads hand.yaml and its URDF; throws Error naming the file and element on bad input
 std::shared_ptr<const HandModel> loadHand(const std::string& hand_yaml_path);
+
+// q with the named joints' values put in (names the hand lacks are ignored): a grasp's joints or a
+// motion's postures (by URDF name) back into the actuated vector
+VecX namedJointValues(const HandModel& hand, VecX q, const std::vector<std::pair<std::string, double>>& values);
 
 }  // namespace graspgen

@@ -456,13 +456,8 @@ std::string runSummaryJson(const Job& job, const JobReport& r) {
 
 void exportGraspScene(const std::string& path, const JobModels& models, const Grasp& g) {
   const HandModel& hand = *models.hand;
-  // the grasp's joint values by name back into the actuated vector
-  VecX q = hand.q_rest;
-  for (const auto& [name, value] : g.joints)
-    for (int i = 0; i < hand.nq(); ++i)
-      if (hand.q_names[i] == name) q[i] = value;
   HandData data = makeHandData(hand);
-  forwardKinematics(hand, data, q);
+  forwardKinematics(hand, data, namedJointValues(hand, hand.q_rest, g.joints));
   PlyMesh scene;
   auto add = [&](const TriangleMesh& m, std::array<std::uint8_t, 3> c) {
     PlyMesh pm;

@@ -11,21 +11,13 @@
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/parallel.hpp"
+#include "graspgen/grasp/glpk_thread.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/number_format.hpp"
 
 namespace graspgen {
 namespace {
-
-// the grasp's joint values by name back into the actuated vector
-VecX graspJoints(const HandModel& hand, const Grasp& g) {
-  VecX q = hand.q_rest;
-  for (const auto& [name, value] : g.joints)
-    for (int i = 0; i < hand.nq(); ++i)
-      if (hand.q_names[i] == name) q[i] = value;
-  return q;
-}
 
 // balanced internal forces inside the friction cones (polyhedral, 8 edges, mu_in = 0.8 mu): the
 // LP  max sum lambda  s.t.  G E lambda = 0, 0.25 <= (normal part of finger i) <= 1, lambda >= 0.
@@ -41,13 +33,7 @@ bool conesSqueeze(const MatX& G, const std::vector<Vec3>& n_in, double mu, VecX&
       e[size_t(i * m + j)] = n + 0.8 * mu * (std::cos(a) * t1 + std::sin(a) * t2);
     }
   }
-  // GLPK allocates an environment per thread and never frees it: free it when this thread exits
-  // (shake workers are threads of their own; grasp/force_closure.cpp does the same for its LPs)
-  struct GlpkThreadEnv {
-    ~GlpkThreadEnv() { glp_free_env(); }
-  };
-  thread_local GlpkThreadEnv env;
-  (void)env;
+  freeGlpkAtThreadExit();
   glp_term_out(GLP_OFF);
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MAX);
@@ -221,20 +207,13 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
 
 namespace shake_detail {
 
-VecX namedJoints(const HandModel& hand, VecX q, const std::vector<std::pair<std::string, double>>& values) {
-  for (const auto& [name, value] : values)
-    for (int i = 0; i < hand.nq(); ++i)
-      if (hand.q_names[i] == name) q[i] = value;
-  return q;
-}
-
 namespace {
 
 // replay: the grasp's motion is run before the load (its squeeze posture, when it has one,
 // replaces the feed-forward squeeze: position control only, as DexGraspBench does)
 ShakeRun makeShakeRun(const ShakeModel& model, ShakeScratch& scratch, const Grasp& g, const ShakeOptions& o, bool replay) {
   const HandModel& hand = *model.hand;
-  const VecX q = graspJoints(hand, g);
+  const VecX q = namedJointValues(hand, hand.q_rest, g.joints);
   const Pose X_PO = g.X_OP.inverse();
   const Vec3 com_P = X_PO * model.mass.com_O;
   const bool posture = replay && !g.motion.squeeze.empty();
@@ -242,7 +221,7 @@ ShakeRun makeShakeRun(const ShakeModel& model, ShakeScratch& scratch, const Gras
              posture ? std::vector<double>{} : squeezeTorques(hand, g, q, com_P, o.squeeze_force, o.friction),
              worldOptions(o), int(std::lround(o.squeeze_time / o.time_step)),
              int(std::lround(o.load_time / o.time_step)), int(std::lround(o.ramp_time / o.time_step)),
-             posture ? namedJoints(hand, q, g.motion.squeeze) : q, {}};
+             posture ? namedJointValues(hand, q, g.motion.squeeze) : q, {}};
   r.tau_hold = r.tau;
   if (o.load_frame == LoadFrame::Object) r.R_load = X_PO.linear();
   return r;

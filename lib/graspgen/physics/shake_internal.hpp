@@ -59,8 +59,6 @@ bool measureDrift(const ShakeRun& r, const ShakeWorld& w, ShakeTrial& t);
 // the squeeze's end in world: at most `steps` steps, ended once hand and object are at rest
 // (from the object pose `start`); fills out from the world's state at the end
 void settle(const ShakeRun& r, ShakeWorld& world, int steps, const Pose& start, Squeezed& out);
-// a hand's q with the named joint values set (the others as in q)
-VecX namedJoints(const HandModel& hand, VecX q, const std::vector<std::pair<std::string, double>>& values);
 
 // the replay of g's planned motion (shake_replay.cpp): stand-off, approach, close, squeeze, in one
 // world; records in out how far the object was pushed on the way in

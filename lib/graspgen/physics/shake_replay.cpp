@@ -38,7 +38,7 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   const HandModel& hand = *r.model.hand;
   const GraspMotion& m = g.motion;
   const double dt = o.time_step;
-  const VecX q_pre = namedJoints(hand, r.q, m.pregrasp);
+  const VecX q_pre = namedJointValues(hand, r.q, m.pregrasp);
   const Vec3 a_P = (r.X_PO.linear() * m.approach_O).normalized();  // the palm's way in, palm frame
   const Leg approach = leg(o.replay_approach ? m.approach_distance : 0.0, o.approach_speed, 0.0, dt);
   const Leg close = leg(m.pregrasp_backoff, o.approach_speed, o.close_time, dt);
