@@ -21,11 +21,8 @@ bin=${GRASPGEN:-$src/build/bin/graspgen}
 [ -x "$bin" ] || { echo "$0: no $bin (build first: bash scripts/build.sh release)" >&2; exit 2; }
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
-m=/usr/share/glmark2/models
-[ -d "$m" ] || { echo "$0: no $m (apt-get install glmark2-data)" >&2; exit 2; }
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+. scripts/bench_objects.sh  # the working folder is the repository
+glmark2_objects "$out/objects"
 "$bin" make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.09 > /dev/null
 printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/capsule.yaml"
 /usr/bin/python3 scripts/unseen_objects.py "$out/objects" > /dev/null

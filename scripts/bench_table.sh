@@ -15,10 +15,8 @@ bin=build/bin/graspgen
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # the unseen objects
-m=/usr/share/glmark2/models
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$tmp/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$tmp/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$tmp/asteroid_high.yaml"
+. scripts/bench_objects.sh  # the working folder is the repository
+glmark2_objects "$tmp"
 "$bin" make-object capsule "$tmp/capsule.obj" --radius 0.025 --height 0.09 >/dev/null
 printf 'mesh: capsule.obj\nscale: 1.0\n' > "$tmp/capsule.yaml"
 objects=()

@@ -15,9 +15,8 @@ bin=${GRASPGEN_BIN:-build/bin/graspgen}
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
 m=/usr/share/glmark2/models
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+. scripts/bench_objects.sh  # the working folder is the repository
+glmark2_objects "$out/objects"
 printf 'mesh: %s\ntarget_size: 0.065\n' "$m/cube.3ds" > "$out/objects/cube.yaml"
 $bin make-object box "$out/objects/box.obj" --size 0.047 0.061 0.093 > /dev/null
 $bin make-object cylinder "$out/objects/cyl.obj" --radius 0.029 --height 0.113 > /dev/null

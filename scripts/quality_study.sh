@@ -16,10 +16,8 @@ bin=${GRASPGEN_BIN:-build/bin/graspgen}
 lc=${GRASPGEN_LOAD_CAPACITY_BIN:-build/bin/bench_load_capacity}
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
-m=/usr/share/glmark2/models  # Debian glmark2-data, arbitrary units scaled here
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+. scripts/bench_objects.sh  # the working folder is the repository
+glmark2_objects "$out/objects"
 $bin make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.09 > /dev/null
 printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/capsule.yaml"
 objects=("mug:$src/objects/mug.yaml" "horse:$src/objects/horse.yaml")

@@ -18,10 +18,8 @@ pairs=("$@")
   allegro:fingertips:mug allegro:fingertips:cat sah:links:mug)
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
-m=/usr/share/glmark2/models
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+. scripts/bench_objects.sh  # the working folder is the repository
+glmark2_objects "$out/objects"
 "$bin" make-object capsule "$out/objects/capsule.obj" --radius 0.023 --height 0.071 > /dev/null
 printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/odd_capsule.yaml"
 cp "$src/objects/mug.yaml" "$out/objects/mug.yaml"

@@ -23,10 +23,8 @@ $bin make-object box "$out/objects/flatbox.obj" --size 0.03 0.08 0.12 > /dev/nul
 $bin make-object cylinder "$out/objects/thincyl.obj" --radius 0.02 --height 0.15 > /dev/null
 $bin make-object cylinder "$out/objects/widecyl.obj" --radius 0.045 --height 0.1 > /dev/null
 $bin make-object sphere "$out/objects/ball.obj" --radius 0.032 > /dev/null
-m=/usr/share/glmark2/models  # Debian glmark2-data, arbitrary units scaled here
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+. scripts/bench_objects.sh  # the working folder is the repository
+glmark2_objects "$out/objects"
 $bin make-object capsule "$out/objects/smallcap.obj" --radius 0.018 --height 0.06 > /dev/null
 $bin make-object cylinder "$out/objects/midcyl.obj" --radius 0.03 --height 0.12 > /dev/null
 $bin make-object cylinder "$out/objects/shortcyl.obj" --radius 0.025 --height 0.07 > /dev/null

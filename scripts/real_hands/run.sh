@@ -27,11 +27,9 @@ out=$dest/out
 mkdir -p "$out/objects"
 
 # the objects: the shipped mug, and glmark2's cat and asteroids and a capsule (as scripts/bench_table.sh)
-m=/usr/share/glmark2/models
 cp "$repo/objects/mug.yaml" "$repo/objects/mug.obj" "$out/objects/"
-printf 'mesh: %s\ntarget_size: 0.15\n' "$m/cat.3ds" > "$out/objects/cat.yaml"
-printf 'mesh: %s\ntarget_size: 0.10\n' "$m/asteroid-low.3ds" > "$out/objects/asteroid_low.yaml"
-printf 'mesh: %s\ntarget_size: 0.08\n' "$m/asteroid-high.3ds" > "$out/objects/asteroid_high.yaml"
+. "$repo/scripts/bench_objects.sh"
+glmark2_objects "$out/objects"
 "$G" make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.09 >/dev/null
 printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/capsule.yaml"
 
