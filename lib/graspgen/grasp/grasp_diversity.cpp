@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+
+#include "graspgen/mesh/contact_point_tree.hpp"
 
 namespace graspgen {
 
@@ -90,57 +91,25 @@ void thinGrasps(std::vector<Grasp>& grasps, size_t n, double length) {
 }
 
 
-namespace {
-
-// points hashed into cubes of side `cell`: a ball of that radius meets at most the 27 cubes about its centre
-class PointGrid {
- public:
-  explicit PointGrid(double cell) : cell_(cell) {}
-  void add(const Vec3& p) { cells_[key(cellOf(p, 0, 0, 0))].push_back(p); }
-  bool anyWithin(const Vec3& p, double r) const {
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k) {
-          const auto it = cells_.find(key(cellOf(p, i, j, k)));
-          if (it == cells_.end()) continue;
-          for (const Vec3& q : it->second)
-            if ((q - p).squaredNorm() <= r * r) return true;
-        }
-    return false;
-  }
-
- private:
-  Eigen::Vector3i cellOf(const Vec3& p, int i, int j, int k) const {
-    return Eigen::Vector3i(int(std::floor(p.x() / cell_)) + i, int(std::floor(p.y() / cell_)) + j, int(std::floor(p.z() / cell_)) + k);
-  }
-  static std::uint64_t key(const Eigen::Vector3i& c) {
-    // 21 bits per axis: cells of 1 mm cover +-1 km
-    const auto u = [](int v) { return std::uint64_t(std::uint32_t(v) & 0x1FFFFFu); };
-    return (u(c.x()) << 42) | (u(c.y()) << 21) | u(c.z());
-  }
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<Vec3>> cells_;
-};
-
-}  // namespace
-
 ContactCoverage contactCoverage(const std::vector<Grasp>& grasps, const std::vector<Vec3>& surface_points, double radius) {
   ContactCoverage c;
   if (!(radius > 0)) return c;
-  PointGrid all(radius), kept(radius);
+  // regions: a greedy cover in rank order, brute force against the few regions kept so far
+  std::vector<Vec3> contacts, regions;
   for (const Grasp& g : grasps)
     for (const auto* list : {&g.fingers, &g.link_contacts})
       for (const FingerContact& f : *list) {
         if (!f.in_contact) continue;
-        ++c.contacts;
-        all.add(f.p_O);
-        if (kept.anyWithin(f.p_O, radius)) continue;
-        kept.add(f.p_O);
-        ++c.regions;
+        contacts.push_back(f.p_O);
+        if (std::none_of(regions.begin(), regions.end(), [&](const Vec3& q) { return (q - f.p_O).squaredNorm() <= radius * radius; }))
+          regions.push_back(f.p_O);
       }
-  if (surface_points.empty()) return c;
+  c.contacts = contacts.size();
+  c.regions = regions.size();
+  if (surface_points.empty() || contacts.empty()) return c;
+  const ContactPointTree tree(std::move(contacts));  // the surface samples near some contact
   size_t near = 0;
-  for (const Vec3& p : surface_points) near += all.anyWithin(p, radius);
+  for (const Vec3& p : surface_points) near += tree.anyInSphere(p, radius) ? 1 : 0;
   c.surface_share = double(near) / double(surface_points.size());
   return c;
 }
