@@ -129,11 +129,12 @@ void registerGrasp(py::module_& m) {
         d["approach_direction"] = Eigen::Vector3d(m.approach_O);
         d["approach_distance"] = m.approach_distance;
         d["pregrasp_backoff"] = m.pregrasp_backoff;
+        d["close_direction"] = Eigen::Vector3d(m.close_O);
         d["retreat_direction"] = Eigen::Vector3d(m.retreat_O);
         d["retreat_distance"] = m.retreat_distance;
         return std::move(d);
-      }, "the way in and out (format /3): pregrasp, squeeze (by joint name), approach_direction, approach_distance, "
-         "pregrasp_backoff, retreat_direction, retreat_distance; None when the grasp has none")
+      }, "the way in and out (format /3, /4): pregrasp, squeeze (by joint name), approach_direction, approach_distance, "
+         "pregrasp_backoff, close_direction, retreat_direction, retreat_distance; None when the grasp has none")
       .def_property_readonly("link_contacts", [](const PyGrasp& g) {
         py::list l;
         for (const auto& f : g.g().link_contacts) l.append(contactDict(f));

@@ -55,7 +55,10 @@ void registerListMotions(py::module_& m, py::class_<PyList>& c) {
       .def_property_readonly("approach_distances", [](const PyList& l) { return distances(*l.list, &GraspMotion::approach_distance); },
                              "N stand-off to pre-grasp palm distances (m)")
       .def_property_readonly("pregrasp_backoffs", [](const PyList& l) { return distances(*l.list, &GraspMotion::pregrasp_backoff); },
-                             "N pre-grasp to grasp palm distances along the approach (m)")
+                             "N pre-grasp to grasp palm distances along the close direction (m)")
+      .def_property_readonly("close_directions", [](const PyList& l) { return directions(*l.list, &GraspMotion::close_O); },
+                             "N x 3 unit directions of the palm during the close (object frame): the approach's, but for a "
+                             "pre-grasp lifted along the hand's axis and reached from the side")
       .def_property_readonly("retreat_directions", [](const PyList& l) { return directions(*l.list, &GraspMotion::retreat_O); },
                              "N x 3 unit directions of the way out (object frame)")
       .def_property_readonly("retreat_distances", [](const PyList& l) { return distances(*l.list, &GraspMotion::retreat_distance); },

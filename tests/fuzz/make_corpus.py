@@ -137,6 +137,10 @@ glist3 = glist.replace("graspgen-grasp-list/2", "graspgen-grasp-list/3") + """  
       retreat: {direction: [0, 0, 1], distance: 0.1}
 """
 out("grasp_list", "one_grasp_motion.yaml", b"\x01" + glist3.encode())
+# format /4: the close's own direction (a lifted pre-grasp)
+glist4 = glist3.replace("graspgen-grasp-list/3", "graspgen-grasp-list/4").replace(
+    "backoff: 0.01}", "backoff: 0.01, close_direction: [0, 1, 0]}")
+out("grasp_list", "one_grasp_lifted.yaml", b"\x01" + glist4.encode())
 
 # jobs
 out("job", "minimal.yaml", "hand: hand.yaml\nobject: mug.obj\n")

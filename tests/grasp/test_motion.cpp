@@ -249,7 +249,7 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
         for (int a = 0; a < s->hand->nq(); ++a)
           if (s->hand->q_names[a] == name) q[a] = v;
       forwardKinematics(*s->hand, data, q);
-      poseHand(*s->hand, data, palmBackedOff(g.X_OP, g.motion.approach_O, g.motion.pregrasp_backoff), cd);
+      poseHand(*s->hand, data, pregraspPalmPose(g), cd);
       double least = 1e9;
       for (const auto& shapes : cd.objects)
         for (const auto& shape : shapes) {
@@ -258,6 +258,7 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
         }
       EXPECT_GE(least, o.motion.clearance - 1e-9) << k.hand << " frame " << g.frame_index;
       EXPECT_NEAR(g.motion.approach_O.norm(), 1.0, 1e-12);
+      EXPECT_NEAR(g.motion.close_O.norm(), 1.0, 1e-12);
       EXPECT_NEAR(g.motion.retreat_O.norm(), 1.0, 1e-12);
     }
     EXPECT_EQ(r.stats.force_closure, r.grasps.size());
@@ -270,26 +271,31 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
     for (size_t i = 0; i < r.grasps.size(); ++i) {
       const GraspMotion &x = r.grasps[i].motion, &y = r2.grasps[i].motion;
       EXPECT_TRUE(x.pregrasp == y.pregrasp && x.squeeze == y.squeeze && x.approach_O == y.approach_O && x.retreat_O == y.retreat_O &&
-                  x.pregrasp_backoff == y.pregrasp_backoff)
+                  x.pregrasp_backoff == y.pregrasp_backoff && x.close_O == y.close_O)
           << k.hand << " grasp " << i;
     }
     std::cout << k.hand << ": " << r.grasps.size() << " with a way in, " << r.stats.no_way_in << " without\n";
   }
 }
 
-TEST(Motion, BarrettLinkGraspsOfTheCanSlideInFromTheSide) {
+namespace {
+
+// the Barrett's link grasps of a cylinder of radius r with their way in re-checked (below);
+// counts those that come in off the palm's axis by more than the 30 deg tilts and the lifted ones
+void checkBarrettWayIns(double radius, int& grasps, int& sideways, int& lifted) {
   // the Barrett's fingertips, bent 42 deg in at rest (its open limit), leave 2.6 cm between them:
-  // the can (7 cm) cannot come in along the palm's axis nor 30 deg off it, only through the side
-  // openings between the thumb and the fingers. Oracle: the list's own way in re-sampled (the
-  // approach every mm, the close at 100 steps), every link shape tested by FCL's boolean
-  // collision against a BVH of its own of the mesh; a link that touches at the grasp may touch in
-  // the close's last 10 % only
+  // a can wider than that cannot come in along the palm's axis nor 30 deg off it, only through
+  // the side openings between the thumb and the fingers: backed off along the palm's axis and
+  // reached from the side (lifted), or closing along the side tilt itself. Oracle: the list's own
+  // way in re-sampled (the approach every mm, the close at 100 steps), every link shape tested by
+  // FCL's boolean collision against a BVH of its own of the mesh; a link that touches at the grasp
+  // may touch in the close's last 10 % only
   PlannerOptions o;
   o.contacts = ContactKind::Links;
   o.frames = FrameKind::Surface;
   o.surface.points = 40;
   o.surface.rolls = 4;
-  const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);  // objects/cylinder.yaml's
+  const TriangleMesh mesh = makeCylinder(radius, 0.12, 32);
   const auto s = setup(mesh, shipped("barrett"), 0.0065, o);
   const PlannerResult r = planGrasps(*s->object, *s->hand, *s->workspace, o);
   ASSERT_GT(r.grasps.size(), 0u) << r.stats.no_way_in << " without a way in (closing " << r.stats.motion_closing_blocked << ", approach "
@@ -321,7 +327,8 @@ TEST(Motion, BarrettLinkGraspsOfTheCanSlideInFromTheSide) {
       }
     return -1;
   };
-  int sideways = 0;
+  sideways = lifted = 0;
+  grasps = int(r.grasps.size());
   for (const Grasp& g : r.grasps) {
     const GraspMotion& mo = g.motion;
     ASSERT_TRUE(mo.planned);
@@ -330,20 +337,43 @@ TEST(Motion, BarrettLinkGraspsOfTheCanSlideInFromTheSide) {
       for (const FingerContact& c : *list)
         if (c.status != ContactStatus::Rest && !c.link.empty()) contact[hand.linkIndex(c.link)] = 1;
     const VecX q_pre = jointsOf(mo.pregrasp), q_grasp = jointsOf(g.joints);
-    const Vec3& a = mo.approach_O;
+    const Vec3 &a = mo.approach_O, &c = mo.close_O;
     const double b = mo.pregrasp_backoff, D = mo.approach_distance;
+    const Pose X_pre = palmBackedOff(g.X_OP, c, b);
     for (int k = 0; k <= int(D / 0.001); ++k) {
-      const int hit = touching(q_pre, palmBackedOff(g.X_OP, a, b + D - k * 0.001), nullptr);
+      const int hit = touching(q_pre, palmBackedOff(X_pre, a, D - k * 0.001), nullptr);
       ASSERT_LT(hit, 0) << "frame " << g.frame_index << ": " << hand.links[hit].name << " touches " << D - k * 0.001 << " m before the pre-grasp";
     }
     for (int k = 0; k < 100; ++k) {
       const double t = k / 100.0;
-      const int hit = touching(q_pre + t * (q_grasp - q_pre), palmBackedOff(g.X_OP, a, (1 - t) * b), t >= 0.9 ? &contact : nullptr);
+      const int hit = touching(q_pre + t * (q_grasp - q_pre), palmBackedOff(g.X_OP, c, (1 - t) * b), t >= 0.9 ? &contact : nullptr);
       ASSERT_LT(hit, 0) << "frame " << g.frame_index << ": " << hand.links[hit].name << " touches at t = " << t << " of the close";
     }
     // the way in is off the palm's axis by more than the 30 deg tilts
-    sideways += (g.X_OP.linear() * s->model->motion->approach_P).normalized().dot(a) < std::cos(M_PI / 4);
+    const Vec3 axis = (g.X_OP.linear() * s->model->motion->approach_P).normalized();
+    sideways += axis.dot(a) < std::cos(M_PI / 4);
+    // a lifted pre-grasp closes along the palm's axis
+    if ((c - a).norm() > 1e-9) {
+      ++lifted;
+      EXPECT_NEAR(axis.dot(c), 1.0, 1e-12) << "frame " << g.frame_index;
+    }
   }
+  std::cout << "r = " << radius << ": " << r.grasps.size() << " Barrett link grasps with a way in, " << sideways << " from the side, "
+            << lifted << " lifted, " << r.stats.no_way_in << " without\n";
+}
+
+}  // namespace
+
+TEST(Motion, BarrettLinkGraspsOfTheCanSlideInFromTheSide) {
+  int grasps = 0, sideways = 0, lifted = 0;
+  checkBarrettWayIns(0.035, grasps, sideways, lifted);  // objects/cylinder.yaml's can
   EXPECT_GT(sideways, 0);
-  std::cout << r.grasps.size() << " Barrett link grasps with a way in, " << sideways << " from the side, " << r.stats.no_way_in << " without\n";
+}
+
+TEST(Motion, BarrettLinkGraspsOfABarComeInLifted) {
+  // a 5 cm bar: the hand backed off along its axis, the bar between the open fingers' knuckles,
+  // reached from the side; the close then goes along the palm's axis, not sideways
+  int grasps = 0, sideways = 0, lifted = 0;
+  checkBarrettWayIns(0.025, grasps, sideways, lifted);
+  EXPECT_GT(lifted, 0);
 }

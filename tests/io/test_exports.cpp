@@ -31,6 +31,7 @@ GraspList listWithMotions() {
     m.approach_O = Vec3(0, 0, -1);
     m.approach_distance = 0.05;
     m.pregrasp_backoff = 0.02;
+    m.close_O = m.approach_O;
     m.retreat_O = Vec3(0, 1, 0);
     m.retreat_distance = 0.1;
     l.grasps.push_back(g);
@@ -86,6 +87,21 @@ TEST(ExportMoveit, EveryFieldOfTheMessageFromTheList) {
   EXPECT_EQ(m["post_place_retreat"]["direction"]["vector"]["z"].as<double>(), 1.0);  // the way in, backwards
   EXPECT_EQ(m["max_contact_force"].as<double>(), 3.5);
   EXPECT_EQ(m["allowed_touch_objects"][0].as<std::string>(), "mug");
+}
+
+TEST(ExportMoveit, ALiftedPregraspGivesTheClosesLineAsTheApproach) {
+  // backed off along x, reached along -z: the one straight line that ends at the grasp pose is
+  // the close's (x, the backoff); MoveIt plans the way to its start
+  GraspList l = listWithMotions();
+  l.grasps[1].motion.close_O = Vec3(1, 0, 0);
+  const YAML::Node m = YAML::Load(moveitGraspsYaml(l, "/l/list.yaml", {"mug", 0.5, 1.0}))[1];
+  const YAML::Node a = m["pre_grasp_approach"];
+  EXPECT_EQ(a["direction"]["vector"]["x"].as<double>(), 1.0);
+  EXPECT_EQ(a["direction"]["vector"]["z"].as<double>(), 0.0);
+  EXPECT_EQ(a["desired_distance"].as<double>(), 0.02);
+  EXPECT_EQ(m["post_place_retreat"]["direction"]["vector"]["x"].as<double>(), -1.0);
+  EXPECT_EQ(m["post_place_retreat"]["desired_distance"].as<double>(), 0.02);
+  EXPECT_EQ(m["post_grasp_retreat"]["direction"]["vector"]["y"].as<double>(), 1.0);  // the way out is the list's
 }
 
 TEST(ExportMoveit, AListWithoutMotionsIsRefused) {

@@ -282,7 +282,7 @@ TEST(GraspList, HoldingFieldsRoundTripAndOldListsStayOld) {
   fs::remove_all(dir);
 }
 
-TEST(GraspList, ReadsMajorVersionsTwoAndThreeWithAnyMinorAndRefusesOtherMajors) {
+TEST(GraspList, ReadsMajorVersionsTwoToFourWithAnyMinorAndRefusesOtherMajors) {
   // lib/graspgen/io/format/grasp_list_format.md: a minor version only adds keys; another major is refused by name
   const fs::path dir = graspgen::test::scratchDir("list_versions");
   auto message = [&](const std::string& format) -> std::string {
@@ -293,7 +293,7 @@ TEST(GraspList, ReadsMajorVersionsTwoAndThreeWithAnyMinorAndRefusesOtherMajors) 
     try {
       const GraspList b = readGraspList(p.string());
       EXPECT_EQ(b.grasps.size(), a.grasps.size());
-      EXPECT_EQ(b.header.format, "graspgen-grasp-list/3");  // written again in this graspgen's format
+      EXPECT_EQ(b.header.format, "graspgen-grasp-list/4");  // written again in this graspgen's format
       return "";
     } catch (const Error& e) {
       return e.what();
@@ -303,8 +303,10 @@ TEST(GraspList, ReadsMajorVersionsTwoAndThreeWithAnyMinorAndRefusesOtherMajors) 
   EXPECT_EQ(message("graspgen-grasp-list/2.7"), "");
   EXPECT_EQ(message("graspgen-grasp-list/3"), "");
   EXPECT_EQ(message("graspgen-grasp-list/3.1"), "");
-  EXPECT_NE(message("graspgen-grasp-list/4").find("format major version 4"), std::string::npos);
-  EXPECT_NE(message("graspgen-grasp-list/4.0").find("reads major versions 2 to 3 only"), std::string::npos);
+  EXPECT_EQ(message("graspgen-grasp-list/4"), "");
+  EXPECT_EQ(message("graspgen-grasp-list/4.1"), "");
+  EXPECT_NE(message("graspgen-grasp-list/5").find("format major version 5"), std::string::npos);
+  EXPECT_NE(message("graspgen-grasp-list/5.0").find("reads major versions 2 to 4 only"), std::string::npos);
   EXPECT_NE(message("graspgen-grasp-list/1").find("older list"), std::string::npos);
   EXPECT_NE(message("graspgen-grasp-list/two").find("expected a graspgen grasp list"), std::string::npos);
   // an unknown major is named even when its body is nothing this reader knows

@@ -47,6 +47,7 @@ GraspList motionList(bool both = true) {
       m.approach_O = Vec3(1, 2, -2 + 0.1 * i).normalized();
       m.approach_distance = 0.05;
       m.pregrasp_backoff = 0.01 / 3.0;
+      m.close_O = Vec3(0, 0.6, -0.8);  // lifted: not along the approach
       m.retreat_O = -m.approach_O;
       m.retreat_distance = 0.1;
     }
@@ -62,15 +63,20 @@ void expectSameMotion(const GraspMotion& a, const GraspMotion& b) {
   EXPECT_EQ(a.approach_O, b.approach_O);  // exact: 17 digits read back the very doubles
   EXPECT_EQ(a.approach_distance, b.approach_distance);
   EXPECT_EQ(a.pregrasp_backoff, b.pregrasp_backoff);
+  EXPECT_EQ(a.close_O, b.close_O);
   EXPECT_EQ(a.retreat_O, b.retreat_O);
   EXPECT_EQ(a.retreat_distance, b.retreat_distance);
 }
 
-// the reader's message for text (sealed again after an edit), "" when read
-std::string readMessage(const fs::path& p, std::string text) {
+// a two-grasp list's text sealed again after an edit
+std::string sealed(std::string text) {
   text = text.substr(0, text.rfind("\ncheck: {grasps: ") + 1);
-  text += "check: {grasps: 2, digest: \"" + hex16(fnv1a64(text)) + "\"}\n";
-  writeFileAtomic(p, text);
+  return text + "check: {grasps: 2, digest: \"" + hex16(fnv1a64(text)) + "\"}\n";
+}
+
+// the reader's message for text (sealed again after an edit), "" when read
+std::string readMessage(const fs::path& p, const std::string& text) {
+  writeFileAtomic(p, sealed(text));
   try {
     readGraspList(p.string());
     return "";
@@ -87,16 +93,17 @@ void replaceOnce(std::string& s, const std::string& from, const std::string& to)
 
 }  // namespace
 
-TEST(GraspMotionList, YamlRoundTripIsExactAndWrittenAsFormat3) {
+TEST(GraspMotionList, YamlRoundTripIsExactAndWrittenAsFormat4) {
   const fs::path dir = graspgen::test::scratchDir("motion_yaml");
   const GraspList a = motionList(false);
   const std::string text = graspListYaml(a);
-  EXPECT_EQ(text.find("format: \"graspgen-grasp-list/3\"\n"), text.find("format:"));
+  EXPECT_EQ(text.find("format: \"graspgen-grasp-list/4\"\n"), text.find("format:"));
   // after the grasp's /2 keys; only for the grasp with a motion
   EXPECT_LT(text.find("    fingers:\n"), text.find("    motion:\n"));
   EXPECT_EQ(text.find("    motion:\n", text.find("    motion:\n") + 1), std::string::npos);
   EXPECT_NE(text.find("      pregrasp: {j_b: 0.03333333333333333, j_a: 0}\n"), std::string::npos) << text;
   EXPECT_NE(text.find("      approach: {direction: ["), std::string::npos);
+  EXPECT_NE(text.find(", backoff: 0.0033333333333333335, close_direction: [0, 0.6, -0.8]}\n"), std::string::npos) << text;
   writeFileAtomic(dir / "m.yaml", text);
   const GraspList b = readGraspList((dir / "m.yaml").string());
   ASSERT_EQ(b.grasps.size(), 2u);
@@ -107,7 +114,7 @@ TEST(GraspMotionList, YamlRoundTripIsExactAndWrittenAsFormat3) {
   fs::remove_all(dir);
 }
 
-TEST(GraspMotionList, ReadsFormat2WithoutMotionAndFormat3AndRefusesOtherMajors) {
+TEST(GraspMotionList, ReadsFormat2WithoutMotionFormat3ClosingAlongTheApproachAndRefusesOtherMajors) {
   const fs::path dir = graspgen::test::scratchDir("motion_versions");
   GraspList v2 = motionList();
   for (Grasp& g : v2.grasps) g.motion = GraspMotion();
@@ -116,17 +123,27 @@ TEST(GraspMotionList, ReadsFormat2WithoutMotionAndFormat3AndRefusesOtherMajors) 
   const GraspList b = readGraspList((dir / "v2.yaml").string());
   ASSERT_EQ(b.grasps.size(), 2u);
   for (const Grasp& g : b.grasps) EXPECT_FALSE(g.motion.planned);
-  EXPECT_EQ(b.header.format, "graspgen-grasp-list/3");  // written again as /3
-  for (const char* ok : {"graspgen-grasp-list/3.2", "graspgen-grasp-list/2.1"}) {
+  EXPECT_EQ(b.header.format, "graspgen-grasp-list/4");  // written again as /4
+  for (const char* ok : {"graspgen-grasp-list/4.1", "graspgen-grasp-list/2.1"}) {
     GraspList a = motionList();
     a.header.format = ok;
     EXPECT_EQ(readMessage(dir / "ok.yaml", graspListYaml(a)), "") << ok;
   }
-  GraspList v4 = motionList();
-  v4.header.format = "graspgen-grasp-list/4";
-  const std::string m = readMessage(dir / "v4.yaml", graspListYaml(v4));
-  EXPECT_NE(m.find("format major version 4"), std::string::npos) << m;
-  EXPECT_NE(m.find("reads major versions 2 to 3 only"), std::string::npos) << m;
+  // a /3 list has no close direction: it closes along its approach
+  std::string v3 = graspListYaml(motionList());
+  replaceOnce(v3, "format: \"graspgen-grasp-list/4\"", "format: \"graspgen-grasp-list/3.2\"");
+  replaceOnce(v3, ", close_direction: [0, 0.6, -0.8]", "");
+  writeFileAtomic(dir / "v3.yaml", sealed(v3));
+  const GraspList c = readGraspList((dir / "v3.yaml").string());
+  ASSERT_TRUE(c.grasps[0].motion.planned);
+  EXPECT_EQ(c.grasps[0].motion.close_O, c.grasps[0].motion.approach_O);
+  EXPECT_NE(readMessage(dir / "v4_without.yaml", v3.replace(v3.find("list/3.2"), 8, "list/4")).find("motion.approach.close_direction"),
+            std::string::npos);
+  GraspList v5 = motionList();
+  v5.header.format = "graspgen-grasp-list/5";
+  const std::string m = readMessage(dir / "v5.yaml", graspListYaml(v5));
+  EXPECT_NE(m.find("format major version 5"), std::string::npos) << m;
+  EXPECT_NE(m.find("reads major versions 2 to 4 only"), std::string::npos) << m;
   fs::remove_all(dir);
 }
 
@@ -143,7 +160,8 @@ TEST(GraspMotionList, BadMotionsAreRefusedNamingFileLineAndFix) {
       {"distance: 0.05,", "distance: -0.001,", "expected motion.approach.distance >= 0"},
       {"backoff: 0.0033333333333333335", "backoff: -1e-9", "expected motion.approach.backoff >= 0"},
       {"distance: 0.1}", "distance: .nan}", "expected motion.retreat.distance >= 0"},
-      {approach, "      approach: {direction: [1, 0, 1e-2], distance: 0.05, backoff: 0}", "expected a unit motion.approach.direction"},
+      {approach, "      approach: {direction: [1, 0, 1e-2], distance: 0.05, backoff: 0, close_direction: [0, 0, 1]}", "expected a unit motion.approach.direction"},
+      {"close_direction: [0, 0.6, -0.8]", "close_direction: [0, 0.6, -0.9]", "expected a unit motion.approach.close_direction"},
       {"retreat: {direction: [-0.3333333333333333,", "retreat: {direction: [-0.3334333333333333,", "expected a unit motion.retreat.direction"},
       {"pregrasp: {j_b: 0.03333333333333333, j_a: 0}", "pregrasp: {j_a: 0, j_b: 0.03333333333333333}", "motion.pregrasp names joint 'j_a' where joints has 'j_b'"},
       {"squeeze: {j_b: 0.55, j_a: -0.2}", "squeeze: {j_b: 0.55}", "motion.squeeze has 1 joints, the grasp's joints 2"},
@@ -163,7 +181,7 @@ TEST(GraspMotionList, BadMotionsAreRefusedNamingFileLineAndFix) {
   }
   // within 1e-6 of unit: read (a planner's rounding)
   std::string text = good;
-  replaceOnce(text, approach, "      approach: {direction: [0, 0, 1.0000005], distance: 0, backoff: 0}");
+  replaceOnce(text, approach, "      approach: {direction: [0, 0, 1.0000005], distance: 0, backoff: 0, close_direction: [0, 0, 1]}");
   EXPECT_EQ(readMessage(p, text), "");
   fs::remove_all(dir);
 }
@@ -185,14 +203,15 @@ TEST(GraspMotionList, CsvHasTheMotionColumnsLastAndEmptyCellsWithoutAMotion) {
   const std::string csv = graspListCsv(motionList(false));
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header, plain.substr(0, plain.find('\n')) +
-                        ",approach_x,approach_y,approach_z,approach_distance,pregrasp_backoff,retreat_x,retreat_y,retreat_z,retreat_distance,"
+                        ",approach_x,approach_y,approach_z,approach_distance,pregrasp_backoff,close_x,close_y,close_z,retreat_x,retreat_y,"
+                        "retreat_z,retreat_distance,"
                         "pregrasp_j_b,pregrasp_j_a,squeeze_j_b,squeeze_j_a");
   const std::string row1 = csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
-  EXPECT_NE(row1.find(",0.05,0.0033333333333333335,"), std::string::npos) << row1;
+  EXPECT_NE(row1.find(",0.05,0.0033333333333333335,0,0.6,-0.8,"), std::string::npos) << row1;
   EXPECT_EQ(row1.substr(row1.size() - std::string(",0.03333333333333333,0,0.55,-0.2").size()),
             ",0.03333333333333333,0,0.55,-0.2");
   const std::string row2 = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
-  EXPECT_EQ(row2.substr(row2.size() - 14), std::string(13, ',') + "\n");  // 9 + 2 x 2 empty cells
+  EXPECT_EQ(row2.substr(row2.size() - 17), std::string(16, ',') + "\n");  // 12 + 2 x 2 empty cells
   EXPECT_EQ(std::count(row1.begin(), row1.end(), ','), std::count(header.begin(), header.end(), ','));
   EXPECT_EQ(std::count(row2.begin(), row2.end(), ','), std::count(header.begin(), header.end(), ','));
 }

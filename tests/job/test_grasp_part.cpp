@@ -155,6 +155,7 @@ TEST(GraspPart, MotionsRoundTripAndABadOneIsRefused) {
   m.approach_O = Vec3(1, 2, 3).normalized();
   m.approach_distance = 0.05;
   m.pregrasp_backoff = 0.01;
+  m.close_O = Vec3(0, 0.6, 0.8);
   m.retreat_O = Vec3(0, 0, 1);
   m.retreat_distance = 0.1;
   const std::string text = graspPartText(a);
@@ -167,6 +168,7 @@ TEST(GraspPart, MotionsRoundTripAndABadOneIsRefused) {
   EXPECT_EQ(r.squeeze, m.squeeze);
   EXPECT_EQ(r.approach_O, m.approach_O);
   EXPECT_EQ(r.pregrasp_backoff, m.pregrasp_backoff);
+  EXPECT_EQ(r.close_O, m.close_O);
   EXPECT_EQ(r.retreat_distance, m.retreat_distance);
   EXPECT_FALSE(b.grasps[1].motion.planned);
   EXPECT_EQ(graspPartText(b), text);

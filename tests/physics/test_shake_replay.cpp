@@ -48,6 +48,7 @@ class ShakeReplay : public ::testing::Test {
     m.approach_O = Vec3(0, 0, 1);
     m.approach_distance = 0.03;
     m.pregrasp_backoff = 0.01;
+    m.close_O = m.approach_O;
     m.retreat_O = Vec3(0, 0, -1);
     m.retreat_distance = 0.05;
     return g;
@@ -75,6 +76,24 @@ TEST_F(ShakeReplay, ClearApproachReplaysAndHolds) {
   EXPECT_FALSE(r.pushed);
   EXPECT_TRUE(r.pass) << "drift " << r.drift_mm << " mm, " << r.drift_deg << " deg";
   for (size_t d = 0; d < 6; ++d) EXPECT_GT(r.trials[d].contacts, 0) << kShakeDirections[d];
+}
+
+TEST_F(ShakeReplay, LiftedPregraspIsReachedFromTheSideAndClosesAlongItsOwnDirection) {
+  // the pre-grasp 5 cm below the grasp (tips under the box), reached along the slides' axis x, then
+  // the close up along z: the tips pass under the box and rise to its faces. Backed off along the
+  // approach instead, the close would drag a tip 5 cm through the box at its height
+  ShakeScratch scratch = makeShakeScratch(*model_);
+  Grasp g = pinch();
+  g.motion.approach_O = Vec3(1, 0, 0);
+  g.motion.close_O = Vec3(0, 0, 1);
+  g.motion.pregrasp_backoff = 0.05;
+  const ShakeOutcome lifted = shakeGrasp(*model_, scratch, g, options());
+  EXPECT_TRUE(lifted.replayed);
+  EXPECT_LT(lifted.pushed_mm, 1.0);
+  EXPECT_TRUE(lifted.pass) << lifted.drift_mm << " mm";
+  g.motion.close_O = g.motion.approach_O;
+  const ShakeOutcome along = shakeGrasp(*model_, scratch, g, options());
+  EXPECT_GT(along.pushed_mm, 10.0);
 }
 
 TEST_F(ShakeReplay, ApproachThroughTheObjectPushesItAndIsReported) {

@@ -110,7 +110,7 @@ def test_golden_yaml_validates(src, lists, name):
     # the YAML twin of the shipped golden: the run writes the golden CSV's bytes beside it
     assert (lists / (name + ".csv")).read_bytes() == (src / "tests" / "golden" / (name + ".csv")).read_bytes()
     doc = yaml.safe_load((lists / (name + ".yaml")).read_text())
-    assert doc["format"] == "graspgen-grasp-list/3"
+    assert doc["format"] == "graspgen-grasp-list/4"
     validator(src, "grasp_list-%d.schema.json" % major(doc)).validate(doc)
     check_yaml_invariants(doc, name)
     # /2 is still read: a list without motions is a /2 list but for its format line
@@ -124,18 +124,19 @@ def test_shaken_list_validates(src, bindir, lists, tmp_path):
                    check=True, stdout=subprocess.DEVNULL, timeout=300)
     doc = yaml.safe_load(out.read_text())
     assert doc["grasps"] and all("shake" in g for g in doc["grasps"])
-    validator(src, "grasp_list-3.schema.json").validate(doc)
+    validator(src, "grasp_list-4.schema.json").validate(doc)
     csv_doc = read_csv(out.with_suffix(".csv"))
     assert "shake_pass" in csv_doc["columns"]
-    validator(src, "grasp_list-3.csv.schema.json").validate(csv_doc)
+    validator(src, "grasp_list-4.csv.schema.json").validate(csv_doc)
 
 
 def test_broken_lists_fail_the_schema(src, lists):
-    yv = validator(src, "grasp_list-3.schema.json")
+    yv = validator(src, "grasp_list-4.schema.json")
     good = yaml.safe_load((lists / "mug_sah_links.yaml").read_text())
     assert yv.is_valid(good)
     breaks = [
-        lambda d: d.update(format="graspgen-grasp-list/4"),
+        lambda d: d.update(format="graspgen-grasp-list/5"),
+        lambda d: d.update(format="graspgen-grasp-list/3"),
         lambda d: d.update(format="graspgen-grasp-list/2"),
         lambda d: d["grasps"][0].update(palm_quaternion_wxyz=[1, 0, 0]),
         lambda d: d["grasps"][0]["fingers"][0].update(status="touching"),
@@ -149,7 +150,7 @@ def test_broken_lists_fail_the_schema(src, lists):
         d = copy.deepcopy(good)
         b(d)
         assert not yv.is_valid(d), "break %d passed the YAML schema" % i
-    cv = validator(src, "grasp_list-3.csv.schema.json")
+    cv = validator(src, "grasp_list-4.csv.schema.json")
     doc = read_csv(src / "tests" / "golden" / "mug_sah.csv")
     for b in [lambda d: d["columns"].__setitem__(5, "qx"),
               lambda d: d["rows"][0].update(thumb_contact=2),

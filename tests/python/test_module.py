@@ -83,7 +83,7 @@ def test_write_and_read_back(src, tmp_path):
     for a, b in zip(back, grasps):
         assert np.array_equal(a.contact_points, b.contact_points) and np.array_equal(a.contact_normals, b.contact_normals)
         assert [f["status"] for f in a.fingers + a.link_contacts] == [f["status"] for f in b.fingers + b.link_contacts]
-    assert back.header["hand_name"] == "sah" and back.header["format"] == "graspgen-grasp-list/3"
+    assert back.header["hand_name"] == "sah" and back.header["format"] == "graspgen-grasp-list/4"
     assert back[0].link_contacts is not None and back[0].quality["robustness"] == grasps[0].quality["robustness"]
     top = grasps[:2]
     graspgen.write_grasp_list(top, str(tmp_path / "top.yaml"))
@@ -141,9 +141,9 @@ def test_errors_carry_the_cli_messages(src, bindir, tmp_path):
         graspgen.read_grasp_list(str(tmp_path / "tampered.yaml"))
     assert str(e.value) == cli_message(cli(bindir, "verify", tmp_path / "tampered.yaml"))
     # an unknown major version is refused by name
-    (tmp_path / "v4.yaml").write_text(text.replace("graspgen-grasp-list/3", "graspgen-grasp-list/4"))
-    with pytest.raises(graspgen.InputError, match="major version 4"):
-        graspgen.read_grasp_list(str(tmp_path / "v4.yaml"))
+    (tmp_path / "v5.yaml").write_text(text.replace("graspgen-grasp-list/4", "graspgen-grasp-list/5"))
+    with pytest.raises(graspgen.InputError, match="major version 5"):
+        graspgen.read_grasp_list(str(tmp_path / "v5.yaml"))
     with pytest.raises(graspgen.InputError, match="--threads"):
         graspgen.select(src / "config" / "mug_select.yaml", threads=5000)
 

@@ -1,10 +1,11 @@
-# List format /3 (issue 22) through every tool that reads and writes lists: a list with motions
+# List format /3 (issue 22; /4: the close direction) through every tool that reads and writes lists: a list with motions
 # (made from a golden run's list, the motions written in and the list sealed as graspgen seals it)
 # keeps them through thin and shake --out, validates against the /3 schemas, reads into the
 # module's numpy arrays, and exports to MoveIt (moveit_msgs/Grasp YAML) and DexGraspBench (.npy).
 import csv
 import json
 import math
+import re
 import subprocess
 
 import jsonschema
@@ -33,13 +34,16 @@ def seal(body):
 def motion_of(g, i):
     """a motion for grasp g (a dict of the list): posture values from its joints, the approach
     towards the object's origin, the retreat away from it; distinct per grasp. The pre-grasp is the
-    grasp's own joints (inside the hand's limits, which graspselect checks)"""
+    grasp's own joints (inside the hand's limits, which graspselect checks). Every other grasp is
+    lifted: it closes along -z, not along its approach"""
     p = np.array(g["palm_position"], dtype=float)
     d = -p / np.linalg.norm(p)
+    c = d if i % 2 == 0 else np.array([0.0, 0.0, -1.0])
     return {
         "pregrasp": dict(g["joints"]),
         "squeeze": {k: v + 0.01 * (i + 1) for k, v in g["joints"].items()},
-        "approach": {"direction": [float(x) for x in d], "distance": 0.05 + 0.001 * i, "backoff": 0.01},
+        "approach": {"direction": [float(x) for x in d], "distance": 0.05 + 0.001 * i, "backoff": 0.01,
+                     "close_direction": [float(x) for x in c]},
         "retreat": {"direction": [float(-x) for x in d], "distance": 0.1},
     }
 
@@ -53,7 +57,7 @@ def flow(v):
 
 
 def with_motions(text):
-    """the list text with a motion block as each grasp's last key (format /3), sealed again"""
+    """the list text with a motion block as each grasp's last key (format /4), sealed again"""
     body = text[: text.rindex("check: {grasps: ")]
     doc = yaml.safe_load(body)
     lines = body.split("\n")
@@ -78,7 +82,7 @@ def motion_list(src, bindir, tmp_path_factory):
     subprocess.run([str(bindir / "graspgen"), str(job), "--out", str(out), "--quiet"], check=True,
                    stdout=subprocess.DEVNULL, timeout=300)
     text = (out / "box_sah.yaml").read_text()
-    assert '\nformat: "graspgen-grasp-list/3"\n' in text
+    assert '\nformat: "graspgen-grasp-list/4"\n' in text
     path = out / "box_sah.motion.yaml"
     path.write_text(with_motions(text))
     return path
@@ -114,6 +118,7 @@ def test_module_reads_the_motions_as_arrays(motion_list):
     assert n >= 3 and grasps.has_motion.all()
     assert grasps.pregrasp.shape == (n, len(names)) and grasps.squeeze.shape == (n, len(names))
     assert grasps.approach_directions.shape == (n, 3) and grasps.retreat_directions.shape == (n, 3)
+    assert grasps.close_directions.shape == (n, 3)
     for a in (grasps.approach_distances, grasps.pregrasp_backoffs, grasps.retreat_distances):
         assert a.shape == (n,)
     for i, g in enumerate(doc["grasps"]):
@@ -124,16 +129,43 @@ def test_module_reads_the_motions_as_arrays(motion_list):
         assert np.array_equal(grasps.approach_directions[i], m["approach"]["direction"])
         assert grasps.approach_distances[i] == m["approach"]["distance"]
         assert grasps.pregrasp_backoffs[i] == m["approach"]["backoff"]
+        assert np.array_equal(grasps.close_directions[i], m["approach"]["close_direction"])
         assert np.array_equal(grasps.retreat_directions[i], m["retreat"]["direction"])
         assert grasps.retreat_distances[i] == m["retreat"]["distance"]
     one = grasps[1].motion
     assert list(one["pregrasp"]) == names and one["retreat_distance"] == doc["grasps"][1]["motion"]["retreat"]["distance"]
     assert np.array_equal(one["approach_direction"], grasps.approach_directions[1])
-    # written again by the module: format /3, the motions to the bit (the palm quaternions may move
+    assert np.array_equal(one["close_direction"], [0, 0, -1])
+    # written again by the module: format /4, the motions to the bit (the palm quaternions may move
     # in their last digit: the reader keeps a rotation matrix)
     again = yaml.safe_load(grasps.yaml())
-    assert again["format"] == "graspgen-grasp-list/3"
+    assert again["format"] == "graspgen-grasp-list/4"
     assert [g["motion"] for g in again["grasps"]] == [g["motion"] for g in doc["grasps"]]
+
+
+def test_a_v3_list_closes_along_its_approach(bindir, motion_list, tmp_path):
+    # a /3 list has no close_direction: read, it closes along the approach; written again (thin),
+    # it is a /4 list with that direction
+    text = motion_list.read_text()
+    body = text[: text.rindex("check: {grasps: ")].replace('format: "graspgen-grasp-list/4"', 'format: "graspgen-grasp-list/3"')
+    body, cut = re.subn(r", close_direction: \[[^]]*\]", "", body)
+    assert cut == len(yaml.safe_load(body)["grasps"]) >= 3
+    old = tmp_path / "v3.yaml"
+    old.write_text(seal(body))
+    grasps = graspgen.read_grasp_list(str(old))
+    assert np.array_equal(grasps.close_directions, grasps.approach_directions)
+    again = tmp_path / "again.yaml"
+    subprocess.run([str(bindir / "graspgen"), "thin", str(old), "3", "--out", str(again)], check=True,
+                   stdout=subprocess.DEVNULL, timeout=120)
+    doc = yaml.safe_load(again.read_text())
+    assert doc["format"] == "graspgen-grasp-list/4"
+    for g in doc["grasps"]:
+        assert g["motion"]["approach"]["close_direction"] == g["motion"]["approach"]["direction"]
+    # and a /4 list without it is bad input
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(seal(body.replace('format: "graspgen-grasp-list/3"', 'format: "graspgen-grasp-list/4"')))
+    r = subprocess.run([str(bindir / "graspgen"), "verify", str(bad)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "close_direction" in r.stderr, r.stderr
 
 
 def test_a_list_without_motions_reads_with_none(src, motion_list):
@@ -163,25 +195,28 @@ def test_thin_and_shake_carry_the_motions_unchanged(bindir, motion_list, tmp_pat
 def test_a_bad_motion_is_bad_input_naming_file_line_and_fix(bindir, motion_list, tmp_path):
     text = motion_list.read_text()
     body = text[: text.rindex("check: {grasps: ")]
-    at = body.index("backoff: 0.01}")
+    at = body.index("backoff: 0.01,")
     bad = tmp_path / "bad.yaml"
-    bad.write_text(seal(body[:at] + "backoff: -0.01}" + body[at + len("backoff: 0.01}"):]))
+    bad.write_text(seal(body[:at] + "backoff: -0.01," + body[at + len("backoff: 0.01,"):]))
     r = subprocess.run([str(bindir / "graspgen"), "verify", str(bad)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2, r.stderr
     assert str(bad) + ":line " in r.stderr and "expected motion.approach.backoff >= 0" in r.stderr, r.stderr
     assert "(fix: regenerate the list with graspgen" in r.stderr, r.stderr
 
 
-def test_lists_with_motions_validate_against_the_v3_schemas(src, motion_list):
+def test_lists_with_motions_validate_against_the_v4_schemas(src, motion_list):
     doc = yaml.safe_load(motion_list.read_text())
-    validator(src, "grasp_list-3.schema.json").validate(doc)
-    assert not validator(src, "grasp_list-2.schema.json").is_valid(doc)  # /2 does not take a /3 list
-    yv = validator(src, "grasp_list-3.schema.json")
+    validator(src, "grasp_list-4.schema.json").validate(doc)
+    assert not validator(src, "grasp_list-2.schema.json").is_valid(doc)  # /2 does not take a /4 list
+    assert not validator(src, "grasp_list-3.schema.json").is_valid(doc)  # nor /3
+    yv = validator(src, "grasp_list-4.schema.json")
     import copy
     for b in [lambda d: d["grasps"][0]["motion"].pop("squeeze"),
               lambda d: d["grasps"][0]["motion"]["approach"].update(distance=-1),
               lambda d: d["grasps"][0]["motion"]["retreat"].update(direction=[1, 0]),
               lambda d: d["grasps"][0]["motion"]["approach"].pop("backoff"),
+              lambda d: d["grasps"][0]["motion"]["approach"].pop("close_direction"),
+              lambda d: d["grasps"][1]["motion"]["approach"].update(close_direction=[0, 0, -2]),
               lambda d: d["grasps"][0]["motion"].update(pregrasp={})]:
         d = copy.deepcopy(doc)
         b(d)
@@ -190,15 +225,16 @@ def test_lists_with_motions_validate_against_the_v3_schemas(src, motion_list):
     rows = list(csv.reader(grasps.csv().splitlines()))
     cols = rows[0]
     names = grasps.joint_names
-    tail = ["approach_x", "approach_y", "approach_z", "approach_distance", "pregrasp_backoff", "retreat_x", "retreat_y",
-            "retreat_z", "retreat_distance"] + ["pregrasp_" + j for j in names] + ["squeeze_" + j for j in names]
+    tail = ["approach_x", "approach_y", "approach_z", "approach_distance", "pregrasp_backoff", "close_x", "close_y", "close_z",
+            "retreat_x", "retreat_y", "retreat_z", "retreat_distance"] + ["pregrasp_" + j for j in names] + ["squeeze_" + j for j in names]
     assert cols[-len(tail):] == tail
     table = {"columns": cols, "rows": [dict(zip(cols, map(cell, r))) for r in rows[1:]]}
-    validator(src, "grasp_list-3.csv.schema.json").validate(table)
+    validator(src, "grasp_list-4.csv.schema.json").validate(table)
     from test_list_schema import check_csv_invariants
     check_csv_invariants(table, "box_sah with motions")
     for i, r in enumerate(table["rows"]):
         assert r["approach_distance"] == grasps.approach_distances[i]
+        assert [r["close_" + k] for k in "xyz"] == list(grasps.close_directions[i])
         assert [r["squeeze_" + j] for j in names] == list(grasps.squeeze[i])
 
 
@@ -245,8 +281,14 @@ print(len(msgs))
         points = m["grasp_posture"]["points"]
         assert points[0]["positions"] == list(grasps.joints[i]) and points[1]["positions"] == list(grasps.squeeze[i])
         a = m["pre_grasp_approach"]
-        assert [a["direction"]["vector"][k] for k in "xyz"] == list(grasps.approach_directions[i])
-        assert math.isclose(a["desired_distance"], grasps.approach_distances[i] + grasps.pregrasp_backoffs[i], rel_tol=1e-15)
+        if i % 2 == 0:  # closes along its approach: MoveIt's one line is both
+            assert [a["direction"]["vector"][k] for k in "xyz"] == list(grasps.approach_directions[i])
+            assert math.isclose(a["desired_distance"], grasps.approach_distances[i] + grasps.pregrasp_backoffs[i], rel_tol=1e-15)
+        else:  # lifted: the line that ends at the grasp is the close's
+            assert [a["direction"]["vector"][k] for k in "xyz"] == list(grasps.close_directions[i]) == [0, 0, -1]
+            assert a["desired_distance"] == grasps.pregrasp_backoffs[i]
+        back = m["post_place_retreat"]
+        assert [back["direction"]["vector"][k] for k in "xyz"] == [-a["direction"]["vector"][k] for k in "xyz"]
         assert m["post_grasp_retreat"]["desired_distance"] == grasps.retreat_distances[i]
         assert m["grasp_quality"] == grasps.epsilon[i]
 
@@ -268,7 +310,7 @@ def test_dexgraspbench_export_matches_the_list(bindir, motion_list, tmp_path):
         assert np.array_equal(d[k][:, 3:7], grasps.quaternions), k  # w first, as MuJoCo
         assert np.array_equal(d[k][:, 7:], joints), k
     assert np.array_equal(d["grasp_qpos"][:, :3], grasps.positions)
-    pre = grasps.positions - grasps.pregrasp_backoffs[:, None] * grasps.approach_directions
+    pre = grasps.positions - grasps.pregrasp_backoffs[:, None] * grasps.close_directions
     assert np.allclose(d["pregrasp_qpos"][:, :3], pre, atol=1e-15, rtol=0)
     assert not np.array_equal(d["pregrasp_qpos"][:, :3], d["grasp_qpos"][:, :3])
     # a folder: one dict per grasp, as the benchmark's evaluator loads it

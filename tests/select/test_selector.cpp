@@ -588,6 +588,7 @@ GraspList withApproach(const GraspList& list, double distance, const Vec3& appro
     g.motion.squeeze = g.joints;
     g.motion.approach_O = approach_O.norm() > 0 ? approach_O : Vec3(g.X_OP.linear() * Vec3::UnitZ());
     g.motion.approach_distance = distance;
+    g.motion.close_O = g.motion.approach_O;
     g.motion.retreat_O = -g.motion.approach_O;
     g.motion.retreat_distance = distance;
   }

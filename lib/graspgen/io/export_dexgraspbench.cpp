@@ -39,9 +39,8 @@ DexGraspBenchArrays dexGraspBenchArrays(const GraspList& list, const std::string
     if (problem.empty() && g.joints.size() != a.joint_names.size()) problem = "names other joints than grasp 1";
     if (!problem.empty()) throw Error(path, "grasp " + std::to_string(g.rank), problem, "regenerate the list with graspgen");
     a.ranks.push_back(g.rank);
-    // the pre-grasp palm pose: the grasp's, backed off along the approach (grasp_list.hpp)
-    Pose pre = g.X_OP;
-    pre.translation() -= m.pregrasp_backoff * m.approach_O;
+    // the pre-grasp palm pose: the grasp's, backed off along the close (grasp_list.hpp)
+    const Pose pre = pregraspPalmPose(g);
     // the reader checked that every grasp names the first's joints and its postures the same
     a.pregrasp_qpos.row(i) = qpos(pre, m.pregrasp);
     a.grasp_qpos.row(i) = qpos(g.X_OP, g.joints);

@@ -70,11 +70,17 @@ void grasp(std::ostream& s, const Grasp& g, double quality_force, const MoveitEx
   s << "    pose:\n      position: {x: " << num(t.x()) << ", y: " << num(t.y()) << ", z: " << num(t.z()) << "}\n";
   s << "      orientation: {x: " << num(q.x()) << ", y: " << num(q.y()) << ", z: " << num(q.z()) << ", w: " << num(q.w()) << "}\n";
   s << "  grasp_quality: " << num(g.epsilon) << "\n";
-  // MoveIt's approach ends at the grasp pose in the pre-grasp posture: ours and the close's backoff
-  translation(s, "pre_grasp_approach", m.approach_O, m.approach_distance + m.pregrasp_backoff, o);
+  // MoveIt's approach is one straight line that ends at the grasp pose in the pre-grasp posture:
+  // ours and the close's backoff when the close goes on along it; for a lifted pre-grasp (the close
+  // along the hand's axis, the approach from the side) the close's stretch only: MoveIt plans the
+  // way to its start, the sideways approach (exports.md)
+  const bool lifted = (m.close_O - m.approach_O).norm() > 1e-9;
+  const Vec3 a = lifted ? m.close_O : m.approach_O;
+  const double d = lifted ? m.pregrasp_backoff : m.approach_distance + m.pregrasp_backoff;
+  translation(s, "pre_grasp_approach", a, d, o);
   translation(s, "post_grasp_retreat", m.retreat_O, m.retreat_distance, o);
   // releasing at the grasp pose: back out the way in (the swept, free path) with the hand open
-  translation(s, "post_place_retreat", -m.approach_O, m.approach_distance + m.pregrasp_backoff, o);
+  translation(s, "post_place_retreat", -a, d, o);
   s << "  max_contact_force: " << num(quality_force) << "\n";
   s << "  allowed_touch_objects: [" << yamlQuoted(o.frame_id) << "]\n";
 }

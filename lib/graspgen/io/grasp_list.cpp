@@ -60,7 +60,7 @@ constexpr const char* kCheckKey = "check: {grasps: ";
 // "graspgen-grasp-list/MAJOR[.MINOR]" (lib/graspgen/io/format/grasp_list_format.md): this reader reads majors
 // kGraspListOldestMajor..kGraspListMajor with any minor (a minor version only adds keys, which it
 // skips; /2 is /3 without motions) and refuses every other major
-void checkFormat(const std::string& path, const std::string& format) {
+int checkFormat(const std::string& path, const std::string& format) {
   const std::string stem = "graspgen-grasp-list/";
   int major = -1;
   if (format.rfind(stem, 0) == 0) {
@@ -82,6 +82,7 @@ void checkFormat(const std::string& path, const std::string& format) {
     throw Error(path, "format", "the list has format major version " + std::to_string(major) + " ('" + format + "'); this graspgen reads " +
                                     reads + " only (lib/graspgen/io/format/grasp_list_format.md)",
                 major > kGraspListMajor ? "read it with the graspgen that wrote it, or a newer one" : "regenerate the list with this graspgen");
+  return major;
 }
 
 // the CSV written beside the list has no header (hand, object, parameters) and no seal: named
@@ -219,7 +220,7 @@ FingerContact readContact(const YAML::Node& fn, const std::string& path, int ran
 }
 
 // grasp node gn, which must carry rank `rank`
-Grasp readGrasp(const YAML::Node& gn, const std::string& path, int rank) {
+Grasp readGrasp(const YAML::Node& gn, const std::string& path, int rank, int major) {
   Grasp g;
   if (!gn.IsMap()) throw Error(path, lineOf(gn), "expected a grasp (a map)", "regenerate the list with graspgen");
   g.rank = gn["rank"].as<int>();
@@ -238,7 +239,7 @@ Grasp readGrasp(const YAML::Node& gn, const std::string& path, int rank) {
   for (const YAML::Node& fn : gn["fingers"]) g.fingers.push_back(readContact(fn, path, g.rank));
   if (gn["link_contacts"])
     for (const YAML::Node& fn : gn["link_contacts"]) g.link_contacts.push_back(readContact(fn, path, g.rank));
-  readGraspMotionYaml(gn, path, g.motion);  // absent in /2 lists and grasps the planner gave no motion
+  readGraspMotionYaml(gn, path, major, g.motion);  // absent in /2 lists and grasps the planner gave no motion
   if (const std::string problem = graspValueProblem(g); !problem.empty())
     throw Error(path, lineOf(gn), "grasp " + std::to_string(g.rank) + ": " + problem, "regenerate the list with graspgen");
   return g;
@@ -264,7 +265,7 @@ void readListBody(const YAML::Node& root, const std::string& path, const ListSea
     throw Error(path, "format", "expected a grasp list of format '" + list.header.format + "'",
                 "pass a YAML grasp list written by graspgen");
   // a list read and written again (thin, shake) is in this graspgen's format
-  checkFormat(path, root["format"].as<std::string>());
+  const int major = checkFormat(path, root["format"].as<std::string>());
   readHeader(root["header"], path, list.header);
   const YAML::Node gs = root["grasps"];
   if (gs && !gs.IsNull() && !gs.IsSequence()) throw Error(path, "grasps", "expected a list of grasps", "regenerate the list");
@@ -273,7 +274,7 @@ void readListBody(const YAML::Node& root, const std::string& path, const ListSea
     throw Error(path, "grasps", "expected " + std::to_string(seal.count) + " grasps (the closing line), got " + std::to_string(n),
                 "regenerate the list with graspgen");
   for (const YAML::Node& gn : gs) {
-    Grasp g = readGrasp(gn, path, int(list.grasps.size()) + 1);
+    Grasp g = readGrasp(gn, path, int(list.grasps.size()) + 1, major);
     if (!list.grasps.empty()) checkSameNames(list.grasps.front(), g, gn, path);
     list.grasps.push_back(std::move(g));
   }

@@ -38,14 +38,17 @@ struct GraspHolding {
   double load_capacity = 0.0;    // loads the contacts resist in every direction (grasp/load_capacity.hpp)
 };
 
-// the way in and out of a grasp (list format /3, issue 22): a robot runs it open-loop as
+// the way in and out of a grasp (list format /3, issue 22; /4 the close's own direction): a robot
+// runs it open-loop as
 //   stand-off  = the pre-grasp palm pose moved back by approach_distance along approach_O, joints pregrasp
 //   approach   : the palm moves straight along approach_O to the pre-grasp palm pose (joints pregrasp)
-//   close      : the palm moves on by pregrasp_backoff along approach_O to X_OP while the joints go
+//   close      : the palm moves on by pregrasp_backoff along close_O to X_OP while the joints go
 //                linearly from pregrasp to the grasp's joints (backoff 0: the fingers close in place)
 //   squeeze    : the joints are commanded to squeeze (position control: the fingers press the contacts)
 //   retreat    : the palm moves along retreat_O by retreat_distance, joints at squeeze (the object held)
-// so the pre-grasp palm pose is X_OP translated by -pregrasp_backoff x approach_O (same rotation).
+// so the pre-grasp palm pose is X_OP translated by -pregrasp_backoff x close_O (same rotation,
+// pregraspPalmPose). close_O is approach_O but for a lifted pre-grasp (backed off along the
+// hand's axis, reached from the side); a /3 list's is its approach_O.
 // Joint vectors hold every movable URDF joint by name, in the order of Grasp::joints.
 struct GraspMotion {
   bool planned = false;                                  // set by the planner; unset: a /2 list
@@ -53,9 +56,10 @@ struct GraspMotion {
   std::vector<std::pair<std::string, double>> squeeze;   // joint targets that press each contact
   Vec3 approach_O = Vec3::Zero();                        // unit direction of the palm's way in, object frame
   double approach_distance = 0.0;                        // m, stand-off -> pre-grasp palm pose
-  double pregrasp_backoff = 0.0;                         // m, pre-grasp -> grasp palm pose (along approach_O)
+  double pregrasp_backoff = 0.0;                         // m, pre-grasp -> grasp palm pose (along close_O)
   Vec3 retreat_O = Vec3::Zero();                         // unit direction of the way out, object frame
   double retreat_distance = 0.0;                         // m
+  Vec3 close_O = Vec3::Zero();                           // unit direction of the palm during the close, object frame
 };
 
 struct Grasp {
@@ -74,14 +78,22 @@ struct Grasp {
   GraspMotion motion;                                   // pre-grasp, approach, squeeze, retreat
 };
 
+// the palm pose of the grasp's pre-grasp: X_OP moved back by the backoff along the close direction
+inline Pose pregraspPalmPose(const Grasp& g) {
+  Pose X = g.X_OP;
+  X.translation() -= g.motion.pregrasp_backoff * g.motion.close_O;
+  return X;
+}
+
 // the list format (lib/graspgen/io/format/grasp_list_format.md): "graspgen-grasp-list/MAJOR[.MINOR]"; a reader reads
 // majors kGraspListOldestMajor..kGraspListMajor with any minor (a minor only adds keys) and refuses
-// every other major. 3 adds the grasps' motions (issue 22); a /2 list reads with no motion
-constexpr int kGraspListMajor = 3;
+// every other major. 3 adds the grasps' motions (issue 22); a /2 list reads with no motion. 4: the
+// close's own direction (a /3 list's motion closes along its approach)
+constexpr int kGraspListMajor = 4;
 constexpr int kGraspListOldestMajor = 2;
 
 struct GraspListHeader {
-  std::string format = "graspgen-grasp-list/3";  // 2: closing line with count and digest; 3: motions
+  std::string format = "graspgen-grasp-list/4";  // 2: closing line with count and digest; 3: motions; 4: close direction
   std::string program_version;
   std::string job;            // job file path as given
   std::string hand_name;

@@ -63,10 +63,10 @@ std::string postureProblem(const char* name, const Joints& posture, const Joints
 }
 
 std::string directionProblem(const char* name, const Vec3& d) {
-  if (!d.allFinite()) return std::string("expected a finite motion.") + name + ".direction";
+  if (!d.allFinite()) return std::string("expected a finite motion.") + name;
   // 17 significant digits read back the very doubles: 1e-6 leaves room for a planner's rounding only
   if (!(std::abs(d.norm() - 1.0) <= 1e-6))
-    return std::string("expected a unit motion.") + name + ".direction, got length " + formatDouble(d.norm());
+    return std::string("expected a unit motion.") + name + ", got length " + formatDouble(d.norm());
   return {};
 }
 
@@ -81,8 +81,9 @@ std::string graspMotionProblem(const Grasp& g) {
   const GraspMotion& m = g.motion;
   if (!m.planned) return {};
   for (const std::string& p : {postureProblem("pregrasp", m.pregrasp, g.joints), postureProblem("squeeze", m.squeeze, g.joints),
-                               directionProblem("approach", m.approach_O), distanceProblem("approach.distance", m.approach_distance),
-                               distanceProblem("approach.backoff", m.pregrasp_backoff), directionProblem("retreat", m.retreat_O),
+                               directionProblem("approach.direction", m.approach_O), distanceProblem("approach.distance", m.approach_distance),
+                               distanceProblem("approach.backoff", m.pregrasp_backoff), directionProblem("approach.close_direction", m.close_O),
+                               directionProblem("retreat.direction", m.retreat_O),
                                distanceProblem("retreat.distance", m.retreat_distance)})
     if (!p.empty()) return p;
   return {};
@@ -94,11 +95,11 @@ void writeGraspMotionYaml(std::ostream& s, const GraspMotion& m) {
   s << "      pregrasp: " << jointsFlow(m.pregrasp) << "\n";
   s << "      squeeze: " << jointsFlow(m.squeeze) << "\n";
   s << "      approach: {direction: " << vecFlow(m.approach_O) << ", distance: " << formatDouble(m.approach_distance)
-    << ", backoff: " << formatDouble(m.pregrasp_backoff) << "}\n";
+    << ", backoff: " << formatDouble(m.pregrasp_backoff) << ", close_direction: " << vecFlow(m.close_O) << "}\n";
   s << "      retreat: {direction: " << vecFlow(m.retreat_O) << ", distance: " << formatDouble(m.retreat_distance) << "}\n";
 }
 
-void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, GraspMotion& m) {
+void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, int major, GraspMotion& m) {
   const YAML::Node mn = gn["motion"];
   if (!mn) return;
   m.planned = true;
@@ -108,13 +109,17 @@ void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, GraspMot
   m.approach_O = vec3(need(an, "direction", path, "motion.approach"), path, "motion.approach.direction");
   m.approach_distance = number(need(an, "distance", path, "motion.approach"), path, "motion.approach.distance");
   m.pregrasp_backoff = number(need(an, "backoff", path, "motion.approach"), path, "motion.approach.backoff");
+  // /3 closes along the approach
+  m.close_O = major < 4 ? m.approach_O
+                        : vec3(need(an, "close_direction", path, "motion.approach"), path, "motion.approach.close_direction");
   const YAML::Node rn = need(mn, "retreat", path, "motion");
   m.retreat_O = vec3(need(rn, "direction", path, "motion.retreat"), path, "motion.retreat.direction");
   m.retreat_distance = number(need(rn, "distance", path, "motion.retreat"), path, "motion.retreat.distance");
 }
 
 std::string graspMotionCsvHeader(const Joints& joints) {
-  std::string s = ",approach_x,approach_y,approach_z,approach_distance,pregrasp_backoff,retreat_x,retreat_y,retreat_z,retreat_distance";
+  std::string s = ",approach_x,approach_y,approach_z,approach_distance,pregrasp_backoff,close_x,close_y,close_z,retreat_x,retreat_y,retreat_z,"
+                  "retreat_distance";
   for (const char* prefix : {"pregrasp_", "squeeze_"})
     for (const auto& j : joints) s += "," + csvField(prefix + j.first);
   return s;
@@ -122,10 +127,10 @@ std::string graspMotionCsvHeader(const Joints& joints) {
 
 std::string graspMotionCsvCells(const Grasp& g, std::size_t joint_count) {
   const GraspMotion& m = g.motion;
-  if (!m.planned) return std::string(9 + 2 * joint_count, ',');  // a grasp without motion: empty cells
+  if (!m.planned) return std::string(12 + 2 * joint_count, ',');  // a grasp without motion: empty cells
   std::string s;
-  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.retreat_O.x(),
-                   m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
+  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.close_O.x(),
+                   m.close_O.y(), m.close_O.z(), m.retreat_O.x(), m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
     s += "," + formatDouble(v);
   for (const Joints* j : {&m.pregrasp, &m.squeeze})
     for (const auto& [name, v] : *j) s += "," + formatDouble(v);

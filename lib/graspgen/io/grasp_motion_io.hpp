@@ -19,9 +19,10 @@ std::string graspMotionProblem(const Grasp& g);
 
 // the grasp's `motion:` block (4-space indented, one key a line), nothing when not planned
 void writeGraspMotionYaml(std::ostream& s, const GraspMotion& m);
-// reads `motion:` of grasp node gn when present (planned = true), else leaves m unplanned;
-// throws Error naming the file and line of a missing or mistyped key
-void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, GraspMotion& m);
+// reads `motion:` of grasp node gn when present (planned = true), else leaves m unplanned; a list
+// of format major < 4 has no close_direction (it closes along the approach). Throws Error naming
+// the file and line of a missing or mistyped key
+void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, int major, GraspMotion& m);
 
 // the CSV columns of the motion, after the finger columns (joints: the first grasp's, in order)
 std::string graspMotionCsvHeader(const std::vector<std::pair<std::string, double>>& joints);

@@ -26,7 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-constexpr const char* kFormat = "graspgen-part/2";  // 2: the motion stage (counts, times, each grasp's motion)
+constexpr const char* kFormat = "graspgen-part/3";  // 2: the motion stage (counts, times, each grasp's motion); 3: its close direction
 constexpr const char* kCheck = "check grasps ";
 
 // the counters (statCounters) are written by name; the histograms, fingers and seconds apart
@@ -57,8 +57,8 @@ void writeMotion(std::ostringstream& o, const GraspMotion& m) {
     o << " " << posture->size();
     for (const auto& [name, v] : *posture) o << " " << q(name) << " " << hx(v);
   }
-  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.retreat_O.x(),
-                   m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
+  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.close_O.x(),
+                   m.close_O.y(), m.close_O.z(), m.retreat_O.x(), m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
     o << " " << hx(v);
   o << "\n";
 }
@@ -278,8 +278,8 @@ void readPartMotion(Reader& r, GraspMotion& m) {
       posture->emplace_back(std::move(name), r.dbl());
     }
   }
-  for (double* v : {&m.approach_O.x(), &m.approach_O.y(), &m.approach_O.z(), &m.approach_distance, &m.pregrasp_backoff, &m.retreat_O.x(),
-                    &m.retreat_O.y(), &m.retreat_O.z(), &m.retreat_distance})
+  for (double* v : {&m.approach_O.x(), &m.approach_O.y(), &m.approach_O.z(), &m.approach_distance, &m.pregrasp_backoff, &m.close_O.x(),
+                    &m.close_O.y(), &m.close_O.z(), &m.retreat_O.x(), &m.retreat_O.y(), &m.retreat_O.z(), &m.retreat_distance})
     *v = r.dbl();
 }
 

@@ -40,13 +40,14 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   const double dt = o.time_step;
   const VecX q_pre = namedJointValues(hand, r.q, m.pregrasp);
   const Vec3 a_P = (r.X_PO.linear() * m.approach_O).normalized();  // the palm's way in, palm frame
+  const Vec3 c_P = (r.X_PO.linear() * m.close_O).normalized();     // its way during the close
   const Leg approach = leg(o.replay_approach ? m.approach_distance : 0.0, o.approach_speed, 0.0, dt);
   const Leg close = leg(m.pregrasp_backoff, o.approach_speed, o.close_time, dt);
-  // the palm's distance still to go to the grasp pose; the resting object is there in the palm frame
-  double to_go = approach.speed * approach.steps * dt + m.pregrasp_backoff;
-  const auto expected = [&] { return Vec3(r.com_P + to_go * a_P); };
+  // the palm's offset still to go to the grasp pose; the resting object is there in the palm frame
+  Vec3 to_go = approach.speed * approach.steps * dt * a_P + m.pregrasp_backoff * c_P;
+  const auto expected = [&] { return Vec3(r.com_P + to_go); };
   Pose X_start = r.X_PO;
-  X_start.translation() += to_go * a_P;
+  X_start.translation() += to_go;
   out.replayed = true;
   Squeezed sq;
   ShakeWorld world(r.model, r.scratch, r.wo, q_pre, {}, X_start);
@@ -61,24 +62,24 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   const auto track = [&] {
     out.pushed_mm = std::max(out.pushed_mm, 1000.0 * (world.objectPose() * com_O - expected()).norm());
   };
-  double u = approach.steps > 0 ? approach.speed : 0.0;  // the palm's speed now
-  world.setObjectVelocity(-u * a_P);
+  const Vec3 v_approach = approach.steps > 0 ? Vec3(approach.speed * a_P) : Vec3::Zero();  // the palm's velocity
+  world.setObjectVelocity(-v_approach);
   for (int s = 0; s < approach.steps; ++s) {
     world.step();
-    to_go -= approach.speed * dt;
+    to_go -= approach.speed * dt * a_P;
     track();
   }
-  // close: the palm on by the backoff, the joints linearly pregrasp -> grasp
-  world.setObjectVelocity(world.objectVelocity() - (close.speed - u) * a_P);
-  u = close.speed;
+  // close: the palm on by the backoff along the close direction, the joints linearly pregrasp -> grasp
+  const Vec3 v_close = close.speed * c_P;
+  world.setObjectVelocity(world.objectVelocity() - (v_close - v_approach));
   for (int s = 0; s < close.steps; ++s) {
     world.setDriveTargets(q_pre + (r.q - q_pre) * (double(s + 1) / close.steps));
     world.step();
-    to_go -= close.speed * dt;
+    to_go -= close.speed * dt * c_P;
     track();
   }
-  world.setObjectVelocity(world.objectVelocity() + u * a_P);  // the palm stops at the grasp pose
-  to_go = 0;
+  world.setObjectVelocity(world.objectVelocity() + v_close);  // the palm stops at the grasp pose
+  to_go.setZero();
   track();
   out.pushed = out.pushed_mm > o.pushed_limit_mm;
   // squeeze: the targets from the grasp to the squeeze posture, then held until at rest

@@ -31,14 +31,13 @@ std::vector<ApproachStep> approachSteps(const HandModel& H, const Grasp& g, cons
   const GraspMotion& m = g.motion;
   if (!m.planned || step <= 0) return steps;
   const VecX q_pre = actuatedJoints(H, m.pregrasp, path, "grasp rank " + std::to_string(g.rank) + ", motion.pregrasp");
-  const Vec3 a = m.approach_O.normalized();
   const Pose X_WP_grasp = X_WO * g.X_OP;
-  const Vec3 a_W = X_WO.linear() * a;
-  // palm at distance s before the grasp along the approach, joints q
-  auto at = [&](double s, const VecX& q, bool closing) {
+  const Vec3 a_W = X_WO.linear() * m.approach_O.normalized(), c_W = X_WO.linear() * m.close_O.normalized();
+  // palm at offset s_a along the approach before the pre-grasp, s_c along the close before the grasp, joints q
+  auto at = [&](double s_a, double s_c, const VecX& q, bool closing) {
     ApproachStep st;
     st.X_WP = X_WP_grasp;
-    st.X_WP.translation() -= s * a_W;
+    st.X_WP.translation() -= s_a * a_W + s_c * c_W;
     st.q_hand = q;
     st.closing = closing;
     steps.push_back(st);
@@ -46,13 +45,13 @@ std::vector<ApproachStep> approachSteps(const HandModel& H, const Grasp& g, cons
   const double d = m.approach_distance, b = m.pregrasp_backoff;
   // the approach: stand-off to pre-grasp, open hand; each step no longer than `step`
   const int n_approach = std::max(1, int(std::ceil(d / step - 1e-9)));
-  for (int k = 0; k <= n_approach; ++k) at(b + d * (1.0 - double(k) / n_approach), q_pre, false);
+  for (int k = 0; k <= n_approach; ++k) at(d * (1.0 - double(k) / n_approach), b, q_pre, false);
   // the close: palm on by the backoff while the joints go from the pre-grasp to the grasp; in
   // place (backoff 0): the joints alone, in steps of about a tenth of their travel
   const int n_close = b > 0 ? std::max(2, int(std::ceil(b / step - 1e-9))) : 10;
   for (int k = 1; k < n_close; ++k) {
     const double t = double(k) / n_close;
-    at(b * (1.0 - t), q_pre + t * (q_grasp - q_pre), true);
+    at(0.0, b * (1.0 - t), q_pre + t * (q_grasp - q_pre), true);
   }
   return steps;
 }

@@ -14,7 +14,7 @@ name (the pairs ROS tools skip by default, and the ones the user allowed).
 --mesh PATH reads the object from PATH (OBJ, STL, DAE: e.g. a .3ds converted by assimp's own
 `assimp export`) instead of the list's mesh, in the same coordinates; the list's scale applies.
 
-With --way-in it also sweeps each grasp's motion (list format /3): the open hand along the
+With --way-in it also sweeps each grasp's motion (list format /3, /4): the open hand along the
 approach from the stand-off, then the close, every link no deeper than M at any step.
 
 usage: penetration_check.py LIST.yaml [--max-depth M] [--grasps N] [--self] [--mesh PATH] [--way-in]
@@ -313,24 +313,26 @@ def distance(points, tri):
 
 
 def way_in_depth(g, X, hand_depth, spacing):
-    """the deepest sample over the grasp's way in (list format /3 motion): the open hand along the
-    approach from the stand-off every 2.5 spacings, then the close (palm on by the backoff, joints
-    from the pre-grasp to the grasp) at nine steps before the grasp itself"""
+    """the deepest sample over the grasp's way in (list format /3 motion, /4 its close direction):
+    the open hand along the approach from the stand-off every 2.5 spacings, then the close (palm on
+    by the backoff along the close direction, joints from the pre-grasp to the grasp) at nine steps
+    before the grasp itself"""
     m = g["motion"]
     a = np.asarray(m["approach"]["direction"], dtype=float)
+    c = np.asarray(m["approach"].get("close_direction", a), dtype=float)  # /3: along the approach
     d, b = float(m["approach"]["distance"]), float(m["approach"]["backoff"])
     pre, grasp = m["pregrasp"], g["joints"]
     poses = []
     n = max(1, int(math.ceil(d / (2.5 * spacing))))
     for k in range(n + 1):
-        poses.append((b + d * (1 - k / n), pre, "approach"))
+        poses.append((d * (1 - k / n) * a + b * c, pre, "approach"))
     for k in range(1, 10):
         t = k / 10
-        poses.append((b * (1 - t), {j: pre[j] + t * (grasp[j] - pre[j]) for j in grasp}, "close"))
+        poses.append((b * (1 - t) * c, {j: pre[j] + t * (grasp[j] - pre[j]) for j in grasp}, "close"))
     worst, where = 0.0, ""
     for back, values, phase in poses:
         Y = X.copy()
-        Y[:3, 3] = X[:3, 3] - back * a
+        Y[:3, 3] = X[:3, 3] - back
         depth, link, _ = hand_depth(Y, values)
         if depth > worst:
             worst, where = depth, "%s, %s" % (link, phase)

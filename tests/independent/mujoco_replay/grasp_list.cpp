@@ -82,6 +82,12 @@ ListMotion readMotion(const YAML::Node& m, const std::string& where) {
   out.approach.normalize();
   out.distance = a["distance"].as<double>(0.0);
   out.backoff = a["backoff"].as<double>(0.0);
+  out.close = out.approach;
+  if (a["close_direction"]) {
+    out.close = vec3(a["close_direction"], where + " motion.approach.close_direction");
+    if (out.close.norm() < 1e-9) throw InputError(where + " motion.approach.close_direction: a zero vector");
+    out.close.normalize();
+  }
   return out;
 }
 
@@ -116,8 +122,8 @@ GraspListFile readGraspList(const std::string& path, bool unsealed) {
   const std::string format = root["format"].as<std::string>("");
   const std::string prefix = "graspgen-grasp-list/";
   const int major = format.rfind(prefix, 0) == 0 ? std::atoi(format.c_str() + prefix.size()) : 0;
-  if (major != 2 && major != 3)
-    throw InputError(path + ": format \"" + format + "\" is not a graspgen grasp list of major 2 or 3");
+  if (major < 2 || major > 4)
+    throw InputError(path + ": format \"" + format + "\" is not a graspgen grasp list of major 2 to 4");
   try {
     const YAML::Node h = root["header"];
     out.hand_yaml = h["hand"]["yaml"].as<std::string>("");

@@ -21,7 +21,8 @@ struct ListMotion {
   JointValues pregrasp, squeeze;
   Vec3 approach = Vec3::Zero();  // unit, object frame: the palm's way in
   double distance = 0.0;         // stand-off -> pre-grasp palm pose (m)
-  double backoff = 0.0;          // pre-grasp -> grasp palm pose (m)
+  double backoff = 0.0;          // pre-grasp -> grasp palm pose (m), along `close`
+  Vec3 close = Vec3::Zero();     // unit, object frame: the palm during the close (/3: the approach)
 };
 
 struct ListGrasp {

@@ -315,7 +315,7 @@ GraspResult Replayer::run(const ListGrasp& g, Start start) const {
   Eigen::VectorXd q_pre = q_grasp;
   if (start == Start::Pregrasp) {
     q_pre = I.actuatedValues(g.motion.pregrasp, where + " motion.pregrasp");
-    pre.p = g.palm_position - g.motion.backoff * g.motion.approach;
+    pre.p = g.palm_position - g.motion.backoff * g.motion.close;
     from.p = pre.p - g.motion.distance * g.motion.approach;
   } else if (start == Start::MadePregrasp) {
     q_pre = I.madePregrasp(d, g, q_grasp);

@@ -9,7 +9,7 @@
 
 namespace graspgen {
 
-std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g) {
+ApproachCandidates approachCandidates(const PlannerModel& m, const Grasp& g) {
   const Mat3 R = g.X_OP.linear();
   const Vec3 a = (R * m.motion->approach_P).normalized();
   Vec3 u = R * m.motion->axis_P;
@@ -31,11 +31,12 @@ std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g) {
   if (n > 0 && (centroid / n - g.X_OP.translation()).norm() > 1e-6) add((centroid / n - g.X_OP.translation()).normalized());
   auto tilted = [&](double deg, const Vec3& w) { add(std::cos(deg * M_PI / 180) * a + std::sin(deg * M_PI / 180) * w); };
   for (const Vec3& w : {u, Vec3(-u), v, Vec3(-v)}) tilted(30, w);
+  const std::size_t side_begin = out.size();
   // steeper, toward the side openings between the thumb and the fingers only (across u a hand
   // comes in through its own fingers): the way in of an object wider than the open fingers' cage
   for (const double deg : kSideTilts)
     for (const Vec3& w : {v, Vec3(-v)}) tilted(deg, w);
-  return out;
+  return {out, side_begin};
 }
 
 Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back) {
@@ -65,8 +66,11 @@ bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double 
 }
 
 bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+  return approachFree(m, d, a_O, palmBackedOff(d.motion.X_grasp, a_O, backoff));
+}
+
+bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, const Pose& X_pre) {
   const double D = m.options.motion.approach_distance;
-  const Pose X_pre = palmBackedOff(d.motion.X_grasp, a_O, backoff);
   forwardKinematics(m.hand, d.hand, d.motion.q_pre);
   HandSweep sweep;
   sweep.pose = [&](double t) { movePalm(d, palmBackedOff(X_pre, a_O, (1 - t) * D)); };

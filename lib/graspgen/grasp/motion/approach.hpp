@@ -2,6 +2,7 @@
 // The way in: the straight approach of the open hand from its stand-off to the pre-grasp palm
 // pose, then the closing from the pre-grasp posture to the grasp (GraspMotion's sequence,
 // io/grasp_list.hpp). Both are swept checks (swept_clearance.hpp), not tests of their end poses.
+#include <cstddef>
 #include <vector>
 
 #include "graspgen/grasp/planner_data.hpp"
@@ -16,9 +17,13 @@ inline constexpr double kSideTilts[] = {60, 80};
 
 // the directions tried, object frame, unit: the hand's approach axis at the grasp (R_OP
 // MotionModel::approach_P), the palm origin -> the contacts' centroid, then the axis tilted by
-// 30 deg toward +-axis_P and +-(approach x axis), then kSideTilts toward +-(approach x axis); one
-// within 10 deg of an earlier one is left out
-std::vector<Vec3> approachCandidates(const PlannerModel& m, const Grasp& g);
+// 30 deg toward +-axis_P and +-(approach x axis), then (from side_begin on) kSideTilts toward
+// +-(approach x axis); one within 10 deg of an earlier one is left out
+struct ApproachCandidates {
+  std::vector<Vec3> dirs;
+  std::size_t side_begin = 0;  // dirs[side_begin..]: the side tilts, approached only (the close is along dirs[0])
+};
+ApproachCandidates approachCandidates(const PlannerModel& m, const Grasp& g);
 // the palm pose `back` metres before the grasp's along the approach a (same rotation)
 Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back);
 // the closing: the joints go linearly from d.motion.q_pre to q_grasp while the palm moves on by
@@ -29,5 +34,8 @@ bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double 
 // the approach: the hand at d.motion.q_pre moves by approach_distance along a to the pre-grasp
 // palm pose (backoff before the grasp's) with every link free of the object
 bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);
+// the same approach along a_O ending at the pre-grasp palm pose X_pre, wherever the close then
+// goes (a lifted pre-grasp: backed off along the hand's axis, approached from the side)
+bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, const Pose& X_pre);
 
 }  // namespace graspgen

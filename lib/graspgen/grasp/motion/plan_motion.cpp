@@ -1,5 +1,6 @@
 #include "graspgen/grasp/motion/plan_motion.hpp"
 
+#include <utility>
 #include <vector>
 
 #include "graspgen/grasp/motion/approach.hpp"
@@ -46,9 +47,16 @@ VecX squeezeOf(const PlannerModel& m, PlannerData& d, const Grasp& g) {
 // how far a grasp's tries got: what is counted when none found a way in
 enum class Reached { Nothing, Pregrasp, Closing };
 
-// a free way in (pre-grasp, closing, approach) along one of the candidates: a_O, backoff and
+// a way in: the approach along approach_O to the pre-grasp palm pose, backoff before the grasp's
+// along close_O, then the close along close_O (GraspMotion); q_pre its pre-grasp posture
+struct WayIn {
+  Vec3 approach_O = Vec3::Zero(), close_O = Vec3::Zero();
+  double backoff = 0;
+};
+
+// a free way in (pre-grasp, closing, approach) along one of the candidates: w and
 // d.motion.q_pre set
-bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, Vec3& a_O, double& backoff, Reached& reached) {
+bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, Reached& reached) {
   MotionScratch& s = d.motion;
   auto advance = [&](Reached r) { reached = std::max(reached, r); };
   // in place: the posture and its closing do not depend on the approach
@@ -60,39 +68,58 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, Vec3& a_O,
     if (in_place) advance(Reached::Closing);
   }
   const VecX q_in_place = s.q_pre;
-  // the open hand backed off by b along a: its posture clear, its closing and approach free
-  auto backedOff = [&](const Vec3& a, double b) {
+  const ApproachCandidates candidates = approachCandidates(m, g);
+  const std::vector<Vec3>& dirs = candidates.dirs;
+  // the open hand backed off by b along dirs[k]: its posture clear, its closing and approach
+  // free. Along the hand's own axis (k = 0), a pre-grasp whose close is free but whose approach
+  // is blocked is also tried from every other candidate: lift, then slide. When the open fingers
+  // cage less than the object (the Barrett's tips, bent in at rest, leave 2.6 cm) no approach
+  // along the hand's axis passes them, but the hand backed off along it can be reached from the
+  // side (a tilt through the openings between thumb and fingers) and close along its axis from
+  // there; rigid sweeps only, the close is checked
+  auto backedOff = [&](size_t k, double b) {
+    const Vec3& a = dirs[k];
     if (!clearPregrasp(m, d, palmBackedOff(s.X_grasp, a, b))) return false;
     advance(Reached::Pregrasp);
     if (!closingFree(m, d, a, b)) return false;
     advance(Reached::Closing);
-    return approachFree(m, d, a, b);
-  };
-  const std::vector<Vec3> candidates = approachCandidates(m, g);
-  for (size_t k = 0; k < candidates.size(); ++k) {
-    const Vec3& a = candidates[k];
-    s.q_pre = q_in_place;
-    if (in_place && approachFree(m, d, a, 0.0)) {
-      a_O = a;
-      backoff = 0;
+    if (approachFree(m, d, a, b)) {
+      w = {a, a, b};
       return true;
     }
-    // backing off moves the closing along the approach: where a posture in place is clear, tried
-    // along the first two candidates only (the hand's axis and toward the contacts; the tilted
-    // ones are for a blocked approach), else along all: a palm touching at the grasp is never
-    // clear in place, and when the open fingers cage less than the object (the Barrett's tips,
-    // bent in at rest, leave 2.6 cm) only a steep tilt slides it in past them. Clearance x 1, 2,
-    // 4, ... up to the first past the hand's length
-    if (k >= 2 && clear_in_place) continue;
-    for (double b = m.options.motion.clearance;; b *= 2) {
-      if (backedOff(a, b)) {
-        a_O = a;
-        backoff = b;
+    if (k != 0) return false;
+    const Pose X_pre = palmBackedOff(s.X_grasp, a, b);
+    for (size_t j = 1; j < dirs.size(); ++j)
+      if (approachFree(m, d, dirs[j], X_pre)) {
+        w = {dirs[j], a, b};
         return true;
       }
-      if (b >= m.motion->max_backoff) break;
+    return false;
+  };
+  // along candidate k: in place, else backed off along it (the close goes on along it) by the
+  // clearance x 1, 2, 4, ... up to the first past the hand's length. Where a posture in place
+  // is clear, backed off along the first two candidates only (the hand's axis and toward the
+  // contacts; the tilted ones are for a blocked approach): a palm touching at the grasp is never
+  // clear in place
+  auto alongCandidate = [&](size_t k) {
+    const Vec3& a = dirs[k];
+    s.q_pre = q_in_place;
+    if (in_place && approachFree(m, d, a, 0.0)) {
+      w = {a, a, 0.0};
+      return true;
     }
-  }
+    if (k >= 2 && clear_in_place) return false;
+    for (double b = m.options.motion.clearance;; b *= 2) {
+      if (backedOff(k, b)) return true;
+      if (b >= m.motion->max_backoff) return false;
+    }
+  };
+  for (size_t k = 0; k < candidates.side_begin; ++k)
+    if (alongCandidate(k)) return true;
+  // last, a side tilt closing along itself (the palm slides in while the fingers close): the
+  // way in of a grasp whose close along the hand's axis sweeps a finger through the object
+  for (size_t k = candidates.side_begin; k < dirs.size(); ++k)
+    if (alongCandidate(k)) return true;
   return false;
 }
 
@@ -104,12 +131,12 @@ bool planGraspMotion(const PlannerModel& m, PlannerData& d, Grasp& g) {
   s.q_grasp = d.q;
   s.X_grasp = d.X_OP;
   markContactLinks(m, d, g);
-  Vec3 a_O, r_O;
-  double backoff = 0;
+  WayIn w;
+  Vec3 r_O;
   Reached reached = Reached::Nothing;
   PlannerStats& st = d.outcome.counts;
-  const bool in = findWayIn(m, d, g, a_O, backoff, reached);
-  if (!in || !chooseRetreat(m, d, a_O, r_O)) {
+  const bool in = findWayIn(m, d, g, w, reached);
+  if (!in || !chooseRetreat(m, d, w.approach_O, r_O)) {
     ++(in ? st.motion_retreat_blocked
           : reached == Reached::Nothing ? st.motion_no_pregrasp
           : reached == Reached::Pregrasp ? st.motion_closing_blocked
@@ -121,9 +148,10 @@ bool planGraspMotion(const PlannerModel& m, PlannerData& d, Grasp& g) {
   mo.planned = true;
   mo.pregrasp = m.hand.namedJointValues(s.q_pre);
   mo.squeeze = m.hand.namedJointValues(squeezeOf(m, d, g));
-  mo.approach_O = a_O;
+  mo.approach_O = w.approach_O;
   mo.approach_distance = o.approach_distance;
-  mo.pregrasp_backoff = backoff;
+  mo.pregrasp_backoff = w.backoff;
+  mo.close_O = w.close_O;
   mo.retreat_O = r_O;
   mo.retreat_distance = o.retreat_distance;
   return true;
