@@ -11,9 +11,11 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <random>
 
 #include "../slide_hand.hpp"
 #include "../test_temp.hpp"
+#include "graspgen/collision/hand_collision.hpp"
 #include "graspgen/grasp/grasp_planner.hpp"
 #include "graspgen/grasp/motion/approach.hpp"
 #include "graspgen/grasp/motion/motion_model.hpp"
@@ -117,6 +119,58 @@ TEST(Motion, SweptApproachCatchesAnObstacleInTheMiddleThatTheEndPosesMiss) {
     }
     EXPECT_EQ(approachFree(m, d, a, 0.0), !blocked);
   }
+}
+
+TEST(Motion, HandClearByNeverPassesAHandNearerThanTheClearanceOnTheBarrettsCylinders) {
+  // brute force against the fast path: the open Barrett (cylinder, box and sphere links) at 400
+  // seeded palm poses round the can, 3 to 20 cm from its axis; oracle: FCL's distance from each
+  // link shape to a BVH of its own of the mesh. Clear (handClearBy) must mean the oracle's least
+  // distance is at least the clearance; poses a cylinder alone keeps within it must be found
+  const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);
+  const auto s = setup(mesh, shipped("barrett"), 0.0065);
+  const PlannerModel& m = *s->model;
+  PlannerData& d = *s->data;
+  const HandModel& hand = *s->hand;
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  bvh->beginModel();
+  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  bvh->endModel();
+  const fcl::CollisionObjectd object(bvh);
+  HandData data = makeHandData(hand);
+  HandCollisionData cd = makeHandCollisionData(hand);
+  forwardKinematics(hand, data, hand.q_rest);
+  const double c = m.options.motion.clearance;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int clear = 0, cylinder_within = 0, cylinder_within_refused = 0;
+  for (int k = 0; k < 400; ++k) {
+    Pose X = Pose::Identity();
+    X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    const Vec3 dir = Vec3(u(rng), u(rng), 0).normalized();
+    X.translation() = (0.03 + 0.17 * (u(rng) + 1) / 2) * dir + Vec3(0, 0, 0.06 * u(rng));
+    poseMotionHand(m, d, hand.q_rest, X);
+    const bool fast = handClearBy(m, d, c);
+    poseHand(hand, data, X, cd);
+    double least = 1e9, least_other = 1e9;
+    for (size_t l = 0; l < cd.objects.size(); ++l)
+      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
+        fcl::DistanceResultd res;
+        const double dist = fcl::distance(&object, cd.objects[l][i].get(), fcl::DistanceRequestd(), res);
+        least = std::min(least, dist);
+        if (hand.links[l].shapes[i].geometry->getNodeType() != fcl::GEOM_CYLINDER) least_other = std::min(least_other, dist);
+      }
+    if (fast) {
+      ++clear;
+      EXPECT_GE(least, c - 1e-6) << "pose " << k << ": clear, but a link is " << least << " m from the can";
+    }
+    if (least > 0 && least < c && least_other >= c) {
+      ++cylinder_within;
+      cylinder_within_refused += !fast;
+    }
+  }
+  EXPECT_GT(clear, 20);
+  EXPECT_GT(cylinder_within, 5) << "no pose where a cylinder alone is within the clearance: the test checks nothing";
+  EXPECT_EQ(cylinder_within_refused, cylinder_within);
 }
 
 TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {

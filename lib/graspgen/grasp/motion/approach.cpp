@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graspgen/grasp/hand_object_tests.hpp"
 #include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/grasp/motion/swept_clearance.hpp"
 #include "graspgen/hand/hand_model.hpp"
@@ -62,6 +63,16 @@ bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double 
   sweep.until.assign(links, 1.0);
   for (int l = 0; l < links; ++l)
     if (s.contact[l]) sweep.until[l] = sweep.speed[l] > c ? 1 - c / sweep.speed[l] : -1.0;
+  // a blocked close is most often blocked half way (a finger swept through the object): three
+  // poses tested first end it without the sweep's many steps up to there
+  for (const double t : {0.5, 0.25, 0.75}) {
+    sweep.pose(t);
+    for (int l = 0; l < links; ++l)
+      if (sweep.until[l] >= t) {
+        poseLinkShapes(m, d, l);
+        if (linkTouchesObject(m, d, l)) return false;
+      }
+  }
   return sweepFree(m, d, sweep, m.options.contact_tolerance) && sweepSelfFree(m, d, sweep, joint_speed, c);
 }
 

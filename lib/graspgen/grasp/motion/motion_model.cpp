@@ -1,6 +1,7 @@
 #include "graspgen/grasp/motion/motion_model.hpp"
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
@@ -81,6 +82,15 @@ MotionModel makeMotionModel(const PlannerModel& m) {
       const Vec3 side = static_cast<const fcl::Boxd&>(*s.geometry).side;
       for (double level : mm.levels) grown.push_back(std::make_shared<fcl::Boxd>(side + Vec3::Constant(2 * level)));
     }
+  mm.grown_cylinders.resize(hand.links.size());
+  const double c = m.options.motion.clearance;
+  for (size_t l = 0; l < hand.links.size(); ++l)
+    for (const LinkShape& s : hand.links[l].shapes) {
+      auto& grown = mm.grown_cylinders[l].emplace_back();
+      if (s.geometry->getNodeType() != fcl::GEOM_CYLINDER) continue;
+      const auto& cyl = static_cast<const fcl::Cylinderd&>(*s.geometry);
+      grown = std::make_shared<fcl::Cylinderd>(cyl.radius + c, cyl.lz + 2 * c);
+    }
   return mm;
 }
 
@@ -92,6 +102,9 @@ MotionScratch makeMotionScratch(const MotionModel& mm) {
       auto& objects = s.grown_boxes[l].emplace_back();
       for (const auto& g : levels) objects.push_back(std::make_shared<fcl::CollisionObjectd>(g));
     }
+  s.grown_cylinders.resize(mm.grown_cylinders.size());
+  for (size_t l = 0; l < mm.grown_cylinders.size(); ++l)
+    for (const auto& g : mm.grown_cylinders[l]) s.grown_cylinders[l].push_back(g ? std::make_shared<fcl::CollisionObjectd>(g) : nullptr);
   return s;
 }
 

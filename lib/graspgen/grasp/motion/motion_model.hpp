@@ -37,6 +37,10 @@ struct MotionModel {
   // box costs far less than its distance
   std::vector<double> levels;  // clearance, clearance / 2, ... down to contact_tolerance
   std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>>>> grown_boxes;
+  // [links][shapes] a cylinder shape grown by the clearance (radius and both ends; null for other
+  // shapes): it holds every point within the clearance of the cylinder, so one clear of the object
+  // shows the cylinder clear by it, at the cost of a boolean test
+  std::vector<std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>>> grown_cylinders;
 };
 
 // needs the model's link balls and (pads, links) its grasp axis: call it last in makePlannerModel
@@ -51,6 +55,7 @@ struct MotionScratch {
   int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing
   // [links][shapes][k] collision objects of MotionModel::grown_boxes (built before the threads start)
   std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>>> grown_boxes;
+  std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>> grown_cylinders;  // of MotionModel's (null: none)
 };
 
 // a thread's scratch for the model (makePlannerData calls it, before the threads start)

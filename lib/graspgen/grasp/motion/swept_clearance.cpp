@@ -54,6 +54,17 @@ bool grownBoxTouches(const PlannerModel& m, PlannerData& d, int l, size_t i, siz
   return res.isCollision();
 }
 
+// shape i of link l, a cylinder, grown by the clearance touches the object (link l posed at d.X_OP)
+bool grownCylinderTouches(const PlannerModel& m, PlannerData& d, int l, size_t i) {
+  fcl::CollisionObjectd& o = *d.motion.grown_cylinders[l][i];
+  o.setTransform(d.X_OP * d.hand.X_PL[l] * m.hand.links[l].shapes[i].X_LS);
+  o.computeAABB();
+  if (!o.getAABB().overlap(m.object_collision.aabb())) return false;
+  fcl::CollisionResultd res;
+  m.object_collision.collide(o, fcl::CollisionRequestd(), res);
+  return res.isCollision();
+}
+
 }  // namespace
 
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling) {
@@ -102,6 +113,14 @@ bool linkClearBy(const PlannerModel& m, PlannerData& d, int l, double c) {
     const ShapeBounds& sb = m.shape_bounds[l][i];
     if (sb.kind == ShapeBounds::Kind::Sphere) {
       if (m.object.surface().surfaceDistance(X_OL * sb.a) - sb.r < c) return false;
+    } else if (sb.kind == ShapeBounds::Kind::Cylinder && m.object.surface().segmentWithin(X_OL * sb.ia, X_OL * sb.ib, sb.ir + c)) {
+      // the capsule inside the cylinder is within c of the surface, so the cylinder is: not clear,
+      // decided without FCL's cylinder-to-mesh distance (GJK per triangle, 70 % of a Barrett
+      // job's motion stage)
+      return false;
+    } else if (sb.kind == ShapeBounds::Kind::Cylinder && std::abs(m.options.motion.clearance - c) < 1e-12 &&
+               !grownCylinderTouches(m, d, l, i)) {
+      // clear: the grown cylinder holds every point within c of it
     } else if (!m.motion->grown_boxes[l][i].empty() && std::abs(m.motion->levels[0] - c) < 1e-12) {
       if (grownBoxTouches(m, d, l, i, 0)) return false;
     } else if (m.object_collision.distance(*d.collision.objects[l][i]) < c) {
