@@ -11,7 +11,10 @@
 # second; then the totals of the 4 x 6 table, of the unseen meshes and of both. The workspace
 # spheres are built into the cache before any job (not counted). Not part of the tests.
 # Env: HANDS (e.g. "sah:fingertips barrett:links"), OBJECTS (names), GRASPGEN (binary), SHAKE_KEYS
-# (more keys of the shake map, e.g. "fast: true").
+# (more keys of the shake map, e.g. "fast: true"), REPLAY=N: the independent MuJoCo replay
+# (build/bin/mujoco_replay, shares no code with graspgen) of each list's first N written grasps
+# from their own pre-grasp, approach and squeeze; adds the columns replayed and replay_held and a
+# total (issue 22's >= 85 %).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -36,7 +39,10 @@ candidates=${SHAKE_CANDIDATES:-100}
 for s in "${setups[@]}"; do "$bin" hand-info "$src/hands/${s%%:*}/hand.yaml" > /dev/null 2>&1 || true; done
 field() { grep -o "\"$1\": [0-9.]*" "$2" | head -1 | grep -o '[0-9.]*$' || echo 0; }
 echo "== $(nproc) cores,$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); shake candidates $candidates ${SHAKE_KEYS:-}; extra: $*"
-printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9s\n' hand contacts object fc shaken held distinct cpu_s held/cpu_s
+replay=${REPLAY:-0}
+replayer=$(dirname "$bin")/mujoco_replay
+[ "$replay" = 0 ] || [ -x "$replayer" ] || { echo "$0: REPLAY needs $replayer (bash scripts/build.sh release)" >&2; exit 2; }
+printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9s %8s %6s\n' hand contacts object fc shaken held distinct cpu_s held/cpu_s replayed r_held
 rows=$out/rows.txt
 : > "$rows"
 for s in "${setups[@]}"; do
@@ -55,10 +61,18 @@ for s in "${setups[@]}"; do
     cpu=$(awk '{printf "%.2f", $1 + $2}' "$d/time")
     fc=$(field force_closure "$j") sh=$(field shaken "$j") held=$(field written "$j") dist=$(field within_10mm_10deg "$j")
     group=table; [[ " ${unseen[*]} " == *" $o "* ]] && group=unseen
-    echo "$group $hand $contacts $o $fc $sh $held $dist $cpu" >> "$rows"
-    printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9.2f\n' "$hand" "$contacts" "$o" "$fc" "$sh" "$held" "$dist" "$cpu" \
-      "$(awk -v h="$held" -v c="$cpu" 'BEGIN {print (c > 0) ? h / c : 0}')"
+    rn=0 rh=0
+    if [ "$replay" != 0 ] && [ "$held" -gt 0 ]; then
+      "$replayer" "$d/$name.yaml" --start pregrasp --first "$replay" > "$d/replay" 2>&1 || true
+      read -r rh rn < <(sed -nE 's|^held ([0-9]+)/([0-9]+) replayed.*|\1 \2|p' "$d/replay") || true
+      rn=${rn:-0} rh=${rh:-0}
+    fi
+    echo "$group $hand $contacts $o $fc $sh $held $dist $cpu $rn $rh" >> "$rows"
+    printf '%-9s %-10s %-14s %6s %6s %6s %8s %7s %9.2f %8s %6s\n' "$hand" "$contacts" "$o" "$fc" "$sh" "$held" "$dist" "$cpu" \
+      "$(awk -v h="$held" -v c="$cpu" 'BEGIN {print (c > 0) ? h / c : 0}')" "$rn" "$rh"
   done
 done
-awk '{n[$1] += $7; c[$1] += $9; n["all"] += $7; c["all"] += $9; if ($7 + 0 == 0) {z[$1]++; z["all"]++}}
-     END {for (g in n) printf "total %-7s held %6d  cpu_s %8.1f  held/cpu_s %6.2f  empty lists %d\n", g, n[g], c[g], (c[g] > 0 ? n[g] / c[g] : 0), z[g] + 0}' "$rows" | sort
+awk '{n[$1] += $7; c[$1] += $9; n["all"] += $7; c["all"] += $9; if ($7 + 0 == 0) {z[$1]++; z["all"]++}
+      r[$1] += $10; h[$1] += $11; r["all"] += $10; h["all"] += $11}
+     END {for (g in n) printf "total %-7s held %6d  cpu_s %8.1f  held/cpu_s %6.2f  empty lists %d  replay %d/%d\n", g, n[g], c[g],
+                              (c[g] > 0 ? n[g] / c[g] : 0), z[g] + 0, h[g], r[g]}' "$rows" | sort

@@ -1,5 +1,5 @@
-// The motion stage in whole jobs: its defaults are the shake's finger drives, and the default job
-// (config/default.yaml) plans the way in and out of every grasp it writes.
+// The motion stage in whole jobs: its squeeze defaults (DexGraspBench's joint gain, the shake's
+// force), and the default job (config/default.yaml) plans the way in and out of every grasp it writes.
 #include <gtest/gtest.h>
 
 #include "../test_temp.hpp"
@@ -11,9 +11,12 @@
 
 using namespace graspgen;
 
-TEST(MotionJob, SqueezeDefaultsAreTheShakesFingerDrives) {
-  // the squeeze posture is for the fingers the shake drives: both take core/finger_drives.hpp
-  EXPECT_EQ(MotionOptions{}.stiffness, WorldOptions{}.stiffness);
+TEST(MotionJob, SqueezeIsPlannedForDexGraspBenchsGainAndTheShakesForce) {
+  // the squeeze posture is for the softest position controller the lists are replayed on,
+  // DexGraspBench's (the dexgraspbench shake preset's kp), so the shake's stiffer revolute drives
+  // press harder, never softer; prismatic drives and the force are the shake's
+  EXPECT_EQ(MotionOptions{}.stiffness, shakePreset("dexgraspbench").stiffness);
+  EXPECT_LT(MotionOptions{}.stiffness, WorldOptions{}.stiffness);
   EXPECT_EQ(MotionOptions{}.stiffness_linear, WorldOptions{}.stiffness_linear);
   EXPECT_EQ(MotionOptions{}.squeeze_force, ShakeOptions{}.squeeze_force);
 }

@@ -109,7 +109,7 @@ std::vector<JobKey> motionKeys() {
     {"motion.squeeze_force", GRASPGEN_MEMBER(planner.motion.squeeze_force), 0.0, 1000.0,
      "the squeeze posture presses each contact with about this (N) along its inward normal"},
     {"motion.stiffness", GRASPGEN_MEMBER(planner.motion.stiffness), 1e-3, 1e6,
-     "joint stiffness of the position-controlled fingers the squeeze posture is for (N m/rad; the shake's finger drives)"},
+     "joint stiffness of the position-controlled fingers the squeeze posture is for (N m/rad; DexGraspBench's kp; the shake's stiffer drives press twice the squeeze_force)"},
     {"motion.stiffness_linear", GRASPGEN_MEMBER(planner.motion.stiffness_linear), 1e-3, 1e8,
      "the same for prismatic joints (N/m)"},
   };

@@ -11,8 +11,12 @@ struct MotionOptions {
   double approach_distance = 0.1;  // m: stand-off -> pre-grasp palm pose
   double retreat_distance = 0.1;   // m: the way out, joints at the grasp
   double squeeze_force = FingerDrives::squeeze_force;  // N per contact, along its inward normal
-  // joint stiffness of the position-controlled fingers: the shake's finger drives
-  double stiffness = FingerDrives::stiffness;                // N m/rad, revolute joints
+  // joint stiffness of the position-controlled fingers the squeeze posture is planned for:
+  // DexGraspBench's position actuators (kp 5, the softest controller the lists are known to be
+  // replayed on), half the shake's drives (FingerDrives::stiffness), where the posture presses
+  // twice as hard. Planned for the shake's 10, a kp-5 hand pressed half the force: the
+  // independent replay held 13 of the Barrett capsule's first 30, 29 planned for 5
+  double stiffness = 5.0;                                    // N m/rad, revolute joints
   double stiffness_linear = FingerDrives::stiffness_linear;  // N/m, prismatic joints
 };
 
