@@ -23,7 +23,7 @@ std::string buildXml(const HandMjcf& hand, const ObjectShell& obj, const Protoco
   std::string x = "<mujoco model=\"mujoco_replay\">\n"
                   "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"true\" boundmass=\"1e-5\" boundinertia=\"1e-10\"/>\n";
   x += "<option timestep=\"" + num(pr.timestep) + "\" integrator=\"implicit\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"2\">"
-       "<flag gravity=\"disable\"/></option>\n<size njmax=\"1000\" nconmax=\"200\"/>\n";
+       "<flag gravity=\"disable\"/></option>\n<size njmax=\"6000\" nconmax=\"1000\"/>\n";
   x += "<default><joint damping=\"" + num(g.damping) + "\" armature=\"" + num(g.armature) + "\" frictionloss=\"" + num(g.frictionloss) +
        "\"/><geom friction=\"" + num(pr.friction) + " " + num(pr.torsional) + " 0.0001\" condim=\"4\"/>\n"
        "<default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\" solimp=\"0.5 0.99 0.0001\" solref=\"0.005 1\"/></default>\n"
