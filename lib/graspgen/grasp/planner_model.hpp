@@ -20,7 +20,7 @@ struct HandModel;
 struct HandWorkspace;
 struct PadModel;
 struct MotionModel;
-struct ObjectCollision;
+class ObjectCollision;
 class ContactStrategy;
 
 // What the object's distance queries can decide about one collision shape of a link, before
