@@ -43,9 +43,9 @@ void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l) {
 
 namespace {
 
-// shape i of link l grown by MotionModel::levels[k] touches the object (link l posed at d.X_OP)
-bool grownBoxTouches(const PlannerModel& m, PlannerData& d, int l, size_t i, size_t k) {
-  fcl::CollisionObjectd& o = *d.motion.grown_boxes[l][i][k];
+// o, a grown copy of shape i of link l, placed where that shape is (link l posed at d.X_OP),
+// touches the object
+bool grownTouches(const PlannerModel& m, PlannerData& d, int l, size_t i, fcl::CollisionObjectd& o) {
   o.setTransform(d.X_OP * d.hand.X_PL[l] * m.hand.links[l].shapes[i].X_LS);
   o.computeAABB();
   if (!o.getAABB().overlap(m.object_collision.aabb())) return false;
@@ -54,15 +54,14 @@ bool grownBoxTouches(const PlannerModel& m, PlannerData& d, int l, size_t i, siz
   return res.isCollision();
 }
 
-// shape i of link l, a cylinder, grown by the clearance touches the object (link l posed at d.X_OP)
+// shape i of link l grown by MotionModel::levels[k] touches the object
+bool grownBoxTouches(const PlannerModel& m, PlannerData& d, int l, size_t i, size_t k) {
+  return grownTouches(m, d, l, i, *d.motion.grown_boxes[l][i][k]);
+}
+
+// shape i of link l, a cylinder, grown by the clearance touches the object
 bool grownCylinderTouches(const PlannerModel& m, PlannerData& d, int l, size_t i) {
-  fcl::CollisionObjectd& o = *d.motion.grown_cylinders[l][i];
-  o.setTransform(d.X_OP * d.hand.X_PL[l] * m.hand.links[l].shapes[i].X_LS);
-  o.computeAABB();
-  if (!o.getAABB().overlap(m.object_collision.aabb())) return false;
-  fcl::CollisionResultd res;
-  m.object_collision.collide(o, fcl::CollisionRequestd(), res);
-  return res.isCollision();
+  return grownTouches(m, d, l, i, *d.motion.grown_cylinders[l][i]);
 }
 
 }  // namespace
