@@ -118,8 +118,8 @@ void readGraspMotionYaml(const YAML::Node& gn, const std::string& path, int majo
 }
 
 std::string graspMotionCsvHeader(const Joints& joints) {
-  std::string s = ",approach_x,approach_y,approach_z,approach_distance,pregrasp_backoff,close_x,close_y,close_z,retreat_x,retreat_y,retreat_z,"
-                  "retreat_distance";
+  std::string s;
+  for (const char* c : kMotionColumns) s += std::string(",") + c;
   for (const char* prefix : {"pregrasp_", "squeeze_"})
     for (const auto& j : joints) s += "," + csvField(prefix + j.first);
   return s;
@@ -127,11 +127,9 @@ std::string graspMotionCsvHeader(const Joints& joints) {
 
 std::string graspMotionCsvCells(const Grasp& g, std::size_t joint_count) {
   const GraspMotion& m = g.motion;
-  if (!m.planned) return std::string(12 + 2 * joint_count, ',');  // a grasp without motion: empty cells
+  if (!m.planned) return std::string(kMotionColumns.size() + 2 * joint_count, ',');  // a grasp without motion: empty cells
   std::string s;
-  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.close_O.x(),
-                   m.close_O.y(), m.close_O.z(), m.retreat_O.x(), m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
-    s += "," + formatDouble(v);
+  for (const double* v : motionNumbers(m)) s += "," + formatDouble(*v);
   for (const Joints* j : {&m.pregrasp, &m.squeeze})
     for (const auto& [name, v] : *j) s += "," + formatDouble(v);
   return s;

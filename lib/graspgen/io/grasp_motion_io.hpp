@@ -4,6 +4,7 @@
 // hold one definition of its keys and CSV columns.
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -11,6 +12,18 @@
 #include "graspgen/io/grasp_list.hpp"
 
 namespace graspgen {
+
+// the motion's numbers, in the one order of its CSV columns (kMotionColumns) and of a part
+// file's motion line (job/job_part.cpp): pointers into m (const for a const m)
+template <class Motion>
+auto motionNumbers(Motion& m) {
+  return std::array{&m.approach_O.x(), &m.approach_O.y(), &m.approach_O.z(), &m.approach_distance, &m.pregrasp_backoff,
+                    &m.close_O.x(),    &m.close_O.y(),    &m.close_O.z(),    &m.retreat_O.x(),      &m.retreat_O.y(),
+                    &m.retreat_O.z(),  &m.retreat_distance};
+}
+inline constexpr std::array<const char*, 12> kMotionColumns = {
+    "approach_x", "approach_y", "approach_z", "approach_distance", "pregrasp_backoff", "close_x",
+    "close_y",    "close_z",    "retreat_x",  "retreat_y",         "retreat_z",        "retreat_distance"};
 
 // what a reader refuses in a planned motion, "" when nothing (or not planned): a number that is
 // not finite, a direction that is not unit within 1e-6, a distance below 0, pregrasp or squeeze

@@ -18,6 +18,7 @@
 #include "graspgen/core/output_set.hpp"
 #include "graspgen/hand/finger_workspace.hpp"
 #include "graspgen/hand/hand_model.hpp"
+#include "graspgen/io/grasp_motion_io.hpp"
 #include "graspgen/io/number_format.hpp"
 #include "graspgen/mesh/object_model.hpp"
 
@@ -57,9 +58,7 @@ void writeMotion(std::ostringstream& o, const GraspMotion& m) {
     o << " " << posture->size();
     for (const auto& [name, v] : *posture) o << " " << q(name) << " " << hx(v);
   }
-  for (double v : {m.approach_O.x(), m.approach_O.y(), m.approach_O.z(), m.approach_distance, m.pregrasp_backoff, m.close_O.x(),
-                   m.close_O.y(), m.close_O.z(), m.retreat_O.x(), m.retreat_O.y(), m.retreat_O.z(), m.retreat_distance})
-    o << " " << hx(v);
+  for (const double* v : motionNumbers(m)) o << " " << hx(*v);
   o << "\n";
 }
 
@@ -278,9 +277,7 @@ void readPartMotion(Reader& r, GraspMotion& m) {
       posture->emplace_back(std::move(name), r.dbl());
     }
   }
-  for (double* v : {&m.approach_O.x(), &m.approach_O.y(), &m.approach_O.z(), &m.approach_distance, &m.pregrasp_backoff, &m.close_O.x(),
-                    &m.close_O.y(), &m.close_O.z(), &m.retreat_O.x(), &m.retreat_O.y(), &m.retreat_O.z(), &m.retreat_distance})
-    *v = r.dbl();
+  for (double* v : motionNumbers(m)) *v = r.dbl();
 }
 
 // the i-th grasp (0-based), held to the list reader's rules (a merge must not write what its
