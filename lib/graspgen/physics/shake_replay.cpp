@@ -66,7 +66,7 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   world.setObjectVelocity(-v_approach);
   for (int s = 0; s < approach.steps; ++s) {
     world.step();
-    to_go -= approach.speed * dt * a_P;
+    to_go -= v_approach * dt;
     track();
   }
   // close: the palm on by the backoff along the close direction, the joints linearly pregrasp -> grasp
@@ -75,7 +75,7 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   for (int s = 0; s < close.steps; ++s) {
     world.setDriveTargets(q_pre + (r.q - q_pre) * (double(s + 1) / close.steps));
     world.step();
-    to_go -= close.speed * dt * c_P;
+    to_go -= v_close * dt;
     track();
   }
   world.setObjectVelocity(world.objectVelocity() + v_close);  // the palm stops at the grasp pose

@@ -79,16 +79,16 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
   // there; rigid sweeps only, the close is checked
   auto backedOff = [&](size_t k, double b) {
     const Vec3& a = dirs[k];
-    if (!clearPregrasp(m, d, palmBackedOff(s.X_grasp, a, b))) return false;
+    const Pose X_pre = palmBackedOff(s.X_grasp, a, b);
+    if (!clearPregrasp(m, d, X_pre)) return false;
     advance(Reached::Pregrasp);
     if (!closingFree(m, d, a, b)) return false;
     advance(Reached::Closing);
-    if (approachFree(m, d, a, b)) {
+    if (approachFree(m, d, a, X_pre)) {
       w = {a, a, b};
       return true;
     }
     if (k != 0) return false;
-    const Pose X_pre = palmBackedOff(s.X_grasp, a, b);
     for (size_t j = 1; j < dirs.size(); ++j)
       if (approachFree(m, d, dirs[j], X_pre)) {
         w = {dirs[j], a, b};
