@@ -20,7 +20,7 @@ ShakeOptions dexGraspBench() {
   o.max_drift_mm = 50.0;         // simulation_metrics trans_thre 0.05 m
   o.max_drift_deg = 15.0;        // angle_thre
   o.max_penetration_mm = 10.0;   // max_pene 0.01 m at the pre-grasp
-  o.stiffness = 5.0;             // assets/hand README: kp 5 for every joint
+  o.stiffness = FingerDrives::dexgraspbench_stiffness;  // assets/hand README: kp 5 for every joint
   o.max_torque = 3.0;            // shadow/right_hand.xml forcerange -3 3
   o.close_time = 0.4;            // control_hand_with_interp: 10 x 10 steps of 4 ms, pregrasp -> grasp
   o.squeeze_ramp_time = 0.4;     // the same, grasp -> squeeze

@@ -16,7 +16,7 @@ struct MotionOptions {
   // replayed on), half the shake's drives (FingerDrives::stiffness), where the posture presses
   // twice as hard. Planned for the shake's 10, a kp-5 hand pressed half the force: the
   // independent replay held 13 of the Barrett capsule's first 30, 29 planned for 5
-  double stiffness = 5.0;                                    // N m/rad, revolute joints
+  double stiffness = FingerDrives::dexgraspbench_stiffness;  // N m/rad, revolute joints
   double stiffness_linear = FingerDrives::stiffness_linear;  // N/m, prismatic joints
 };
 
