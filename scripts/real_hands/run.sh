@@ -6,12 +6,14 @@
 # count), `hand-info`, then the default job (surface frames, seed 1, one thread) on the mug and
 # four meshes nobody tuned on, with contacts fingertips and links, `verify` and `shake` of each list.
 # Prints one row per run: force-closure grasps, written, verify, shaken and held, CPU s of the
-# job and of the shake (user + sys), exit codes. Logs and lists in DEST/out/.
+# job and of the shake (user + sys), exit codes. Logs and lists in DEST/out/ (or $OUT).
 # Environment: HANDS, OBJECTS, MODES (space-separated subsets; MODES default: pads for the grippers,
 # fingertips and links for the others), SHAKE_FIRST (grasps shaken per
-# list, default 100; 0 = all), GRASPGEN (default: build/bin/graspgen of this checkout).
+# list, default 100; 0 = all), GRASPGEN (default: build/bin/graspgen of this checkout), JOB_EXTRA
+# (lines added to every job, e.g. the dense mode: $'target_grasps: 50\nshake: {enabled: true,
+# candidates: 0, keep: true}'; its lists hold only grasps that held, and the shake re-checks them).
 set -uo pipefail
-[ $# -eq 1 ] || { sed -n 2,12p "$0" >&2; exit 2; }
+[ $# -eq 1 ] || { sed -n 2,14p "$0" >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 dest=$(cd "$1" && pwd)
@@ -23,7 +25,7 @@ objects=${OBJECTS:-mug cat asteroid_low asteroid_high capsule}
 modesOf() { if [ -n "${MODES:-}" ]; then echo "$MODES"; else case $1 in franka|robotiq) echo pads ;; *) echo fingertips links ;; esac; fi; }
 first=${SHAKE_FIRST:-100}
 export ROS_PACKAGE_PATH=$dest/src GRASPGEN_CACHE=$dest/cache
-out=$dest/out
+out=${OUT:-$dest/out}
 mkdir -p "$out/objects"
 
 # the objects: the shipped mug, and glmark2's cat and asteroids and a capsule (as scripts/bench_table.sh)
@@ -63,6 +65,7 @@ for h in $hands; do
       job=$out/$name.job.yaml
       printf 'hand: %s\nobject: %s\ncontacts: %s\nseed: 1\nthreads: 1\noutput: {dir: %s, name: %s, scenes: 0}\n' \
         "$dest/$h/hand.yaml" "$out/objects/$o.yaml" "$c" "$out" "$name" > "$job"
+      [ -z "${JOB_EXTRA:-}" ] || printf '%s\n' "$JOB_EXTRA" >> "$job"
       /usr/bin/time -f '%U %S' -o "$out/$name.time" "$G" "$job" > "$out/$name.log" 2>&1
       rc=$?
       s=$out/$name.summary.json

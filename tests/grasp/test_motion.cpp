@@ -336,7 +336,13 @@ namespace {
 
 // the Barrett's link grasps of a cylinder of radius r with their way in re-checked (below);
 // counts those that come in off the palm's axis by more than the 30 deg tilts and the lifted ones
-void checkBarrettWayIns(double radius, int& grasps, int& sideways, int& lifted) {
+struct WayInCounts {
+  int grasps = 0, sideways = 0, lifted = 0;
+  int bisected = 0;  // backoffs past the clearance that are not the clearance x 2^n of the doubling
+};
+
+// n: the counts, filled as the grasps are checked (void: the checks are gtest ASSERTs)
+void checkBarrettWayIns(double radius, WayInCounts& n) {
   // the Barrett's fingertips, bent 42 deg in at rest (its open limit), leave 2.6 cm between them:
   // a can wider than that cannot come in along the palm's axis nor 30 deg off it, only through
   // the side openings between the thumb and the fingers: backed off along the palm's axis and
@@ -381,8 +387,8 @@ void checkBarrettWayIns(double radius, int& grasps, int& sideways, int& lifted) 
       }
     return -1;
   };
-  sideways = lifted = 0;
-  grasps = int(r.grasps.size());
+  n.grasps = int(r.grasps.size());
+  const double clearance = o.motion.clearance;
   for (const Grasp& g : r.grasps) {
     const GraspMotion& mo = g.motion;
     ASSERT_TRUE(mo.planned);
@@ -405,29 +411,34 @@ void checkBarrettWayIns(double radius, int& grasps, int& sideways, int& lifted) 
     }
     // the way in is off the palm's axis by more than the 30 deg tilts
     const Vec3 axis = (g.X_OP.linear() * s->model->motion->approach_P).normalized();
-    sideways += axis.dot(a) < std::cos(M_PI / 4);
+    n.sideways += axis.dot(a) < std::cos(M_PI / 4);
+    const double doublings = std::log2(b / clearance);
+    n.bisected += b > clearance && std::abs(doublings - std::round(doublings)) > 1e-6;
     // a lifted pre-grasp closes along the palm's axis
     if ((c - a).norm() > 1e-9) {
-      ++lifted;
+      ++n.lifted;
       EXPECT_NEAR(axis.dot(c), 1.0, 1e-12) << "frame " << g.frame_index;
     }
   }
-  std::cout << "r = " << radius << ": " << r.grasps.size() << " Barrett link grasps with a way in, " << sideways << " from the side, "
-            << lifted << " lifted, " << r.stats.no_way_in << " without\n";
+  std::cout << "r = " << radius << ": " << r.grasps.size() << " Barrett link grasps with a way in, " << n.sideways << " from the side, "
+            << n.lifted << " lifted, " << n.bisected << " with a bisected backoff, " << r.stats.no_way_in << " without\n";
 }
 
 }  // namespace
 
 TEST(Motion, BarrettLinkGraspsOfTheCanSlideInFromTheSide) {
-  int grasps = 0, sideways = 0, lifted = 0;
-  checkBarrettWayIns(0.035, grasps, sideways, lifted);  // objects/cylinder.yaml's can
-  EXPECT_GT(sideways, 0);
+  WayInCounts n;
+  checkBarrettWayIns(0.035, n);  // objects/cylinder.yaml's can
+  EXPECT_GT(n.sideways, 0);
 }
 
 TEST(Motion, BarrettLinkGraspsOfABarComeInLifted) {
   // a 5 cm bar: the hand backed off along its axis, the bar between the open fingers' knuckles,
   // reached from the side; the close then goes along the palm's axis, not sideways
-  int grasps = 0, sideways = 0, lifted = 0;
-  checkBarrettWayIns(0.025, grasps, sideways, lifted);
-  EXPECT_GT(lifted, 0);
+  WayInCounts n;
+  checkBarrettWayIns(0.025, n);
+  EXPECT_GT(n.lifted, 0);
+  // the doubling's backoff (4 or 8 cm) bisected toward the blocked one: the palm slides less
+  // while the fingers close (the independent replay held 8 of the bottle's first 10, 5 before)
+  EXPECT_GT(n.bisected, 0);
 }

@@ -44,6 +44,9 @@ VecX squeezeOf(const PlannerModel& m, PlannerData& d, const Grasp& g) {
   return squeezePosture(m.hand, d.hand, d.motion.q_grasp, contacts, o.squeeze_force, o.stiffness, o.stiffness_linear);
 }
 
+// how many times a backoff found by doubling is halved toward the blocked one before it
+constexpr int kBackoffHalvings = 2;
+
 // how far a grasp's tries got: what is counted when none found a way in
 enum class Reached { Nothing, Pregrasp, Closing };
 
@@ -96,6 +99,24 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
       }
     return false;
   };
+  // the way in w (backoff `free`) with the backoff bisected toward `blocked`, kBackoffHalvings
+  // times: the shorter the palm's slide while the fingers close, the less a finger that touches
+  // before the end drags the object (doubling alone left the Barrett's at 8 cm)
+  auto shortenBackoff = [&](size_t k, double blocked, double free) {
+    WayIn best = w;
+    VecX q_best = s.q_pre;
+    for (int i = 0; i < kBackoffHalvings; ++i) {
+      const double mid = 0.5 * (blocked + free);
+      if (backedOff(k, mid)) {
+        free = mid, best = w, q_best = s.q_pre;
+      } else {
+        blocked = mid;
+      }
+    }
+    w = best;
+    s.q_pre = q_best;
+    return true;
+  };
   // along candidate k: in place, else backed off along it (the close goes on along it) by the
   // clearance x 1, 2, 4, ... up to the first past the hand's length. Where a posture in place
   // is clear, backed off along the first two candidates only (the hand's axis and toward the
@@ -110,7 +131,7 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     }
     if (k >= 2 && clear_in_place) return false;
     for (double b = m.options.motion.clearance;; b *= 2) {
-      if (backedOff(k, b)) return true;
+      if (backedOff(k, b)) return b == m.options.motion.clearance || shortenBackoff(k, b / 2, b);
       if (b >= m.motion->max_backoff) return false;
     }
   };
