@@ -1,5 +1,8 @@
 #include "replay.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -107,6 +110,22 @@ struct Replayer::Impl {
     return {(com - com0).norm(), rotationDeg(q)};
   }
 
+  // REPLAY_DEBUG: the joints against their targets and the hand bodies touching the object
+  void debugState(const mjData* d, const Vec3& com0, const char* when) const {
+    std::fprintf(stderr, "%s: object moved %.2f mm %.2f deg; joint - target:", when, 1000 * moved(d, com0).first, moved(d, com0).second);
+    for (std::size_t a = 0; a < actuated.size(); ++a) std::fprintf(stderr, " %s %+.3f", joints[actuated[a]].name.c_str(), d->qpos[qadr[actuated[a]]] - d->ctrl[a]);
+    std::fprintf(stderr, "\n  touching:");
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& k = d->contact[c];
+      const bool o1 = k.geom1 >= obj_geom_lo && k.geom1 < obj_geom_hi, o2 = k.geom2 >= obj_geom_lo && k.geom2 < obj_geom_hi;
+      if (o1 == o2) continue;
+      const int hg = o1 ? k.geom2 : k.geom1;
+      const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[hg]);
+      std::fprintf(stderr, " %s(%.1f)", name ? name : "?", 1000 * k.dist);
+    }
+    std::fprintf(stderr, "\n");
+  }
+
   // one stage: the palm and the joint targets go linearly from a to b, set stage_outer times
   double stage(mjData* d, const PalmPose& pa, const PalmPose& pb, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                const Vec3& com0) const {
@@ -120,6 +139,7 @@ struct Replayer::Impl {
         mj_step(m, d);
         worst = std::max(worst, moved(d, com0).first);
       }
+      if (std::getenv("REPLAY_DEBUG")) debugState(d, com0, ("  t " + std::to_string(t)).c_str());
     }
     return worst;
   }
@@ -337,7 +357,9 @@ GraspResult Replayer::run(const ListGrasp& g, Start start) const {
   }
   if (start == Start::Pregrasp) r.moved_in_mm = 1000.0 * I.stage(d, from, pre, q_pre, q_pre, com0);
   r.moved_in_mm = std::max(r.moved_in_mm, 1000.0 * I.stage(d, pre, grasp_pose, q_pre, q_grasp, com0));
+  if (std::getenv("REPLAY_DEBUG")) I.debugState(d, com0, "closed");
   I.stage(d, grasp_pose, grasp_pose, q_grasp, q_squeeze, com0);
+  if (std::getenv("REPLAY_DEBUG")) I.debugState(d, com0, "squeezed");
   r.squeezed_mm = 1000.0 * I.moved(d, com0).first;
   for (int i = 0; i < mjNWARNING; ++i) r.warnings += d->warning[i].number;
   I.loads(d, com0, r);
