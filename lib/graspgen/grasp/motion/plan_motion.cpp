@@ -57,6 +57,27 @@ struct WayIn {
   double backoff = 0;
 };
 
+// the way in w and its pre-grasp q_pre, found at backoff `free` (tryAt(free) true), with the
+// backoff bisected toward `blocked` kBackoffHalvings times (tryAt(b) sets w and q_pre when
+// true): the shorter the palm's slide while the fingers close, the less a finger that touches
+// before the end drags the object (doubling alone left the Barrett's at 8 cm). True
+template <class TryAt>
+bool shortenBackoff(TryAt&& tryAt, double blocked, double free, WayIn& w, VecX& q_pre) {
+  WayIn best = w;
+  VecX q_best = q_pre;
+  for (int i = 0; i < kBackoffHalvings; ++i) {
+    const double mid = 0.5 * (blocked + free);
+    if (tryAt(mid)) {
+      free = mid, best = w, q_best = q_pre;
+    } else {
+      blocked = mid;
+    }
+  }
+  w = best;
+  q_pre = q_best;
+  return true;
+}
+
 // a free way in (pre-grasp, closing, approach) along one of the candidates: w and
 // d.motion.q_pre set
 bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, Reached& reached) {
@@ -99,24 +120,6 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
       }
     return false;
   };
-  // the way in w (backoff `free`) with the backoff bisected toward `blocked`, kBackoffHalvings
-  // times: the shorter the palm's slide while the fingers close, the less a finger that touches
-  // before the end drags the object (doubling alone left the Barrett's at 8 cm)
-  auto shortenBackoff = [&](size_t k, double blocked, double free) {
-    WayIn best = w;
-    VecX q_best = s.q_pre;
-    for (int i = 0; i < kBackoffHalvings; ++i) {
-      const double mid = 0.5 * (blocked + free);
-      if (backedOff(k, mid)) {
-        free = mid, best = w, q_best = s.q_pre;
-      } else {
-        blocked = mid;
-      }
-    }
-    w = best;
-    s.q_pre = q_best;
-    return true;
-  };
   // along candidate k: in place, else backed off along it (the close goes on along it) by the
   // clearance x 1, 2, 4, ... up to the first past the hand's length. Where a posture in place
   // is clear, backed off along the first two candidates only (the hand's axis and toward the
@@ -131,7 +134,7 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     }
     if (k >= 2 && clear_in_place) return false;
     for (double b = m.options.motion.clearance;; b *= 2) {
-      if (backedOff(k, b)) return b == m.options.motion.clearance || shortenBackoff(k, b / 2, b);
+      if (backedOff(k, b)) return b == m.options.motion.clearance || shortenBackoff([&](double x) { return backedOff(k, x); }, b / 2, b, w, s.q_pre);
       if (b >= m.motion->max_backoff) return false;
     }
   };
