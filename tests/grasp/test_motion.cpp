@@ -173,6 +173,54 @@ TEST(Motion, HandClearByNeverPassesAHandNearerThanTheClearanceOnTheBarrettsCylin
   EXPECT_EQ(cylinder_within_refused, cylinder_within);
 }
 
+TEST(Motion, LinkClearanceIsALowerBoundOfEachLinksDistanceOnTheBarrettsCylinders) {
+  // brute force against the fast path: the open Barrett at 400 seeded palm poses round the can;
+  // oracle: FCL's distance from each link shape to a BVH of its own of the mesh. linkClearance's
+  // value past its floor bounds the link's least distance from below (the sweeps' steps are that
+  // long); cylinder links between floor and ceiling (the capsule distance) must be met
+  const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);
+  const auto s = setup(mesh, shipped("barrett"), 0.0065);
+  const PlannerModel& m = *s->model;
+  PlannerData& d = *s->data;
+  const HandModel& hand = *s->hand;
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  bvh->beginModel();
+  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  bvh->endModel();
+  const fcl::CollisionObjectd object(bvh);
+  HandData data = makeHandData(hand);
+  HandCollisionData cd = makeHandCollisionData(hand);
+  forwardKinematics(hand, data, hand.q_rest);
+  const double floor = 1e-4, ceiling = m.options.motion.clearance;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int bounded = 0, cylinders_between = 0;
+  for (int k = 0; k < 400; ++k) {
+    Pose X = Pose::Identity();
+    X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    const Vec3 dir = Vec3(u(rng), u(rng), 0).normalized();
+    X.translation() = (0.03 + 0.17 * (u(rng) + 1) / 2) * dir + Vec3(0, 0, 0.06 * u(rng));
+    poseMotionHand(m, d, hand.q_rest, X);
+    poseHand(hand, data, X, cd);
+    for (size_t l = 0; l < cd.objects.size(); ++l) {
+      double least = 1e9;
+      bool cylinder = false;
+      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
+        fcl::DistanceResultd res;
+        least = std::min(least, fcl::distance(&object, cd.objects[l][i].get(), fcl::DistanceRequestd(), res));
+        cylinder |= hand.links[l].shapes[i].geometry->getNodeType() == fcl::GEOM_CYLINDER;
+      }
+      const double fast = linkClearance(m, d, int(l), floor, ceiling);
+      if (fast <= floor) continue;
+      ++bounded;
+      ASSERT_LE(fast, least + 1e-6) << "pose " << k << ", " << hand.links[l].name << ": " << fast << " m clear, but " << least << " m from the can";
+      cylinders_between += cylinder && hand.links[l].shapes.size() == 1 && fast < ceiling && least < ceiling;
+    }
+  }
+  EXPECT_GT(bounded, 1000);
+  EXPECT_GT(cylinders_between, 20) << "no cylinder link between floor and ceiling: the capsule distance is not checked";
+}
+
 TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {
   // oracle: a wide plate at z = 0.05 between the palm (top z = 0.02) and the fingertips (bottom
   // z = 0.09) leaves the grasp itself free, but every candidate approach within 30 deg of +z

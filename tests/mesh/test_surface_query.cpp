@@ -237,6 +237,40 @@ TEST(SurfaceQuery, SegmentWithinMatchesEveryTriangle) {
   EXPECT_GT(apart, 100);
 }
 
+TEST(SurfaceQuery, SegmentDistanceBeyondMatchesEveryTriangle) {
+  // against every triangle of the horse: the segment's distance exactly between floor and
+  // ceiling, at most floor below it, ceiling above it; a hint (good, bad or none) changes nothing
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const Aabb b = horse.bounds();
+  Rng rng(7);
+  int near = 0, between = 0, far = 0;
+  int hint = -1;
+  for (int i = 0; i < 800; ++i) {
+    const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
+    const double floor = rng.uniform(0.0, 0.004), ceiling = floor + rng.uniform(0.0, 0.02);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& f : horse.triangles)
+      brute = std::min(brute, segmentTriangleDistance2(p, e, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]));
+    brute = std::sqrt(brute);
+    for (int* h : {static_cast<int*>(nullptr), &hint}) {
+      const double got = q.segmentDistanceBeyond(p, e, floor, ceiling, h);
+      if (brute <= floor) {
+        ASSERT_LE(got, floor) << i;
+      } else if (brute < ceiling) {
+        ASSERT_NEAR(got, brute, 1e-12) << i;
+      } else {
+        ASSERT_DOUBLE_EQ(got, ceiling) << i;
+      }
+    }
+    (brute <= floor ? near : brute < ceiling ? between : far)++;
+  }
+  EXPECT_GT(near, 20);
+  EXPECT_GT(between, 50);
+  EXPECT_GT(far, 100);
+}
+
 TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
   // the horse has 24 non-manifold edges; points 0.3 mm off the surface along the face normal
   // must be outside, 0.3 mm inside must be inside (legs and ears are several mm thick)

@@ -142,6 +142,45 @@ bool SurfaceQuery::segmentWithin(const Vec3& a, const Vec3& b, double dist) cons
   return best < 0;
 }
 
+double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint) const {
+  const double floor2 = floor > 0 ? floor * floor : 0.0;
+  auto d2Of = [&](int t) {
+    const auto& f = mesh_->triangles[t];
+    return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
+  };
+  const Vec3 mid = 0.5 * (a + b);
+  const double half = 0.5 * (b - a).norm();
+  Aabb seg;
+  seg.extend(a);
+  seg.extend(b);
+  double best = ceiling * ceiling;
+  int arg = -1;
+  if (hint && *hint >= 0 && *hint < int(mesh_->triangles.size())) {
+    const double d2 = d2Of(*hint);
+    if (d2 <= floor2) return std::min(floor, 0.0);
+    if (d2 < best) best = d2, arg = *hint;
+  }
+  // the box bounds of segmentWithin; a triangle within floor empties the stack
+  tree_.minimize(
+      [&](const Aabb& box) {
+        const double gap = (box.lo - seg.hi).cwiseMax(seg.lo - box.hi).cwiseMax(0.0).squaredNorm();
+        const double m = std::max(0.0, std::sqrt(box.squaredDistance(mid)) - half);
+        return std::max(gap, m * m);
+      },
+      [&](int t, double current) {
+        const double d2 = d2Of(t);
+        if (d2 <= floor2) {
+          arg = t;
+          return -1.0;
+        }
+        if (d2 < current) arg = t;
+        return d2;
+      },
+      best);
+  if (hint && arg >= 0) *hint = arg;
+  return best < 0 ? std::min(floor, 0.0) : std::sqrt(best);
+}
+
 double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) const {
   const double floor2 = floor > 0 ? floor * floor : 0.0;
   auto d2Of = [&](int t) {

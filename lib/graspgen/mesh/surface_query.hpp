@@ -38,6 +38,10 @@ class SurfaceQuery {
   // some surface point lies within dist of the segment [a, b] (the capsule of radius dist around
   // it meets the surface); only the tree boxes that near are opened
   bool segmentWithin(const Vec3& a, const Vec3& b, double dist) const;
+  // the distance from the segment [a, b] to the surface when it lies in (floor, ceiling); some
+  // value <= floor when it is nearer (the search stops at the first triangle within floor), and
+  // ceiling when it is farther (boxes beyond ceiling are never opened). hint as distanceBeyond's
+  double segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint = nullptr) const;
   // majority of the five ray votes
   bool inside(const Vec3& p) const;
   // -distance inside, +distance outside

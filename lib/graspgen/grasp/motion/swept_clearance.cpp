@@ -79,17 +79,13 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
     const ShapeBounds& sb = m.shape_bounds[l][i];
     if (bound > ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
     } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
-      // its outer capsule (which holds it) clear of the surface by ceiling, half of it, ...
-      // down to floor: a bound within a factor 2, at the cost of a few tree walks (FCL's distance
-      // of a cylinder to a mesh costs far more)
-      const Vec3 a = X_OL * sb.a, b = X_OL * sb.b;
-      for (double delta = ceiling; delta > floor; delta *= 0.5)
-        if (!surface.segmentWithin(a, b, sb.r + delta)) {
-          bound = std::max(bound, delta);
-          break;
-        }
+      // its outer capsule (which holds it): the distance of its axis segment to the surface, up
+      // to ceiling, less its radius; one tree walk (FCL's distance of a cylinder to a mesh costs
+      // far more, and a ladder of capsule tests gave a bound within a factor 2 for several walks)
+      const double s = surface.segmentDistanceBeyond(X_OL * sb.a, X_OL * sb.b, sb.r + floor, sb.r + ceiling, &d.nearest_triangle[l][i]);
+      if (s > sb.r + floor) bound = std::max(bound, s - sb.r);
     } else if (!m.motion->grown_boxes[l][i].empty()) {
-      // a box: the same ladder of grown boxes (the levels at or below ceiling)
+      // a box: the first of its grown boxes (the levels at or below ceiling, largest first) clear
       for (size_t k = 0; k < levels.size(); ++k)
         if (levels[k] <= ceiling * (1 + 1e-9) && levels[k] > floor && !grownBoxTouches(m, d, l, i, k)) {
           bound = std::max(bound, levels[k]);

@@ -21,8 +21,8 @@ void movePalm(PlannerData& d, const Pose& X_OP);
 void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l);
 // a lower bound on the distance from link l's shapes to the object surface when it exceeds floor,
 // else a value <= floor (the link may touch): bounding balls (exact for a sphere); for a shape
-// whose ball is within `ceiling` of the surface, a cylinder's capsule tested at ceiling, half of
-// it, ... down to floor, a box grown by the MotionModel::levels, and FCL's distance for any other
+// whose ball is within `ceiling` of the surface, a cylinder's capsule distance (up to ceiling),
+// a box grown by the MotionModel::levels, and FCL's distance for any other
 // shape (a mesh). Says nothing of a link buried in
 // the object.
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling);
