@@ -32,9 +32,24 @@ SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh, BorrowMesh) : mesh_(mesh, B
 void SurfaceQuery::buildTree() {
   const auto& triangles = mesh_->triangles;
   std::vector<Aabb> boxes(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int i : triangles[t]) boxes[t].extend(mesh_->vertices[i]);
+  balls_.resize(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    Vec3 c = Vec3::Zero();
+    for (int i : triangles[t]) boxes[t].extend(mesh_->vertices[i]), c += mesh_->vertices[i] / 3.0;
+    double r = 0;
+    for (int i : triangles[t]) r = std::max(r, (mesh_->vertices[i] - c).norm());
+    balls_[t] = {c, r};
+  }
   tree_.build(boxes, 4);
+}
+
+bool SurfaceQuery::ballBeyond(int t, const Vec3& a, const Vec3& b, double r) const {
+  const auto& [c, R] = balls_[t];
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const double gap = r + R;
+  return (a + s * ab - c).squaredNorm() > gap * gap;
 }
 
 const std::array<Vec3, SurfaceQuery::kRays>& SurfaceQuery::rayDirections() {
@@ -134,6 +149,7 @@ bool SurfaceQuery::segmentWithin(const Vec3& a, const Vec3& b, double dist) cons
         return std::max(gap, m * m);
       },
       [&](int t, double) {
+        if (ballBeyond(t, a, b, dist)) return dist2;
         const auto& f = mesh_->triangles[t];
         return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) <= dist2 ? -1.0
                                                                                                                               : dist2;
@@ -168,6 +184,7 @@ double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double 
         return std::max(gap, m * m);
       },
       [&](int t, double current) {
+        if (ballBeyond(t, a, b, std::sqrt(current))) return current;
         const double d2 = d2Of(t);
         if (d2 <= floor2) {
           arg = t;

@@ -11,6 +11,7 @@
 // little. Both queries are const and allocation-free: safe from any thread.
 #include <array>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "graspgen/mesh/aabb_tree.hpp"
@@ -60,8 +61,13 @@ class SurfaceQuery {
 
  private:
   void buildTree();
+  // the triangle's bounding ball (centroid, farthest corner) is farther than r from the segment
+  bool ballBeyond(int t, const Vec3& a, const Vec3& b, double r) const;
   MeshRef mesh_;
   AabbTree tree_;
+  // [triangles] centroid and farthest corner's distance: a cheap test before the exact
+  // segment-triangle distance, most of a capsule query's cost on a fine mesh
+  std::vector<std::pair<Vec3, double>> balls_;
 };
 
 // closest point to p on triangle (a, b, c) (Voronoi regions of the corners, edges and face)
