@@ -195,7 +195,8 @@ double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double 
       },
       best);
   if (hint && arg >= 0) *hint = arg;
-  return best < 0 ? std::min(floor, 0.0) : std::sqrt(best);
+  if (best < 0) return std::min(floor, 0.0);
+  return arg < 0 ? ceiling : std::sqrt(best);  // no triangle nearer than ceiling: ceiling itself
 }
 
 double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) const {

@@ -82,8 +82,10 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
       // its outer capsule (which holds it): the distance of its axis segment to the surface, up
       // to ceiling, less its radius; one tree walk (FCL's distance of a cylinder to a mesh costs
       // far more, and a ladder of capsule tests gave a bound within a factor 2 for several walks)
+      // (at ceiling, farther: clear by ceiling, also when floor = ceiling, handClearBy's test)
       const double s = surface.segmentDistanceBeyond(X_OL * sb.a, X_OL * sb.b, sb.r + floor, sb.r + ceiling, &d.nearest_triangle[l][i]);
-      if (s > sb.r + floor) bound = std::max(bound, s - sb.r);
+      if (s >= sb.r + ceiling) bound = std::max(bound, ceiling);
+      else if (s > sb.r + floor) bound = std::max(bound, s - sb.r);
     } else if (!m.motion->grown_boxes[l][i].empty()) {
       // a box: the first of its grown boxes (the levels at or below ceiling, largest first) clear
       for (size_t k = 0; k < levels.size(); ++k)
