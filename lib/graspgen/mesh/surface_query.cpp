@@ -130,24 +130,35 @@ double segmentTriangleDistance2(const Vec3& p, const Vec3& q, const Vec3& a, con
   return std::min(d2, segmentSegmentDistance2(p, q, c, a));
 }
 
+namespace {
+
+// a lower bound of the squared distance from the segment [a, b] to any point of a tree box: the
+// box is at least as far as from the segment's own box, and as from its midpoint less half its
+// length
+struct SegmentBoxBound {
+  SegmentBoxBound(const Vec3& a, const Vec3& b) : mid(0.5 * (a + b)), half(0.5 * (b - a).norm()) {
+    seg.extend(a);
+    seg.extend(b);
+  }
+  double operator()(const Aabb& box) const {
+    const double gap = (box.lo - seg.hi).cwiseMax(seg.lo - box.hi).cwiseMax(0.0).squaredNorm();
+    const double m = std::max(0.0, std::sqrt(box.squaredDistance(mid)) - half);
+    return std::max(gap, m * m);
+  }
+  Vec3 mid;
+  double half;
+  Aabb seg;
+};
+
+}  // namespace
+
 bool SurfaceQuery::segmentWithin(const Vec3& a, const Vec3& b, double dist) const {
   if (!(dist >= 0)) return false;
   const double dist2 = dist * dist;
-  const Vec3 mid = 0.5 * (a + b);
-  const double half = 0.5 * (b - a).norm();
-  Aabb seg;
-  seg.extend(a);
-  seg.extend(b);
   // boxes farther than dist are skipped (best starts there); a triangle within dist ends the search
   double best = std::nextafter(dist2, std::numeric_limits<double>::infinity());
-  // a box is at least as far from the segment as from the segment's own box, and as from its
-  // midpoint less half its length
   tree_.minimize(
-      [&](const Aabb& box) {
-        const double gap = (box.lo - seg.hi).cwiseMax(seg.lo - box.hi).cwiseMax(0.0).squaredNorm();
-        const double m = std::max(0.0, std::sqrt(box.squaredDistance(mid)) - half);
-        return std::max(gap, m * m);
-      },
+      SegmentBoxBound(a, b),
       [&](int t, double) {
         if (ballBeyond(t, a, b, dist)) return dist2;
         const auto& f = mesh_->triangles[t];
@@ -164,11 +175,6 @@ double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double 
     const auto& f = mesh_->triangles[t];
     return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
   };
-  const Vec3 mid = 0.5 * (a + b);
-  const double half = 0.5 * (b - a).norm();
-  Aabb seg;
-  seg.extend(a);
-  seg.extend(b);
   double best = ceiling * ceiling;
   int arg = -1;
   if (hint && *hint >= 0 && *hint < int(mesh_->triangles.size())) {
@@ -176,13 +182,9 @@ double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double 
     if (d2 <= floor2) return std::min(floor, 0.0);
     if (d2 < best) best = d2, arg = *hint;
   }
-  // the box bounds of segmentWithin; a triangle within floor empties the stack
+  // a triangle within floor empties the stack
   tree_.minimize(
-      [&](const Aabb& box) {
-        const double gap = (box.lo - seg.hi).cwiseMax(seg.lo - box.hi).cwiseMax(0.0).squaredNorm();
-        const double m = std::max(0.0, std::sqrt(box.squaredDistance(mid)) - half);
-        return std::max(gap, m * m);
-      },
+      SegmentBoxBound(a, b),
       [&](int t, double current) {
         if (ballBeyond(t, a, b, std::sqrt(current))) return current;
         const double d2 = d2Of(t);
