@@ -59,6 +59,35 @@ std::unique_ptr<Setup> setup(const TriangleMesh& mesh, const std::string& hand_y
 }
 
 std::string shipped(const std::string& hand) { return std::string(GRASPGEN_SOURCE_DIR) + "/hands/" + hand + "/hand.yaml"; }
+// the oracle's object: a BVH of its own of the mesh (FCL's mesh, not the planner's ObjectCollision)
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> oracleMesh(const TriangleMesh& mesh) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  bvh->beginModel();
+  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  bvh->endModel();
+  return bvh;
+}
+
+// the brute-force tests' scene: the open Barrett (cylinder, box and sphere links; FK at its rest
+// in data) round objects/cylinder.yaml's can, and the oracle's own mesh of the can
+struct OpenBarrettRoundTheCan {
+  TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);
+  std::unique_ptr<Setup> s = setup(mesh, shipped("barrett"), 0.0065);
+  fcl::CollisionObjectd object{oracleMesh(mesh)};
+  HandData data = makeHandData(*s->hand);
+  HandCollisionData cd = makeHandCollisionData(*s->hand);
+  OpenBarrettRoundTheCan() { forwardKinematics(*s->hand, data, s->hand->q_rest); }
+};
+
+// a seeded palm pose round the can: any orientation, 3 to 20 cm from its axis, +-6 cm along it
+Pose palmRoundTheCan(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Pose X = Pose::Identity();
+  X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+  const Vec3 dir = Vec3(u(rng), u(rng), 0).normalized();
+  X.translation() = (0.03 + 0.17 * (u(rng) + 1) / 2) * dir + Vec3(0, 0, 0.06 * u(rng));
+  return X;
+}
 
 TriangleMesh boxAt(const Vec3& size, const Vec3& centre) {
   Pose X = Pose::Identity();
@@ -126,28 +155,18 @@ TEST(Motion, HandClearByNeverPassesAHandNearerThanTheClearanceOnTheBarrettsCylin
   // seeded palm poses round the can, 3 to 20 cm from its axis; oracle: FCL's distance from each
   // link shape to a BVH of its own of the mesh. Clear (handClearBy) must mean the oracle's least
   // distance is at least the clearance; poses a cylinder alone keeps within it must be found
-  const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);
-  const auto s = setup(mesh, shipped("barrett"), 0.0065);
-  const PlannerModel& m = *s->model;
-  PlannerData& d = *s->data;
-  const HandModel& hand = *s->hand;
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  bvh->beginModel();
-  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  bvh->endModel();
-  const fcl::CollisionObjectd object(bvh);
-  HandData data = makeHandData(hand);
-  HandCollisionData cd = makeHandCollisionData(hand);
-  forwardKinematics(hand, data, hand.q_rest);
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const fcl::CollisionObjectd& object = f.object;
+  HandData& data = f.data;
+  HandCollisionData& cd = f.cd;
   const double c = m.options.motion.clearance;
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1, 1);
   int clear = 0, cylinder_within = 0, cylinder_within_refused = 0;
   for (int k = 0; k < 400; ++k) {
-    Pose X = Pose::Identity();
-    X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
-    const Vec3 dir = Vec3(u(rng), u(rng), 0).normalized();
-    X.translation() = (0.03 + 0.17 * (u(rng) + 1) / 2) * dir + Vec3(0, 0, 0.06 * u(rng));
+    const Pose X = palmRoundTheCan(rng);
     poseMotionHand(m, d, hand.q_rest, X);
     const bool fast = handClearBy(m, d, c);
     poseHand(hand, data, X, cd);
@@ -178,28 +197,18 @@ TEST(Motion, LinkClearanceIsALowerBoundOfEachLinksDistanceOnTheBarrettsCylinders
   // oracle: FCL's distance from each link shape to a BVH of its own of the mesh. linkClearance's
   // value past its floor bounds the link's least distance from below (the sweeps' steps are that
   // long); cylinder links between floor and ceiling (the capsule distance) must be met
-  const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);
-  const auto s = setup(mesh, shipped("barrett"), 0.0065);
-  const PlannerModel& m = *s->model;
-  PlannerData& d = *s->data;
-  const HandModel& hand = *s->hand;
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  bvh->beginModel();
-  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  bvh->endModel();
-  const fcl::CollisionObjectd object(bvh);
-  HandData data = makeHandData(hand);
-  HandCollisionData cd = makeHandCollisionData(hand);
-  forwardKinematics(hand, data, hand.q_rest);
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const fcl::CollisionObjectd& object = f.object;
+  HandData& data = f.data;
+  HandCollisionData& cd = f.cd;
   const double floor = 1e-4, ceiling = m.options.motion.clearance;
   std::mt19937 rng(8);
-  std::uniform_real_distribution<double> u(-1, 1);
   int bounded = 0, cylinders_between = 0;
   for (int k = 0; k < 400; ++k) {
-    Pose X = Pose::Identity();
-    X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
-    const Vec3 dir = Vec3(u(rng), u(rng), 0).normalized();
-    X.translation() = (0.03 + 0.17 * (u(rng) + 1) / 2) * dir + Vec3(0, 0, 0.06 * u(rng));
+    const Pose X = palmRoundTheCan(rng);
     poseMotionHand(m, d, hand.q_rest, X);
     poseHand(hand, data, X, cd);
     for (size_t l = 0; l < cd.objects.size(); ++l) {
@@ -334,11 +343,7 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
     const TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);  // objects/cylinder.yaml's
     const auto s = setup(mesh, shipped(k.hand), 0.0065, o);
     const PlannerResult r = planGrasps(*s->object, *s->hand, *s->workspace, o);
-    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-    bvh->beginModel();
-    for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-    bvh->endModel();
-    const fcl::CollisionObjectd object(bvh);
+    const fcl::CollisionObjectd object(oracleMesh(mesh));
     ASSERT_GT(r.grasps.size(), 0u) << k.hand << ": " << r.stats.no_way_in << " without a way in (pre-grasp " << r.stats.motion_no_pregrasp
                                    << ", closing " << r.stats.motion_closing_blocked << ", approach " << r.stats.motion_approach_blocked
                                    << ", retreat " << r.stats.motion_retreat_blocked << ")";
@@ -408,11 +413,7 @@ void checkBarrettWayIns(double radius, WayInCounts& n) {
   const PlannerResult r = planGrasps(*s->object, *s->hand, *s->workspace, o);
   ASSERT_GT(r.grasps.size(), 0u) << r.stats.no_way_in << " without a way in (closing " << r.stats.motion_closing_blocked << ", approach "
                                  << r.stats.motion_approach_blocked << ")";
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  bvh->beginModel();
-  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  bvh->endModel();
-  const fcl::CollisionObjectd object(bvh);
+  const fcl::CollisionObjectd object(oracleMesh(mesh));
   const HandModel& hand = *s->hand;
   HandData data = makeHandData(hand);
   HandCollisionData cd = makeHandCollisionData(hand);
