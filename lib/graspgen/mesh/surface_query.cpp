@@ -169,54 +169,21 @@ bool SurfaceQuery::segmentWithin(const Vec3& a, const Vec3& b, double dist) cons
   return best < 0;
 }
 
-double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint) const {
-  const double floor2 = floor > 0 ? floor * floor : 0.0;
-  auto d2Of = [&](int t) {
-    const auto& f = mesh_->triangles[t];
-    return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
-  };
-  double best = ceiling * ceiling;
-  int arg = -1;
+template <class Bound, class D2, class Skip>
+void SurfaceQuery::nearestBeyond(Bound&& bound, D2&& d2Of, Skip&& skip, double floor2, int* hint, double& best, int& arg) const {
+  arg = -1;
   if (hint && *hint >= 0 && *hint < int(mesh_->triangles.size())) {
     const double d2 = d2Of(*hint);
-    if (d2 <= floor2) return std::min(floor, 0.0);
+    if (d2 <= floor2) {
+      best = -1;
+      return;
+    }
     if (d2 < best) best = d2, arg = *hint;
   }
-  // a triangle within floor empties the stack
-  tree_.minimize(
-      SegmentBoxBound(a, b),
-      [&](int t, double current) {
-        if (ballBeyond(t, a, b, std::sqrt(current))) return current;
-        const double d2 = d2Of(t);
-        if (d2 <= floor2) {
-          arg = t;
-          return -1.0;
-        }
-        if (d2 < current) arg = t;
-        return d2;
-      },
-      best);
-  if (hint && arg >= 0) *hint = arg;
-  if (best < 0) return std::min(floor, 0.0);
-  return arg < 0 ? ceiling : std::sqrt(best);  // no triangle nearer than ceiling: ceiling itself
-}
-
-double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) const {
-  const double floor2 = floor > 0 ? floor * floor : 0.0;
-  auto d2Of = [&](int t) {
-    const auto& f = mesh_->triangles[t];
-    return (closestPointOnTriangle(p, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) - p).squaredNorm();
-  };
-  double best = std::numeric_limits<double>::infinity();
-  int arg = -1;
-  if (hint && *hint >= 0 && *hint < int(mesh_->triangles.size())) {
-    arg = *hint;
-    best = d2Of(arg);
-    if (best <= floor2) return std::min(floor, 0.0);
-  }
   // a triangle within floor ends the search: its value below every box's bound empties the stack
-  tree_.minimize([&](const Aabb& box) { return box.squaredDistance(p); },
+  tree_.minimize(bound,
                  [&](int t, double current) {
+                   if (skip(t, current)) return current;
                    const double d2 = d2Of(t);
                    if (d2 <= floor2) {
                      arg = t;
@@ -226,7 +193,31 @@ double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) cons
                    return d2;
                  },
                  best);
-  if (hint) *hint = arg;
+  if (hint && arg >= 0) *hint = arg;
+}
+
+double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint) const {
+  auto d2Of = [&](int t) {
+    const auto& f = mesh_->triangles[t];
+    return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
+  };
+  auto skip = [&](int t, double current) { return ballBeyond(t, a, b, std::sqrt(current)); };
+  double best = ceiling * ceiling;
+  int arg = -1;
+  nearestBeyond(SegmentBoxBound(a, b), d2Of, skip, floor > 0 ? floor * floor : 0.0, hint, best, arg);
+  if (best < 0) return std::min(floor, 0.0);
+  return arg < 0 ? ceiling : std::sqrt(best);  // no triangle nearer than ceiling: ceiling itself
+}
+
+double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) const {
+  auto d2Of = [&](int t) {
+    const auto& f = mesh_->triangles[t];
+    return (closestPointOnTriangle(p, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) - p).squaredNorm();
+  };
+  double best = std::numeric_limits<double>::infinity();
+  int arg = -1;
+  nearestBeyond([&](const Aabb& box) { return box.squaredDistance(p); }, d2Of, [](int, double) { return false; },
+                floor > 0 ? floor * floor : 0.0, hint, best, arg);
   return best < 0 ? std::min(floor, 0.0) : std::sqrt(best);
 }
 

@@ -63,6 +63,12 @@ class SurfaceQuery {
   void buildTree();
   // the triangle's bounding ball (centroid, farthest corner) is farther than r from the segment
   bool ballBeyond(int t, const Vec3& a, const Vec3& b, double r) const;
+  // the distance queries' search: the least d2Of(t) below best (in: the value to beat), hint's
+  // triangle first, then best first over the tree boxes by bound(box); skip(t, best) a cheaper
+  // test that t cannot beat best. A triangle within floor2 ends it with best = -1. arg: the
+  // triangle of best (-1: none beat it); hint set to it
+  template <class Bound, class D2, class Skip>
+  void nearestBeyond(Bound&& bound, D2&& d2Of, Skip&& skip, double floor2, int* hint, double& best, int& arg) const;
   MeshRef mesh_;
   AabbTree tree_;
   // [triangles] centroid and farthest corner's distance: a cheap test before the exact
