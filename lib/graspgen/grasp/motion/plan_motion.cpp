@@ -60,9 +60,9 @@ struct WayIn {
 // the way in w and its pre-grasp q_pre, found at backoff `free` (tryAt(free) true), with the
 // backoff bisected toward `blocked` kBackoffHalvings times (tryAt(b) sets w and q_pre when
 // true): the shorter the palm's slide while the fingers close, the less a finger that touches
-// before the end drags the object (doubling alone left the Barrett's at 8 cm). True
+// before the end drags the object (doubling alone left the Barrett's at 8 cm)
 template <class TryAt>
-bool shortenBackoff(TryAt&& tryAt, double blocked, double free, WayIn& w, VecX& q_pre) {
+void shortenBackoff(TryAt&& tryAt, double blocked, double free, WayIn& w, VecX& q_pre) {
   WayIn best = w;
   VecX q_best = q_pre;
   for (int i = 0; i < kBackoffHalvings; ++i) {
@@ -75,7 +75,6 @@ bool shortenBackoff(TryAt&& tryAt, double blocked, double free, WayIn& w, VecX& 
   }
   w = best;
   q_pre = q_best;
-  return true;
 }
 
 // a free way in (pre-grasp, closing, approach) along one of the candidates: w and
@@ -134,7 +133,10 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     }
     if (k >= 2 && clear_in_place) return false;
     for (double b = m.options.motion.clearance;; b *= 2) {
-      if (backedOff(k, b)) return b == m.options.motion.clearance || shortenBackoff([&](double x) { return backedOff(k, x); }, b / 2, b, w, s.q_pre);
+      if (backedOff(k, b)) {
+        if (b > m.options.motion.clearance) shortenBackoff([&](double x) { return backedOff(k, x); }, b / 2, b, w, s.q_pre);
+        return true;
+      }
       if (b >= m.motion->max_backoff) return false;
     }
   };
