@@ -73,6 +73,7 @@ struct Replayer::Impl {
   std::vector<double> offset;          // per joint: q = multiplier x q_source + offset
   int hand_q = 0, obj_q = 0, obj_body = 0, mocap = 0;
   int obj_geom_lo = 0, obj_geom_hi = 0;
+  const bool debug = std::getenv("REPLAY_DEBUG") != nullptr;  // README.md: read once per replayer
 
   ~Impl() { if (m) mj_deleteModel(m); }
 
@@ -110,15 +111,18 @@ struct Replayer::Impl {
     return {(com - com0).norm(), rotationDeg(q)};
   }
 
+  bool objectGeom(int g) const { return g >= obj_geom_lo && g < obj_geom_hi; }
+
   // REPLAY_DEBUG: the joints against their targets and the hand bodies touching the object
   void debugState(const mjData* d, const Vec3& com0, const char* when) const {
-    std::fprintf(stderr, "%s: object moved %.2f mm %.2f deg; joint - target:", when, 1000 * moved(d, com0).first, moved(d, com0).second);
+    const auto [mm, deg] = moved(d, com0);
+    std::fprintf(stderr, "%s: object moved %.2f mm %.2f deg; joint - target:", when, 1000 * mm, deg);
     for (std::size_t a = 0; a < actuated.size(); ++a) std::fprintf(stderr, " %s %+.3f", joints[actuated[a]].name.c_str(), d->qpos[qadr[actuated[a]]] - d->ctrl[a]);
     std::fprintf(stderr, "\n  touching:");
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
-      const bool o1 = k.geom1 >= obj_geom_lo && k.geom1 < obj_geom_hi, o2 = k.geom2 >= obj_geom_lo && k.geom2 < obj_geom_hi;
-      if (o1 == o2) continue;
+      const bool o1 = objectGeom(k.geom1);
+      if (o1 == objectGeom(k.geom2)) continue;
       const int hg = o1 ? k.geom2 : k.geom1;
       const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[hg]);
       std::fprintf(stderr, " %s(%.1f)", name ? name : "?", 1000 * k.dist);
@@ -139,7 +143,7 @@ struct Replayer::Impl {
         mj_step(m, d);
         worst = std::max(worst, moved(d, com0).first);
       }
-      if (std::getenv("REPLAY_DEBUG")) debugState(d, com0, ("  t " + std::to_string(t)).c_str());
+      if (debug) debugState(d, com0, ("  t " + std::to_string(t)).c_str());
     }
     return worst;
   }
@@ -147,8 +151,7 @@ struct Replayer::Impl {
   bool startPenetrates(const mjData* d) const {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
-      const bool o1 = k.geom1 >= obj_geom_lo && k.geom1 < obj_geom_hi, o2 = k.geom2 >= obj_geom_lo && k.geom2 < obj_geom_hi;
-      if (o1 != o2 && k.dist < -pr.max_start_penetration) return true;
+      if (objectGeom(k.geom1) != objectGeom(k.geom2) && k.dist < -pr.max_start_penetration) return true;
     }
     return false;
   }
@@ -357,9 +360,9 @@ GraspResult Replayer::run(const ListGrasp& g, Start start) const {
   }
   if (start == Start::Pregrasp) r.moved_in_mm = 1000.0 * I.stage(d, from, pre, q_pre, q_pre, com0);
   r.moved_in_mm = std::max(r.moved_in_mm, 1000.0 * I.stage(d, pre, grasp_pose, q_pre, q_grasp, com0));
-  if (std::getenv("REPLAY_DEBUG")) I.debugState(d, com0, "closed");
+  if (I.debug) I.debugState(d, com0, "closed");
   I.stage(d, grasp_pose, grasp_pose, q_grasp, q_squeeze, com0);
-  if (std::getenv("REPLAY_DEBUG")) I.debugState(d, com0, "squeezed");
+  if (I.debug) I.debugState(d, com0, "squeezed");
   r.squeezed_mm = 1000.0 * I.moved(d, com0).first;
   for (int i = 0; i < mjNWARNING; ++i) r.warnings += d->warning[i].number;
   I.loads(d, com0, r);
