@@ -230,6 +230,64 @@ TEST(Motion, LinkClearanceIsALowerBoundOfEachLinksDistanceOnTheBarrettsCylinders
   EXPECT_GT(cylinders_between, 20) << "no cylinder link between floor and ceiling: the capsule distance is not checked";
 }
 
+TEST(Motion, SweepFreeNeverPassesASweepThatTouchesTheCanOnTheBarrett) {
+  // brute force against the fast path: 300 seeded sweeps of the Barrett round the can, the palm
+  // sliding 8 cm in a random direction while the fingers close from the open rest by a random
+  // part of their range (the closing's kind of motion); oracle: FCL's collide of every link shape
+  // with a BVH of its own of the mesh at 400 poses along the sweep. A sweep sweepFree passes
+  // must touch at none of them; one it refuses must touch at some (to its resolution)
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const double resolution = m.options.contact_tolerance;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  int passed = 0, refused = 0, refused_unseen = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Pose X0 = palmRoundTheCan(rng);
+    // a random direction, half of them leaning toward the can's axis (so that many touch)
+    Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+    if (k % 2) dir = (dir - Vec3(X0.translation().x(), X0.translation().y(), 0).normalized()).normalized();
+    const double D = 0.08;
+    VecX q1 = hand.q_rest;
+    for (int a = 0; a < hand.nq(); ++a) q1[a] += unit(rng) * 0.5 * (hand.q_upper[a] - hand.q_rest[a]);
+    auto palmAt = [&](double t) { return palmBackedOff(X0, dir, -t * D); };
+    auto qAt = [&](double t) -> VecX { return hand.q_rest + t * (q1 - hand.q_rest); };
+    auto oracleTouches = [&](double t) {
+      forwardKinematics(hand, f.data, qAt(t));
+      poseHand(hand, f.data, palmAt(t), f.cd);
+      for (const auto& shapes : f.cd.objects)
+        for (const auto& o : shapes) {
+          fcl::CollisionResultd res;
+          if (fcl::collide(&f.object, o.get(), fcl::CollisionRequestd(), res) > 0) return true;
+        }
+      return false;
+    };
+    if (oracleTouches(0)) continue;  // a sweep must start outside the object
+    HandSweep sweep;
+    sweep.pose = [&](double t) { poseMotionHand(m, d, qAt(t), palmAt(t)); };
+    sweep.speed.assign(hand.links.size(), D);
+    for (size_t l = 0; l < hand.links.size(); ++l)
+      for (int a = 0; a < hand.nq(); ++a) sweep.speed[l] += std::abs(q1[a] - hand.q_rest[a]) * m.motion->reach[a][l];
+    sweep.until.assign(hand.links.size(), 1.0);
+    const bool fast = sweepFree(m, d, sweep, resolution);
+    bool touched = false;
+    for (int i = 0; i <= 400 && !touched; ++i) touched = oracleTouches(i / 400.0);
+    if (fast) {
+      ++passed;
+      EXPECT_FALSE(touched) << "sweep " << k << ": passed, but a link touches the can on the way";
+    } else {
+      ++refused;
+      refused_unseen += !touched;
+    }
+  }
+  std::printf("sweeps passed %d, refused %d (oracle free: %d)\n", passed, refused, refused_unseen);
+  EXPECT_GT(passed, 40);
+  EXPECT_GT(refused, 40) << "too few sweeps touch: the test checks little";
+  EXPECT_LE(refused_unseen, refused / 10) << "refused sweeps the oracle sees free";
+}
+
 TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {
   // oracle: a wide plate at z = 0.05 between the palm (top z = 0.02) and the fingertips (bottom
   // z = 0.09) leaves the grasp itself free, but every candidate approach within 30 deg of +z

@@ -51,8 +51,8 @@ struct MotionScratch {
   VecX q_grasp, q_pre, q;               // the grasp's joints, the pre-grasp's, a sweep's current
   Pose X_grasp = Pose::Identity();      // the grasp's palm pose
   std::vector<char> contact;            // [links] the link touches the object at the grasp
-  std::vector<double> free_until;       // [links] the sweep parameter up to which the link is certified free
-  int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing
+  int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing (-1: none, or one inside)
+  int last_swept_blocker = -1;          // the link that stopped the last sweep
   // [links][shapes][k] collision objects of MotionModel::grown_boxes (built before the threads start)
   std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>>> grown_boxes;
   std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>> grown_cylinders;  // of MotionModel's (null: none)

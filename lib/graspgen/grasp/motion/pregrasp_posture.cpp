@@ -13,6 +13,18 @@ VecX openPosture(const PlannerModel& m, const VecX& q_grasp, double alpha) {
   return q;
 }
 
+namespace {
+
+// link l is where it is whatever the opening: no joint that moves it opens (the palm, a link
+// above the opened joints, a finger already at its rest)
+bool openingKeeps(const PlannerModel& m, const VecX& q_grasp, int l) {
+  for (int a = 0; a < m.hand.nq(); ++a)
+    if (m.motion->opens[a] && m.motion->reach[a][l] > 0 && q_grasp[a] != m.hand.q_rest[a]) return false;
+  return true;
+}
+
+}  // namespace
+
 bool clearPregrasp(const PlannerModel& m, PlannerData& d, const Pose& X_OP, double from_alpha) {
   for (double alpha : kOpenings) {
     if (alpha < from_alpha) continue;
@@ -22,6 +34,9 @@ bool clearPregrasp(const PlannerModel& m, PlannerData& d, const Pose& X_OP, doub
       d.motion.q_pre = q;
       return true;
     }
+    // blocked by a link no opening moves: every wider opening is blocked by it too
+    const int b = d.motion.last_blocker;
+    if (b >= 0 && openingKeeps(m, d.motion.q_grasp, b)) return false;
   }
   return false;
 }

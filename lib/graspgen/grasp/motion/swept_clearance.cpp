@@ -104,24 +104,35 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
 }
 
 bool linkClearBy(const PlannerModel& m, PlannerData& d, int l, double c) {
+  // per shape, the cheapest test that decides: its bounding ball (one tree walk), then a
+  // sphere's exact distance, a cylinder's outer capsule clear or inner capsule near (one walk
+  // each), and FCL only when those do not decide (a grown cylinder or box not touching, FCL's
+  // distance for a mesh)
   const Pose X_OL = d.X_OP * d.hand.X_PL[l];
-  poseLinkShapes(m, d, l);
+  const SurfaceQuery& surface = m.object.surface();
+  bool posed = false;
+  auto pose = [&] {
+    if (!posed) poseLinkShapes(m, d, l);
+    posed = true;
+  };
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
+    const auto& [c_L, r] = m.link_balls[l][i];
+    if (surface.distanceBeyond(X_OL * c_L, r + c, &d.nearest_triangle[l][i]) - r >= c) continue;
     const ShapeBounds& sb = m.shape_bounds[l][i];
     if (sb.kind == ShapeBounds::Kind::Sphere) {
-      if (m.object.surface().surfaceDistance(X_OL * sb.a) - sb.r < c) return false;
-    } else if (sb.kind == ShapeBounds::Kind::Cylinder && m.object.surface().segmentWithin(X_OL * sb.ia, X_OL * sb.ib, sb.ir + c)) {
-      // the capsule inside the cylinder is within c of the surface, so the cylinder is: not clear,
-      // decided without FCL's cylinder-to-mesh distance (GJK per triangle, 70 % of a Barrett
-      // job's motion stage)
-      return false;
-    } else if (sb.kind == ShapeBounds::Kind::Cylinder && std::abs(m.options.motion.clearance - c) < 1e-12 &&
-               !grownCylinderTouches(m, d, l, i)) {
-      // clear: the grown cylinder holds every point within c of it
+      if (surface.surfaceDistance(X_OL * sb.a) - sb.r < c) return false;
+    } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
+      if (surface.segmentDistanceBeyond(X_OL * sb.a, X_OL * sb.b, sb.r + c, sb.r + c, &d.nearest_triangle[l][i]) >= sb.r + c) continue;
+      // the capsule inside the cylinder is within c of the surface, so the cylinder is
+      if (surface.segmentWithin(X_OL * sb.ia, X_OL * sb.ib, sb.ir + c)) return false;
+      const bool grown = std::abs(m.options.motion.clearance - c) < 1e-12;
+      pose();
+      if (grown ? grownCylinderTouches(m, d, l, i) : m.object_collision.distance(*d.collision.objects[l][i]) < c) return false;
     } else if (!m.motion->grown_boxes[l][i].empty() && std::abs(m.motion->levels[0] - c) < 1e-12) {
       if (grownBoxTouches(m, d, l, i, 0)) return false;
-    } else if (m.object_collision.distance(*d.collision.objects[l][i]) < c) {
-      return false;
+    } else {
+      pose();
+      if (m.object_collision.distance(*d.collision.objects[l][i]) < c) return false;
     }
   }
   return true;
@@ -133,7 +144,7 @@ bool handClearBy(const PlannerModel& m, PlannerData& d, double c) {
   // is tested exactly (FCL)
   const int links = int(m.hand.links.size());
   int& last = d.motion.last_blocker;
-  auto clear = [&](int l) { return linkClearance(m, d, l, c, c) >= c || linkClearBy(m, d, l, c); };
+  auto clear = [&](int l) { return linkClearBy(m, d, l, c); };
   if (last >= 0 && last < links && !clear(last)) return false;
   for (int l = 0; l < links; ++l)
     if (l != last && !clear(l)) {
@@ -141,36 +152,77 @@ bool handClearBy(const PlannerModel& m, PlannerData& d, double c) {
       return false;
     }
   for (int l = 0; l < links; ++l)
-    if (linkBuried(m, d, l)) return false;
+    if (linkBuried(m, d, l)) {
+      last = -1;  // inside, not near: no one link to blame
+      return false;
+    }
   return true;
 }
 
-bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
-  const int links = int(m.hand.links.size());
-  std::vector<double>& free_until = d.motion.free_until;
-  free_until.assign(links, -1.0);
-  double t = 0;
-  for (;;) {
+namespace {
+
+// link l stays free of the object over t in [0, s.until[l]]. Conservative advancement from both
+// ends of a step: a point of the link that touched the surface at t in [t0, t1] moved at most
+// v (t - t0) from where it was at t0 and v (t1 - t) to where it is at t1, so lower bounds D0
+// and D1 of the link's distance to the surface at t0 and t1 with D0 + D1 > v (t1 - t0) show the
+// whole step free (one-sided, D0 alone shows [t0, t0 + D0 / v]). The step is aimed where that
+// holds if the distance goes on changing as it did over the last step: a link that slides along
+// the object at a constant gap (a finger hugging it while the palm comes in) is certified in
+// half the queries; one coming straight at it falls back to the one-sided step
+bool linkSweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, int l, double resolution) {
+  const double until = s.until[l];
+  const double v = std::max(s.speed[l], 1e-12);
+  const double ceiling = m.options.motion.clearance;
+  // a lower bound of the link's distance to the surface at t; 0 where it may touch
+  auto clearanceAt = [&](double t) {
     s.pose(t);
-    double next = 1;
-    for (int l = 0; l < links; ++l) {
-      if (s.until[l] < t) continue;
-      if (free_until[l] < t) {
-        const double v = std::max(s.speed[l], 1e-12);
-        const double D = linkClearance(m, d, l, resolution, m.options.motion.clearance);
-        if (D > resolution) {
-          free_until[l] = t + (D - kMargin) / v;
-        } else {
-          poseLinkShapes(m, d, l);
-          if (linkTouchesObject(m, d, l)) return false;
-          free_until[l] = t + resolution / v;
-        }
-      }
-      if (free_until[l] < s.until[l]) next = std::min(next, free_until[l]);
+    const double D = linkClearance(m, d, l, resolution, ceiling);
+    return D > resolution ? D - kMargin : 0.0;
+  };
+  double t0 = 0, D0 = clearanceAt(0), rate = 0;  // rate: dD/dt over the last step
+  for (;;) {
+    if (D0 <= 0) {  // near enough to touch: tested, then a step of the resolution (the last onto until)
+      poseLinkShapes(m, d, l);
+      if (linkTouchesObject(m, d, l)) return false;
+      if (t0 >= until) return true;
+      t0 = std::min(until, t0 + resolution / v);
+      D0 = clearanceAt(t0);
+      continue;
     }
-    if (t >= 1) return true;
-    t = std::min(1.0, std::max(next, t + 1e-9));
+    const double one_sided = D0 / v;
+    if (t0 + one_sided >= until) return true;
+    // D0 + D0 + rate dt > v dt, with a tenth kept in hand
+    const double aimed = rate < v ? 0.9 * 2 * D0 / (v - rate) : 0.0;
+    if (aimed > 1.2 * one_sided) {
+      const double t1 = std::min(until, t0 + aimed);
+      const double D1 = clearanceAt(t1);
+      rate = (D1 - D0) / (t1 - t0);
+      if (D0 + D1 > v * (t1 - t0)) {
+        if (t1 >= until) return true;
+        t0 = t1, D0 = D1;
+        continue;
+      }
+    }
+    const double t1 = t0 + one_sided;
+    const double D1 = clearanceAt(t1);
+    rate = (D1 - D0) / one_sided;
+    t0 = t1, D0 = D1;
   }
+}
+
+}  // namespace
+
+bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
+  // the link that stopped the last sweep first: a blocked sweep is most often blocked by it again
+  const int links = int(m.hand.links.size());
+  int& first = d.motion.last_swept_blocker;
+  if (first >= 0 && first < links && s.until[first] >= 0 && !linkSweepFree(m, d, s, first, resolution)) return false;
+  for (int l = 0; l < links; ++l)
+    if (l != first && s.until[l] >= 0 && !linkSweepFree(m, d, s, l, resolution)) {
+      first = l;
+      return false;
+    }
+  return true;
 }
 
 bool sweepSelfFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, const std::vector<double>& joint_speed, double step) {

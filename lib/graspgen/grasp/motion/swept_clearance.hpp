@@ -26,8 +26,9 @@ void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l);
 // shape (a mesh). Says nothing of a link buried in
 // the object.
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling);
-// every shape of link l is at least c from the object surface: a sphere's exact distance, a box
-// grown by c (the clearance) not touching it, FCL's distance for the others
+// every shape of link l is at least c from the object surface: its bounding ball, a sphere's
+// exact distance, a cylinder's capsules (outer clear, inner near), a box grown by c (the
+// clearance) or a cylinder grown by it not touching it, FCL's distance for the others
 bool linkClearBy(const PlannerModel& m, PlannerData& d, int l, double c);
 // every link is at least c from the object and none is inside it (the pre-grasp test)
 bool handClearBy(const PlannerModel& m, PlannerData& d, double c);
@@ -41,7 +42,8 @@ struct HandSweep {
 // no checked link touches the object over the motion, which must start outside it (a link
 // cannot be buried without crossing the surface first). Conservative advancement: a link at
 // distance D is free while its points move less than D; nearer than `resolution` it is tested
-// (FCL) at steps of that length. Uses d.motion.free_until.
+// (FCL) at steps of that length; a step is certified from both its ends (swept_clearance.cpp).
+// Link by link, the one that stopped the last sweep first (d.motion.last_swept_blocker).
 // A pose of a sweep must leave the collision objects to poseLinkShapes (poseMotionHand, movePalm).
 bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution);
 // no link pair of MotionModel::self_pairs touches along the motion at samples where no link
