@@ -29,7 +29,7 @@ struct ShakeArgs {
   bool keep = false, quiet = false, no_csv = false, details = false, from_grasp = false, fast = false;
   int threads = graspgen::ShakeOptions{}.threads, first = 0;
   static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
-  double mass = kUnset, friction = kUnset, torque = kUnset, stiffness = kUnset, squeeze = kUnset, acceleration = kUnset,
+  double mass = kUnset, friction = kUnset, torque = kUnset, force = kUnset, stiffness = kUnset, squeeze = kUnset, acceleration = kUnset,
          time_step = 0, approach_speed = kUnset;
   int iterations = 0, settle = -1;
 };
@@ -47,6 +47,7 @@ graspgen::ShakeOptions shakeOptions(const ShakeArgs& a, const graspgen::GraspLis
   set(o.mass, a.mass);
   set(o.friction, a.friction);
   set(o.max_torque, a.torque);
+  set(o.max_force, a.force);
   set(o.stiffness, a.stiffness);
   set(o.squeeze_force, a.squeeze);
   set(o.acceleration, a.acceleration);
@@ -129,7 +130,8 @@ graspgen::app::Register reg({"shake", "physics test of every grasp of a list: do
       ->capture_default_str();
   app.add_option("--mass", a->mass, "object mass in kg (graspgen: 0.2)");
   app.add_option("--friction", a->friction, "friction coefficient (default: the list's; dexgraspbench: 0.6)");
-  app.add_option("--torque", a->torque, "torque limit of the joint springs in N m (graspgen: 1)");
+  app.add_option("--torque", a->torque, "torque limit of the revolute joints' springs in N m (graspgen: 1)");
+  app.add_option("--force", a->force, "force limit of the prismatic joints' springs (a gripper's fingers) in N (graspgen: 20)");
   app.add_option("--stiffness", a->stiffness, "joint spring of the finger drives in N m/rad (graspgen: 10)");
   app.add_option("--squeeze", a->squeeze, "squeeze force per touching finger in N, grasps without a squeeze posture (graspgen: 5)");
   app.add_option("--acceleration", a->acceleration, "load in m/s^2 (graspgen: 9.81)");

@@ -28,9 +28,16 @@ for obj in mug cylinder; do
   [ -s "$tmp/out/$obj.grasp1.ply" ] || fail "$obj: no scene"
 done
 
-# the shake reads the list's torsional friction and records it
-"$bin/graspgen" shake "$tmp/out/cylinder.yaml" --first 4 --out "$tmp/shaken/cyl.yaml" --quiet > "$tmp/shake.out" || fail "shake"
+# the shake reads the list's torsional friction and records it; replayed (approach, close, the
+# squeeze posture under position control), the best 8 of the cylinder hold: the prismatic
+# fingers press with up to shake.max_force (20 N), recorded. Capped at max_torque's 1 (as N),
+# the squeeze posture's 10 N came to a tenth and none held (0 of 8)
+"$bin/graspgen" shake "$tmp/out/cylinder.yaml" --first 8 --out "$tmp/shaken/cyl.yaml" > "$tmp/shake.out" 2>&1 || { cat "$tmp/shake.out"; fail "shake"; }
 grep -q 'shake.torsional_friction: "0.0025' "$tmp/shaken/cyl.yaml" || fail "the shake does not record the torsional friction"
+grep -q 'shake.max_force: "20"' "$tmp/shaken/cyl.yaml" || fail "the shake does not record the prismatic force limit"
+grep -q '8 replayed from their motion' "$tmp/shake.out" || { cat "$tmp/shake.out"; fail "the shake did not replay the gripper's motions"; }
+held=$(sed -n 's/.*: \([0-9]*\) of 8 grasps hold.*/\1/p' "$tmp/shake.out")
+[ "${held:-0}" -ge 7 ] || { cat "$tmp/shake.out"; fail "the replayed gripper holds ${held:-0} of the cylinder's best 8 (expected >= 7)"; }
 
 # not a gripper: exit 2, the hand file named, no list
 printf '%s\n' "hand: $src/hands/sah/hand.yaml" "object: $src/objects/mug.yaml" "contacts: pads" \

@@ -144,3 +144,48 @@ TEST_F(LoadCapacity, RankingByCapacityThenRobustScore) {
   EXPECT_EQ(gs[2].frame_index, 0u);
   EXPECT_EQ(gs[2].rank, 3);
 }
+
+TEST(LoadCapacityPrismatic, AGrippersFingersAreBoundByTheForceLimitNotTheTorqueLimit) {
+  // the same pinch by a parallel gripper: each finger a prismatic joint along x (the tip sphere
+  // slides to the face). A finger pushes at most F (max_force); across the pinch friction needs no
+  // joint force (the axis is normal to it). So alpha = min(1, 2 mu) F / (m g), whatever max_torque
+  const fs::path dir = test::scratchDir("load_capacity_gripper");
+  std::ofstream(dir / "pinch.urdf") << R"(<robot name="pinch">
+  <link name="palm"><collision><origin xyz="0 0 -0.01"/><geometry><box size="0.12 0.04 0.02"/></geometry></collision></link>
+  <link name="left_tip"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <link name="right_tip"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <joint name="left" type="prismatic"><parent link="palm"/><child link="left_tip"/>
+    <origin xyz="-0.03 0 0.1"/><axis xyz="1 0 0"/><limit lower="-0.02" upper="0.02" effort="10" velocity="1"/></joint>
+  <joint name="right" type="prismatic"><parent link="palm"/><child link="right_tip"/>
+    <origin xyz="0.03 0 0.1"/><axis xyz="-1 0 0"/><limit lower="-0.02" upper="0.02" effort="10" velocity="1"/></joint>
+</robot>
+)";
+  std::ofstream(dir / "hand.yaml") << R"(name: pinch
+urdf: pinch.urdf
+palm_link: palm
+fingers:
+  - {name: left, tip_link: left_tip, tip_offset: [0, 0, 0], tip_radius: 0.01}
+  - {name: right, tip_link: right_tip, tip_offset: [0, 0, 0], tip_radius: 0.01}
+)";
+  const auto hand = loadHand((dir / "hand.yaml").string());
+  const auto object = buildObjectModel(makeBox(Vec3(0.04, 0.04, 0.04)), "box", ObjectModelOptions{});
+  Grasp g;
+  g.X_OP = Pose::Identity();
+  g.X_OP.translation() = Vec3(0, 0, -0.1);
+  g.joints = {{"left", 0.0}, {"right", 0.0}};
+  g.fingers = {FingerContact{"left", true, ContactStatus::Contact, Vec3(-0.02, 0, 0), Vec3(-1, 0, 0), 0, 1.0, ""},
+               FingerContact{"right", true, ContactStatus::Contact, Vec3(0.02, 0, 0), Vec3(1, 0, 0), 0, 1.0, ""}};
+  g.contact_count = 2;
+  LoadCapacityOptions o;
+  o.friction = 0.25;
+  o.mass = 0.2;
+  o.acceleration = 9.81;
+  o.max_torque = 1.0;
+  o.max_force = 2.0;
+  const double mg = 0.2 * 9.81;
+  EXPECT_NEAR(loadCapacity(*hand, *object, g, o), 0.5 * 2.0 / mg, 1e-6);  // 0.51: friction binds
+  o.max_torque = 100.0;
+  EXPECT_NEAR(loadCapacity(*hand, *object, g, o), 0.5 * 2.0 / mg, 1e-6) << "the torque limit moved a gripper's capacity";
+  o.max_force = 20.0;
+  EXPECT_NEAR(loadCapacity(*hand, *object, g, o), 0.5 * 20.0 / mg, 1e-6);
+}

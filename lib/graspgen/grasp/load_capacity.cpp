@@ -127,7 +127,8 @@ void buildLp(CapacityLp& L, const HandModel& hand, const HandData& data, const P
     const HandJoint& J = hand.joints[size_t(joints[i])];
     const Pose X_OJ = X_OP * data.X_PJ[size_t(joints[i])];
     const Vec3 axis = X_OJ.linear() * J.axis, at = X_OJ.translation();
-    glp_set_row_bnds(lp, row, GLP_DB, -o.max_torque, o.max_torque);
+    const double limit = J.type == JointType::Prismatic ? o.max_force : o.max_torque;
+    glp_set_row_bnds(lp, row, GLP_DB, -limit, limit);
     for (int c : joint_contacts[i])
       for (int e = 0; e < per; ++e) {
         const Vec6& wg = w[size_t(c * per + e)];

@@ -5,7 +5,7 @@
 //   maximise alpha  s.t.  sum_c G_c lambda_c + alpha w_d = 0        (the contacts balance the load)
 //                         lambda >= 0                                (friction cones, linearised)
 //                         sum of lambda_c (its normal force) <= max_normal_force    (each contact)
-//                         |tau_j| <= max_torque for every joint j that q moves     (tau = J^T f)
+//                         |tau_j| <= max_torque (max_force: prismatic) for every joint j that q moves (tau = J^T f)
 // where G_c are contact c's cone generators (grasp_wrench.hpp: cone edges with a normal part of 1,
 // plus the soft-finger moments when torsional_friction > 0) and tau_j the torque the joint must
 // hold for the forces of every contact on a link it moves (fingertip contacts: the finger's chain;
@@ -15,6 +15,7 @@
 #include <atomic>
 #include <vector>
 
+#include "graspgen/core/finger_drives.hpp"
 #include "graspgen/core/types.hpp"
 #include "graspgen/grasp/planner_options.hpp"
 #include "graspgen/io/grasp_list.hpp"
@@ -35,7 +36,8 @@ struct LoadCapacityOptions {
   // include physics/, a test holds them equal); a job passes its shake keys
   double mass = 0.2;                // kg
   double acceleration = 9.81;       // m/s^2
-  double max_torque = 1.0;          // N m per driven joint (N for a prismatic one)
+  double max_torque = 1.0;          // N m per driven revolute joint
+  double max_force = FingerDrives::max_force;  // N per driven prismatic joint
   double max_normal_force = 0.0;    // N per contact; 0: bounded by the torques alone
   double cap = 100.0;               // alpha is reported at most this (a grasp held by the palm alone is unbounded)
   // the centre of mass, object frame (the job passes the shake's, physics/mass_properties.hpp);

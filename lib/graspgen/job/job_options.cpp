@@ -130,7 +130,7 @@ std::vector<JobKey> listKeys() {
      "pose distance of the thinning sqrt(|dp|^2 + (thin_length * angle)^2), in m/rad; 0 = median palm-to-contacts distance of the list"},
     {"ranking", GRASPGEN_MEMBER(list.ranking), 0, 0,
      "`paper` (3.6.3 comparison, exactly), `robust` (see \"Grasps that hold\") or `holding`: the load capacity (the load the "
-     "contacts resist in the shake's six directions within the joint torque limits, shake.mass/acceleration/max_torque), ties "
+     "contacts resist in the shake's six directions within the joint torque limits, shake.mass/acceleration/max_torque/max_force), ties "
      "by the robust order"},
     {"min_epsilon", GRASPGEN_MEMBER(list.min_epsilon), 0.0, 1.0, "grasps whose fine (16-edge) epsilon is lower are not written"},
     {"min_load_capacity", GRASPGEN_MEMBER(list.min_load_capacity), 0.0, 100.0,
@@ -161,8 +161,10 @@ std::vector<JobKey> shakeKeys() {
      "the fast protocol: the six trials weakest direction first, a trial ends at its first calm check (docs/physics-check.md)",
      nullptr, U::Plain, S::Always, false},
     {"shake.mass", GRASPGEN_MEMBER(shake.mass), 1e-4, 1000.0, "object mass (kg)", nullptr, U::Plain, S::Always, false},
-    {"shake.max_torque", GRASPGEN_MEMBER(shake.max_torque), 1e-4, 100.0, "holding torque limit (N m per finger joint)", nullptr, U::Plain,
+    {"shake.max_torque", GRASPGEN_MEMBER(shake.max_torque), 1e-4, 100.0, "holding torque limit (N m per revolute finger joint)", nullptr, U::Plain,
      S::Always, false},
+    {"shake.max_force", GRASPGEN_MEMBER(shake.max_force), 1e-3, 10000.0, "holding force limit (N per prismatic finger joint: a gripper's; the low end of common grippers' grip force, Robotiq 2F-85 20-235 N, Franka Hand 70 N continuous)", nullptr,
+     U::Plain, S::Always, false},
     {"shake.squeeze_force", GRASPGEN_MEMBER(shake.squeeze_force), 0.0, 1000.0, "squeeze (N per touching finger)", nullptr, U::Plain,
      S::Always, false},
     {"shake.keep", GRASPGEN_MEMBER(list.shake_keep), 0, 0,

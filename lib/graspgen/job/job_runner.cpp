@@ -137,6 +137,7 @@ LoadCapacityOptions loadCapacityOptions(const Job& job, const JobModels& models,
   lo.mass = so.mass;
   lo.acceleration = so.acceleration;
   lo.max_torque = so.max_torque;
+  lo.max_force = so.max_force;
   lo.has_com = true;  // the shake's centre of mass
   lo.com_O = massProperties(models.object->mesh, models.object->report.closed, so.mass).com_O;
   lo.threads = job.run.threads;
@@ -333,6 +334,7 @@ std::string jobDigest(const Job& job, const std::string& hand_digest) {
   // the shake's protocol, where it is not the default (the digests of earlier jobs stay)
   if (job.shake.preset != "graspgen") s << "|shake.preset=" << job.shake.preset;
   if (job.shake.from_grasp) s << "|shake.from_grasp=1";
+  if (job.shake.max_force != ShakeOptions{}.max_force) s << "|shake.max_force=" << formatDouble(job.shake.max_force);
   if (job.shake.fast) s << "|shake.fast=1";
   if (job.list.min_load_capacity > 0) s << "|min_load_capacity=" << formatDouble(job.list.min_load_capacity);
   if (job.list.target_grasps > 0) s << "|target_grasps=" << job.list.target_grasps << "," << job.list.max_frames;

@@ -145,6 +145,7 @@ void checkShakeOptions(const ShakeOptions& o, const std::string& file) {
   need(o.stiffness > 0 && o.stiffness <= 1e4, "stiffness", "use N m/rad, e.g. 10");
   need(o.stiffness_linear > 0 && o.stiffness_linear <= 1e6, "stiffness_linear", "use N/m, e.g. 1000");
   need(o.max_torque > 0 && o.max_torque <= 100, "max_torque", "use N m, e.g. 1");
+  need(o.max_force > 0 && o.max_force <= 10000, "max_force", "use N, e.g. 20");
   need(o.squeeze_time >= 0 && o.squeeze_time <= 10, "squeeze_time", "use seconds, e.g. 0.2");
   need(o.load_time > 0 && o.load_time <= 10, "load_time", "use seconds, e.g. 0.5");
   need(o.ramp_time >= 0 && o.ramp_time <= o.load_time, "ramp_time", "use a ramp shorter than load_time");
@@ -174,6 +175,7 @@ std::vector<std::pair<std::string, std::string>> shakeOptionList(const ShakeOpti
           {"stiffness", f(o.stiffness)},
           {"stiffness_linear", f(o.stiffness_linear)},
           {"max_torque", f(o.max_torque)},
+          {"max_force", f(o.max_force)},
           {"squeeze_time", f(o.squeeze_time)},
           {"ramp_time", f(o.ramp_time)},
           {"load_time", f(o.load_time)},

@@ -24,8 +24,9 @@ struct WorldOptions {
   double time_step = 1.0 / 240;       // s
   int solver_iterations = 40;         // fewer do not converge: at 10, 1 of 20 sphere grasps held, at 40 and 80 all
   // finger drives: a position servo at the grasp joints whose torque is bounded by
-  // stiffness x |q_grasp - q| (a spring) and never more than max_torque
-  double max_torque = 1.0;            // N m limit of the holding spring (N for a prismatic joint)
+  // stiffness x |q_grasp - q| (a spring) and never more than max_torque (max_force)
+  double max_torque = 1.0;            // N m limit of a revolute joint's holding spring
+  double max_force = FingerDrives::max_force;  // N limit of a prismatic joint's (a gripper's fingers)
   double stiffness = FingerDrives::stiffness;            // N m/rad: joint spring of every revolute finger joint
   double stiffness_linear = FingerDrives::stiffness_linear;   // N/m: the same for a prismatic joint
   double motor_gain = 0.1;            // share of the position error a motor removes per step

@@ -179,8 +179,8 @@ struct ShakeWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<int> motor_link;         // [motors] multibody link
   std::vector<int> motor_joint;        // [motors] hand joint
-  std::vector<double> motor_target, motor_stiffness, motor_feed;  // [motors]
-  double max_torque = 0, motor_gain = 0;
+  std::vector<double> motor_target, motor_stiffness, motor_feed, motor_limit;  // [motors]
+  double motor_gain = 0;
   std::unique_ptr<btRigidBody> object;
   Pose X_OB = Pose::Identity();
   double dt = 0;
@@ -290,7 +290,9 @@ void ShakeWorld::Impl::addMotors(const ShakeModel& m, const WorldOptions& o, con
   for (int i = 0; i < int(m.links.size()); ++i) {
     const ShakeLink& L = m.links[size_t(i)];
     if (!L.driven) continue;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(I.hand.get(), i, 0.0, o.max_torque * o.time_step);
+    const double limit = L.prismatic ? o.max_force : o.max_torque;
+    auto motor = std::make_unique<btMultiBodyJointMotor>(I.hand.get(), i, 0.0, limit * o.time_step);
+    I.motor_limit.push_back(limit);
     I.motor_link.push_back(i);
     I.motor_joint.push_back(L.joint);
     I.motor_target.push_back(jointValue(H.joints[size_t(L.joint)], q));
@@ -327,7 +329,6 @@ ShakeWorld::ShakeWorld(const ShakeModel& m, ShakeScratch& scratch, const WorldOp
   Impl& I = *impl_;
   ShakeScratch::Impl& S = *scratch.impl;
   I.dt = o.time_step;
-  I.max_torque = o.max_torque;
   I.X_OB = m.mass.X_OB;
   I.model = &m;
   I.makeBulletWorld(o);
@@ -385,7 +386,7 @@ void ShakeWorld::step() {
   // its target still holds against small loads)
   for (size_t k = 0; k < I.motors.size(); ++k) {
     const double err = std::abs(I.motor_target[k] - I.hand->getJointPos(I.motor_link[k]));
-    const double tau = std::clamp(I.motor_stiffness[k] * err, 0.01 * I.max_torque, I.max_torque);
+    const double tau = std::clamp(I.motor_stiffness[k] * err, 0.01 * I.motor_limit[k], I.motor_limit[k]);
     I.motors[k]->setMaxAppliedImpulse(tau * I.dt);
     if (I.motor_feed[k] != 0.0) I.hand->addJointTorque(I.motor_link[k], I.motor_feed[k]);
   }
