@@ -1,6 +1,7 @@
 // The motion stage (grasp/motion/): pre-grasp clearance, swept approach, squeeze posture and the
 // dropping of grasps with no way in, each against an oracle of its own (the geometry of a slide
-// hand and boxes, the closed form of a planar finger, FCL's own distance).
+// hand and boxes, the closed form of a planar finger, FCL's own distance). The distance bounds
+// and sweeps against brute force are in test_swept_clearance.cpp.
 #include <gtest/gtest.h>
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -29,65 +30,13 @@
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
+#include "motion_fixtures.hpp"
 
 using namespace graspgen;
+using namespace graspgen::motion_test;
 
 namespace {
 
-struct Setup {
-  PlannerOptions options;
-  std::shared_ptr<const HandModel> hand;
-  std::shared_ptr<const HandWorkspace> workspace;
-  std::shared_ptr<const ObjectModel> object;
-  std::optional<PlannerModel> model;
-  std::optional<PlannerData> data;
-};
-
-std::unique_ptr<Setup> setup(const TriangleMesh& mesh, const std::string& hand_yaml, double sample_step, const PlannerOptions& options = {}) {
-  auto s = std::make_unique<Setup>();
-  s->hand = loadHand(hand_yaml);
-  ObjectModelOptions oo;
-  oo.sample_step = sample_step;
-  s->object = buildObjectModel(mesh, "test mesh", oo);
-  WorkspaceOptions wo;
-  wo.cache_dir = test::scratchDir("cache").string();
-  s->workspace = buildHandWorkspace(*s->hand, wo);
-  s->options = options;
-  s->model.emplace(makePlannerModel(*s->object, *s->hand, *s->workspace, s->options));
-  s->data.emplace(makePlannerData(*s->model));
-  return s;
-}
-
-std::string shipped(const std::string& hand) { return std::string(GRASPGEN_SOURCE_DIR) + "/hands/" + hand + "/hand.yaml"; }
-// the oracle's object: a BVH of its own of the mesh (FCL's mesh, not the planner's ObjectCollision)
-std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> oracleMesh(const TriangleMesh& mesh) {
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  bvh->beginModel();
-  for (const auto& t : mesh.triangles) bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  bvh->endModel();
-  return bvh;
-}
-
-// the brute-force tests' scene: the open Barrett (cylinder, box and sphere links; FK at its rest
-// in data) round objects/cylinder.yaml's can, and the oracle's own mesh of the can
-struct OpenBarrettRoundTheCan {
-  TriangleMesh mesh = makeCylinder(0.035, 0.12, 32);
-  std::unique_ptr<Setup> s = setup(mesh, shipped("barrett"), 0.0065);
-  fcl::CollisionObjectd object{oracleMesh(mesh)};
-  HandData data = makeHandData(*s->hand);
-  HandCollisionData cd = makeHandCollisionData(*s->hand);
-  OpenBarrettRoundTheCan() { forwardKinematics(*s->hand, data, s->hand->q_rest); }
-};
-
-// a seeded palm pose round the can: any orientation, 3 to 20 cm from its axis, +-6 cm along it
-Pose palmRoundTheCan(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Pose X = Pose::Identity();
-  X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
-  const Vec3 dir = Vec3(u(rng), u(rng), 0).normalized();
-  X.translation() = (0.03 + 0.17 * (u(rng) + 1) / 2) * dir + Vec3(0, 0, 0.06 * u(rng));
-  return X;
-}
 
 TriangleMesh boxAt(const Vec3& size, const Vec3& centre) {
   Pose X = Pose::Identity();
@@ -150,143 +99,6 @@ TEST(Motion, SweptApproachCatchesAnObstacleInTheMiddleThatTheEndPosesMiss) {
   }
 }
 
-TEST(Motion, HandClearByNeverPassesAHandNearerThanTheClearanceOnTheBarrettsCylinders) {
-  // brute force against the fast path: the open Barrett (cylinder, box and sphere links) at 400
-  // seeded palm poses round the can, 3 to 20 cm from its axis; oracle: FCL's distance from each
-  // link shape to a BVH of its own of the mesh. Clear (handClearBy) must mean the oracle's least
-  // distance is at least the clearance; poses a cylinder alone keeps within it must be found
-  OpenBarrettRoundTheCan f;
-  const PlannerModel& m = *f.s->model;
-  PlannerData& d = *f.s->data;
-  const HandModel& hand = *f.s->hand;
-  const fcl::CollisionObjectd& object = f.object;
-  HandData& data = f.data;
-  HandCollisionData& cd = f.cd;
-  const double c = m.options.motion.clearance;
-  std::mt19937 rng(7);
-  int clear = 0, cylinder_within = 0, cylinder_within_refused = 0;
-  for (int k = 0; k < 400; ++k) {
-    const Pose X = palmRoundTheCan(rng);
-    poseMotionHand(m, d, hand.q_rest, X);
-    const bool fast = handClearBy(m, d, c);
-    poseHand(hand, data, X, cd);
-    double least = 1e9, least_other = 1e9;
-    for (size_t l = 0; l < cd.objects.size(); ++l)
-      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
-        fcl::DistanceResultd res;
-        const double dist = fcl::distance(&object, cd.objects[l][i].get(), fcl::DistanceRequestd(), res);
-        least = std::min(least, dist);
-        if (hand.links[l].shapes[i].geometry->getNodeType() != fcl::GEOM_CYLINDER) least_other = std::min(least_other, dist);
-      }
-    if (fast) {
-      ++clear;
-      EXPECT_GE(least, c - 1e-6) << "pose " << k << ": clear, but a link is " << least << " m from the can";
-    }
-    if (least > 0 && least < c && least_other >= c) {
-      ++cylinder_within;
-      cylinder_within_refused += !fast;
-    }
-  }
-  EXPECT_GT(clear, 20);
-  EXPECT_GT(cylinder_within, 5) << "no pose where a cylinder alone is within the clearance: the test checks nothing";
-  EXPECT_EQ(cylinder_within_refused, cylinder_within);
-}
-
-TEST(Motion, LinkClearanceIsALowerBoundOfEachLinksDistanceOnTheBarrettsCylinders) {
-  // brute force against the fast path: the open Barrett at 400 seeded palm poses round the can;
-  // oracle: FCL's distance from each link shape to a BVH of its own of the mesh. linkClearance's
-  // value past its floor bounds the link's least distance from below (the sweeps' steps are that
-  // long); cylinder links between floor and ceiling (the capsule distance) must be met
-  OpenBarrettRoundTheCan f;
-  const PlannerModel& m = *f.s->model;
-  PlannerData& d = *f.s->data;
-  const HandModel& hand = *f.s->hand;
-  const fcl::CollisionObjectd& object = f.object;
-  HandData& data = f.data;
-  HandCollisionData& cd = f.cd;
-  const double floor = 1e-4, ceiling = m.options.motion.clearance;
-  std::mt19937 rng(8);
-  int bounded = 0, cylinders_between = 0;
-  for (int k = 0; k < 400; ++k) {
-    const Pose X = palmRoundTheCan(rng);
-    poseMotionHand(m, d, hand.q_rest, X);
-    poseHand(hand, data, X, cd);
-    for (size_t l = 0; l < cd.objects.size(); ++l) {
-      double least = 1e9;
-      bool cylinder = false;
-      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
-        fcl::DistanceResultd res;
-        least = std::min(least, fcl::distance(&object, cd.objects[l][i].get(), fcl::DistanceRequestd(), res));
-        cylinder |= hand.links[l].shapes[i].geometry->getNodeType() == fcl::GEOM_CYLINDER;
-      }
-      const double fast = linkClearance(m, d, int(l), floor, ceiling);
-      if (fast <= floor) continue;
-      ++bounded;
-      ASSERT_LE(fast, least + 1e-6) << "pose " << k << ", " << hand.links[l].name << ": " << fast << " m clear, but " << least << " m from the can";
-      cylinders_between += cylinder && hand.links[l].shapes.size() == 1 && fast < ceiling && least < ceiling;
-    }
-  }
-  EXPECT_GT(bounded, 1000);
-  EXPECT_GT(cylinders_between, 20) << "no cylinder link between floor and ceiling: the capsule distance is not checked";
-}
-
-TEST(Motion, SweepFreeNeverPassesASweepThatTouchesTheCanOnTheBarrett) {
-  // brute force against the fast path: 300 seeded sweeps of the Barrett round the can, the palm
-  // sliding 8 cm in a random direction while the fingers close from the open rest by a random
-  // part of their range (the closing's kind of motion); oracle: FCL's collide of every link shape
-  // with a BVH of its own of the mesh at 400 poses along the sweep. A sweep sweepFree passes
-  // must touch at none of them; one it refuses must touch at some (to its resolution)
-  OpenBarrettRoundTheCan f;
-  const PlannerModel& m = *f.s->model;
-  PlannerData& d = *f.s->data;
-  const HandModel& hand = *f.s->hand;
-  const double resolution = m.options.contact_tolerance;
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
-  int passed = 0, refused = 0, refused_unseen = 0;
-  for (int k = 0; k < 300; ++k) {
-    const Pose X0 = palmRoundTheCan(rng);
-    // a random direction, half of them leaning toward the can's axis (so that many touch)
-    Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
-    if (k % 2) dir = (dir - Vec3(X0.translation().x(), X0.translation().y(), 0).normalized()).normalized();
-    const double D = 0.08;
-    VecX q1 = hand.q_rest;
-    for (int a = 0; a < hand.nq(); ++a) q1[a] += unit(rng) * 0.5 * (hand.q_upper[a] - hand.q_rest[a]);
-    auto palmAt = [&](double t) { return palmBackedOff(X0, dir, -t * D); };
-    auto qAt = [&](double t) -> VecX { return hand.q_rest + t * (q1 - hand.q_rest); };
-    auto oracleTouches = [&](double t) {
-      forwardKinematics(hand, f.data, qAt(t));
-      poseHand(hand, f.data, palmAt(t), f.cd);
-      for (const auto& shapes : f.cd.objects)
-        for (const auto& o : shapes) {
-          fcl::CollisionResultd res;
-          if (fcl::collide(&f.object, o.get(), fcl::CollisionRequestd(), res) > 0) return true;
-        }
-      return false;
-    };
-    if (oracleTouches(0)) continue;  // a sweep must start outside the object
-    HandSweep sweep;
-    sweep.pose = [&](double t) { poseMotionHand(m, d, qAt(t), palmAt(t)); };
-    sweep.speed.assign(hand.links.size(), D);
-    for (size_t l = 0; l < hand.links.size(); ++l)
-      for (int a = 0; a < hand.nq(); ++a) sweep.speed[l] += std::abs(q1[a] - hand.q_rest[a]) * m.motion->reach[a][l];
-    sweep.until.assign(hand.links.size(), 1.0);
-    const bool fast = sweepFree(m, d, sweep, resolution);
-    bool touched = false;
-    for (int i = 0; i <= 400 && !touched; ++i) touched = oracleTouches(i / 400.0);
-    if (fast) {
-      ++passed;
-      EXPECT_FALSE(touched) << "sweep " << k << ": passed, but a link touches the can on the way";
-    } else {
-      ++refused;
-      refused_unseen += !touched;
-    }
-  }
-  std::printf("sweeps passed %d, refused %d (oracle free: %d)\n", passed, refused, refused_unseen);
-  EXPECT_GT(passed, 40);
-  EXPECT_GT(refused, 40) << "too few sweeps touch: the test checks little";
-  EXPECT_LE(refused_unseen, refused / 10) << "refused sweeps the oracle sees free";
-}
 
 TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {
   // oracle: a wide plate at z = 0.05 between the palm (top z = 0.02) and the fingertips (bottom

@@ -46,13 +46,21 @@ struct MotionModel {
 // needs the model's link balls and (pads, links) its grasp axis: call it last in makePlannerModel
 MotionModel makeMotionModel(const PlannerModel& m);
 
+// a link's state in a sweep (sweepFree, swept_clearance.cpp)
+struct LinkMarch {
+  double t0 = 0, D0 = 0, rate = 0;  // free on [0, t0]; D0 a lower bound of its distance at t0; dD/dt
+  double next = 0;                  // where it is evaluated next
+  bool aimed = false;               // next is a two-sided step's far end
+  bool done = false;                // free up to its until
+};
+
 // a thread's scratch of the motion stage
 struct MotionScratch {
   VecX q_grasp, q_pre, q;               // the grasp's joints, the pre-grasp's, a sweep's current
   Pose X_grasp = Pose::Identity();      // the grasp's palm pose
   std::vector<char> contact;            // [links] the link touches the object at the grasp
   int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing (-1: none, or one inside)
-  int last_swept_blocker = -1;          // the link that stopped the last sweep
+  std::vector<LinkMarch> march;         // [links] a sweep's state (swept_clearance.cpp)
   // [links][shapes][k] collision objects of MotionModel::grown_boxes (built before the threads start)
   std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>>> grown_boxes;
   std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>> grown_cylinders;  // of MotionModel's (null: none)

@@ -161,68 +161,84 @@ bool handClearBy(const PlannerModel& m, PlannerData& d, double c) {
 
 namespace {
 
-// link l stays free of the object over t in [0, s.until[l]]. Conservative advancement from both
-// ends of a step: a point of the link that touched the surface at t in [t0, t1] moved at most
-// v (t - t0) from where it was at t0 and v (t1 - t) to where it is at t1, so lower bounds D0
-// and D1 of the link's distance to the surface at t0 and t1 with D0 + D1 > v (t1 - t0) show the
-// whole step free (one-sided, D0 alone shows [t0, t0 + D0 / v]). The step is aimed where that
-// holds if the distance goes on changing as it did over the last step: a link that slides along
-// the object at a constant gap (a finger hugging it while the palm comes in) is certified in
-// half the queries; one coming straight at it falls back to the one-sided step
-bool linkSweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, int l, double resolution) {
-  const double until = s.until[l];
-  const double v = std::max(s.speed[l], 1e-12);
-  const double ceiling = m.options.motion.clearance;
-  // a lower bound of the link's distance to the surface at t; 0 where it may touch
-  auto clearanceAt = [&](double t) {
+// Conservative advancement from both ends of a step: a point of a link that touched the surface
+// at t in [t0, t1] moved at most v (t - t0) from where it was at t0 and v (t1 - t) to where it
+// is at t1, so lower bounds D0 and D1 of the link's distance to the surface at t0 and t1 with
+// D0 + D1 > v (t1 - t0) show the whole step free (one-sided, D0 alone shows [t0, t0 + D0 / v]).
+// A step is aimed where that holds if the distance goes on changing as it did over the last
+// step: a link that slides along the object at a constant gap (a finger hugging it while the
+// palm comes in) is certified in half the queries; one coming at it falls back to one side
+// (LinkMarch, motion_model.hpp, is a link's state).
+struct LinkSweep {
+  const PlannerModel& m;
+  PlannerData& d;
+  const HandSweep& s;
+  double resolution;
+
+  // a lower bound of link l's distance to the surface at t; 0 where it may touch (the hand posed at t)
+  double clearanceAt(int l, double t) const {
     s.pose(t);
-    const double D = linkClearance(m, d, l, resolution, ceiling);
+    const double D = linkClearance(m, d, l, resolution, m.options.motion.clearance);
     return D > resolution ? D - kMargin : 0.0;
-  };
-  double t0 = 0, D0 = clearanceAt(0), rate = 0;  // rate: dD/dt over the last step
-  for (;;) {
-    if (D0 <= 0) {  // near enough to touch: tested, then a step of the resolution (the last onto until)
+  }
+  // after an evaluation at k.t0 (the hand still posed there): the next one, or done; false when
+  // link l touches the object there
+  bool plan(int l, LinkMarch& k) const {
+    const double until = s.until[l], v = std::max(s.speed[l], 1e-12);
+    k.aimed = false;
+    if (k.D0 <= 0) {  // near enough to touch: tested, then a step of the resolution (the last onto until)
       poseLinkShapes(m, d, l);
       if (linkTouchesObject(m, d, l)) return false;
-      if (t0 >= until) return true;
-      t0 = std::min(until, t0 + resolution / v);
-      D0 = clearanceAt(t0);
-      continue;
+      k.done = k.t0 >= until;
+      k.next = std::min(until, k.t0 + resolution / v);
+      return true;
     }
-    const double one_sided = D0 / v;
-    if (t0 + one_sided >= until) return true;
+    const double one_sided = k.D0 / v;
+    k.done = k.t0 + one_sided >= until;
     // D0 + D0 + rate dt > v dt, with a tenth kept in hand
-    const double aimed = rate < v ? 0.9 * 2 * D0 / (v - rate) : 0.0;
-    if (aimed > 1.2 * one_sided) {
-      const double t1 = std::min(until, t0 + aimed);
-      const double D1 = clearanceAt(t1);
-      rate = (D1 - D0) / (t1 - t0);
-      if (D0 + D1 > v * (t1 - t0)) {
-        if (t1 >= until) return true;
-        t0 = t1, D0 = D1;
-        continue;
-      }
-    }
-    const double t1 = t0 + one_sided;
-    const double D1 = clearanceAt(t1);
-    rate = (D1 - D0) / one_sided;
-    t0 = t1, D0 = D1;
+    const double aimed = k.rate < v ? 0.9 * 2 * k.D0 / (v - k.rate) : 0.0;
+    k.aimed = aimed > 1.2 * one_sided;
+    k.next = k.aimed ? std::min(until, k.t0 + aimed) : k.t0 + one_sided;
+    return true;
   }
-}
+  // link l evaluated at k.next; false when it touches the object
+  bool step(int l, LinkMarch& k) const {
+    const double t1 = k.next, D1 = clearanceAt(l, t1);
+    k.rate = (D1 - k.D0) / (t1 - k.t0);
+    if (k.aimed && !(k.D0 + D1 > std::max(s.speed[l], 1e-12) * (t1 - k.t0))) {
+      // not shown free from both ends: on from the one-sided step
+      k.next = k.t0 + k.D0 / std::max(s.speed[l], 1e-12);
+      k.aimed = false;
+      return true;
+    }
+    k.t0 = t1, k.D0 = D1;
+    return plan(l, k);
+  }
+};
 
 }  // namespace
 
 bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
-  // the link that stopped the last sweep first: a blocked sweep is most often blocked by it again
+  // every link from t = 0, then always the one whose next evaluation comes first: a blocked
+  // sweep ends at its first touch, as soon as a march in time finds it
   const int links = int(m.hand.links.size());
-  int& first = d.motion.last_swept_blocker;
-  if (first >= 0 && first < links && s.until[first] >= 0 && !linkSweepFree(m, d, s, first, resolution)) return false;
-  for (int l = 0; l < links; ++l)
-    if (l != first && s.until[l] >= 0 && !linkSweepFree(m, d, s, l, resolution)) {
-      first = l;
-      return false;
-    }
-  return true;
+  const LinkSweep sweep{m, d, s, resolution};
+  std::vector<LinkMarch>& march = d.motion.march;
+  march.assign(links, LinkMarch{});
+  for (int l = 0; l < links; ++l) {
+    LinkMarch& k = march[size_t(l)];
+    k.done = s.until[l] < 0;
+    if (k.done) continue;
+    k.D0 = sweep.clearanceAt(l, 0.0);
+    if (!sweep.plan(l, k)) return false;
+  }
+  for (;;) {
+    int first = -1;
+    for (int l = 0; l < links; ++l)
+      if (!march[size_t(l)].done && (first < 0 || march[size_t(l)].next < march[size_t(first)].next)) first = l;
+    if (first < 0) return true;
+    if (!sweep.step(first, march[size_t(first)])) return false;
+  }
 }
 
 bool sweepSelfFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, const std::vector<double>& joint_speed, double step) {

@@ -43,7 +43,7 @@ struct HandSweep {
 // cannot be buried without crossing the surface first). Conservative advancement: a link at
 // distance D is free while its points move less than D; nearer than `resolution` it is tested
 // (FCL) at steps of that length; a step is certified from both its ends (swept_clearance.cpp).
-// Link by link, the one that stopped the last sweep first (d.motion.last_swept_blocker).
+// The links march together in time (the one due first next), each with its own steps.
 // A pose of a sweep must leave the collision objects to poseLinkShapes (poseMotionHand, movePalm).
 bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution);
 // no link pair of MotionModel::self_pairs touches along the motion at samples where no link

@@ -1,0 +1,178 @@
+// The motion stage's distance bounds and sweeps (grasp/motion/swept_clearance.hpp) against
+// brute force: FCL's own distance and collide of every link shape with a BVH of its own of the
+// mesh, the open Barrett (cylinder, box and sphere links) at seeded poses round the can.
+#include <gtest/gtest.h>
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "graspgen/grasp/motion/approach.hpp"
+#include "graspgen/grasp/motion/motion_model.hpp"
+#include "graspgen/grasp/motion/swept_clearance.hpp"
+#include "motion_fixtures.hpp"
+
+using namespace graspgen;
+using namespace graspgen::motion_test;
+
+TEST(Motion, HandClearByNeverPassesAHandNearerThanTheClearanceOnTheBarrettsCylinders) {
+  // brute force against the fast path: the open Barrett (cylinder, box and sphere links) at 400
+  // seeded palm poses round the can, 3 to 20 cm from its axis; oracle: FCL's distance from each
+  // link shape to a BVH of its own of the mesh. Clear (handClearBy) must mean the oracle's least
+  // distance is at least the clearance; poses a cylinder alone keeps within it must be found
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const fcl::CollisionObjectd& object = f.object;
+  HandData& data = f.data;
+  HandCollisionData& cd = f.cd;
+  const double c = m.options.motion.clearance;
+  std::mt19937 rng(7);
+  int clear = 0, cylinder_within = 0, cylinder_within_refused = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Pose X = palmRoundTheCan(rng);
+    poseMotionHand(m, d, hand.q_rest, X);
+    const bool fast = handClearBy(m, d, c);
+    poseHand(hand, data, X, cd);
+    double least = 1e9, least_other = 1e9;
+    for (size_t l = 0; l < cd.objects.size(); ++l)
+      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
+        fcl::DistanceResultd res;
+        const double dist = fcl::distance(&object, cd.objects[l][i].get(), fcl::DistanceRequestd(), res);
+        least = std::min(least, dist);
+        if (hand.links[l].shapes[i].geometry->getNodeType() != fcl::GEOM_CYLINDER) least_other = std::min(least_other, dist);
+      }
+    if (fast) {
+      ++clear;
+      EXPECT_GE(least, c - 1e-6) << "pose " << k << ": clear, but a link is " << least << " m from the can";
+    }
+    if (least > 0 && least < c && least_other >= c) {
+      ++cylinder_within;
+      cylinder_within_refused += !fast;
+    }
+  }
+  EXPECT_GT(clear, 20);
+  EXPECT_GT(cylinder_within, 5) << "no pose where a cylinder alone is within the clearance: the test checks nothing";
+  EXPECT_EQ(cylinder_within_refused, cylinder_within);
+}
+
+TEST(Motion, LinkClearanceIsALowerBoundOfEachLinksDistanceOnTheBarrettsCylinders) {
+  // brute force against the fast path: the open Barrett at 400 seeded palm poses round the can;
+  // oracle: FCL's distance from each link shape to a BVH of its own of the mesh. linkClearance's
+  // value past its floor bounds the link's least distance from below (the sweeps' steps are that
+  // long); cylinder links between floor and ceiling (the capsule distance) must be met
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const fcl::CollisionObjectd& object = f.object;
+  HandData& data = f.data;
+  HandCollisionData& cd = f.cd;
+  const double floor = 1e-4, ceiling = m.options.motion.clearance;
+  std::mt19937 rng(8);
+  int bounded = 0, cylinders_between = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Pose X = palmRoundTheCan(rng);
+    poseMotionHand(m, d, hand.q_rest, X);
+    poseHand(hand, data, X, cd);
+    for (size_t l = 0; l < cd.objects.size(); ++l) {
+      double least = 1e9;
+      bool cylinder = false;
+      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
+        fcl::DistanceResultd res;
+        least = std::min(least, fcl::distance(&object, cd.objects[l][i].get(), fcl::DistanceRequestd(), res));
+        cylinder |= hand.links[l].shapes[i].geometry->getNodeType() == fcl::GEOM_CYLINDER;
+      }
+      const double fast = linkClearance(m, d, int(l), floor, ceiling);
+      if (fast <= floor) continue;
+      ++bounded;
+      ASSERT_LE(fast, least + 1e-6) << "pose " << k << ", " << hand.links[l].name << ": " << fast << " m clear, but " << least << " m from the can";
+      cylinders_between += cylinder && hand.links[l].shapes.size() == 1 && fast < ceiling && least < ceiling;
+    }
+  }
+  EXPECT_GT(bounded, 1000);
+  EXPECT_GT(cylinders_between, 20) << "no cylinder link between floor and ceiling: the capsule distance is not checked";
+}
+
+namespace {
+
+// brute force against the fast path: 300 seeded sweeps of the Barrett round the object, the palm
+// sliding 8 cm in a random direction while the fingers close from the open rest by a random
+// part of their range (the closing's kind of motion); oracle: FCL's collide of every link shape
+// with a BVH of its own of the mesh at 400 poses along the sweep. A sweep sweepFree passes
+// must touch at none of them; one it refuses must touch at some (to its resolution)
+void sweepsAgainstTheOracle(const TriangleMesh& mesh) {
+  OpenBarrettRoundTheCan f(mesh);
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const double resolution = m.options.contact_tolerance;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  int passed = 0, refused = 0, refused_unseen = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Pose X0 = palmRoundTheCan(rng);
+    // a random direction, half of them leaning toward the can's axis (so that many touch)
+    Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+    if (k % 2) dir = (dir - Vec3(X0.translation().x(), X0.translation().y(), 0).normalized()).normalized();
+    const double D = 0.08;
+    VecX q1 = hand.q_rest;
+    for (int a = 0; a < hand.nq(); ++a) q1[a] += unit(rng) * 0.5 * (hand.q_upper[a] - hand.q_rest[a]);
+    auto palmAt = [&](double t) { return palmBackedOff(X0, dir, -t * D); };
+    auto qAt = [&](double t) -> VecX { return hand.q_rest + t * (q1 - hand.q_rest); };
+    auto oracleTouches = [&](double t) {
+      forwardKinematics(hand, f.data, qAt(t));
+      poseHand(hand, f.data, palmAt(t), f.cd);
+      for (const auto& shapes : f.cd.objects)
+        for (const auto& o : shapes) {
+          fcl::CollisionResultd res;
+          if (fcl::collide(&f.object, o.get(), fcl::CollisionRequestd(), res) > 0) return true;
+        }
+      return false;
+    };
+    if (oracleTouches(0)) continue;  // a sweep must start outside the object
+    HandSweep sweep;
+    sweep.pose = [&](double t) { poseMotionHand(m, d, qAt(t), palmAt(t)); };
+    sweep.speed.assign(hand.links.size(), D);
+    for (size_t l = 0; l < hand.links.size(); ++l)
+      for (int a = 0; a < hand.nq(); ++a) sweep.speed[l] += std::abs(q1[a] - hand.q_rest[a]) * m.motion->reach[a][l];
+    sweep.until.assign(hand.links.size(), 1.0);
+    const bool fast = sweepFree(m, d, sweep, resolution);
+    bool touched = false;
+    for (int i = 0; i <= 400 && !touched; ++i) touched = oracleTouches(i / 400.0);
+    if (fast) {
+      ++passed;
+      EXPECT_FALSE(touched) << "sweep " << k << ": passed, but a link touches the can on the way";
+    } else {
+      ++refused;
+      refused_unseen += !touched;
+    }
+  }
+  std::printf("sweeps passed %d, refused %d (oracle free: %d)\n", passed, refused, refused_unseen);
+  EXPECT_GT(passed, 30);
+  EXPECT_GT(refused, 30) << "too few sweeps touch: the test checks little";
+  EXPECT_LE(refused_unseen, refused / 10) << "refused sweeps the oracle sees free";
+}
+
+}  // namespace
+
+TEST(Motion, SweepFreeNeverPassesASweepThatTouchesTheCanOnTheBarrett) { sweepsAgainstTheOracle(makeCylinder(0.035, 0.12, 32)); }
+
+TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
+  // 12 seeded 2 mm plates, 4 cm wide, round the can's place, each turned at random: a step
+  // certified too long jumps over one whole, and one link alone meets a plate
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  TriangleMesh plates;
+  for (int i = 0; i < 12; ++i) {
+    Pose X = Pose::Identity();
+    X.linear() = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    X.translation() = Vec3(0.08 * u(rng), 0.08 * u(rng), 0.06 * u(rng));
+    plates.append(makeBox(Vec3(0.04, 0.04, 0.002)).transformed(X));
+  }
+  sweepsAgainstTheOracle(plates);
+}
