@@ -271,6 +271,41 @@ TEST(SurfaceQuery, SegmentDistanceBeyondMatchesEveryTriangle) {
   EXPECT_GT(far, 100);
 }
 
+TEST(SurfaceQuery, DistanceBeyondWithACeilingMatchesEveryTriangle) {
+  // against every triangle of the horse: a point's distance exactly between floor and ceiling,
+  // at most floor below it, ceiling above it (the motion stage's capped ball bounds); a hint
+  // (good, bad or none) changes nothing; without a ceiling, the exact distance past floor
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const Aabb b = horse.bounds();
+  Rng rng(8);
+  int near = 0, between = 0, far = 0;
+  int hint = -1;
+  for (int i = 0; i < 800; ++i) {
+    const Vec3 p = pointAround(b, rng);
+    const double floor = rng.uniform(0.0, 0.008), ceiling = floor + rng.uniform(0.0, 0.02);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& f : horse.triangles)
+      brute = std::min(brute, (closestPointOnTriangle(p, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]) - p).squaredNorm());
+    brute = std::sqrt(brute);
+    for (int* h : {static_cast<int*>(nullptr), &hint}) {
+      const double got = q.distanceBeyond(p, floor, h, ceiling);
+      if (brute <= floor) {
+        ASSERT_LE(got, floor) << i;
+      } else if (brute < ceiling) {
+        ASSERT_NEAR(got, brute, 1e-12) << i;
+      } else {
+        ASSERT_DOUBLE_EQ(got, ceiling) << i;
+      }
+      if (brute > floor) ASSERT_NEAR(q.distanceBeyond(p, floor, h), brute, 1e-12) << i;
+    }
+    (brute <= floor ? near : brute < ceiling ? between : far)++;
+  }
+  EXPECT_GT(near, 20);
+  EXPECT_GT(between, 50);
+  EXPECT_GT(far, 100);
+}
+
 TEST(SurfaceQuery, HorseDefectsDoNotFoolTheVote) {
   // the horse has 24 non-manifold edges; points 0.3 mm off the surface along the face normal
   // must be outside, 0.3 mm inside must be inside (legs and ears are several mm thick)

@@ -209,16 +209,17 @@ double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double 
   return arg < 0 ? ceiling : std::sqrt(best);  // no triangle nearer than ceiling: ceiling itself
 }
 
-double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint) const {
+double SurfaceQuery::distanceBeyond(const Vec3& p, double floor, int* hint, double ceiling) const {
   auto d2Of = [&](int t) {
     const auto& f = mesh_->triangles[t];
     return (closestPointOnTriangle(p, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]) - p).squaredNorm();
   };
-  double best = std::numeric_limits<double>::infinity();
+  double best = ceiling * ceiling;  // no box farther is opened
   int arg = -1;
   nearestBeyond([&](const Aabb& box) { return box.squaredDistance(p); }, d2Of, [](int, double) { return false; },
                 floor > 0 ? floor * floor : 0.0, hint, best, arg);
-  return best < 0 ? std::min(floor, 0.0) : std::sqrt(best);
+  if (best < 0) return std::min(floor, 0.0);
+  return arg < 0 ? ceiling : std::sqrt(best);
 }
 
 namespace {

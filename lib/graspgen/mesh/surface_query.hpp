@@ -34,8 +34,10 @@ class SurfaceQuery {
   // search stops at the first triangle within floor: a clearance test that fails cheaply)
   // hint (in and out): a triangle to try first, then the nearest one found (-1: none). Queries
   // from nearby points in turn (a moving link) pass the same hint: its distance bounds the search
-  // from the start. The answer does not depend on it.
-  double distanceBeyond(const Vec3& p, double floor, int* hint = nullptr) const;
+  // from the start. The answer does not depend on it. With a ceiling: ceiling when the surface is
+  // farther (boxes beyond it are never opened: a test that a point is clear by that much).
+  double distanceBeyond(const Vec3& p, double floor, int* hint = nullptr,
+                        double ceiling = std::numeric_limits<double>::infinity()) const;
   // some surface point lies within dist of the segment [a, b] (the capsule of radius dist around
   // it meets the surface); only the tree boxes that near are opened
   bool segmentWithin(const Vec3& a, const Vec3& b, double dist) const;

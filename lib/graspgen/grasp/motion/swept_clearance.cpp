@@ -73,11 +73,13 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
   double clear = std::numeric_limits<double>::infinity();
   bool posed = false;
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
-    // the bounding ball: exact for a sphere, a lower bound for any shape
+    // the bounding ball, up to ceiling (a walk that opens no box farther): exact for a sphere, a
+    // lower bound for any shape; one clear by ceiling is done
     const auto& [c_L, r] = m.link_balls[l][i];
-    double bound = surface.distanceBeyond(X_OL * c_L, r + floor, &d.nearest_triangle[l][i]) - r;
+    const double ball = surface.distanceBeyond(X_OL * c_L, r + floor, &d.nearest_triangle[l][i], r + ceiling);
+    double bound = ball >= r + ceiling ? ceiling : ball - r;
     const ShapeBounds& sb = m.shape_bounds[l][i];
-    if (bound > ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
+    if (ball >= r + ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
     } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
       // its outer capsule (which holds it): the distance of its axis segment to the surface, up
       // to ceiling, less its radius; one tree walk (FCL's distance of a cylinder to a mesh costs
@@ -117,7 +119,7 @@ bool linkClearBy(const PlannerModel& m, PlannerData& d, int l, double c) {
   };
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
     const auto& [c_L, r] = m.link_balls[l][i];
-    if (surface.distanceBeyond(X_OL * c_L, r + c, &d.nearest_triangle[l][i]) - r >= c) continue;
+    if (surface.distanceBeyond(X_OL * c_L, r + c, &d.nearest_triangle[l][i], r + c) >= r + c) continue;
     const ShapeBounds& sb = m.shape_bounds[l][i];
     if (sb.kind == ShapeBounds::Kind::Sphere) {
       if (surface.surfaceDistance(X_OL * sb.a) - sb.r < c) return false;

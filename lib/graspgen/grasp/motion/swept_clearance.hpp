@@ -19,12 +19,11 @@ void poseMotionHand(const PlannerModel& m, PlannerData& d, const VecX& q, const 
 void movePalm(PlannerData& d, const Pose& X_OP);
 // link l's collision objects at d.X_OP and d.hand
 void poseLinkShapes(const PlannerModel& m, PlannerData& d, int l);
-// a lower bound on the distance from link l's shapes to the object surface when it exceeds floor,
-// else a value <= floor (the link may touch): bounding balls (exact for a sphere); for a shape
-// whose ball is within `ceiling` of the surface, a cylinder's capsule distance (up to ceiling),
-// a box grown by the MotionModel::levels, and FCL's distance for any other
-// shape (a mesh). Says nothing of a link buried in
-// the object.
+// a lower bound, up to ceiling, on the distance from link l's shapes to the object surface when it
+// exceeds floor, else a value <= floor (the link may touch): bounding balls (exact for a sphere);
+// for a shape whose ball is within `ceiling` of the surface, a cylinder's capsule distance, a
+// box grown by the MotionModel::levels, and FCL's distance for any other shape (a mesh). Says
+// nothing of a link buried in the object.
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling);
 // every shape of link l is at least c from the object surface: its bounding ball, a sphere's
 // exact distance, a cylinder's capsules (outer clear, inner near), a box grown by c (the
