@@ -297,7 +297,9 @@ TEST(SurfaceQuery, DistanceBeyondWithACeilingMatchesEveryTriangle) {
       } else {
         ASSERT_DOUBLE_EQ(got, ceiling) << i;
       }
-      if (brute > floor) ASSERT_NEAR(q.distanceBeyond(p, floor, h), brute, 1e-12) << i;
+      if (brute > floor) {
+        ASSERT_NEAR(q.distanceBeyond(p, floor, h), brute, 1e-12) << i;
+      }
     }
     (brute <= floor ? near : brute < ceiling ? between : far)++;
   }
