@@ -25,10 +25,7 @@ bin=${GRASPGEN:-$src/build/bin/graspgen}
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
 . scripts/bench_objects.sh  # the working folder is the repository
-glmark2_objects "$out/objects"
-"$bin" make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.09 > /dev/null
-printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/capsule.yaml"
-/usr/bin/python3 scripts/unseen_objects.py "$out/objects" > /dev/null
+table_objects "$out/objects" "$bin"
 declare -A path=([mug]=$src/objects/mug.yaml [horse]=$src/objects/horse.yaml)
 for o in cat asteroid_low asteroid_high capsule spool mushroom handle fandisk bottle ring; do path[$o]=$out/objects/$o.yaml; done
 table=(mug horse cat asteroid_low asteroid_high capsule)

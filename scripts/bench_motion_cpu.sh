@@ -18,10 +18,7 @@ contacts=${CONTACTS:-links}
 mkdir -p "$out/objects"
 export GRASPGEN_CACHE=${GRASPGEN_CACHE:-$out/cache}
 . scripts/bench_objects.sh  # the working folder is the repository
-glmark2_objects "$out/objects"
-"$bin" make-object capsule "$out/objects/capsule.obj" --radius 0.025 --height 0.09 > /dev/null
-printf 'mesh: capsule.obj\nscale: 1.0\n' > "$out/objects/capsule.yaml"
-/usr/bin/python3 scripts/unseen_objects.py "$out/objects" > /dev/null
+table_objects "$out/objects" "$bin"
 "$bin" hand-info "$src/hands/$hand/hand.yaml" > /dev/null  # the workspace spheres, into the cache
 read -r -a objects <<< "${OBJECTS:-asteroid_low capsule bottle cat ring asteroid_high}"
 echo "== graspgen $(git rev-parse --short HEAD), $hand $contacts, $(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg)"

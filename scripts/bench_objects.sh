@@ -9,3 +9,11 @@ glmark2_objects() {
   printf 'mesh: %s\ntarget_size: 0.10\n' "$glmark2_models/asteroid-low.3ds" > "$1/asteroid_low.yaml"
   printf 'mesh: %s\ntarget_size: 0.08\n' "$glmark2_models/asteroid-high.3ds" > "$1/asteroid_high.yaml"
 }
+# table_objects DIR GRASPGEN: the benchmark table's meshes nobody tuned on in DIR: glmark2's three,
+# a 5 x 9 cm capsule made by GRASPGEN (capsule.yaml) and scripts/unseen_objects.py's six
+table_objects() {
+  glmark2_objects "$1"
+  "$2" make-object capsule "$1/capsule.obj" --radius 0.025 --height 0.09 > /dev/null
+  printf 'mesh: capsule.obj\nscale: 1.0\n' > "$1/capsule.yaml"
+  /usr/bin/python3 scripts/unseen_objects.py "$1" > /dev/null
+}

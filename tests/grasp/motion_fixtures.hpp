@@ -1,7 +1,8 @@
 #pragma once
-// What the motion stage's tests share (test_motion.cpp, test_swept_clearance.cpp): a planner
-// model and data for a mesh and a hand, the shipped hands' paths, an oracle's own BVH of a mesh,
-// and the open Barrett round the can with seeded palm poses for the brute-force tests.
+// What the planner's tests share (test_motion.cpp, test_swept_clearance.cpp,
+// test_planner_stages.cpp): a planner model and data for a mesh and a hand, the shipped hands'
+// paths, an oracle's own BVH of a mesh, and the open Barrett round the can with seeded palm poses
+// for the brute-force tests.
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
 

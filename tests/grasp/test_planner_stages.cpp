@@ -22,41 +22,16 @@
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/mesh/object_model.hpp"
 #include "graspgen/mesh/primitives.hpp"
+#include "motion_fixtures.hpp"
 
 using namespace graspgen;
+using namespace graspgen::motion_test;
 
 namespace {
 
-// a hand, an object, the planner model over them and a thread's data (kept together: the model
-// refers to the others)
-struct Setup {
-  PlannerOptions options;
-  std::shared_ptr<const HandModel> hand;
-  std::shared_ptr<const HandWorkspace> workspace;
-  std::shared_ptr<const ObjectModel> object;
-  std::optional<PlannerModel> model;
-  std::optional<PlannerData> data;
-};
-
-std::unique_ptr<Setup> setup(const TriangleMesh& mesh, const std::string& hand, double sample_step,
-                             const PlannerOptions& options = {}) {
-  auto s = std::make_unique<Setup>();
-  s->hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/" + hand + "/hand.yaml");
-  ObjectModelOptions oo;
-  oo.sample_step = sample_step;
-  s->object = buildObjectModel(mesh, "test mesh", oo);
-  WorkspaceOptions wo;
-  wo.cache_dir = test::scratchDir("cache").string();
-  s->workspace = buildHandWorkspace(*s->hand, wo);
-  s->options = options;
-  s->model.emplace(makePlannerModel(*s->object, *s->hand, *s->workspace, s->options));
-  s->data.emplace(makePlannerData(*s->model));
-  return s;
-}
-
 // the SAH hand and a 4 cm sphere (20 * 16 faces), coarse samples: for the stages that read neither
 std::unique_ptr<Setup> sahAndSmallSphere(const PlannerOptions& options = {}) {
-  return setup(makeIcosphere(0.04, 2), "sah", 0.02, options);
+  return setup(makeIcosphere(0.04, 2), shipped("sah"), 0.02, options);
 }
 
 Pose palmAt(const Vec3& p) {
@@ -95,7 +70,7 @@ TEST(PlannerStages, TheStrategyIsTheOneTheOptionsName) {
     }
   }
   o.contacts = ContactKind::Pads;
-  const auto franka = setup(makeIcosphere(0.02, 2), "franka_hand", 0.01, o);
+  const auto franka = setup(makeIcosphere(0.02, 2), shipped("franka_hand"), 0.01, o);
   EXPECT_NE(dynamic_cast<const PadContacts*>(franka->model->strategy.get()), nullptr);
 }
 
@@ -137,7 +112,7 @@ TEST(PlannerStages, PlacePalmAgreesWithTheGeometryOfASphere) {
   // the links no finger moves lies outside the sphere, the palm must stand free; where one ball
   // lies wholly inside the inscribed polyhedron's ball, it is buried and the stage ends the frame
   const double R = 0.3;
-  const auto s = setup(makeIcosphere(R, 3), "sah", 0.05);
+  const auto s = setup(makeIcosphere(R, 3), shipped("sah"), 0.05);
   const PlannerModel& pm = *s->model;
   const FingertipContacts strategy;
   PlannerData& d = *s->data;
@@ -181,7 +156,7 @@ TEST(PlannerStages, BarrettFingertipsStopOnTheRodSurface) {
   const double rod = 0.008;
   PlannerOptions o;
   o.frames = FrameKind::Grid;
-  const auto s = setup(makeCylinder(rod, 0.2, 48), "barrett", 0.0065, o);
+  const auto s = setup(makeCylinder(rod, 0.2, 48), shipped("barrett"), 0.0065, o);
   const PlannerModel& pm = *s->model;
   const HandModel& hand = *s->hand;
   PlannerData& d = *s->data;
@@ -295,7 +270,7 @@ TEST(PlannerStages, EveryFrameEndsOnceAtTheStageItsCounterBelongsTo) {
       o.min_contacts = 2;
       o.torsional_friction = 0.01;
     }
-    const auto s = setup(makeCylinder(k.contacts == ContactKind::Pads ? 0.02 : 0.03, 0.12, 32), k.hand, 0.0065, o);
+    const auto s = setup(makeCylinder(k.contacts == ContactKind::Pads ? 0.02 : 0.03, 0.12, 32), shipped(k.hand), 0.0065, o);
     const auto frames = makeFrameSampler(*s->object, *s->hand, *s->workspace, o);
     std::map<FrameStage, int> seen;
     for (std::uint64_t f = 0; f < frames->size(); ++f) {

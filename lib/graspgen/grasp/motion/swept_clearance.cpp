@@ -177,6 +177,8 @@ struct LinkSweep {
   const HandSweep& s;
   double resolution;
 
+  // the most link l's points move per unit t (never 0: steps divide by it)
+  double speed(int l) const { return std::max(s.speed[l], 1e-12); }
   // a lower bound of link l's distance to the surface at t; 0 where it may touch (the hand posed at t)
   double clearanceAt(int l, double t) const {
     s.pose(t);
@@ -186,7 +188,7 @@ struct LinkSweep {
   // after an evaluation at k.t0 (the hand still posed there): the next one, or done; false when
   // link l touches the object there
   bool plan(int l, LinkMarch& k) const {
-    const double until = s.until[l], v = std::max(s.speed[l], 1e-12);
+    const double until = s.until[l], v = speed(l);
     k.aimed = false;
     if (k.D0 <= 0) {  // near enough to touch: tested, then a step of the resolution (the last onto until)
       poseLinkShapes(m, d, l);
@@ -207,9 +209,9 @@ struct LinkSweep {
   bool step(int l, LinkMarch& k) const {
     const double t1 = k.next, D1 = clearanceAt(l, t1);
     k.rate = (D1 - k.D0) / (t1 - k.t0);
-    if (k.aimed && !(k.D0 + D1 > std::max(s.speed[l], 1e-12) * (t1 - k.t0))) {
+    if (k.aimed && !(k.D0 + D1 > speed(l) * (t1 - k.t0))) {
       // not shown free from both ends: on from the one-sided step
-      k.next = k.t0 + k.D0 / std::max(s.speed[l], 1e-12);
+      k.next = k.t0 + k.D0 / speed(l);
       k.aimed = false;
       return true;
     }
