@@ -65,8 +65,8 @@ struct OpenBarrettRoundTheCan {
   fcl::CollisionObjectd object;
   HandData data;
   HandCollisionData cd;
-  explicit OpenBarrettRoundTheCan(const TriangleMesh& object_mesh = makeCylinder(0.035, 0.12, 32))
-      : mesh(object_mesh), s(setup(mesh, shipped("barrett"), 0.0065)), object(oracleMesh(mesh)),
+  explicit OpenBarrettRoundTheCan(const TriangleMesh& object_mesh = makeCylinder(0.035, 0.12, 32), const PlannerOptions& options = {})
+      : mesh(object_mesh), s(setup(mesh, shipped("barrett"), 0.0065, options)), object(oracleMesh(mesh)),
         data(makeHandData(*s->hand)), cd(makeHandCollisionData(*s->hand)) {
     forwardKinematics(*s->hand, data, s->hand->q_rest);
   }

@@ -1,6 +1,7 @@
 // The motion stage's distance bounds and sweeps (grasp/motion/swept_clearance.hpp) against
 // brute force: FCL's own distance and collide of every link shape with a BVH of its own of the
-// mesh, the open Barrett (cylinder, box and sphere links) at seeded poses round the can.
+// mesh, the open Barrett (cylinder, box and sphere links) at seeded poses round the can; and
+// the slide hand's fingertip driven at a thin plate, whose geometry says where it touches.
 #include <gtest/gtest.h>
 
 #include <fcl/narrowphase/collision.h>
@@ -10,6 +11,8 @@
 #include <cstdio>
 #include <random>
 
+#include "../slide_hand.hpp"
+#include "../test_temp.hpp"
 #include "graspgen/grasp/motion/approach.hpp"
 #include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/grasp/motion/swept_clearance.hpp"
@@ -105,8 +108,8 @@ namespace {
 // part of their range (the closing's kind of motion); oracle: FCL's collide of every link shape
 // with a BVH of its own of the mesh at 400 poses along the sweep. A sweep sweepFree passes
 // must touch at none of them; one it refuses must touch at some (to its resolution)
-void sweepsAgainstTheOracle(const TriangleMesh& mesh) {
-  OpenBarrettRoundTheCan f(mesh);
+void sweepsAgainstTheOracle(const TriangleMesh& mesh, const PlannerOptions& options = {}) {
+  OpenBarrettRoundTheCan f(mesh, options);
   const PlannerModel& m = *f.s->model;
   PlannerData& d = *f.s->data;
   const HandModel& hand = *f.s->hand;
@@ -164,7 +167,9 @@ TEST(Motion, SweepFreeNeverPassesASweepThatTouchesTheCanOnTheBarrett) { sweepsAg
 
 TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
   // 12 seeded 2 mm plates, 4 cm wide, round the can's place, each turned at random: a step
-  // certified too long jumps over one whole, and one link alone meets a plate
+  // certified too long jumps over one whole, and one link alone meets a plate. The clearance
+  // (the bounds' ceiling) is 4 cm so that certified steps are longer than a link is thick: at
+  // the default 1 cm a step twice too long still cannot carry a link past a plate
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   TriangleMesh plates;
@@ -174,5 +179,48 @@ TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
     X.translation() = Vec3(0.08 * u(rng), 0.08 * u(rng), 0.06 * u(rng));
     plates.append(makeBox(Vec3(0.04, 0.04, 0.002)).transformed(X));
   }
-  sweepsAgainstTheOracle(plates);
+  PlannerOptions options;
+  options.motion.clearance = 0.04;
+  sweepsAgainstTheOracle(plates, options);
+}
+
+TEST(Motion, SweepFreeNeverJumpsAFingertipOverAThinPlate) {
+  // the open slide hand (tests/slide_hand.hpp) slides 30 cm along +y; a 1 mm plate across y
+  // stands in the right fingertip's path only (x 2-8 cm, z 8.5-11.5 cm: the palm passes 6.5 cm
+  // below it, the left tip 6 cm aside), at 41 places 2 mm apart: whatever the phase of the
+  // march, the tip's sphere (2 cm) meets it. Far from everything a link's bound is the
+  // clearance (4 cm here), so the steps are long (up to 1.8 of it): a step certified when the
+  // tip could have moved more than D0 + D1 carries it over the plate at some of the places.
+  // Control: the same plate 5 mm above the tip's path lets every sweep pass
+  PlannerOptions options;
+  options.motion.clearance = 0.04;
+  const std::string hand = test::writeSlideHand(test::scratchDir("sweep_plate"), "slide");
+  int refused = 0, passed_above = 0;
+  const int places = 41;
+  for (int i = 0; i < places; ++i) {
+    const double y = 0.08 + 0.002 * i;
+    for (double z : {0.1, 0.13}) {
+      Pose X = Pose::Identity();
+      X.translation() = Vec3(0.05, y, z);
+      const auto s = setup(makeBox(Vec3(0.06, 0.001, 0.03)).transformed(X), hand, 0.005, options);
+      const PlannerModel& m = *s->model;
+      PlannerData& d = *s->data;
+      const VecX q = VecX::Zero(2);
+      HandSweep sweep;
+      sweep.pose = [&](double t) { poseMotionHand(m, d, q, palmBackedOff(Pose::Identity(), -Vec3::UnitY(), t * 0.3)); };
+      sweep.speed.assign(m.hand.links.size(), 0.3);
+      sweep.until.assign(m.hand.links.size(), 1.0);
+      sweep.pose(0.0);
+      ASSERT_TRUE(handClearBy(m, d, 0.06)) << "the hand must start 6 cm clear of the plate";
+      const bool free = sweepFree(m, d, sweep, m.options.contact_tolerance);
+      if (z == 0.1) {
+        refused += !free;
+        EXPECT_FALSE(free) << "plate at y = " << y << ": the tip's sphere crosses it, but the sweep passes";
+      } else {
+        passed_above += free;
+      }
+    }
+  }
+  EXPECT_EQ(refused, places);
+  EXPECT_EQ(passed_above, places) << "sweeps 5 mm clear of the plate refused: the test's geometry is off";
 }
