@@ -51,11 +51,12 @@ struct SlideGrasp {
   Grasp g;
 };
 
-SlideGrasp slideGrasp(const TriangleMesh& extra) {
+SlideGrasp slideGrasp(const TriangleMesh& extra, double retreat_distance = MotionOptions{}.retreat_distance) {
   TriangleMesh mesh = boxAt(Vec3(0.04, 0.04, 0.04), Vec3(0, 0, 0.1));
   mesh.append(extra);
   SlideGrasp sg;
   PlannerOptions o;
+  o.motion.retreat_distance = retreat_distance;
   o.motion.clearance = 0.011;  // half open leaves the tips 1 cm from the box: too near; 3/4 open, 1.5 cm
   sg.s = setup(mesh, test::writeSlideHand(test::scratchDir("slide"), "slide"), 0.005, o);
   PlannerData& d = *sg.s->data;
@@ -133,6 +134,39 @@ TEST(Motion, AGraspWhoseOnlyWayInIsBlockedIsDroppedAndCounted) {
     EXPECT_NEAR(mo.squeeze[0].second, 0.02 + o.squeeze_force / o.stiffness_linear, 1e-12);
     EXPECT_NEAR(mo.squeeze[1].second, 0.02 + o.squeeze_force / o.stiffness_linear, 1e-12);
   }
+}
+
+TEST(Motion, AWayInIsLookedForWhereTheHandCanAlsoGetOut) {
+  // oracle: the slide hand's retreats are 20 cm, the palm (12 x 4 cm) is the one link that does
+  // not touch. Up (+z) runs it into the box; a 12 x 4 cm plate at z = -0.15 (beyond the 10 cm
+  // approach) stops the reverse of the approach along the hand's axis (-z) and of the tilts
+  // toward +-x, which keep the wide palm over it; a 30 deg tilt toward +-y takes the palm
+  // 8.7 cm aside before it gets down there. The grasp is kept with that tilt as its way in and
+  // its reverse as the way out (the way in along the axis, free, has no way out). Boxed in (a
+  // floor 2 cm under the palm, walls 3 cm off its sides and ends) it has no way out at all:
+  // dropped as such, and no way in is looked for
+  SlideGrasp sg = slideGrasp(boxAt(Vec3(0.12, 0.04, 0.002), Vec3(0, 0, -0.15)), 0.2);
+  PlannerData& d = *sg.s->data;
+  ASSERT_TRUE(planGraspMotion(*sg.s->model, d, sg.g))
+      << "closing blocked " << d.outcome.counts.motion_closing_blocked << ", approach blocked " << d.outcome.counts.motion_approach_blocked
+      << ", retreat blocked " << d.outcome.counts.motion_retreat_blocked;
+  const GraspMotion& mo = sg.g.motion;
+  EXPECT_NEAR(mo.approach_O.z(), std::cos(M_PI / 6), 1e-9) << "a 30 deg tilt";
+  EXPECT_NEAR(mo.approach_O.x(), 0.0, 1e-9) << "toward +-y";
+  EXPECT_NEAR(mo.close_O.z(), 1.0, 1e-9) << "the close along the hand's axis, from the tilt's pre-grasp";
+  EXPECT_GT(mo.pregrasp_backoff, 0.0);
+  EXPECT_LT((mo.retreat_O + mo.approach_O).norm(), 1e-12) << "out the way it came in";
+
+  TriangleMesh boxed_in = boxAt(Vec3(0.24, 0.16, 0.002), Vec3(0, 0, -0.02));
+  for (double side : {-1.0, 1.0}) {
+    boxed_in.append(boxAt(Vec3(0.002, 0.16, 0.22), Vec3(0.09 * side, 0, 0.09)));
+    boxed_in.append(boxAt(Vec3(0.24, 0.002, 0.22), Vec3(0, 0.05 * side, 0.09)));
+  }
+  SlideGrasp boxed = slideGrasp(boxed_in, 0.2);
+  PlannerData& b = *boxed.s->data;
+  EXPECT_FALSE(planGraspMotion(*boxed.s->model, b, boxed.g));
+  EXPECT_EQ(b.outcome.counts.motion_retreat_blocked, 1u);
+  EXPECT_EQ(b.outcome.counts.motion_approach_blocked + b.outcome.counts.motion_closing_blocked + b.outcome.counts.motion_no_pregrasp, 0u);
 }
 
 TEST(Motion, ClosingThatSweepsALinkThroughTheObjectIsBlocked) {

@@ -54,7 +54,7 @@ struct PlannerStats {
   std::uint64_t motion_no_pregrasp = 0;       // no posture clear by the clearance, in place or backed off
   std::uint64_t motion_closing_blocked = 0;   // the closing touches the object or the hand itself
   std::uint64_t motion_approach_blocked = 0;  // the approach touches the object
-  std::uint64_t motion_retreat_blocked = 0;   // a way in, but no free way out
+  std::uint64_t motion_retreat_blocked = 0;   // no free way out (so no way in looked for)
   // frames reaching the filters, by number of fingers placed / contacts left after the filters
   std::array<std::uint64_t, 6> placed_histogram{}, contact_histogram{};  // index min(n, 5)
   std::vector<FingerStats> fingers;  // [fingers], planning order

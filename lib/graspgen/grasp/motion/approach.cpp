@@ -63,9 +63,11 @@ bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double 
   sweep.until.assign(links, 1.0);
   for (int l = 0; l < links; ++l)
     if (s.contact[l]) sweep.until[l] = sweep.speed[l] > c ? 1 - c / sweep.speed[l] : -1.0;
-  // a blocked close is most often blocked half way (a finger swept through the object): three
-  // poses tested first end it without the sweep's many steps up to there
-  for (const double t : {0.5, 0.25, 0.75}) {
+  // a blocked close is most often blocked half way (a finger swept through the object), else as
+  // the palm of a long backoff comes near (the Barrett on glmark2's asteroid-high: 97 % of the
+  // closes that passed the first three poses touched first at t in [0.75, 0.9]): poses tested
+  // first end it without the sweep's many steps up to there
+  for (const double t : {0.5, 0.25, 0.75, 0.8, 0.85, 0.9}) {
     sweep.pose(t);
     for (int l = 0; l < links; ++l)
       if (sweep.until[l] >= t) {

@@ -47,8 +47,9 @@ VecX squeezeOf(const PlannerModel& m, PlannerData& d, const Grasp& g) {
 // how many times a backoff found by doubling is halved toward the blocked one before it
 constexpr int kBackoffHalvings = 2;
 
-// how far a grasp's tries got: what is counted when none found a way in
-enum class Reached { Nothing, Pregrasp, Closing };
+// how far a grasp's tries got: what is counted when none found a way in (Out: no way out at all,
+// so none was looked for)
+enum class Reached { Nothing, Pregrasp, Closing, Out };
 
 // a way in: the approach along approach_O to the pre-grasp palm pose, backoff before the grasp's
 // along close_O, then the close along close_O (GraspMotion); q_pre its pre-grasp posture
@@ -77,11 +78,45 @@ void shortenBackoff(TryAt&& tryAt, double blocked, double free, WayIn& w, VecX& 
   q_pre = q_best;
 }
 
-// a free way in (pre-grasp, closing, approach) along one of the candidates: w and
-// d.motion.q_pre set
+// whether the hand can leave the grasp after coming in along a candidate: the way out
+// (chooseRetreat) is the reverse of the approach, else up; when up is blocked, the reverse of
+// each candidate, tested once when first asked
+class WayOut {
+ public:
+  WayOut(const PlannerModel& m, PlannerData& d, const std::vector<Vec3>& dirs)
+      : m_(m), d_(d), dirs_(dirs), up_(retreatFree(m, d, Vec3::UnitZ())), back_(dirs.size(), -1) {}
+  bool after(size_t k) {
+    if (up_) return true;
+    if (back_[k] < 0) back_[k] = retreatFree(m_, d_, -dirs_[k]);
+    return back_[k] != 0;
+  }
+  bool any() {
+    for (size_t k = 0; k < dirs_.size(); ++k)
+      if (after(k)) return true;
+    return false;
+  }
+
+ private:
+  const PlannerModel& m_;
+  PlannerData& d_;
+  const std::vector<Vec3>& dirs_;
+  bool up_;
+  std::vector<signed char> back_;  // [dirs] -1 untested, else the retreat along -dirs[k] is free
+};
+
+// a free way in (pre-grasp, closing, approach) along one of the candidates whose way out is free
+// (a way in with no way out is of no use, and the hooked closed fingers of a grasp on a rough
+// object often leave none: testing that first spares the search): w and d.motion.q_pre set
 bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, Reached& reached) {
   MotionScratch& s = d.motion;
   auto advance = [&](Reached r) { reached = std::max(reached, r); };
+  const ApproachCandidates candidates = approachCandidates(m, g);
+  const std::vector<Vec3>& dirs = candidates.dirs;
+  WayOut out(m, d, dirs);
+  if (!out.any()) {
+    reached = Reached::Out;
+    return false;
+  }
   // in place: the posture and its closing do not depend on the approach
   bool in_place = false;
   const bool clear_in_place = clearPregrasp(m, d, s.X_grasp);
@@ -91,8 +126,6 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     if (in_place) advance(Reached::Closing);
   }
   const VecX q_in_place = s.q_pre;
-  const ApproachCandidates candidates = approachCandidates(m, g);
-  const std::vector<Vec3>& dirs = candidates.dirs;
   // the open hand backed off by b along dirs[k]: its posture clear, its closing and approach
   // free. Along the hand's own axis (k = 0), a pre-grasp whose close is free but whose approach
   // is blocked is also tried from every other candidate: lift, then slide. When the open fingers
@@ -107,13 +140,13 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     advance(Reached::Pregrasp);
     if (!closingFree(m, d, a, b)) return false;
     advance(Reached::Closing);
-    if (approachFree(m, d, a, X_pre)) {
+    if (out.after(k) && approachFree(m, d, a, X_pre)) {
       w = {a, a, b};
       return true;
     }
     if (k != 0) return false;
     for (size_t j = 1; j < dirs.size(); ++j)
-      if (approachFree(m, d, dirs[j], X_pre)) {
+      if (out.after(j) && approachFree(m, d, dirs[j], X_pre)) {
         w = {dirs[j], a, b};
         return true;
       }
@@ -126,8 +159,9 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
   // clear in place
   auto alongCandidate = [&](size_t k) {
     const Vec3& a = dirs[k];
+    if (k != 0 && !out.after(k)) return false;  // every way in along it would come in along it
     s.q_pre = q_in_place;
-    if (in_place && approachFree(m, d, a, 0.0)) {
+    if (in_place && out.after(k) && approachFree(m, d, a, 0.0)) {
       w = {a, a, 0.0};
       return true;
     }
@@ -163,7 +197,7 @@ bool planGraspMotion(const PlannerModel& m, PlannerData& d, Grasp& g) {
   PlannerStats& st = d.outcome.counts;
   const bool in = findWayIn(m, d, g, w, reached);
   if (!in || !chooseRetreat(m, d, w.approach_O, r_O)) {
-    ++(in ? st.motion_retreat_blocked
+    ++(in || reached == Reached::Out ? st.motion_retreat_blocked
           : reached == Reached::Nothing ? st.motion_no_pregrasp
           : reached == Reached::Pregrasp ? st.motion_closing_blocked
                                          : st.motion_approach_blocked);
