@@ -56,6 +56,7 @@ enum class Reached { Nothing, Pregrasp, Closing, Out };
 struct WayIn {
   Vec3 approach_O = Vec3::Zero(), close_O = Vec3::Zero();
   double backoff = 0;
+  Vec3 retreat_O = Vec3::Zero();  // the way out after it (WayOut)
 };
 
 // the way in w and its pre-grasp q_pre, found at backoff `free` (tryAt(free) true), with the
@@ -77,32 +78,6 @@ void shortenBackoff(TryAt&& tryAt, double blocked, double free, WayIn& w, VecX& 
   w = best;
   q_pre = q_best;
 }
-
-// whether the hand can leave the grasp after coming in along a candidate: the way out
-// (chooseRetreat) is the reverse of the approach, else up; when up is blocked, the reverse of
-// each candidate, tested once when first asked
-class WayOut {
- public:
-  WayOut(const PlannerModel& m, PlannerData& d, const std::vector<Vec3>& dirs)
-      : m_(m), d_(d), dirs_(dirs), up_(retreatFree(m, d, Vec3::UnitZ())), back_(dirs.size(), -1) {}
-  bool after(size_t k) {
-    if (up_) return true;
-    if (back_[k] < 0) back_[k] = retreatFree(m_, d_, -dirs_[k]);
-    return back_[k] != 0;
-  }
-  bool any() {
-    for (size_t k = 0; k < dirs_.size(); ++k)
-      if (after(k)) return true;
-    return false;
-  }
-
- private:
-  const PlannerModel& m_;
-  PlannerData& d_;
-  const std::vector<Vec3>& dirs_;
-  bool up_;
-  std::vector<signed char> back_;  // [dirs] -1 untested, else the retreat along -dirs[k] is free
-};
 
 // a free way in (pre-grasp, closing, approach) along one of the candidates whose way out is free
 // (a way in with no way out is of no use, and the hooked closed fingers of a grasp on a rough
@@ -141,13 +116,13 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     if (!closingFree(m, d, a, b)) return false;
     advance(Reached::Closing);
     if (out.after(k) && approachFree(m, d, a, X_pre)) {
-      w = {a, a, b};
+      w = {a, a, b, out.retreat(k)};
       return true;
     }
     if (k != 0) return false;
     for (size_t j = 1; j < dirs.size(); ++j)
       if (out.after(j) && approachFree(m, d, dirs[j], X_pre)) {
-        w = {dirs[j], a, b};
+        w = {dirs[j], a, b, out.retreat(j)};
         return true;
       }
     return false;
@@ -162,7 +137,7 @@ bool findWayIn(const PlannerModel& m, PlannerData& d, const Grasp& g, WayIn& w, 
     if (k != 0 && !out.after(k)) return false;  // every way in along it would come in along it
     s.q_pre = q_in_place;
     if (in_place && out.after(k) && approachFree(m, d, a, 0.0)) {
-      w = {a, a, 0.0};
+      w = {a, a, 0.0, out.retreat(k)};
       return true;
     }
     if (k >= 2 && clear_in_place) return false;
@@ -192,15 +167,13 @@ bool planGraspMotion(const PlannerModel& m, PlannerData& d, Grasp& g) {
   s.X_grasp = d.X_OP;
   markContactLinks(m, d, g);
   WayIn w;
-  Vec3 r_O;
   Reached reached = Reached::Nothing;
   PlannerStats& st = d.outcome.counts;
-  const bool in = findWayIn(m, d, g, w, reached);
-  if (!in || !chooseRetreat(m, d, w.approach_O, r_O)) {
-    ++(in || reached == Reached::Out ? st.motion_retreat_blocked
-          : reached == Reached::Nothing ? st.motion_no_pregrasp
-          : reached == Reached::Pregrasp ? st.motion_closing_blocked
-                                         : st.motion_approach_blocked);
+  if (!findWayIn(m, d, g, w, reached)) {
+    ++(reached == Reached::Out        ? st.motion_retreat_blocked
+       : reached == Reached::Nothing  ? st.motion_no_pregrasp
+       : reached == Reached::Pregrasp ? st.motion_closing_blocked
+                                      : st.motion_approach_blocked);
     return d.outcome.end(FrameStage::Motion, &PlannerStats::no_way_in);
   }
   const MotionOptions& o = m.options.motion;
@@ -212,7 +185,7 @@ bool planGraspMotion(const PlannerModel& m, PlannerData& d, Grasp& g) {
   mo.approach_distance = o.approach_distance;
   mo.pregrasp_backoff = w.backoff;
   mo.close_O = w.close_O;
-  mo.retreat_O = r_O;
+  mo.retreat_O = w.retreat_O;
   mo.retreat_distance = o.retreat_distance;
   return true;
 }

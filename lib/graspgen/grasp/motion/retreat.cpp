@@ -20,12 +20,28 @@ bool retreatFree(const PlannerModel& m, PlannerData& d, const Vec3& r_O) {
   return sweepFree(m, d, sweep, m.options.contact_tolerance);
 }
 
-bool chooseRetreat(const PlannerModel& m, PlannerData& d, const Vec3& a_O, Vec3& r_O) {
-  for (const Vec3& r : {Vec3(-a_O), Vec3(Vec3::UnitZ())})
-    if (retreatFree(m, d, r)) {
-      r_O = r;
-      return true;
-    }
+WayOut::WayOut(const PlannerModel& m, PlannerData& d, const std::vector<Vec3>& dirs)
+    : m_(m), d_(d), dirs_(dirs), back_(dirs.size(), -1) {}
+
+bool WayOut::upFree() {
+  if (up_ < 0) up_ = retreatFree(m_, d_, Vec3::UnitZ());
+  return up_ != 0;
+}
+
+bool WayOut::after(std::size_t k) {
+  if (back_[k] < 0 && up_ == 1) return true;  // which of the two: retreat(k)'s to sweep
+  if (back_[k] < 0) back_[k] = retreatFree(m_, d_, -dirs_[k]);
+  return back_[k] != 0 || upFree();
+}
+
+Vec3 WayOut::retreat(std::size_t k) {
+  if (back_[k] < 0) back_[k] = retreatFree(m_, d_, -dirs_[k]);
+  return back_[k] ? Vec3(-dirs_[k]) : Vec3(Vec3::UnitZ());
+}
+
+bool WayOut::any() {
+  for (std::size_t k = 0; k < dirs_.size(); ++k)
+    if (after(k)) return true;
   return false;
 }
 
