@@ -165,11 +165,10 @@ void sweepsAgainstTheOracle(const TriangleMesh& mesh, const PlannerOptions& opti
 
 TEST(Motion, SweepFreeNeverPassesASweepThatTouchesTheCanOnTheBarrett) { sweepsAgainstTheOracle(makeCylinder(0.035, 0.12, 32)); }
 
-TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
-  // 12 seeded 2 mm plates, 4 cm wide, round the can's place, each turned at random: a step
-  // certified too long jumps over one whole, and one link alone meets a plate. The clearance
-  // (the bounds' ceiling) is 4 cm so that certified steps are longer than a link is thick: at
-  // the default 1 cm a step twice too long still cannot carry a link past a plate
+namespace {
+
+// 12 seeded 2 mm plates, 4 cm wide, round the can's place, each turned at random
+TriangleMesh thinPlates() {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   TriangleMesh plates;
@@ -179,6 +178,17 @@ TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
     X.translation() = Vec3(0.08 * u(rng), 0.08 * u(rng), 0.06 * u(rng));
     plates.append(makeBox(Vec3(0.04, 0.04, 0.002)).transformed(X));
   }
+  return plates;
+}
+
+}  // namespace
+
+TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
+  // 12 seeded 2 mm plates, 4 cm wide, round the can's place, each turned at random: a step
+  // certified too long jumps over one whole, and one link alone meets a plate. The clearance
+  // (the bounds' ceiling) is 4 cm so that certified steps are longer than a link is thick: at
+  // the default 1 cm a step twice too long still cannot carry a link past a plate
+  const TriangleMesh plates = thinPlates();
   PlannerOptions options;
   options.motion.clearance = 0.04;
   sweepsAgainstTheOracle(plates, options);
@@ -223,4 +233,50 @@ TEST(Motion, SweepFreeNeverJumpsAFingertipOverAThinPlate) {
   }
   EXPECT_EQ(refused, places);
   EXPECT_EQ(passed_above, places) << "sweeps 5 mm clear of the plate refused: the test's geometry is off";
+}
+
+namespace {
+
+// a grasp's retreats all leave its pose: sweepStart's bounds kept in HandSweep::start must not
+// change a verdict. 60 seeded poses of the open Barrett round the can's place, each swept 20 cm
+// rigidly in 8 seeded directions (every other one toward the can's axis), with the start kept
+// and found afresh
+void keptStartsAgainstFreshOnes(const TriangleMesh& mesh) {
+  OpenBarrettRoundTheCan f(mesh);
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int free = 0, blocked = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose X0 = palmRoundTheCan(rng);
+    forwardKinematics(hand, d.hand, hand.q_rest);
+    std::vector<double> start;
+    for (int j = 0; j < 8; ++j) {
+      Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+      if (j % 2) dir = (dir - Vec3(X0.translation().x(), X0.translation().y(), 0).normalized()).normalized();  // toward the can
+      HandSweep sweep;
+      sweep.pose = [&](double t) { movePalm(d, palmBackedOff(X0, dir, -t * 0.2)); };
+      sweep.speed.assign(hand.links.size(), 0.2);
+      sweep.until.assign(hand.links.size(), 1.0);
+      sweep.until[0] = -1;  // one link left out, as a retreat leaves the contact links
+      sweep.pose(0.0);
+      if (!handClearBy(m, d, 0.0)) break;  // a sweep must start outside the object
+      if (start.empty()) start = sweepStart(m, d, sweep, m.options.contact_tolerance);
+      const bool fresh = sweepFree(m, d, sweep, m.options.contact_tolerance);
+      sweep.start = start;
+      EXPECT_EQ(sweepFree(m, d, sweep, m.options.contact_tolerance), fresh) << "pose " << k << ", direction " << j;
+      (fresh ? free : blocked) += 1;
+    }
+  }
+  EXPECT_GT(free, 50);
+  EXPECT_GT(blocked, 30);
+}
+
+}  // namespace
+
+TEST(Motion, SweepsFromOneKeptStartGiveTheVerdictsOfSweepsFromScratch) {
+  keptStartsAgainstFreshOnes(makeCylinder(0.035, 0.12, 32));
+  keptStartsAgainstFreshOnes(thinPlates());  // where a step one bound too long jumps a plate
 }

@@ -29,11 +29,13 @@ class WayOut {
 
  private:
   bool upFree();
+  bool free(const Vec3& r_O);  // retreatFree, from the bounds at the grasp found once
   const PlannerModel& m_;
   PlannerData& d_;
   const std::vector<Vec3>& dirs_;
   signed char up_ = -1;            // -1 untested, else the retreat up is free
   std::vector<signed char> back_;  // [dirs] the same for the reverse of dirs[k]
+  std::vector<double> start_;      // [links] the retreats' bounds at the grasp (HandSweep::start)
 };
 
 }  // namespace graspgen

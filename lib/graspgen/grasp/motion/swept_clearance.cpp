@@ -222,6 +222,14 @@ struct LinkSweep {
 
 }  // namespace
 
+std::vector<double> sweepStart(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
+  const LinkSweep sweep{m, d, s, resolution};
+  std::vector<double> start(m.hand.links.size(), 0.0);
+  for (size_t l = 0; l < start.size(); ++l)
+    if (s.until[l] >= 0) start[l] = sweep.clearanceAt(int(l), 0.0);
+  return start;
+}
+
 bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
   // every link from t = 0, then always the one whose next evaluation comes first: a blocked
   // sweep ends at its first touch, as soon as a march in time finds it
@@ -229,11 +237,12 @@ bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double
   const LinkSweep sweep{m, d, s, resolution};
   std::vector<LinkMarch>& march = d.motion.march;
   march.assign(links, LinkMarch{});
+  if (!s.start.empty()) s.pose(0.0);  // where a link's first step is tested (plan)
   for (int l = 0; l < links; ++l) {
     LinkMarch& k = march[size_t(l)];
     k.done = s.until[l] < 0;
     if (k.done) continue;
-    k.D0 = sweep.clearanceAt(l, 0.0);
+    k.D0 = s.start.empty() ? sweep.clearanceAt(l, 0.0) : s.start[size_t(l)];
     if (!sweep.plan(l, k)) return false;
   }
   for (;;) {

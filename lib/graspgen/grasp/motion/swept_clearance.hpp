@@ -37,7 +37,12 @@ bool handClearBy(const PlannerModel& m, PlannerData& d, double c);
 struct HandSweep {
   std::function<void(double)> pose;
   std::vector<double> speed, until;
+  // [links] the bounds sweepFree starts from (sweepStart), kept for sweeps that leave one pose
+  // with the same links checked (a grasp's retreats); empty: found at t = 0
+  std::vector<double> start;
 };
+// the bounds at t = 0 that sweepFree starts s from (HandSweep::start)
+std::vector<double> sweepStart(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution);
 // no checked link touches the object over the motion, which must start outside it (a link
 // cannot be buried without crossing the surface first). Conservative advancement: a link at
 // distance D is free while its points move less than D; nearer than `resolution` it is tested
