@@ -280,3 +280,36 @@ TEST(Motion, SweepsFromOneKeptStartGiveTheVerdictsOfSweepsFromScratch) {
   keptStartsAgainstFreshOnes(makeCylinder(0.035, 0.12, 32));
   keptStartsAgainstFreshOnes(thinPlates());  // where a step one bound too long jumps a plate
 }
+
+TEST(Motion, KeptStartsDecideAsFreshOnesWhereABoundTooFarJumpsAPlate) {
+  // the open slide hand's right tip (r 1 cm at x = 0.05, z = 0.1) 0.5-3.5 cm short of a 1 mm plate
+  // across +y (x 2-8 cm, z 8.5-11.5 cm), clearance 4 cm: the first sweep leaves away from the
+  // plate (-y), then toward it (+y, blocked) and aslant. Kept start bounds found anywhere but at
+  // the start (e.g. 10 cm away, where they are the whole clearance) carry the tip over the plate
+  PlannerOptions options;
+  options.motion.clearance = 0.04;
+  const std::string hand = test::writeSlideHand(test::scratchDir("kept_start"), "slide");
+  int blocked = 0;
+  for (int i = 0; i < 16; ++i) {
+    const double gap = 0.005 + 0.002 * i;
+    Pose X = Pose::Identity();
+    X.translation() = Vec3(0.05, 0.01 + gap + 0.0005, 0.1);
+    const auto s = setup(makeBox(Vec3(0.06, 0.001, 0.03)).transformed(X), hand, 0.005, options);
+    const PlannerModel& m = *s->model;
+    PlannerData& d = *s->data;
+    const VecX q = VecX::Zero(2);
+    std::vector<double> start;
+    for (const Vec3& dir : {Vec3(-Vec3::UnitY()), Vec3(Vec3::UnitY()), Vec3(0.3, 1, 0).normalized(), Vec3(-0.3, 1, 0.2).normalized()}) {
+      HandSweep sweep;
+      sweep.pose = [&](double t) { poseMotionHand(m, d, q, palmBackedOff(Pose::Identity(), dir, -t * 0.2)); };
+      sweep.speed.assign(m.hand.links.size(), 0.2);
+      sweep.until.assign(m.hand.links.size(), 1.0);
+      if (start.empty()) start = sweepStart(m, d, sweep, m.options.contact_tolerance);
+      const bool fresh = sweepFree(m, d, sweep, m.options.contact_tolerance);
+      sweep.start = start;
+      EXPECT_EQ(sweepFree(m, d, sweep, m.options.contact_tolerance), fresh) << "gap " << gap << ", direction " << dir.transpose();
+      blocked += !fresh;
+    }
+  }
+  EXPECT_GE(blocked, 16) << "the sweeps toward the plate must be blocked";
+}
