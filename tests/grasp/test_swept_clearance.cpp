@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
+#include <string>
 
 #include "../slide_hand.hpp"
 #include "../test_temp.hpp"
@@ -194,6 +196,31 @@ TEST(Motion, SweepFreeNeverPassesASweepThatCrossesThinPlatesOnTheBarrett) {
   sweepsAgainstTheOracle(plates, options);
 }
 
+namespace {
+
+// the hand at q, its palm moved rigidly from X0 by D along dir over t in [0, 1], every link checked
+HandSweep rigidSweep(const PlannerModel& m, PlannerData& d, const VecX& q, const Pose& X0, const Vec3& dir, double D) {
+  HandSweep sweep;
+  sweep.pose = [&m, &d, q, X0, dir, D](double t) { poseMotionHand(m, d, q, palmBackedOff(X0, dir, -t * D)); };
+  sweep.speed.assign(m.hand.links.size(), D);
+  sweep.until.assign(m.hand.links.size(), 1.0);
+  return sweep;
+}
+
+// the slide hand (tests/slide_hand.hpp, written once into a scratch folder by the caller) and a
+// 1 mm plate across y centred at (0.05, y, z), x 2-8 cm and 3 cm tall: in the path of the right
+// fingertip (r 1 cm at x = 0.05, z = 0.1) of the open hand moved along +y; clearance 4 cm, so far
+// from the plate the links' bounds and steps are long
+std::unique_ptr<Setup> slideHandBeforeAPlate(const std::string& hand, double y, double z) {
+  PlannerOptions options;
+  options.motion.clearance = 0.04;
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(0.05, y, z);
+  return setup(makeBox(Vec3(0.06, 0.001, 0.03)).transformed(X), hand, 0.005, options);
+}
+
+}  // namespace
+
 TEST(Motion, SweepFreeNeverJumpsAFingertipOverAThinPlate) {
   // the open slide hand (tests/slide_hand.hpp) slides 30 cm along +y; a 1 mm plate across y
   // stands in the right fingertip's path only (x 2-8 cm, z 8.5-11.5 cm: the palm passes 6.5 cm
@@ -202,24 +229,16 @@ TEST(Motion, SweepFreeNeverJumpsAFingertipOverAThinPlate) {
   // clearance (4 cm here), so the steps are long (up to 1.8 of it): a step certified when the
   // tip could have moved more than D0 + D1 carries it over the plate at some of the places.
   // Control: the same plate 5 mm above the tip's path lets every sweep pass
-  PlannerOptions options;
-  options.motion.clearance = 0.04;
   const std::string hand = test::writeSlideHand(test::scratchDir("sweep_plate"), "slide");
   int refused = 0, passed_above = 0;
   const int places = 41;
   for (int i = 0; i < places; ++i) {
     const double y = 0.08 + 0.002 * i;
     for (double z : {0.1, 0.13}) {
-      Pose X = Pose::Identity();
-      X.translation() = Vec3(0.05, y, z);
-      const auto s = setup(makeBox(Vec3(0.06, 0.001, 0.03)).transformed(X), hand, 0.005, options);
+      const auto s = slideHandBeforeAPlate(hand, y, z);
       const PlannerModel& m = *s->model;
       PlannerData& d = *s->data;
-      const VecX q = VecX::Zero(2);
-      HandSweep sweep;
-      sweep.pose = [&](double t) { poseMotionHand(m, d, q, palmBackedOff(Pose::Identity(), -Vec3::UnitY(), t * 0.3)); };
-      sweep.speed.assign(m.hand.links.size(), 0.3);
-      sweep.until.assign(m.hand.links.size(), 1.0);
+      const HandSweep sweep = rigidSweep(m, d, VecX::Zero(2), Pose::Identity(), Vec3::UnitY(), 0.3);
       sweep.pose(0.0);
       ASSERT_TRUE(handClearBy(m, d, 0.06)) << "the hand must start 6 cm clear of the plate";
       const bool free = sweepFree(m, d, sweep, m.options.contact_tolerance);
@@ -251,15 +270,11 @@ void keptStartsAgainstFreshOnes(const TriangleMesh& mesh) {
   int free = 0, blocked = 0;
   for (int k = 0; k < 60; ++k) {
     const Pose X0 = palmRoundTheCan(rng);
-    forwardKinematics(hand, d.hand, hand.q_rest);
     std::vector<double> start;
     for (int j = 0; j < 8; ++j) {
       Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
       if (j % 2) dir = (dir - Vec3(X0.translation().x(), X0.translation().y(), 0).normalized()).normalized();  // toward the can
-      HandSweep sweep;
-      sweep.pose = [&](double t) { movePalm(d, palmBackedOff(X0, dir, -t * 0.2)); };
-      sweep.speed.assign(hand.links.size(), 0.2);
-      sweep.until.assign(hand.links.size(), 1.0);
+      HandSweep sweep = rigidSweep(m, d, hand.q_rest, X0, dir, 0.2);
       sweep.until[0] = -1;  // one link left out, as a retreat leaves the contact links
       sweep.pose(0.0);
       if (!handClearBy(m, d, 0.0)) break;  // a sweep must start outside the object
@@ -286,24 +301,16 @@ TEST(Motion, KeptStartsDecideAsFreshOnesWhereABoundTooFarJumpsAPlate) {
   // across +y (x 2-8 cm, z 8.5-11.5 cm), clearance 4 cm: the first sweep leaves away from the
   // plate (-y), then toward it (+y, blocked) and aslant. Kept start bounds found anywhere but at
   // the start (e.g. 10 cm away, where they are the whole clearance) carry the tip over the plate
-  PlannerOptions options;
-  options.motion.clearance = 0.04;
   const std::string hand = test::writeSlideHand(test::scratchDir("kept_start"), "slide");
   int blocked = 0;
   for (int i = 0; i < 16; ++i) {
     const double gap = 0.005 + 0.002 * i;
-    Pose X = Pose::Identity();
-    X.translation() = Vec3(0.05, 0.01 + gap + 0.0005, 0.1);
-    const auto s = setup(makeBox(Vec3(0.06, 0.001, 0.03)).transformed(X), hand, 0.005, options);
+    const auto s = slideHandBeforeAPlate(hand, 0.01 + gap + 0.0005, 0.1);
     const PlannerModel& m = *s->model;
     PlannerData& d = *s->data;
-    const VecX q = VecX::Zero(2);
     std::vector<double> start;
     for (const Vec3& dir : {Vec3(-Vec3::UnitY()), Vec3(Vec3::UnitY()), Vec3(0.3, 1, 0).normalized(), Vec3(-0.3, 1, 0.2).normalized()}) {
-      HandSweep sweep;
-      sweep.pose = [&](double t) { poseMotionHand(m, d, q, palmBackedOff(Pose::Identity(), dir, -t * 0.2)); };
-      sweep.speed.assign(m.hand.links.size(), 0.2);
-      sweep.until.assign(m.hand.links.size(), 1.0);
+      HandSweep sweep = rigidSweep(m, d, VecX::Zero(2), Pose::Identity(), dir, 0.2);
       if (start.empty()) start = sweepStart(m, d, sweep, m.options.contact_tolerance);
       const bool fresh = sweepFree(m, d, sweep, m.options.contact_tolerance);
       sweep.start = start;
