@@ -189,6 +189,88 @@ TEST(Motion, ClosingThatSweepsALinkThroughTheObjectIsBlocked) {
   }
 }
 
+TEST(Motion, TheClosingsProbesAreAScreenOnlyTheSweepDecides) {
+  // oracle: closing from the open rest with the palm backed off 10 cm along +z, the left tip's
+  // centre runs from (-0.05, 0) to (-0.03, 0.1) (x, z), at t = 0.625 through (-0.0375, 0.0625):
+  // a 2 mm cube there is 11.6 mm from the tip's centre at the probes t = 0.5 and 0.75 (clear of
+  // its 1 cm), and no other link comes near it. The probes pass, the sweep does not; moved out
+  // to x = -0.1 both pass. A way in is kept only once its close is swept (findWayIn)
+  for (double x : {-0.1, -0.0375}) {
+    SlideGrasp sg = slideGrasp(boxAt(Vec3(0.002, 0.002, 0.002), Vec3(x, 0, 0.0625)));
+    const PlannerModel& m = *sg.s->model;
+    PlannerData& d = *sg.s->data;
+    d.motion.q_grasp = d.q;
+    d.motion.X_grasp = d.X_OP;
+    d.motion.contact.assign(m.hand.links.size(), 1);
+    d.motion.q_pre = m.hand.q_rest;
+    const Vec3 a = Vec3::UnitZ();
+    EXPECT_TRUE(closingProbesFree(m, d, a, 0.1)) << x;
+    EXPECT_EQ(closingFree(m, d, a, 0.1), x < -0.05) << x;
+  }
+}
+
+TEST(Motion, AWayInFoundWithTheClosingsProbesIsKeptOnlyOnceItsCloseIsSwept) {
+  // oracle: a bar at x in [-0.068, -0.058], z in [0.04, 0.095] keeps the left tip's pre-grasp
+  // (r 1 cm, x = -0.04 half open) from the 1.1 cm clearance in place and backed off along +z by
+  // 1.1, 2.2, 4.4, 6.6 and 7.7 cm (7.7: the close's probe t = 0.5 touches the cube below);
+  // backed off 8.8 cm it is clear and the approach free, and the close's probes pass, but its
+  // sweep drives the tip through a 1 mm cube at (-0.03375, 0.067), its path at t = 0.625. Along
+  // +z there is no way in; whatever way the search finds, its close re-sampled every 0.25 % is
+  // free (FCL's boolean test of each link, a BVH of its own of the mesh; the tips, which touch at
+  // the grasp, may touch in the last 10 %)
+  TriangleMesh extra = boxAt(Vec3(0.01, 0.04, 0.055), Vec3(-0.063, 0, 0.0675));
+  extra.append(boxAt(Vec3(0.001, 0.001, 0.001), Vec3(-0.03375, 0, 0.067)));
+  SlideGrasp sg = slideGrasp(extra);
+  const PlannerModel& m = *sg.s->model;
+  PlannerData& d = *sg.s->data;
+  d.motion.q_grasp = d.q;
+  d.motion.X_grasp = d.X_OP;
+  d.motion.contact.assign(m.hand.links.size(), 1);
+  d.motion.contact[size_t(m.hand.linkIndex("palm"))] = 0;
+  const Vec3 z = Vec3::UnitZ();
+  ASSERT_FALSE(clearPregrasp(m, d, Pose::Identity())) << "in place";
+  for (double b : {0.011, 0.022, 0.044, 0.066}) ASSERT_FALSE(clearPregrasp(m, d, palmBackedOff(Pose::Identity(), z, b))) << b;
+  ASSERT_TRUE(clearPregrasp(m, d, palmBackedOff(Pose::Identity(), z, 0.077)));
+  EXPECT_FALSE(closingProbesFree(m, d, z, 0.077));
+  ASSERT_TRUE(clearPregrasp(m, d, palmBackedOff(Pose::Identity(), z, 0.088)));
+  ASSERT_NEAR(d.motion.q_pre[0], 0.01, 1e-12) << "half open";
+  ASSERT_TRUE(approachFree(m, d, z, 0.088));
+  ASSERT_TRUE(closingProbesFree(m, d, z, 0.088));
+  ASSERT_FALSE(closingFree(m, d, z, 0.088));
+
+  PlannerData fresh = makePlannerData(m);
+  sampleFrame(m, fresh, Pose::Identity());
+  fresh.q = d.q;
+  if (!planGraspMotion(m, fresh, sg.g)) {
+    EXPECT_EQ(fresh.outcome.counts.no_way_in, 1u);
+    return;
+  }
+  const GraspMotion& mo = sg.g.motion;
+  EXPECT_FALSE((mo.close_O - z).norm() < 1e-9 && std::abs(mo.pregrasp_backoff - 0.088) < 1e-9) << "the blocked close";
+  TriangleMesh mesh = boxAt(Vec3(0.04, 0.04, 0.04), Vec3(0, 0, 0.1));
+  mesh.append(extra);
+  const fcl::CollisionObjectd object(oracleMesh(mesh));
+  const HandModel& hand = *sg.s->hand;
+  HandData data = makeHandData(hand);
+  HandCollisionData cd = makeHandCollisionData(hand);
+  VecX q_pre = hand.q_rest;
+  for (int a = 0; a < hand.nq(); ++a)
+    for (const auto& [name, v] : mo.pregrasp)
+      if (hand.q_names[a] == name) q_pre[a] = v;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = k / 400.0;
+    forwardKinematics(hand, data, q_pre + t * (d.q - q_pre));
+    poseHand(hand, data, palmBackedOff(Pose::Identity(), mo.close_O, (1 - t) * mo.pregrasp_backoff), cd);
+    for (size_t l = 0; l < cd.objects.size(); ++l) {
+      if (t >= 0.9 && hand.links[l].name != "palm") continue;
+      for (const auto& shape : cd.objects[l]) {
+        fcl::CollisionResultd res;
+        EXPECT_EQ(fcl::collide(&object, shape.get(), fcl::CollisionRequestd(), res), 0u) << hand.links[l].name << " at t = " << t;
+      }
+    }
+  }
+}
+
 TEST(Motion, SqueezeOfAPlanarTwoLinkFingerIsTheClosedForm) {
   // oracle: q_s = q + K^-1 J^T F for a planar finger of links L1, L2 about z, F = -f n at its tip:
   // J = [[-L1 s1 - L2 s12, -L2 s12], [L1 c1 + L2 c12, L2 c12]]; and the tip moves along -n

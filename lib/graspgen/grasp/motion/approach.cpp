@@ -46,36 +46,62 @@ Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back) {
   return X;
 }
 
-bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+namespace {
+
+// the closing as a sweep (closingFree), and each link's speed relative to the palm
+struct ClosingSweep {
+  HandSweep sweep;
+  std::vector<double> joint_speed;
+};
+
+ClosingSweep closingSweep(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
   MotionScratch& s = d.motion;
   const int links = int(m.hand.links.size());
   const double c = m.options.motion.clearance;
-  HandSweep sweep;
-  sweep.pose = [&](double t) {
-    s.q = s.q_pre + t * (s.q_grasp - s.q_pre);
-    poseMotionHand(m, d, s.q, palmBackedOff(s.X_grasp, a_O, (1 - t) * backoff));
+  ClosingSweep cs;
+  HandSweep& sweep = cs.sweep;
+  sweep.pose = [&m, &d, a_O, backoff](double t) {
+    MotionScratch& ms = d.motion;
+    ms.q = ms.q_pre + t * (ms.q_grasp - ms.q_pre);
+    poseMotionHand(m, d, ms.q, palmBackedOff(ms.X_grasp, a_O, (1 - t) * backoff));
   };
-  std::vector<double> joint_speed(links, 0.0);  // relative to the palm
+  cs.joint_speed.assign(links, 0.0);
   for (int l = 0; l < links; ++l)
-    for (int j = 0; j < m.hand.nq(); ++j) joint_speed[l] += std::abs(s.q_grasp[j] - s.q_pre[j]) * m.motion->reach[j][l];
-  sweep.speed = joint_speed;
+    for (int j = 0; j < m.hand.nq(); ++j) cs.joint_speed[l] += std::abs(s.q_grasp[j] - s.q_pre[j]) * m.motion->reach[j][l];
+  sweep.speed = cs.joint_speed;
   for (double& v : sweep.speed) v += backoff;
   sweep.until.assign(links, 1.0);
   for (int l = 0; l < links; ++l)
     if (s.contact[l]) sweep.until[l] = sweep.speed[l] > c ? 1 - c / sweep.speed[l] : -1.0;
+  return cs;
+}
+
+bool probesFree(const PlannerModel& m, PlannerData& d, const HandSweep& sweep) {
   // a blocked close is most often blocked half way (a finger swept through the object), else as
   // the palm of a long backoff comes near (the Barrett on glmark2's asteroid-high: 97 % of the
   // closes that passed the first three poses touched first at t in [0.75, 0.9]): poses tested
   // first end it without the sweep's many steps up to there
   for (const double t : {0.5, 0.25, 0.75, 0.8, 0.85, 0.9}) {
     sweep.pose(t);
-    for (int l = 0; l < links; ++l)
+    for (int l = 0; l < int(m.hand.links.size()); ++l)
       if (sweep.until[l] >= t) {
         poseLinkShapes(m, d, l);
         if (linkTouchesObject(m, d, l)) return false;
       }
   }
-  return sweepFree(m, d, sweep, m.options.contact_tolerance) && sweepSelfFree(m, d, sweep, joint_speed, c);
+  return true;
+}
+
+}  // namespace
+
+bool closingProbesFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+  return probesFree(m, d, closingSweep(m, d, a_O, backoff).sweep);
+}
+
+bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+  const ClosingSweep cs = closingSweep(m, d, a_O, backoff);
+  return probesFree(m, d, cs.sweep) && sweepFree(m, d, cs.sweep, m.options.contact_tolerance) &&
+         sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance);
 }
 
 bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {

@@ -1,10 +1,8 @@
 #pragma once
 // The motion stage (issue 22), after stability for every force-closure grasp, in the planner's
-// threads: the way in and out of the grasp (GraspMotion, io/grasp_list.hpp). For each candidate
-// approach (approach.hpp), the pre-grasp posture in place (pregrasp_posture.hpp), else the open
-// hand backed off along the approach by clearance x 1, 2, 4, ... up to the hand's length (along
-// the first two candidates); the closing and the approach swept free; then the retreat (retreat.hpp) and the squeeze posture
-// (squeeze_posture.hpp). A grasp with no free way in is dropped.
+// threads: the way in and out of the grasp (GraspMotion, io/grasp_list.hpp): the way in and its
+// way out (way_in.hpp), then the squeeze posture (squeeze_posture.hpp). A grasp with no free way
+// in is dropped.
 #include "graspgen/grasp/planner_data.hpp"
 #include "graspgen/grasp/planner_model.hpp"
 #include "graspgen/io/grasp_list.hpp"
