@@ -100,8 +100,10 @@ bool closingProbesFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, d
 
 bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
   const ClosingSweep cs = closingSweep(m, d, a_O, backoff);
-  return probesFree(m, d, cs.sweep) && sweepFree(m, d, cs.sweep, m.options.contact_tolerance) &&
-         sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance);
+  // the self-collision test before the object's sweep: a tenth of its cost, and it blocks a
+  // fifth of the Allegro's closes on glmark2's cat that pass the probes (fingers crossing)
+  return probesFree(m, d, cs.sweep) && sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance) &&
+         sweepFree(m, d, cs.sweep, m.options.contact_tolerance);
 }
 
 bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
