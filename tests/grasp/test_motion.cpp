@@ -271,6 +271,35 @@ TEST(Motion, AWayInFoundWithTheClosingsProbesIsKeptOnlyOnceItsCloseIsSwept) {
   }
 }
 
+TEST(Motion, ClosingThatDrivesTwoFingersThroughEachOtherIsBlocked) {
+  // oracle: the slide hand with its slides' travel doubled to 0.1 m: closing from the rest (tips
+  // at x = -+0.05) to q = 0.1 drives the 1 cm tips through each other at t = 0.5 and leaves them
+  // 8 cm apart at the end, every pose clear of the object (a box 1 m below); to q = 0.02 they
+  // stay 2 cm apart
+  const std::filesystem::path dir = test::scratchDir("slide_far");
+  const std::string yaml = test::writeSlideHand(dir, "slide");
+  std::string urdf;
+  {
+    std::ifstream in(dir / "slide.urdf");
+    urdf.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  for (std::size_t at; (at = urdf.find("upper=\"0.05\"")) != std::string::npos;) urdf.replace(at, 12, "upper=\"0.10\"");
+  std::ofstream(dir / "slide.urdf") << urdf;
+  const auto s = setup(boxAt(Vec3(0.04, 0.04, 0.04), Vec3(0, 0, -1)), yaml, 0.005);
+  const PlannerModel& m = *s->model;
+  PlannerData& d = *s->data;
+  ASSERT_NEAR(m.hand.q_upper[0], 0.1, 1e-12);
+  sampleFrame(m, d, Pose::Identity());
+  d.motion.X_grasp = d.X_OP;
+  d.motion.contact.assign(m.hand.links.size(), 0);
+  d.motion.q_pre = m.hand.q_rest;
+  for (double q : {0.02, 0.1}) {
+    d.motion.q_grasp = VecX::Constant(2, q);
+    EXPECT_TRUE(closingProbesFree(m, d, Vec3::UnitZ(), 0.0)) << q;
+    EXPECT_EQ(closingFree(m, d, Vec3::UnitZ(), 0.0), q < 0.05) << q;
+  }
+}
+
 TEST(Motion, SqueezeOfAPlanarTwoLinkFingerIsTheClosedForm) {
   // oracle: q_s = q + K^-1 J^T F for a planar finger of links L1, L2 about z, F = -f n at its tip:
   // J = [[-L1 s1 - L2 s12, -L2 s12], [L1 c1 + L2 c12, L2 c12]]; and the tip moves along -n
