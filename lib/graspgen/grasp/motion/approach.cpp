@@ -98,12 +98,15 @@ bool closingProbesFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, d
   return probesFree(m, d, closingSweep(m, d, a_O, backoff).sweep);
 }
 
-bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+bool closingSweptFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
   const ClosingSweep cs = closingSweep(m, d, a_O, backoff);
   // the self-collision test before the object's sweep: a tenth of its cost, and it blocks a
   // fifth of the Allegro's closes on glmark2's cat that pass the probes (fingers crossing)
-  return probesFree(m, d, cs.sweep) && sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance) &&
-         sweepFree(m, d, cs.sweep, m.options.contact_tolerance);
+  return sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance) && sweepFree(m, d, cs.sweep, m.options.contact_tolerance);
+}
+
+bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {
+  return closingProbesFree(m, d, a_O, backoff) && closingSweptFree(m, d, a_O, backoff);
 }
 
 bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {

@@ -31,10 +31,12 @@ Pose palmBackedOff(const Pose& X_grasp, const Vec3& a_O, double back);
 // all the way; contact links (d.motion.contact) until their last step, the stretch over which
 // they move at most the clearance; no link pair collides that does not at the grasp
 bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);
-// the closing's poses where a blocked close is most often blocked (part way, or as the palm of a
-// long backoff comes near) free, the sweep not run: a cheap screen (on Barrett lists 97 % of the
-// closes it passes are free when swept); closingFree runs it first
+// closingFree is these two: the closing's poses where a blocked close is most often blocked
+// (part way, or as the palm of a long backoff comes near) free, the sweep not run, a cheap
+// screen (on Barrett lists 97 % of the closes it passes are free when swept); then the sweep
+// (self-collision, then the object), for a close whose probes passed
 bool closingProbesFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);
+bool closingSweptFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);
 // the approach: the hand at d.motion.q_pre moves by approach_distance along a to the pre-grasp
 // palm pose (backoff before the grasp's) with every link free of the object
 bool approachFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff);

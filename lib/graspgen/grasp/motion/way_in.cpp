@@ -66,12 +66,13 @@ class WaySearch {
       return true;
     }
     if (k >= 2 && clear_in_place_) return false;
-    // the backoff searched with the close's probes, then its close swept: a close free at its
-    // probes is most often free (one sweep per grasp instead of one per backoff tried); the rare
-    // one blocked is searched again sweeping each close tried (and the funnel counts those tries)
+    // the backoff searched with the close's probes, then its close swept (its probes passed):
+    // a close free at its probes is most often free (one sweep per grasp instead of one per
+    // backoff tried); the rare one blocked is searched again sweeping each close tried (and the
+    // funnel counts those tries)
     const Reached before = reached_;
     if (!backOffAlong(k, false, w)) return false;
-    if (closingFree(m_, d_, w.close_O, w.backoff)) return true;
+    if (closingSweptFree(m_, d_, w.close_O, w.backoff)) return true;
     reached_ = before;
     return backOffAlong(k, true, w);
   }
