@@ -49,6 +49,13 @@ TriangleMesh boxAt(const Vec3& size, const Vec3& centre) {
 struct SlideGrasp {
   std::unique_ptr<Setup> s;
   Grasp g;
+  // d.motion at the grasp, as planGraspMotion sets it, each link's contact flag `contact`
+  void motionAtTheGrasp(char contact) {
+    MotionScratch& ms = s->data->motion;
+    ms.q_grasp = s->data->q;
+    ms.X_grasp = s->data->X_OP;
+    ms.contact.assign(s->hand->links.size(), contact);
+  }
 };
 
 SlideGrasp slideGrasp(const TriangleMesh& extra, double retreat_distance = MotionOptions{}.retreat_distance) {
@@ -85,9 +92,7 @@ TEST(Motion, SweptApproachCatchesAnObstacleInTheMiddleThatTheEndPosesMiss) {
     SlideGrasp sg = slideGrasp(blocked ? plate : TriangleMesh());
     const PlannerModel& m = *sg.s->model;
     PlannerData& d = *sg.s->data;
-    d.motion.q_grasp = d.q;
-    d.motion.X_grasp = d.X_OP;
-    d.motion.contact.assign(m.hand.links.size(), 0);
+    sg.motionAtTheGrasp(0);
     ASSERT_TRUE(clearPregrasp(m, d, Pose::Identity()));
     EXPECT_NEAR(d.motion.q_pre[0], 0.005, 1e-12) << "3/4 open";
     const Vec3 a = Vec3::UnitZ();
@@ -178,9 +183,7 @@ TEST(Motion, ClosingThatSweepsALinkThroughTheObjectIsBlocked) {
     SlideGrasp sg = slideGrasp(boxAt(Vec3(0.004, 0.004, 0.004), Vec3(x, 0, 0.08)));
     const PlannerModel& m = *sg.s->model;
     PlannerData& d = *sg.s->data;
-    d.motion.q_grasp = d.q;
-    d.motion.X_grasp = d.X_OP;
-    d.motion.contact.assign(m.hand.links.size(), 1);  // both tips touch at the grasp
+    sg.motionAtTheGrasp(1);  // both tips touch at the grasp
     d.motion.q_pre = m.hand.q_rest;
     const Vec3 a = Vec3::UnitZ();
     poseMotionHand(m, d, d.motion.q_pre, palmBackedOff(d.motion.X_grasp, a, 0.04));
@@ -199,9 +202,7 @@ TEST(Motion, TheClosingsProbesAreAScreenOnlyTheSweepDecides) {
     SlideGrasp sg = slideGrasp(boxAt(Vec3(0.002, 0.002, 0.002), Vec3(x, 0, 0.0625)));
     const PlannerModel& m = *sg.s->model;
     PlannerData& d = *sg.s->data;
-    d.motion.q_grasp = d.q;
-    d.motion.X_grasp = d.X_OP;
-    d.motion.contact.assign(m.hand.links.size(), 1);
+    sg.motionAtTheGrasp(1);
     d.motion.q_pre = m.hand.q_rest;
     const Vec3 a = Vec3::UnitZ();
     EXPECT_TRUE(closingProbesFree(m, d, a, 0.1)) << x;
@@ -223,9 +224,7 @@ TEST(Motion, AWayInFoundWithTheClosingsProbesIsKeptOnlyOnceItsCloseIsSwept) {
   SlideGrasp sg = slideGrasp(extra);
   const PlannerModel& m = *sg.s->model;
   PlannerData& d = *sg.s->data;
-  d.motion.q_grasp = d.q;
-  d.motion.X_grasp = d.X_OP;
-  d.motion.contact.assign(m.hand.links.size(), 1);
+  sg.motionAtTheGrasp(1);
   d.motion.contact[size_t(m.hand.linkIndex("palm"))] = 0;
   const Vec3 z = Vec3::UnitZ();
   ASSERT_FALSE(clearPregrasp(m, d, Pose::Identity())) << "in place";
@@ -253,10 +252,7 @@ TEST(Motion, AWayInFoundWithTheClosingsProbesIsKeptOnlyOnceItsCloseIsSwept) {
   const HandModel& hand = *sg.s->hand;
   HandData data = makeHandData(hand);
   HandCollisionData cd = makeHandCollisionData(hand);
-  VecX q_pre = hand.q_rest;
-  for (int a = 0; a < hand.nq(); ++a)
-    for (const auto& [name, v] : mo.pregrasp)
-      if (hand.q_names[a] == name) q_pre[a] = v;
+  const VecX q_pre = namedJointValues(hand, hand.q_rest, mo.pregrasp);
   for (int k = 0; k <= 400; ++k) {
     const double t = k / 400.0;
     forwardKinematics(hand, data, q_pre + t * (d.q - q_pre));
@@ -276,15 +272,7 @@ TEST(Motion, ClosingThatDrivesTwoFingersThroughEachOtherIsBlocked) {
   // at x = -+0.05) to q = 0.1 drives the 1 cm tips through each other at t = 0.5 and leaves them
   // 8 cm apart at the end, every pose clear of the object (a box 1 m below); to q = 0.02 they
   // stay 2 cm apart
-  const std::filesystem::path dir = test::scratchDir("slide_far");
-  const std::string yaml = test::writeSlideHand(dir, "slide");
-  std::string urdf;
-  {
-    std::ifstream in(dir / "slide.urdf");
-    urdf.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  for (std::size_t at; (at = urdf.find("upper=\"0.05\"")) != std::string::npos;) urdf.replace(at, 12, "upper=\"0.10\"");
-  std::ofstream(dir / "slide.urdf") << urdf;
+  const std::string yaml = test::writeSlideHand(test::scratchDir("slide_far"), "slide", false, 0.1);
   const auto s = setup(boxAt(Vec3(0.04, 0.04, 0.04), Vec3(0, 0, -1)), yaml, 0.005);
   const PlannerModel& m = *s->model;
   PlannerData& d = *s->data;
@@ -366,10 +354,7 @@ TEST(Motion, PregraspIsClearByTheClearanceOnShippedHandsWhateverTheThreads) {
     HandCollisionData cd = makeHandCollisionData(*s->hand);
     for (const Grasp& g : r.grasps) {
       ASSERT_TRUE(g.motion.planned) << k.hand << " frame " << g.frame_index;
-      VecX q = s->hand->q_rest;
-      for (const auto& [name, v] : g.motion.pregrasp)
-        for (int a = 0; a < s->hand->nq(); ++a)
-          if (s->hand->q_names[a] == name) q[a] = v;
+      const VecX q = namedJointValues(*s->hand, s->hand->q_rest, g.motion.pregrasp);
       forwardKinematics(*s->hand, data, q);
       poseHand(*s->hand, data, pregraspPalmPose(g), cd);
       double least = 1e9;
@@ -432,13 +417,7 @@ void checkBarrettWayIns(double radius, WayInCounts& n) {
   const HandModel& hand = *s->hand;
   HandData data = makeHandData(hand);
   HandCollisionData cd = makeHandCollisionData(hand);
-  auto jointsOf = [&](const std::vector<std::pair<std::string, double>>& named) {
-    VecX q = hand.q_rest;
-    for (const auto& [name, v] : named)
-      for (int a = 0; a < hand.nq(); ++a)
-        if (hand.q_names[a] == name) q[a] = v;
-    return q;
-  };
+  auto jointsOf = [&](const std::vector<std::pair<std::string, double>>& named) { return namedJointValues(hand, hand.q_rest, named); };
   // the first link that touches the object at (q, X), -1 if none; contact links skipped if asked
   auto touching = [&](const VecX& q, const Pose& X, const std::vector<char>* skip) {
     forwardKinematics(hand, data, q);
