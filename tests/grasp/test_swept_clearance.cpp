@@ -15,9 +15,12 @@
 
 #include "../slide_hand.hpp"
 #include "../test_temp.hpp"
+#include "graspgen/grasp/hand_object_tests.hpp"
 #include "graspgen/grasp/motion/approach.hpp"
 #include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/grasp/motion/swept_clearance.hpp"
+#include "graspgen/mesh/object_model.hpp"
+#include "graspgen/mesh/surface_query.hpp"
 #include "motion_fixtures.hpp"
 
 using namespace graspgen;
@@ -101,6 +104,68 @@ TEST(Motion, LinkClearanceIsALowerBoundOfEachLinksDistanceOnTheBarrettsCylinders
   }
   EXPECT_GT(bounded, 1000);
   EXPECT_GT(cylinders_between, 20) << "no cylinder link between floor and ceiling: the capsule distance is not checked";
+}
+
+TEST(Motion, ASpheresCappedVerdictIsItsExactOneAndLinkTouchesObjectIsFclsAnswer) {
+  // brute force against the fast path: the open Barrett at 400 seeded palm poses round the can,
+  // nearer than the clearance test's (the probes of a close meet links that touch). A sphere's
+  // verdict with its distance searched only up to a cap (linkTouchesObject's yes/no test) is the
+  // one searched to the end, its clear the least of that one's and the cap; linkTouchesObject is
+  // FCL's collide of each shape with a BVH of its own of the mesh
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  HandData& data = f.data;
+  HandCollisionData& cd = f.cd;
+  std::vector<std::pair<int, size_t>> sphere_shapes;
+  for (size_t l = 0; l < m.shape_bounds.size(); ++l)
+    for (size_t i = 0; i < m.shape_bounds[l].size(); ++i)
+      if (m.shape_bounds[l][i].kind == ShapeBounds::Kind::Sphere) sphere_shapes.push_back({int(l), i});
+  ASSERT_FALSE(sphere_shapes.empty());
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int spheres = 0, spheres_touching = 0, links_touching = 0, links = 0;
+  for (int k = 0; k < 400; ++k) {
+    // the palm moved so that one sphere's surface is within 2 mm of the can's, in or out
+    Pose X = palmRoundTheCan(rng);
+    poseMotionHand(m, d, hand.q_rest, X);
+    const auto [sl, si] = sphere_shapes[size_t(k) % sphere_shapes.size()];
+    const Vec3 c = d.X_OP * d.hand.X_PL[sl] * m.shape_bounds[sl][si].a;
+    Vec3 near;
+    m.object.surface().surfaceDistance(c, &near);
+    const Vec3 out = (m.object.surface().inside(c) ? near - c : c - near).normalized();  // the outward normal there
+    X.translation() += near + (m.shape_bounds[sl][si].r + 0.002 * u(rng)) * out - c;
+    poseMotionHand(m, d, hand.q_rest, X);
+    poseHand(hand, data, X, cd);
+    for (size_t l = 0; l < cd.objects.size(); ++l) {
+      const Pose X_OL = d.X_OP * d.hand.X_PL[l];
+      bool oracle = false;
+      for (size_t i = 0; i < cd.objects[l].size(); ++i) {
+        fcl::CollisionResultd res;
+        fcl::collide(&f.object, cd.objects[l][i].get(), fcl::CollisionRequestd(), res);
+        oracle |= res.isCollision();
+        if (m.shape_bounds[l][i].kind != ShapeBounds::Kind::Sphere) continue;
+        ++spheres;
+        for (const double cap : {0.0, 0.002, 0.02}) {
+          double exact = 0, capped = 0;
+          const ShapeVerdict full = shapeVerdict(m, d, int(l), i, X_OL, 1e-5, exact);
+          ASSERT_EQ(shapeVerdict(m, d, int(l), i, X_OL, 1e-5, capped, cap), full) << "pose " << k << ", " << hand.links[l].name;
+          spheres_touching += full == ShapeVerdict::Touches && cap == 0.0;
+          if (full == ShapeVerdict::Free) {
+            EXPECT_NEAR(capped, std::min(exact, cap), 1e-9) << "pose " << k << ", cap " << cap;
+          }
+        }
+      }
+      poseLinkShapes(m, d, int(l));
+      ++links;
+      links_touching += oracle;
+      ASSERT_EQ(linkTouchesObject(m, d, int(l)), oracle) << "pose " << k << ", " << hand.links[l].name;
+    }
+  }
+  EXPECT_GT(spheres_touching, 10) << "no sphere touching the can of " << spheres << ": the verdicts are not compared where it matters";
+  EXPECT_GT(links_touching, 50) << "of " << links << " links";
+  EXPECT_GT(links - links_touching, 50);
 }
 
 namespace {

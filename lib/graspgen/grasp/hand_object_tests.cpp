@@ -88,7 +88,8 @@ bool coreCrossesSurface(const PlannerModel& m, PlannerData& d, int link) {
   return false;
 }
 
-ShapeVerdict shapeVerdict(const PlannerModel& m, PlannerData& d, int l, size_t i, const Pose& X_OL, double margin, double& clear) {
+ShapeVerdict shapeVerdict(const PlannerModel& m, PlannerData& d, int l, size_t i, const Pose& X_OL, double margin, double& clear,
+                          double clear_cap) {
   const ShapeBounds& sb = m.shape_bounds[l][i];
   const SurfaceQuery& surface = m.object.surface();
   clear = -1;
@@ -97,7 +98,7 @@ ShapeVerdict shapeVerdict(const PlannerModel& m, PlannerData& d, int l, size_t i
   if (sb.kind == ShapeBounds::Kind::Sphere) {
     // the exact distance is FCL's sphere-triangle test itself (up to rounding), at any distance:
     // a closing link's bisection ends within the margin, so a band left to FCL would cost most
-    const double dist = surface.distanceBeyond(a, sb.r, &d.nearest_triangle[l][i]);
+    const double dist = surface.distanceBeyond(a, sb.r, &d.nearest_triangle[l][i], sb.r + margin + clear_cap);
     if (dist <= sb.r) return ShapeVerdict::Touches;
     clear = dist - sb.r - margin;
     return ShapeVerdict::Free;
@@ -114,7 +115,8 @@ bool linkTouchesObject(const PlannerModel& m, PlannerData& d, int link) {
   const auto& shapes = d.collision.objects[link];
   for (size_t i = 0; i < shapes.size(); ++i) {
     double clear;
-    const ShapeVerdict v = shapeVerdict(m, d, link, i, X_OL, kShapeMargin, clear);
+    // (a yes/no test: a sphere's distance is not searched past the margin)
+    const ShapeVerdict v = shapeVerdict(m, d, link, i, X_OL, kShapeMargin, clear, 0.0);
     if (v == ShapeVerdict::Touches) return true;
     if (v == ShapeVerdict::Free || !shapes[i]->getAABB().overlap(m.object_collision.aabb())) continue;
     fcl::CollisionResultd res;

@@ -2,6 +2,7 @@
 // The hand against the object and against itself at the data's configuration (FK done, links
 // posed in d.collision, palm at d.X_OP): the tests every stage and strategy asks.
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "graspgen/grasp/planner_data.hpp"
@@ -20,10 +21,11 @@ bool coreCrossesSurface(const PlannerModel& m, PlannerData& d, int link);
 // what the object's distance queries decide about shape i of link l at X_OL (ShapeBounds):
 // a sphere always (its distance query is FCL's test); a cylinder Touches or Free only with margin
 // to spare (FCL's GJK would say the same there), else Unknown; other shapes Unknown.
-// Free sets clear for a sphere: how far it is from the surface less margin (-1 otherwise)
+// Free sets clear for a sphere: how far it is from the surface less margin, up to clear_cap
+// (a sphere farther is not searched further: a yes/no test passes 0), -1 otherwise
 enum class ShapeVerdict { Free, Touches, Unknown };
 ShapeVerdict shapeVerdict(const PlannerModel& m, PlannerData& d, int l, std::size_t i, const Pose& X_OL, double margin,
-                          double& clear);
+                          double& clear, double clear_cap = std::numeric_limits<double>::infinity());
 // the link's shapes against the object: the distance queries, then FCL where they cannot tell
 bool linkTouchesObject(const PlannerModel& m, PlannerData& d, int link);
 // linksCollide (two links of the hand), with the shape pairs whose bounds (ShapeBounds capsules
