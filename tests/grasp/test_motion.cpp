@@ -210,6 +210,35 @@ TEST(Motion, TheClosingsProbesAreAScreenOnlyTheSweepDecides) {
   }
 }
 
+TEST(Motion, AClosesSweepFoundTouchingTeachesTheGraspsProbesWhere) {
+  // oracle: the scene of TheClosingsProbesAreAScreenOnlyTheSweepDecides (a 2 mm cube on the left
+  // tip's path at t = 0.625, 11.6 mm from its centre at the probes t = 0.5 and 0.75; tip radius
+  // 1 cm): the blocked sweep keeps where it touched, a t between them at which the tip is within
+  // its radius of the cube, and the probes, which passed, now refuse that close; the same touch
+  // is kept once
+  SlideGrasp sg = slideGrasp(boxAt(Vec3(0.002, 0.002, 0.002), Vec3(-0.0375, 0, 0.0625)));
+  const PlannerModel& m = *sg.s->model;
+  PlannerData& d = *sg.s->data;
+  sg.motionAtTheGrasp(1);
+  d.motion.q_pre = m.hand.q_rest;
+  const Vec3 a = Vec3::UnitZ();
+  ASSERT_TRUE(d.motion.touched_at.empty());
+  ASSERT_TRUE(closingProbesFree(m, d, a, 0.1));
+  ASSERT_FALSE(closingSweptFree(m, d, a, 0.1));
+  ASSERT_EQ(d.motion.touched_at.size(), 1u);
+  const double t = d.motion.touched_at[0];
+  EXPECT_GT(t, 0.5);
+  EXPECT_LT(t, 0.75);
+  // the tip there: (-0.05, 0) + t (0.02, 0.1) in (x, z), its centre within r + the half-diagonal
+  const Vec3 tip(-0.05 + 0.02 * t, 0, 0.1 * t);
+  EXPECT_LT((tip - Vec3(-0.0375, 0, 0.0625)).norm(), 0.01 + 0.0018) << t;
+  EXPECT_FALSE(closingProbesFree(m, d, a, 0.1));
+  ASSERT_FALSE(closingSweptFree(m, d, a, 0.1));
+  EXPECT_EQ(d.motion.touched_at.size(), 1u);
+  d.motion.touched_at.clear();
+  EXPECT_TRUE(closingProbesFree(m, d, a, 0.1));
+}
+
 TEST(Motion, AWayInFoundWithTheClosingsProbesIsKeptOnlyOnceItsCloseIsSwept) {
   // oracle: a bar at x in [-0.068, -0.058], z in [0.04, 0.095] keeps the left tip's pre-grasp
   // (r 1 cm, x = -0.04 half open) from the 1.1 cm clearance in place and backed off along +z by

@@ -9,6 +9,12 @@
 #include "graspgen/hand/hand_model.hpp"
 
 namespace graspgen {
+namespace {
+
+// how many touches of a grasp's swept closes its probes keep (MotionScratch::touched_at)
+constexpr std::size_t kTouchesKept = 8;
+
+}  // namespace
 
 ApproachCandidates approachCandidates(const PlannerModel& m, const Grasp& g) {
   const Mat3 R = g.X_OP.linear();
@@ -76,19 +82,28 @@ ClosingSweep closingSweep(const PlannerModel& m, PlannerData& d, const Vec3& a_O
   return cs;
 }
 
+// no link checked at t touches the object with the hand posed at t of the sweep
+bool poseFree(const PlannerModel& m, PlannerData& d, const HandSweep& sweep, double t) {
+  sweep.pose(t);
+  for (int l = 0; l < int(m.hand.links.size()); ++l)
+    if (sweep.until[l] >= t) {
+      poseLinkShapes(m, d, l);
+      if (linkTouchesObject(m, d, l)) return false;
+    }
+  return true;
+}
+
 bool probesFree(const PlannerModel& m, PlannerData& d, const HandSweep& sweep) {
+  // where this grasp's earlier closes touched first: the closes of one grasp, backed off by
+  // other lengths or along other directions, are mostly blocked where an earlier one was
+  for (const double t : d.motion.touched_at)
+    if (!poseFree(m, d, sweep, t)) return false;
   // a blocked close is most often blocked half way (a finger swept through the object), else as
   // the palm of a long backoff comes near (the Barrett on glmark2's asteroid-high: 97 % of the
   // closes that passed the first three poses touched first at t in [0.75, 0.9]): poses tested
   // first end it without the sweep's many steps up to there
-  for (const double t : {0.5, 0.25, 0.75, 0.8, 0.85, 0.9}) {
-    sweep.pose(t);
-    for (int l = 0; l < int(m.hand.links.size()); ++l)
-      if (sweep.until[l] >= t) {
-        poseLinkShapes(m, d, l);
-        if (linkTouchesObject(m, d, l)) return false;
-      }
-  }
+  for (const double t : {0.5, 0.25, 0.75, 0.8, 0.85, 0.9})
+    if (!poseFree(m, d, sweep, t)) return false;
   return true;
 }
 
@@ -102,7 +117,12 @@ bool closingSweptFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, do
   const ClosingSweep cs = closingSweep(m, d, a_O, backoff);
   // the self-collision test before the object's sweep: a tenth of its cost, and it blocks a
   // fifth of the Allegro's closes on glmark2's cat that pass the probes (fingers crossing)
-  return sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance) && sweepFree(m, d, cs.sweep, m.options.contact_tolerance);
+  if (!sweepSelfFree(m, d, cs.sweep, cs.joint_speed, m.options.motion.clearance)) return false;
+  double t = 0;
+  if (sweepFree(m, d, cs.sweep, m.options.contact_tolerance, &t)) return true;
+  std::vector<double>& touched = d.motion.touched_at;
+  if (touched.size() < kTouchesKept && std::find(touched.begin(), touched.end(), t) == touched.end()) touched.push_back(t);
+  return false;
 }
 
 bool closingFree(const PlannerModel& m, PlannerData& d, const Vec3& a_O, double backoff) {

@@ -61,6 +61,9 @@ struct MotionScratch {
   std::vector<char> contact;            // [links] the link touches the object at the grasp
   int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing (-1: none, or one inside)
   std::vector<LinkMarch> march;         // [links] a sweep's state (swept_clearance.cpp)
+  // where the grasp's closes swept so far were found touching the object (t of the close), tried
+  // first by the later closes' probes (closingProbesFree); a new grasp clears it (findWayIn)
+  std::vector<double> touched_at;
   // [links][shapes][k] collision objects of MotionModel::grown_boxes (built before the threads start)
   std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>>> grown_boxes;
   std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>> grown_cylinders;  // of MotionModel's (null: none)

@@ -222,6 +222,16 @@ struct LinkSweep {
 
 }  // namespace
 
+namespace {
+
+// a blocked sweep's answer (false), with where (optional out) the link of k touched: k.t0
+bool touchedAt(const LinkMarch& k, double* touched_at) {
+  if (touched_at) *touched_at = k.t0;
+  return false;
+}
+
+}  // namespace
+
 std::vector<double> sweepStart(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
   const LinkSweep sweep{m, d, s, resolution};
   std::vector<double> start(m.hand.links.size(), 0.0);
@@ -230,7 +240,7 @@ std::vector<double> sweepStart(const PlannerModel& m, PlannerData& d, const Hand
   return start;
 }
 
-bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution) {
+bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution, double* touched_at) {
   // every link from t = 0, then always the one whose next evaluation comes first: a blocked
   // sweep ends at its first touch, as soon as a march in time finds it
   const int links = int(m.hand.links.size());
@@ -243,14 +253,14 @@ bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double
     k.done = s.until[l] < 0;
     if (k.done) continue;
     k.D0 = s.start.empty() ? sweep.clearanceAt(l, 0.0) : s.start[size_t(l)];
-    if (!sweep.plan(l, k)) return false;
+    if (!sweep.plan(l, k)) return touchedAt(k, touched_at);
   }
   for (;;) {
     int first = -1;
     for (int l = 0; l < links; ++l)
       if (!march[size_t(l)].done && (first < 0 || march[size_t(l)].next < march[size_t(first)].next)) first = l;
     if (first < 0) return true;
-    if (!sweep.step(first, march[size_t(first)])) return false;
+    if (!sweep.step(first, march[size_t(first)])) return touchedAt(march[size_t(first)], touched_at);
   }
 }
 

@@ -49,7 +49,8 @@ std::vector<double> sweepStart(const PlannerModel& m, PlannerData& d, const Hand
 // (FCL) at steps of that length; a step is certified from both its ends (swept_clearance.cpp).
 // The links march together in time (the one due first next), each with its own steps.
 // A pose of a sweep must leave the collision objects to poseLinkShapes (poseMotionHand, movePalm).
-bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution);
+// touched_at (optional): where a link was found touching, when it is not free
+bool sweepFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, double resolution, double* touched_at = nullptr);
 // no link pair of MotionModel::self_pairs touches along the motion at samples where no link
 // moves more than step between them relative to the palm (joint_speed[l], per unit t), unless the
 // pair touches at its end as well (t = 1); pairs of links the joints do not move are left out

@@ -16,6 +16,9 @@ namespace {
 // shorter the palm's slide while the fingers close, the less a finger that touches before the
 // end drags the object (doubling alone left the Barrett's at 8 cm)
 constexpr int kBackoffHalvings = 2;
+// how many times the backoff is searched with the close's probes, each time with the touch its
+// kept close's sweep found added to them, before each close tried is swept
+constexpr int kProbedSearches = 3;
 
 // One grasp's search (findWayIn). A way in with no way out is of no use, and the hooked closed
 // fingers of a grasp on a rough object often leave none: that is tested first.
@@ -25,6 +28,7 @@ class WaySearch {
       : m_(m), d_(d), s_(d.motion), candidates_(approachCandidates(m, g)), dirs_(candidates_.dirs), out_(m, d, dirs_), reached_(reached) {}
 
   bool find(WayIn& w) {
+    s_.touched_at.clear();
     if (!out_.any()) {
       reached_ = Reached::Out;
       return false;
@@ -68,12 +72,21 @@ class WaySearch {
     if (k >= 2 && clear_in_place_) return false;
     // the backoff searched with the close's probes, then its close swept (its probes passed):
     // a close free at its probes is most often free (one sweep per grasp instead of one per
-    // backoff tried); the rare one blocked is searched again sweeping each close tried (and the
-    // funnel counts those tries)
+    // backoff tried). One blocked adds where it touched to the probes (closingSweptFree) and the
+    // search runs again: a probe only refuses closes the sweep would, and the next search most
+    // often passes over the blocked backoff (on the Allegro's glmark2 cat, 116 of 340 kept closes
+    // were blocked). The way in found may differ from the one of a search sweeping every close
+    // (a backoff shorter than a blocked one can be free), never its checks. One blocked by the
+    // hand itself (no probe of the object sees it), or still blocked after kProbedSearches, is
+    // searched sweeping each close tried (and the funnel counts those tries)
     const Reached before = reached_;
-    if (!backOffAlong(k, false, w)) return false;
-    if (closingSweptFree(m_, d_, w.close_O, w.backoff)) return true;
-    reached_ = before;
+    for (int search = 0; search < kProbedSearches; ++search) {
+      if (!backOffAlong(k, false, w)) return false;
+      const std::size_t touches = s_.touched_at.size();
+      if (closingSweptFree(m_, d_, w.close_O, w.backoff)) return true;
+      reached_ = before;
+      if (s_.touched_at.size() == touches) break;
+    }
     return backOffAlong(k, true, w);
   }
 
