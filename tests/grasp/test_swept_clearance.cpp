@@ -168,6 +168,87 @@ TEST(Motion, ASpheresCappedVerdictIsItsExactOneAndLinkTouchesObjectIsFclsAnswer)
   EXPECT_GT(links - links_touching, 50);
 }
 
+TEST(Motion, LinkClearanceOfABoxIsTheSameWhereverItsLevelSearchStarts) {
+  // brute force against the fast path: the open Barrett (box palm and links) at 400 seeded palm
+  // poses round the can, 1.5 to 10 cm from its axis. A box's grown-box level search starts
+  // where that shape's last query ended (MotionScratch::box_level); its answer must be the one
+  // of a search from the largest level (a fresh scratch) and from every other start
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  PlannerData fresh = makePlannerData(m);
+  const HandModel& hand = *f.s->hand;
+  const double floor = m.options.contact_tolerance, ceiling = m.options.motion.clearance;
+  std::mt19937 rng(10);
+  int decided_by_a_level = 0;
+  for (int k = 0; k < 400; ++k) {
+    Pose X = palmRoundTheCan(rng);
+    X.translation().head<2>() *= 0.5;
+    poseMotionHand(m, d, hand.q_rest, X);
+    for (size_t l = 0; l < hand.links.size(); ++l) {
+      if (m.motion->grown_boxes[l].empty() || m.motion->grown_boxes[l][0].empty()) continue;
+      const double warm = linkClearance(m, d, int(l), floor, ceiling);
+      for (int start = 0; start < int(m.motion->levels.size()); ++start) {
+        poseMotionHand(m, fresh, hand.q_rest, X);
+        for (int& level : fresh.motion.box_level[l]) level = start;
+        ASSERT_EQ(linkClearance(m, fresh, int(l), floor, ceiling), warm) << "pose " << k << ", " << hand.links[l].name << ", from level " << start;
+      }
+      for (const double level : m.motion->levels) decided_by_a_level += warm == level && level < ceiling;
+    }
+  }
+  EXPECT_GT(decided_by_a_level, 20) << "no box bounded by a grown box below the clearance: the search is not checked";
+}
+
+TEST(Motion, SweepSelfFreeIsTheSampledTestOfEveryPair) {
+  // brute force against the fast path: 200 seeded closes of the Barrett between random
+  // configurations (the palm fixed); oracle: every self pair tested at every sample with
+  // linksTouch (blocked when a pair touches on the way and not at the end). sweepSelfFree skips
+  // a pair's samples while its capsules' gap shows it apart (linksGap); where linksGap is
+  // positive linksTouch must be false
+  OpenBarrettRoundTheCan f;
+  const PlannerModel& m = *f.s->model;
+  PlannerData& d = *f.s->data;
+  const HandModel& hand = *f.s->hand;
+  const double step = m.options.motion.clearance;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int blocked = 0, free = 0;
+  for (int k = 0; k < 200; ++k) {
+    VecX q0 = hand.q_rest, q1 = hand.q_rest;
+    for (int j = 0; j < hand.nq(); ++j) {
+      q0[j] = hand.q_lower[j] + u(rng) * (hand.q_upper[j] - hand.q_lower[j]);
+      q1[j] = hand.q_lower[j] + u(rng) * (hand.q_upper[j] - hand.q_lower[j]);
+    }
+    HandSweep s;
+    s.pose = [&](double t) { poseMotionHand(m, d, q0 + t * (q1 - q0), Pose::Identity()); };
+    std::vector<double> joint_speed(hand.links.size(), 0.0);
+    for (size_t l = 0; l < hand.links.size(); ++l)
+      for (int j = 0; j < hand.nq(); ++j) joint_speed[l] += std::abs(q1[j] - q0[j]) * m.motion->reach[size_t(j)][l];
+    double fastest = 0;
+    for (double v : joint_speed) fastest = std::max(fastest, v);
+    const int n = std::max(1, int(std::ceil(fastest / step)));
+    std::vector<char> touched(m.motion->self_pairs.size(), 0);
+    bool oracle = true;
+    for (int i = 0; i <= n && oracle; ++i) {
+      s.pose(double(i) / n);
+      for (int l = 0; l < int(hand.links.size()); ++l) poseLinkShapes(m, d, l);
+      for (size_t p = 0; p < touched.size(); ++p) {
+        const auto [a, b] = m.motion->self_pairs[p];
+        const bool hit = linksTouch(m, d, a, b);
+        if (linksGap(m, d, a, b) > 0) {
+          ASSERT_FALSE(hit) << "close " << k << ", pair " << a << " " << b;
+        }
+        if (i < n && hit) touched[p] = 1;
+        if (i == n && touched[p] && !hit) oracle = false;
+      }
+    }
+    ASSERT_EQ(sweepSelfFree(m, d, s, joint_speed, step), oracle) << "close " << k;
+    (oracle ? free : blocked) += 1;
+  }
+  EXPECT_GT(blocked, 10);
+  EXPECT_GT(free, 10);
+}
+
 namespace {
 
 // brute force against the fast path: 300 seeded sweeps of the Barrett round the object, the palm

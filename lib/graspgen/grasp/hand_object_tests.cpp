@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "graspgen/grasp/contact_surface.hpp"
 #include "graspgen/grasp/link_certificates.hpp"
@@ -126,21 +127,41 @@ bool linkTouchesObject(const PlannerModel& m, PlannerData& d, int link) {
   return false;
 }
 
+namespace {
+
+// shape i of link l's bounding segment [p, q] and radius in the palm frame: a sphere's centre, a
+// cylinder's axis (its outer capsule), else its bounding ball's centre
+double boundingCapsule(const PlannerModel& m, const PlannerData& d, int l, size_t i, Vec3& p, Vec3& q) {
+  const ShapeBounds& sb = m.shape_bounds[l][i];
+  const Pose& X = d.hand.X_PL[l];
+  if (sb.kind == ShapeBounds::Kind::Other) {
+    p = q = X * m.link_balls[l][i].first;
+    return m.link_balls[l][i].second;
+  }
+  p = X * sb.a;
+  q = X * sb.b;
+  return sb.r;
+}
+
+}  // namespace
+
+double linksGap(const PlannerModel& m, const PlannerData& d, int a, int b) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < m.shape_bounds[a].size(); ++i) {
+    Vec3 p, q;
+    const double ra = boundingCapsule(m, d, a, i, p, q);
+    for (size_t j = 0; j < m.shape_bounds[b].size(); ++j) {
+      Vec3 u, v;
+      const double r = ra + boundingCapsule(m, d, b, j, u, v);
+      gap = std::min(gap, std::sqrt(segmentSegmentDistance2(p, q, u, v)) - r - kShapeMargin);
+    }
+  }
+  return gap;
+}
+
 bool linksTouch(const PlannerModel& m, PlannerData& d, int a, int b) {
   if (m.hand.collisionAllowed(a, b)) return false;
-  // a shape's bounding segment and radius in the palm frame: a sphere's centre, a cylinder's axis
-  // (its outer capsule), else its bounding ball's centre
-  auto bound = [&](int l, size_t i, Vec3& p, Vec3& q) {
-    const ShapeBounds& sb = m.shape_bounds[l][i];
-    const Pose& X = d.hand.X_PL[l];
-    if (sb.kind == ShapeBounds::Kind::Other) {
-      p = q = X * m.link_balls[l][i].first;
-      return m.link_balls[l][i].second;
-    }
-    p = X * sb.a;
-    q = X * sb.b;
-    return sb.r;
-  };
+  auto bound = [&](int l, size_t i, Vec3& p, Vec3& q) { return boundingCapsule(m, d, l, i, p, q); };
   const auto &sa = d.collision.objects[a], &sb = d.collision.objects[b];
   for (size_t i = 0; i < sa.size(); ++i) {
     Vec3 p, q;

@@ -31,6 +31,10 @@ bool linkTouchesObject(const PlannerModel& m, PlannerData& d, int link);
 // linksCollide (two links of the hand), with the shape pairs whose bounds (ShapeBounds capsules
 // and spheres, else bounding balls) are apart by more than a margin skipped before FCL
 bool linksTouch(const PlannerModel& m, PlannerData& d, int a, int b);
+// a lower bound of the distance between links a and b (posed in d.hand; <= 0: they may touch):
+// the least gap between their shapes' bounding capsules (ShapeBounds) less linksTouch's margin
+// (> 0: linksTouch is false), no FCL
+double linksGap(const PlannerModel& m, const PlannerData& d, int a, int b);
 // the finger's links (posed) against the object, the fingers before it and the palm; counts the
 // collision's kind in d.outcome
 bool fingerCollides(const PlannerModel& m, PlannerData& d, int finger);

@@ -102,6 +102,8 @@ MotionScratch makeMotionScratch(const MotionModel& mm) {
       auto& objects = s.grown_boxes[l].emplace_back();
       for (const auto& g : levels) objects.push_back(std::make_shared<fcl::CollisionObjectd>(g));
     }
+  s.box_level.resize(mm.grown_boxes.size());
+  for (size_t l = 0; l < mm.grown_boxes.size(); ++l) s.box_level[l].assign(mm.grown_boxes[l].size(), 0);
   s.grown_cylinders.resize(mm.grown_cylinders.size());
   for (size_t l = 0; l < mm.grown_cylinders.size(); ++l)
     for (const auto& g : mm.grown_cylinders[l]) s.grown_cylinders[l].push_back(g ? std::make_shared<fcl::CollisionObjectd>(g) : nullptr);

@@ -67,6 +67,7 @@ struct MotionScratch {
   // [links][shapes][k] collision objects of MotionModel::grown_boxes (built before the threads start)
   std::vector<std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>>> grown_boxes;
   std::vector<std::vector<std::shared_ptr<fcl::CollisionObject<double>>>> grown_cylinders;  // of MotionModel's (null: none)
+  std::vector<std::vector<int>> box_level;  // [links][shapes] the level of the last grown box found clear (swept_clearance.cpp)
 };
 
 // a thread's scratch for the model (makePlannerData calls it, before the threads start)

@@ -64,12 +64,35 @@ bool grownCylinderTouches(const PlannerModel& m, PlannerData& d, int l, size_t i
   return grownTouches(m, d, l, i, *d.motion.grown_cylinders[l][i]);
 }
 
+// the largest of MotionModel::levels in (above, ceiling] at which box shape i of link l grown by
+// it is clear of the object (0: none). A box clear grown by a level is clear grown by any lower
+// one, so the search may start anywhere: at the level this shape had at its last query
+// (MotionScratch::box_level), a link's distance changing little from one step of a sweep to the
+// next, then up while clear, else down to the first clear
+double grownBoxClear(const PlannerModel& m, PlannerData& d, int l, size_t i, double above, double ceiling) {
+  const std::vector<double>& levels = m.motion->levels;
+  int hi = 0, lo = int(levels.size()) - 1;  // the levels in range: levels[hi..lo], largest first
+  while (hi <= lo && levels[size_t(hi)] > ceiling * (1 + 1e-9)) ++hi;
+  while (lo >= hi && levels[size_t(lo)] <= above) --lo;
+  if (hi > lo) return 0.0;
+  int& last = d.motion.box_level[size_t(l)][i];
+  int k = std::clamp(last, hi, lo);
+  auto clear = [&](int j) { return !grownBoxTouches(m, d, l, i, size_t(j)); };
+  if (clear(k)) {
+    while (k > hi && clear(k - 1)) --k;
+  } else {
+    do ++k; while (k <= lo && !clear(k));
+    if (k > lo) return 0.0;
+  }
+  last = k;
+  return levels[size_t(k)];
+}
+
 }  // namespace
 
 double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor, double ceiling) {
   const Pose X_OL = d.X_OP * d.hand.X_PL[l];
   const SurfaceQuery& surface = m.object.surface();
-  const std::vector<double>& levels = m.motion->levels;
   double clear = std::numeric_limits<double>::infinity();
   bool posed = false;
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
@@ -89,12 +112,7 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
       if (s >= sb.r + ceiling) bound = std::max(bound, ceiling);
       else if (s > sb.r + floor) bound = std::max(bound, s - sb.r);
     } else if (!m.motion->grown_boxes[l][i].empty()) {
-      // a box: the first of its grown boxes (the levels at or below ceiling, largest first) clear
-      for (size_t k = 0; k < levels.size(); ++k)
-        if (levels[k] <= ceiling * (1 + 1e-9) && levels[k] > floor && !grownBoxTouches(m, d, l, i, k)) {
-          bound = std::max(bound, levels[k]);
-          break;
-        }
+      bound = std::max(bound, grownBoxClear(m, d, l, i, std::max(bound, floor), ceiling));
     } else {
       if (!posed) poseLinkShapes(m, d, l);
       posed = true;
@@ -270,17 +288,35 @@ bool sweepSelfFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, co
   for (double v : joint_speed) fastest = std::max(fastest, v);
   if (fastest <= 0) return true;  // a rigid motion: the hand as it is at the grasp
   const int n = std::max(1, int(std::ceil(fastest / step)));
-  std::vector<char> touched(pairs.size(), 0);
+  std::vector<char> touched(pairs.size(), 0), posed(m.hand.links.size());
+  // a pair whose bounding capsules are g apart at t cannot touch before t + g / (their speeds)
+  // (palm frame): its samples up to there are apart, not tested
+  std::vector<double> apart_until(pairs.size(), -1.0);
   bool any = false;
   for (int k = 0; k <= n; ++k) {
-    s.pose(double(k) / n);
-    for (int l = 0; l < int(m.hand.links.size()); ++l) poseLinkShapes(m, d, l);
+    const double t = double(k) / n;
+    s.pose(t);
+    std::fill(posed.begin(), posed.end(), 0);
+    auto pose = [&](int l) {
+      if (!posed[size_t(l)]) poseLinkShapes(m, d, l);
+      posed[size_t(l)] = 1;
+    };
     for (size_t p = 0; p < pairs.size(); ++p) {
       const auto [a, b] = pairs[p];
-      if (joint_speed[a] <= 0 && joint_speed[b] <= 0) continue;  // neither moves: as it is at the grasp
-      const bool hit = linksTouch(m, d, a, b);
+      const double v = joint_speed[a] + joint_speed[b];
+      if (v <= 0) continue;  // neither moves: as it is at the grasp
+      if (k == n && !touched[p]) continue;  // the end decides only for a pair touched on the way
+      bool hit = false;
+      if (t >= apart_until[p]) {
+        if (const double gap = linksGap(m, d, a, b); gap > 0) {
+          apart_until[p] = t + gap / v;
+        } else {
+          pose(a), pose(b);
+          hit = linksTouch(m, d, a, b);
+        }
+      }
       if (k < n && hit) touched[p] = any = true;
-      if (k == n && !hit && touched[p]) return false;  // touching on the way, apart at the end
+      if (k == n && !hit) return false;  // touching on the way, apart at the end
     }
     if (k == n - 1 && !any) return true;  // nothing touched before the end: the end decides nothing
   }
