@@ -271,6 +271,43 @@ TEST(SurfaceQuery, SegmentDistanceBeyondMatchesEveryTriangle) {
   EXPECT_GT(far, 100);
 }
 
+TEST(SurfaceQuery, SegmentDistanceBeyondWithSlackIsALowerBoundWithinItsFactor) {
+  // against every triangle of the horse: with slack s, the answer is at most the distance (and
+  // the ceiling), at least distance / (1 + s) unless it is the ceiling, and at most floor only
+  // where the distance is within floor (1 + s); segments near the surface, where the search with
+  // slack opens fewer boxes
+  const TriangleMesh horse = horseMesh();
+  const SurfaceQuery q(horse);
+  const Aabb b = horse.bounds();
+  Rng rng(9);
+  int between = 0, loose = 0, far = 0;
+  for (int i = 0; i < 800; ++i) {
+    const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
+    const double floor = rng.uniform(0.0, 0.002), ceiling = floor + rng.uniform(0.0, 0.02), slack = rng.uniform(0.0, 0.5);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& f : horse.triangles)
+      brute = std::min(brute, segmentTriangleDistance2(p, e, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]));
+    brute = std::sqrt(brute);
+    const double got = q.segmentDistanceBeyond(p, e, floor, ceiling, nullptr, slack);
+    ASSERT_LE(got, std::min(brute, ceiling) + 1e-12) << i;
+    if (got <= floor) {
+      ASSERT_LE(brute, floor * (1 + slack) + 1e-12) << i;
+      continue;
+    }
+    if (got < ceiling) {
+      ASSERT_GE(got, brute / (1 + slack) - 1e-12) << i;
+      ++between;
+      loose += got < brute * (1 - 1e-9);
+    } else {
+      ++far;
+    }
+  }
+  EXPECT_GT(between, 50);
+  EXPECT_GT(loose, 10) << "the slack never changed an answer: the test checks nothing of it";
+  EXPECT_GT(far, 100);
+}
+
 TEST(SurfaceQuery, DistanceBeyondWithACeilingMatchesEveryTriangle) {
   // against every triangle of the horse: a point's distance exactly between floor and ceiling,
   // at most floor below it, ceiling above it (the motion stage's capped ball bounds); a hint

@@ -203,10 +203,15 @@ void SurfaceQuery::nearestBeyond(Bound&& bound, D2&& d2Of, Skip&& skip, double f
   if (hint && arg >= 0) *hint = arg;
 }
 
-double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint) const {
+double SurfaceQuery::segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint, double slack) const {
+  // with slack, each triangle's distance is taken shrunk by 1 + slack: the least found is then
+  // within that factor of the true one, and boxes nearer than the true least are left shut. A
+  // triangle whose ball is beyond the (shrunk) best is skipped: it is at least that far, so the
+  // answer stays a lower bound
+  const double shrink = 1 / ((1 + slack) * (1 + slack));
   auto d2Of = [&](int t) {
     const auto& f = mesh_->triangles[t];
-    return segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
+    return shrink * segmentTriangleDistance2(a, b, mesh_->vertices[f[0]], mesh_->vertices[f[1]], mesh_->vertices[f[2]]);
   };
   auto skip = [&](int t, double current) { return ballBeyond(t, a, b, std::sqrt(current)); };
   double best = ceiling * ceiling;

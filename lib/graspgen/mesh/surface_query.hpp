@@ -43,8 +43,11 @@ class SurfaceQuery {
   bool segmentWithin(const Vec3& a, const Vec3& b, double dist) const;
   // the distance from the segment [a, b] to the surface when it lies in (floor, ceiling); some
   // value <= floor when it is nearer (the search stops at the first triangle within floor), and
-  // ceiling when it is farther (boxes beyond ceiling are never opened). hint as distanceBeyond's
-  double segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint = nullptr) const;
+  // ceiling when it is farther (boxes beyond ceiling are never opened). hint as distanceBeyond's.
+  // slack > 0: a lower bound as low as the distance / (1 + slack) may come instead (the floor
+  // and ceiling tests on it), the search opening fewer boxes: a moving link's conservative
+  // advancement needs no more
+  double segmentDistanceBeyond(const Vec3& a, const Vec3& b, double floor, double ceiling, int* hint = nullptr, double slack = 0) const;
   // majority of the five ray votes
   bool inside(const Vec3& p) const;
   // -distance inside, +distance outside

@@ -18,6 +18,11 @@ namespace {
 
 // a certificate keeps this much (m) in hand against rounding in the distance queries
 constexpr double kMargin = 1e-6;
+// a cylinder's capsule distance is searched to within this factor (a lower bound down to D /
+// 1.25): near a rough surface the exact one opens many more tree boxes, and the steps it
+// shortens are few (the Allegro on glmark2's asteroid-high: -8 % CPU for the whole run, the
+// same list; 0.5 saved no more, the ball's walk gained nothing from it)
+constexpr double kCapsuleSlack = 0.25;
 
 }  // namespace
 
@@ -97,18 +102,21 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
   bool posed = false;
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
     // the bounding ball, up to ceiling (a walk that opens no box farther): exact for a sphere, a
-    // lower bound for any shape; one clear by ceiling is done
+    // lower bound for any shape; one clear by ceiling is done. A cylinder's ball only screens:
+    // nearer, its capsule bounds it (the ball of a finger's long link is far looser), so that
+    // walk ends at the first triangle within the ceiling
     const auto& [c_L, r] = m.link_balls[l][i];
-    const double ball = surface.distanceBeyond(X_OL * c_L, r + floor, &d.nearest_triangle[l][i], r + ceiling);
-    double bound = ball >= r + ceiling ? ceiling : ball - r;
     const ShapeBounds& sb = m.shape_bounds[l][i];
+    const bool screen = sb.kind == ShapeBounds::Kind::Cylinder;
+    const double ball = surface.distanceBeyond(X_OL * c_L, r + (screen ? ceiling : floor), &d.nearest_triangle[l][i], r + ceiling);
+    double bound = ball >= r + ceiling ? ceiling : screen ? 0.0 : ball - r;
     if (ball >= r + ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
     } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
       // its outer capsule (which holds it): the distance of its axis segment to the surface, up
       // to ceiling, less its radius; one tree walk (FCL's distance of a cylinder to a mesh costs
       // far more, and a ladder of capsule tests gave a bound within a factor 2 for several walks)
       // (at ceiling, farther: clear by ceiling, also when floor = ceiling, handClearBy's test)
-      const double s = surface.segmentDistanceBeyond(X_OL * sb.a, X_OL * sb.b, sb.r + floor, sb.r + ceiling, &d.nearest_triangle[l][i]);
+      const double s = surface.segmentDistanceBeyond(X_OL * sb.a, X_OL * sb.b, sb.r + floor, sb.r + ceiling, &d.nearest_triangle[l][i], kCapsuleSlack);
       if (s >= sb.r + ceiling) bound = std::max(bound, ceiling);
       else if (s > sb.r + floor) bound = std::max(bound, s - sb.r);
     } else if (!m.motion->grown_boxes[l][i].empty()) {
