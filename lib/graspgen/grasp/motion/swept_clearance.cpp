@@ -19,10 +19,11 @@ namespace {
 // a certificate keeps this much (m) in hand against rounding in the distance queries
 constexpr double kMargin = 1e-6;
 // a cylinder's capsule distance is searched to within this factor (a lower bound down to D /
-// 1.25): near a rough surface the exact one opens many more tree boxes, and the steps it
-// shortens are few (the Allegro on glmark2's asteroid-high: -8 % CPU for the whole run, the
-// same list; 0.5 saved no more, the ball's walk gained nothing from it)
-constexpr double kCapsuleSlack = 0.25;
+// 1.1): near a rough surface the exact one opens many more tree boxes. A looser one shortens
+// the steps of long links that hug a smooth object: for the whole run, 0 / 0.1 / 0.25 cost the
+// Allegro on glmark2's asteroid-high 2.41 / 2.20 / 2.18 CPU s and the Barrett on the bottle
+// 3.56 / 3.71 / 3.92 (the same lists)
+constexpr double kCapsuleSlack = 0.1;
 
 }  // namespace
 
@@ -102,14 +103,13 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
   bool posed = false;
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
     // the bounding ball, up to ceiling (a walk that opens no box farther): exact for a sphere, a
-    // lower bound for any shape; one clear by ceiling is done. A cylinder's ball only screens:
-    // nearer, its capsule bounds it (the ball of a finger's long link is far looser), so that
-    // walk ends at the first triangle within the ceiling
+    // lower bound for any shape; one clear by ceiling is done (a cylinder's ball walk ended at
+    // the first triangle within the ceiling saved the Allegro 4 % and cost the Barrett, whose
+    // long links hug the object, 5 %: the ball's bound is kept)
     const auto& [c_L, r] = m.link_balls[l][i];
     const ShapeBounds& sb = m.shape_bounds[l][i];
-    const bool screen = sb.kind == ShapeBounds::Kind::Cylinder;
-    const double ball = surface.distanceBeyond(X_OL * c_L, r + (screen ? ceiling : floor), &d.nearest_triangle[l][i], r + ceiling);
-    double bound = ball >= r + ceiling ? ceiling : screen ? 0.0 : ball - r;
+    const double ball = surface.distanceBeyond(X_OL * c_L, r + floor, &d.nearest_triangle[l][i], r + ceiling);
+    double bound = ball >= r + ceiling ? ceiling : ball - r;
     if (ball >= r + ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
     } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
       // its outer capsule (which holds it): the distance of its axis segment to the surface, up
