@@ -161,14 +161,13 @@ double linksGap(const PlannerModel& m, const PlannerData& d, int a, int b) {
 
 bool linksTouch(const PlannerModel& m, PlannerData& d, int a, int b) {
   if (m.hand.collisionAllowed(a, b)) return false;
-  auto bound = [&](int l, size_t i, Vec3& p, Vec3& q) { return boundingCapsule(m, d, l, i, p, q); };
   const auto &sa = d.collision.objects[a], &sb = d.collision.objects[b];
   for (size_t i = 0; i < sa.size(); ++i) {
     Vec3 p, q;
-    const double ra = bound(a, i, p, q);
+    const double ra = boundingCapsule(m, d, a, i, p, q);
     for (size_t j = 0; j < sb.size(); ++j) {
       Vec3 u, v;
-      const double r = ra + bound(b, j, u, v) + kShapeMargin;
+      const double r = ra + boundingCapsule(m, d, b, j, u, v) + kShapeMargin;
       if (segmentSegmentDistance2(p, q, u, v) > r * r) continue;
       if (!sa[i]->getAABB().overlap(sb[j]->getAABB())) continue;
       fcl::CollisionResultd res;

@@ -61,6 +61,10 @@ struct MotionScratch {
   std::vector<char> contact;            // [links] the link touches the object at the grasp
   int last_blocker = -1;                // the link that kept the last pre-grasp test from clearing (-1: none, or one inside)
   std::vector<LinkMarch> march;         // [links] a sweep's state (swept_clearance.cpp)
+  // a close's self-collision samples (sweepSelfFree): [self_pairs] touched on the way, apart up
+  // to that t; [links] posed at the current sample
+  std::vector<char> pair_touched, link_posed;
+  std::vector<double> pair_apart_until;
   // where the grasp's closes swept so far were found touching the object (t of the close), tried
   // first by the later closes' probes (closingProbesFree); a new grasp clears it (findWayIn)
   std::vector<double> touched_at;

@@ -103,13 +103,11 @@ double linkClearance(const PlannerModel& m, PlannerData& d, int l, double floor,
   bool posed = false;
   for (size_t i = 0; i < m.link_balls[l].size(); ++i) {
     // the bounding ball, up to ceiling (a walk that opens no box farther): exact for a sphere, a
-    // lower bound for any shape; one clear by ceiling is done (a cylinder's ball walk ended at
-    // the first triangle within the ceiling saved the Allegro 4 % and cost the Barrett, whose
-    // long links hug the object, 5 %: the ball's bound is kept)
+    // lower bound for any shape; one clear by ceiling is done
     const auto& [c_L, r] = m.link_balls[l][i];
-    const ShapeBounds& sb = m.shape_bounds[l][i];
     const double ball = surface.distanceBeyond(X_OL * c_L, r + floor, &d.nearest_triangle[l][i], r + ceiling);
     double bound = ball >= r + ceiling ? ceiling : ball - r;
+    const ShapeBounds& sb = m.shape_bounds[l][i];
     if (ball >= r + ceiling || sb.kind == ShapeBounds::Kind::Sphere) {
     } else if (sb.kind == ShapeBounds::Kind::Cylinder) {
       // its outer capsule (which holds it): the distance of its axis segment to the surface, up
@@ -246,10 +244,6 @@ struct LinkSweep {
   }
 };
 
-}  // namespace
-
-namespace {
-
 // a blocked sweep's answer (false), with where (optional out) the link of k touched: k.t0
 bool touchedAt(const LinkMarch& k, double* touched_at) {
   if (touched_at) *touched_at = k.t0;
@@ -296,10 +290,14 @@ bool sweepSelfFree(const PlannerModel& m, PlannerData& d, const HandSweep& s, co
   for (double v : joint_speed) fastest = std::max(fastest, v);
   if (fastest <= 0) return true;  // a rigid motion: the hand as it is at the grasp
   const int n = std::max(1, int(std::ceil(fastest / step)));
-  std::vector<char> touched(pairs.size(), 0), posed(m.hand.links.size());
+  std::vector<char>& touched = d.motion.pair_touched;
+  std::vector<char>& posed = d.motion.link_posed;
+  touched.assign(pairs.size(), 0);
+  posed.resize(m.hand.links.size());
   // a pair whose bounding capsules are g apart at t cannot touch before t + g / (their speeds)
   // (palm frame): its samples up to there are apart, not tested
-  std::vector<double> apart_until(pairs.size(), -1.0);
+  std::vector<double>& apart_until = d.motion.pair_apart_until;
+  apart_until.assign(pairs.size(), -1.0);
   bool any = false;
   for (int k = 0; k <= n; ++k) {
     const double t = double(k) / n;
