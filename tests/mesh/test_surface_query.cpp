@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <thread>
+#include <utility>
 
 #include "graspgen/core/rng.hpp"
 #include "graspgen/mesh/mesh_io.hpp"
@@ -34,6 +35,20 @@ TriangleMesh horseMesh() {
 Vec3 pointAround(const Aabb& b, Rng& rng) {
   return Vec3(rng.uniform(b.lo.x() - 0.03, b.hi.x() + 0.03), rng.uniform(b.lo.y() - 0.03, b.hi.y() + 0.03),
               rng.uniform(b.lo.z() - 0.03, b.hi.z() + 0.03));
+}
+
+// a segment from a point round b (pointAround), up to 6 cm long in a random direction
+std::pair<Vec3, Vec3> segmentAround(const Aabb& b, Rng& rng) {
+  const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+  return {p, p + rng.uniform(0.0, 0.06) * d};
+}
+
+// the squared distance from the segment [p, e] to the mesh: every triangle tried
+double bruteSegmentDistance2(const TriangleMesh& mesh, const Vec3& p, const Vec3& e) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : mesh.triangles)
+    best = std::min(best, segmentTriangleDistance2(p, e, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]));
+  return best;
 }
 
 }  // namespace
@@ -218,12 +233,9 @@ TEST(SurfaceQuery, SegmentWithinMatchesEveryTriangle) {
   Rng rng(6);
   int within = 0, apart = 0;
   for (int i = 0; i < 800; ++i) {
-    const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
-    const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
+    const auto [p, e] = segmentAround(b, rng);
     const double dist = rng.uniform(0.0, 0.01);
-    double brute = std::numeric_limits<double>::infinity();
-    for (const auto& f : horse.triangles)
-      brute = std::min(brute, segmentTriangleDistance2(p, e, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]));
+    double brute = bruteSegmentDistance2(horse, p, e);
     const bool expect = brute <= dist * dist;
     ASSERT_EQ(q.segmentWithin(p, e, dist), expect) << i;
     (expect ? within : apart)++;
@@ -247,12 +259,9 @@ TEST(SurfaceQuery, SegmentDistanceBeyondMatchesEveryTriangle) {
   int near = 0, between = 0, far = 0;
   int hint = -1;
   for (int i = 0; i < 800; ++i) {
-    const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
-    const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
+    const auto [p, e] = segmentAround(b, rng);
     const double floor = rng.uniform(0.0, 0.004), ceiling = floor + rng.uniform(0.0, 0.02);
-    double brute = std::numeric_limits<double>::infinity();
-    for (const auto& f : horse.triangles)
-      brute = std::min(brute, segmentTriangleDistance2(p, e, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]));
+    double brute = bruteSegmentDistance2(horse, p, e);
     brute = std::sqrt(brute);
     for (int* h : {static_cast<int*>(nullptr), &hint}) {
       const double got = q.segmentDistanceBeyond(p, e, floor, ceiling, h);
@@ -282,12 +291,9 @@ TEST(SurfaceQuery, SegmentDistanceBeyondWithSlackIsALowerBoundWithinItsFactor) {
   Rng rng(9);
   int between = 0, loose = 0, far = 0;
   for (int i = 0; i < 800; ++i) {
-    const Vec3 p = pointAround(b, rng), d = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
-    const Vec3 e = p + rng.uniform(0.0, 0.06) * d;
+    const auto [p, e] = segmentAround(b, rng);
     const double floor = rng.uniform(0.0, 0.002), ceiling = floor + rng.uniform(0.0, 0.02), slack = rng.uniform(0.0, 0.5);
-    double brute = std::numeric_limits<double>::infinity();
-    for (const auto& f : horse.triangles)
-      brute = std::min(brute, segmentTriangleDistance2(p, e, horse.vertices[f[0]], horse.vertices[f[1]], horse.vertices[f[2]]));
+    double brute = bruteSegmentDistance2(horse, p, e);
     brute = std::sqrt(brute);
     const double got = q.segmentDistanceBeyond(p, e, floor, ceiling, nullptr, slack);
     ASSERT_LE(got, std::min(brute, ceiling) + 1e-12) << i;
