@@ -18,12 +18,10 @@ namespace {
 
 using namespace replay;
 
-const char* kDirections[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
-
 struct Options {
   std::string list, start = "grasp", csv, json, hand_yaml, urdf, object, protocol = "main", model_out;
   int first = 0, threads = 1;
-  bool unsealed = false;
+  bool unsealed = false, multiccd = false;
   double shell_depth = 0.002;
   std::vector<double> probe;  // x y z r: report the object pieces this sphere overlaps, replay nothing
 };
@@ -54,7 +52,7 @@ std::string csvText(const std::vector<GraspResult>& rs) {
   char buf[256];
   for (const auto& r : rs) {
     std::snprintf(buf, sizeof buf, "%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%s,%d,%d\n", r.rank, r.held ? 1 : 0, r.start_penetration ? 1 : 0,
-                  r.moved_in_mm, r.squeezed_mm, r.drift_mm, r.drift_deg, r.failed_direction < 0 ? "" : kDirections[r.failed_direction],
+                  r.moved_in_mm, r.squeezed_mm, r.drift_mm, r.drift_deg, r.failed_direction < 0 ? "" : kLoadDirections[r.failed_direction],
                   r.made_squeeze ? 1 : 0, r.warnings);
     s += buf;
   }
@@ -73,7 +71,7 @@ std::string jsonText(const Options& o, const std::vector<GraspResult>& rs, int h
     j["grasps"].push_back({{"rank", r.rank}, {"held", r.held}, {"start_penetration", r.start_penetration},
                            {"moved_in_mm", round3(r.moved_in_mm)}, {"squeezed_mm", round3(r.squeezed_mm)},
                            {"drift_mm", round3(r.drift_mm)}, {"drift_deg", round3(r.drift_deg)},
-                           {"failed_direction", r.failed_direction < 0 ? "" : kDirections[r.failed_direction]},
+                           {"failed_direction", r.failed_direction < 0 ? "" : kLoadDirections[r.failed_direction]},
                            {"made_squeeze", r.made_squeeze}, {"warnings", r.warnings}});
   j["summary"] = {{"replayed", rs.size()}, {"held", held}, {"moved_over_10mm", moved}};
   return j.dump(1) + "\n";
@@ -88,6 +86,7 @@ Protocol protocolFor(const Options& o) {
     throw InputError("--protocol " + o.protocol + ": expected main or paper");
   }
   p.shell_depth = o.shell_depth;
+  p.multiccd = o.multiccd;
   return p;
 }
 
@@ -133,8 +132,8 @@ int run(const Options& o) {
   for (const auto& r : results) held += r.held ? 1 : 0, moved += r.moved_in_mm > 10.0 ? 1 : 0;
   if (!o.csv.empty()) writeAtomically(o.csv, csvText(results));
   if (!o.json.empty()) writeAtomically(o.json, jsonText(o, results, held, moved));
-  std::printf("mujoco_replay: %s, start %s, protocol %s, object %d prisms\n", o.list.c_str(), startName(start).c_str(),
-              o.protocol.c_str(), replayer.objectPieces());
+  std::printf("mujoco_replay: %s, start %s, protocol %s%s, object %d prisms\n", o.list.c_str(), startName(start).c_str(),
+              o.protocol.c_str(), o.multiccd ? " + multiccd" : "", replayer.objectPieces());
   std::printf("held %d/%zu replayed, moved>10mm %d\n", held, results.size(), moved);
   return 0;
 }
@@ -160,6 +159,7 @@ int main(int argc, char** argv) {
   app.add_option("--model-out", o.model_out, "write the MJCF model built (for a look in MuJoCo's viewer)");
   app.add_option("--probe", o.probe, "X Y Z R: count the object pieces a sphere (object frame) overlaps, replay nothing")
       ->expected(4);
+  app.add_flag("--multiccd", o.multiccd, "MuJoCo's multi-point convex collision (several contacts where a flat pad lies on a facet)");
   app.add_flag("--unsealed", o.unsealed, "read a list whose seal does not match (edited on purpose)");
   try {
     app.parse(argc, argv);

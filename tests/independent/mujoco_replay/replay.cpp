@@ -26,7 +26,7 @@ std::string buildXml(const HandMjcf& hand, const ObjectShell& obj, const Protoco
   std::string x = "<mujoco model=\"mujoco_replay\">\n"
                   "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"true\" boundmass=\"1e-5\" boundinertia=\"1e-10\"/>\n";
   x += "<option timestep=\"" + num(pr.timestep) + "\" integrator=\"implicit\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"2\">"
-       "<flag gravity=\"disable\"/></option>\n<size njmax=\"6000\" nconmax=\"1000\"/>\n";
+       "<flag gravity=\"disable\"" + std::string(pr.multiccd ? " multiccd=\"enable\"" : "") + "/></option>\n<size njmax=\"6000\" nconmax=\"1000\"/>\n";
   x += "<default><joint damping=\"" + num(g.damping) + "\" armature=\"" + num(g.armature) + "\" frictionloss=\"" + num(g.frictionloss) +
        "\"/><geom friction=\"" + num(pr.friction) + " " + num(pr.torsional) + " 0.0001\" condim=\"4\"/>\n"
        "<default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\" solimp=\"0.5 0.99 0.0001\" solref=\"0.005 1\"/></default>\n"
@@ -111,6 +111,18 @@ struct Replayer::Impl {
     return {(com - com0).norm(), rotationDeg(q)};
   }
 
+  // REPLAY_DEBUG under a load: the object's rotation axis (world) and the palm's offset from the mocap
+  void debugLoad(const mjData* d, const Vec3& com0, int dir, int check) const {
+    const auto quat = [](const mjtNum* w) { return Quat(w[0], w[1], w[2], w[3]); };
+    const Eigen::AngleAxisd turn(quat(d->xquat + 4 * obj_body));
+    const int hand = mj_name2id(m, mjOBJ_BODY, "replay_hand");
+    const double off = (Eigen::Map<const Vec3>(d->xpos + 3 * hand) - Eigen::Map<const Vec3>(d->mocap_pos + 3 * mocap)).norm();
+    const double off_deg = rotationDeg(quat(d->mocap_quat + 4 * mocap).conjugate() * quat(d->xquat + 4 * hand));
+    std::fprintf(stderr, "  load %s check %d: object %.2f deg about (%.2f %.2f %.2f); palm off the mocap %.2f mm %.2f deg\n",
+                 kLoadDirections[dir], check, turn.angle() * 180 / M_PI, turn.axis().x(), turn.axis().y(), turn.axis().z(), 1000 * off, off_deg);
+    debugState(d, com0, "   ");
+  }
+
   bool objectGeom(int g) const { return g >= obj_geom_lo && g < obj_geom_hi; }
 
   // REPLAY_DEBUG: the joints against their targets and the hand bodies touching the object
@@ -125,7 +137,12 @@ struct Replayer::Impl {
       if (o1 == objectGeom(k.geom2)) continue;
       const int hg = o1 ? k.geom2 : k.geom1;
       const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[hg]);
-      std::fprintf(stderr, " %s(%.1f)", name ? name : "?", 1000 * k.dist);
+      mjtNum f[6];
+      mj_contactForce(m, d, c, f);  // in the contact frame: normal, the two tangents, torsion
+      const Vec3 friction = f[1] * Eigen::Map<const Vec3>(k.frame + 3) + f[2] * Eigen::Map<const Vec3>(k.frame + 6);
+      std::fprintf(stderr, " %s(%.1f mm, N %.2f, friction %.2f (%.2f %.2f %.2f), torsion %.4f, at %.1f %.1f %.1f mm, n %.2f %.2f %.2f)",
+                   name ? name : "?", 1000 * k.dist, f[0], friction.norm(), friction.x(), friction.y(), friction.z(), f[3],
+                   1000 * k.pos[0], 1000 * k.pos[1], 1000 * k.pos[2], k.frame[0], k.frame[1], k.frame[2]);
     }
     std::fprintf(stderr, "\n");
   }
@@ -236,6 +253,7 @@ void Replayer::Impl::loads(mjData* d, const Vec3& com0, GraspResult& r) const {
     for (int k = 0; k < pr.load_outer; ++k) {
       for (int s = 0; s < pr.load_inner; ++s) mj_step(m, w);
       std::tie(t, deg) = moved(w, com0);
+      if (debug) debugLoad(w, com0, dir, k);
       if (t >= pr.max_translation || deg >= pr.max_rotation_deg) break;  // DexGraspBench's early stop
     }
     r.drift_mm = std::max(r.drift_mm, 1000.0 * t);

@@ -32,9 +32,16 @@ struct Protocol {
   double squeeze_push = 0.01;      // m, made squeeze: each contact pushed this far inward
   double open_fraction = 0.7;      // made pre-grasp: flexion joints opened this share to the open limit
   double made_backoff = 0.03;      // m, made pre-grasp: palm backed off this far
+  // MuJoCo's multi-point convex collision (README.md): a flat pad on a long facet gets several
+  // contact points along the line it touches instead of one placed anywhere along it. Off as in
+  // DexGraspBench
+  bool multiccd = false;
 };
 
 enum class Start { Grasp, Pregrasp, MadePregrasp };
+
+// the load directions in their order (GraspResult::failed_direction indexes it)
+inline constexpr const char* kLoadDirections[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
 
 struct GraspResult {
   int rank = 0;

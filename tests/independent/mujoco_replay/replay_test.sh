@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The independent MuJoCo replay (mujoco_replay): the Franka gripper squeezing the box holds it;
 # the same grasp with the hand moved 30 cm away (fingers close on air) does not; an edited list is
-# refused unless --unsealed; --start pregrasp refuses a list without motion (exit 2); a mug grasp
+# refused unless --unsealed; --multiccd gives a flat pad more contact points; --start pregrasp refuses a list without motion (exit 2); a mug grasp
 # of the SAH replays in every mode; the results do not depend on the thread count; the mug's
 # pieces keep its cavity and its handle's hole.
 # usage: replay_test.sh BIN_DIR SOURCE_DIR
@@ -25,6 +25,16 @@ grep -q '^held 2/2 replayed, moved>10mm 0$' "$tmp/box.out" || { cat "$tmp/box.ou
 [ "$(sed -n 2p "$tmp/box.csv" | cut -d, -f1,2)" = "1,1" ] || fail "CSV row 1 should be rank 1, held 1"
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['summary']=={'replayed':2,'held':2,'moved_over_10mm':0}, j['summary']" \
   "$tmp/box.json" || fail "JSON summary"
+
+# --multiccd reaches MuJoCo: a pad flat on the box's face touches it at more points than one per
+# piece (REPLAY_DEBUG lists the contacts at the end of the squeeze), and the grasps still hold
+pads() { REPLAY_DEBUG=1 "$bin/mujoco_replay" "$tmp/out/box.yaml" --first 1 --threads 1 "$@" 2>&1 >"$tmp/pads.out" |
+         sed -n '/^squeezed:/{n;p;}' | grep -o 'panda_leftfinger(' | wc -l; }
+single=$(pads) multi=$(pads --multiccd)
+[ "$single" -gt 0 ] || fail "no left pad contact at the end of the squeeze (REPLAY_DEBUG)"
+[ "$multi" -gt "$single" ] || fail "--multiccd should give the pad more contact points ($multi, without it $single)"
+grep -q 'protocol main + multiccd' "$tmp/pads.out" || { cat "$tmp/pads.out"; fail "the summary should name --multiccd"; }
+grep -q '^held 1/1 replayed' "$tmp/pads.out" || { cat "$tmp/pads.out"; fail "the box grasp should hold with --multiccd"; }
 
 # fingers that do not touch: the palm 30 cm off along x
 python3 - "$tmp/out/box.yaml" "$tmp/air.yaml" <<'PY' || fail "editing the list"
