@@ -14,7 +14,7 @@
 # (more keys of the shake map, e.g. "fast: true"), REPLAY=N: the independent MuJoCo replay
 # (build/bin/mujoco_replay, shares no code with graspgen) of each list's first N written grasps
 # from their own pre-grasp, approach and squeeze; adds the columns replayed and replay_held and a
-# total (issue 22's >= 85 %).
+# total (issue 22's >= 85 %); REPLAY_ARGS: more options of the replay (e.g. --multiccd).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -35,7 +35,7 @@ read -r -a setups <<< "${HANDS:-sah:fingertips sah:links allegro:fingertips barr
 candidates=${SHAKE_CANDIDATES:-100}
 for s in "${setups[@]}"; do "$bin" hand-info "$src/hands/${s%%:*}/hand.yaml" > /dev/null 2>&1 || true; done
 field() { grep -o "\"$1\": [0-9.]*" "$2" | head -1 | grep -o '[0-9.]*$' || echo 0; }
-echo "== $(nproc) cores,$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); shake candidates $candidates ${SHAKE_KEYS:-}; extra: $*"
+echo "== $(nproc) cores,$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); shake candidates $candidates ${SHAKE_KEYS:-}; extra: $*${REPLAY_ARGS:+; replay $REPLAY_ARGS}"
 replay=${REPLAY:-0}
 replayer=$(dirname "$bin")/mujoco_replay
 [ "$replay" = 0 ] || [ -x "$replayer" ] || { echo "$0: REPLAY needs $replayer (bash scripts/build.sh release)" >&2; exit 2; }
@@ -60,7 +60,7 @@ for s in "${setups[@]}"; do
     group=table; [[ " ${unseen[*]} " == *" $o "* ]] && group=unseen
     rn=0 rh=0
     if [ "$replay" != 0 ] && [ "$held" -gt 0 ]; then
-      "$replayer" "$d/$name.yaml" --start pregrasp --first "$replay" > "$d/replay" 2>&1 || true
+      "$replayer" "$d/$name.yaml" --start pregrasp --first "$replay" ${REPLAY_ARGS:-} > "$d/replay" 2>&1 || true
       read -r rh rn < <(sed -nE 's|^held ([0-9]+)/([0-9]+) replayed.*|\1 \2|p' "$d/replay") || true
       rn=${rn:-0} rh=${rh:-0}
     fi
