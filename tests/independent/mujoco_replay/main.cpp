@@ -9,6 +9,7 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
+#include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
 #include "grasp_list.hpp"
@@ -132,8 +133,8 @@ int run(const Options& o) {
   for (const auto& r : results) held += r.held ? 1 : 0, moved += r.moved_in_mm > 10.0 ? 1 : 0;
   if (!o.csv.empty()) writeAtomically(o.csv, csvText(results));
   if (!o.json.empty()) writeAtomically(o.json, jsonText(o, results, held, moved));
-  std::printf("mujoco_replay: %s, start %s, protocol %s%s, object %d prisms\n", o.list.c_str(), startName(start).c_str(),
-              o.protocol.c_str(), o.multiccd ? " + multiccd" : "", replayer.objectPieces());
+  std::printf("mujoco_replay: %s, MuJoCo %s, start %s, protocol %s%s, object %d prisms\n", o.list.c_str(), mj_versionString(),
+              startName(start).c_str(), o.protocol.c_str(), o.multiccd ? " + multiccd" : "", replayer.objectPieces());
   std::printf("held %d/%zu replayed, moved>10mm %d\n", held, results.size(), moved);
   return 0;
 }

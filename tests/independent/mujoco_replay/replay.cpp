@@ -20,13 +20,24 @@ struct PalmPose {
   Quat q = Quat::Identity();
 };
 
+// MuJoCo 3 (DexGraspBench's 3.3.2, README.md "MuJoCo 3"): its integrator implicitfast (2.2 has
+// only implicit), and the constraint arena sized in bytes (3.x reads njmax as an arena size: 6000
+// would be about 2 GB per mjData). Its native convex collision is its default, as in DexGraspBench
+#if mjVERSION_HEADER >= 300
+constexpr const char* kIntegrator = "implicitfast";
+constexpr const char* kSize = "<size memory=\"512M\" nconmax=\"1000\"/>";
+#else
+constexpr const char* kIntegrator = "implicit";
+constexpr const char* kSize = "<size njmax=\"6000\" nconmax=\"1000\"/>";
+#endif
+
 std::string buildXml(const HandMjcf& hand, const ObjectShell& obj, const Protocol& pr) {
   const auto& g = pr.gains;
   const Eigen::Matrix3d& I = obj.inertia;
   std::string x = "<mujoco model=\"mujoco_replay\">\n"
                   "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"true\" boundmass=\"1e-5\" boundinertia=\"1e-10\"/>\n";
-  x += "<option timestep=\"" + num(pr.timestep) + "\" integrator=\"implicit\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"2\">"
-       "<flag gravity=\"disable\"" + std::string(pr.multiccd ? " multiccd=\"enable\"" : "") + "/></option>\n<size njmax=\"6000\" nconmax=\"1000\"/>\n";
+  x += "<option timestep=\"" + num(pr.timestep) + "\" integrator=\"" + kIntegrator + "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"2\">"
+       "<flag gravity=\"disable\"" + std::string(pr.multiccd ? " multiccd=\"enable\"" : "") + "/></option>\n" + kSize + "\n";
   x += "<default><joint damping=\"" + num(g.damping) + "\" armature=\"" + num(g.armature) + "\" frictionloss=\"" + num(g.frictionloss) +
        "\"/><geom friction=\"" + num(pr.friction) + " " + num(pr.torsional) + " 0.0001\" condim=\"4\"/>\n"
        "<default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\" solimp=\"0.5 0.99 0.0001\" solref=\"0.005 1\"/></default>\n"
@@ -46,9 +57,13 @@ mjModel* compile(const std::string& xml) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "mujoco_replay.xml";
+#if mjVERSION_HEADER >= 300
+  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0) throw std::runtime_error("MuJoCo VFS full");
+#else
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) throw std::runtime_error("MuJoCo VFS full");
   const int i = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+#endif
   char err[1000] = {0};
   mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
   mj_deleteVFS(vfs.get());
