@@ -15,6 +15,7 @@
 # (build/bin/mujoco_replay, shares no code with graspgen) of each list's first N written grasps
 # from their own pre-grasp, approach and squeeze; adds the columns replayed and replay_held and a
 # total (issue 22's >= 85 %); REPLAY_ARGS: more options of the replay (e.g. --multiccd).
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -73,3 +74,5 @@ awk '{n[$1] += $7; c[$1] += $9; n["all"] += $7; c["all"] += $9; if ($7 + 0 == 0)
       r[$1] += $10; h[$1] += $11; r["all"] += $10; h["all"] += $11}
      END {for (g in n) printf "total %-7s held %6d  cpu_s %8.1f  held/cpu_s %6.2f  empty lists %d  replay %d/%d\n", g, n[g], c[g],
                               (c[g] > 0 ? n[g] / c[g] : 0), z[g] + 0, h[g], r[g]}' "$rows" | sort
+exit
+}

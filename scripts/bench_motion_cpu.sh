@@ -9,6 +9,7 @@
 # table (neither counted: the first timed run of a fresh binary cost 0.2 CPU s more, the SAH's
 # asteroid-low +35 % instead of +16 %). Not part of the tests; run it on a quiet machine.
 # Env: OBJECTS (names), GRASPGEN (binary), HAND, CONTACTS.
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -44,3 +45,5 @@ for o in "${objects[@]}"; do
   extra=$(awk -v a="${cpu[true]}" -v b="${cpu[false]}" 'BEGIN {printf "%+.0f%%", 100 * (a - b) / b}')
   printf '%-14s %9s %8s %10s %9s %7s\n' "$o" "${cpu[true]}" "${written[true]}" "${cpu[false]}" "${written[false]}" "$extra"
 done
+exit
+}

@@ -5,6 +5,7 @@
 # fingertips links). Prints one row per run: frames, grasps, distinct at 10 mm / 10 deg, CPU
 # seconds of the whole process (user + sys), grasps per CPU second, median epsilon, and how many
 # grasps `graspgen verify` passes. Not part of the test suite.
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -48,3 +49,5 @@ for c in "${contacts[@]}"; do
     done
   done
 done
+exit
+}

@@ -6,6 +6,7 @@
 # list's top 50 (0.2 kg, the list's friction). Prints per object the grasps written, the top-50
 # survival and the CPU seconds (user + sys, one thread) of planning and of shaking. Extra
 # arguments are appended to every job as YAML lines (e.g. 'ranking: paper'). Not part of the tests.
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -41,3 +42,5 @@ for e in "${objects[@]}"; do
   printf '%-14s %6s %6s %7.0f%% %8.2f %8.2f\n' "$name" "$n" "$k" "$(awk -v h="$h" -v k="$k" 'BEGIN {print k ? 100 * h / k : 0}')" \
     "$(echo "$tp" | awk '{print $1 + $2}')" "$(echo "$ts" | awk '{print $1 + $2}')"
 done
+exit
+}

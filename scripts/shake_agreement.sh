@@ -7,6 +7,7 @@
 # the holding count of each, and the CPU s per grasp (user + sys / grasps) of each, then the totals.
 # PAIR = HAND:CONTACTS:OBJECT with OBJECT one of mug cat asteroid_low asteroid_high odd_capsule
 # (default: the six pairs below). Lists are reused when OUT_DIR already holds them. Not a test.
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -52,3 +53,5 @@ for p in "${pairs[@]}"; do
 done
 awk -v n="$tn" -v a="$ta" -v f="$tf" -v q="$tq" \
   'BEGIN {if (n) printf "%-30s %6d %6.1f%% %6s %6s %9.4f %9.4f %6.2f\n", "all", n, 100 * a / n, "", "", f / n, q / n, q / f}'
+exit
+}

@@ -11,6 +11,7 @@
 # quality with survival over all shaken grasps (pooled), within objects weighted by grasps, and the
 # plain mean of the per-object correlations over the mixed objects. Use one OUT_DIR per hand (an
 # interrupted run resumes object by object). Needs build/bin/graspgen (release).
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-$(mktemp -d)}; first=${2:-100}; hand=${3:-sah}
@@ -102,3 +103,5 @@ for t in [0, 0.005, 0.01, 0.02, 0.03, 0.05]:
     s = [yy for yy, e in zip(y, q["epsilon_fine (16 edges)"]) if e >= t]
     print(f"  >= {t:<6} {len(s):5d} grasps, {100 * sum(s) / max(1, len(s)):.0f}% hold")
 PY
+exit
+}

@@ -12,6 +12,7 @@
 # list, default 100; 0 = all), GRASPGEN (default: build/bin/graspgen of this checkout), JOB_EXTRA
 # (lines added to every job, e.g. the dense mode: $'target_grasps: 50\nshake: {enabled: true,
 # candidates: 0, keep: true}'; its lists hold only grasps that held, and the shake re-checks them).
+{  # the whole script is read before it runs: editing it during a long run cannot change that run
 set -uo pipefail
 [ $# -eq 1 ] || { sed -n 2,14p "$0" >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
@@ -87,3 +88,5 @@ for h in $hands; do
     done
   done
 done
+exit
+}
