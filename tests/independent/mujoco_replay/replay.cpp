@@ -71,6 +71,9 @@ mjModel* compile(const std::string& xml) {
   return m;
 }
 
+// a MuJoCo quaternion (w x y z at w)
+Quat quatAt(const mjtNum* w) { return Quat(w[0], w[1], w[2], w[3]); }
+
 double rotationDeg(const Quat& q) {
   return 2.0 * std::acos(std::min(1.0, std::abs(q.w()))) * 180.0 / M_PI;
 }
@@ -86,7 +89,7 @@ struct Replayer::Impl {
   std::vector<int> qadr, dadr;         // per joint: qpos and dof address
   std::vector<std::pair<int, double>> source;  // per joint: actuated index and multiplier (mimic resolved)
   std::vector<double> offset;          // per joint: q = multiplier x q_source + offset
-  int hand_q = 0, obj_q = 0, obj_body = 0, mocap = 0;
+  int hand_q = 0, obj_q = 0, obj_body = 0, hand_body = 0, mocap = 0;
   int obj_geom_lo = 0, obj_geom_hi = 0;
   const bool debug = std::getenv("REPLAY_DEBUG") != nullptr;  // README.md: read once per replayer
 
@@ -121,20 +124,17 @@ struct Replayer::Impl {
 
   // object displacement from the start: COM translation (m) and rotation (deg)
   std::pair<double, double> moved(const mjData* d, const Vec3& com0) const {
-    const Vec3 com(d->xipos[3 * obj_body], d->xipos[3 * obj_body + 1], d->xipos[3 * obj_body + 2]);
-    const Quat q(d->xquat[4 * obj_body], d->xquat[4 * obj_body + 1], d->xquat[4 * obj_body + 2], d->xquat[4 * obj_body + 3]);
-    return {(com - com0).norm(), rotationDeg(q)};
+    return {(Eigen::Map<const Vec3>(d->xipos + 3 * obj_body) - com0).norm(), rotationDeg(quatAt(d->xquat + 4 * obj_body))};
   }
 
-  // REPLAY_DEBUG under a load: the object's rotation axis (world) and the palm's offset from the mocap
+  // REPLAY_DEBUG under a load: the object's rotation axis (world) and the palm's offset from the
+  // mocap, then debugState (the object's displacement, the joints, the contacts)
   void debugLoad(const mjData* d, const Vec3& com0, int dir, int check) const {
-    const auto quat = [](const mjtNum* w) { return Quat(w[0], w[1], w[2], w[3]); };
-    const Eigen::AngleAxisd turn(quat(d->xquat + 4 * obj_body));
-    const int hand = mj_name2id(m, mjOBJ_BODY, "replay_hand");
-    const double off = (Eigen::Map<const Vec3>(d->xpos + 3 * hand) - Eigen::Map<const Vec3>(d->mocap_pos + 3 * mocap)).norm();
-    const double off_deg = rotationDeg(quat(d->mocap_quat + 4 * mocap).conjugate() * quat(d->xquat + 4 * hand));
-    std::fprintf(stderr, "  load %s check %d: object %.2f deg about (%.2f %.2f %.2f); palm off the mocap %.2f mm %.2f deg\n",
-                 kLoadDirections[dir], check, turn.angle() * 180 / M_PI, turn.axis().x(), turn.axis().y(), turn.axis().z(), 1000 * off, off_deg);
+    const Vec3 axis = Eigen::AngleAxisd(quatAt(d->xquat + 4 * obj_body)).axis();
+    const double off = (Eigen::Map<const Vec3>(d->xpos + 3 * hand_body) - Eigen::Map<const Vec3>(d->mocap_pos + 3 * mocap)).norm();
+    const double off_deg = rotationDeg(quatAt(d->mocap_quat + 4 * mocap).conjugate() * quatAt(d->xquat + 4 * hand_body));
+    std::fprintf(stderr, "  load %s check %d: object turned about (%.2f %.2f %.2f); palm off the mocap %.2f mm %.2f deg\n",
+                 kLoadDirections[dir], check, axis.x(), axis.y(), axis.z(), 1000 * off, off_deg);
     debugState(d, com0, "   ");
   }
 
@@ -321,6 +321,7 @@ Replayer::Replayer(const GraspListFile& list, const HandYaml& hand, const std::s
   I.hand_q = I.m->jnt_qposadr[mj_name2id(I.m, mjOBJ_JOINT, "replay_hand_free")];
   I.obj_q = I.m->jnt_qposadr[mj_name2id(I.m, mjOBJ_JOINT, "replay_object_free")];
   I.obj_body = mj_name2id(I.m, mjOBJ_BODY, "replay_object");
+  I.hand_body = mj_name2id(I.m, mjOBJ_BODY, "replay_hand");
   I.mocap = I.m->body_mocapid[mj_name2id(I.m, mjOBJ_BODY, "replay_mocap")];
   I.obj_geom_lo = I.m->body_geomadr[I.obj_body];
   I.obj_geom_hi = I.obj_geom_lo + I.m->body_geomnum[I.obj_body];
