@@ -235,7 +235,7 @@ TEST(SurfaceQuery, SegmentWithinMatchesEveryTriangle) {
   for (int i = 0; i < 800; ++i) {
     const auto [p, e] = segmentAround(b, rng);
     const double dist = rng.uniform(0.0, 0.01);
-    double brute = bruteSegmentDistance2(horse, p, e);
+    const double brute = bruteSegmentDistance2(horse, p, e);
     const bool expect = brute <= dist * dist;
     ASSERT_EQ(q.segmentWithin(p, e, dist), expect) << i;
     (expect ? within : apart)++;
@@ -261,8 +261,7 @@ TEST(SurfaceQuery, SegmentDistanceBeyondMatchesEveryTriangle) {
   for (int i = 0; i < 800; ++i) {
     const auto [p, e] = segmentAround(b, rng);
     const double floor = rng.uniform(0.0, 0.004), ceiling = floor + rng.uniform(0.0, 0.02);
-    double brute = bruteSegmentDistance2(horse, p, e);
-    brute = std::sqrt(brute);
+    const double brute = std::sqrt(bruteSegmentDistance2(horse, p, e));
     for (int* h : {static_cast<int*>(nullptr), &hint}) {
       const double got = q.segmentDistanceBeyond(p, e, floor, ceiling, h);
       if (brute <= floor) {
@@ -293,8 +292,7 @@ TEST(SurfaceQuery, SegmentDistanceBeyondWithSlackIsALowerBoundWithinItsFactor) {
   for (int i = 0; i < 800; ++i) {
     const auto [p, e] = segmentAround(b, rng);
     const double floor = rng.uniform(0.0, 0.002), ceiling = floor + rng.uniform(0.0, 0.02), slack = rng.uniform(0.0, 0.5);
-    double brute = bruteSegmentDistance2(horse, p, e);
-    brute = std::sqrt(brute);
+    const double brute = std::sqrt(bruteSegmentDistance2(horse, p, e));
     const double got = q.segmentDistanceBeyond(p, e, floor, ceiling, nullptr, slack);
     ASSERT_LE(got, std::min(brute, ceiling) + 1e-12) << i;
     if (got <= floor) {

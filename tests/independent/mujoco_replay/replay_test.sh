@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The independent MuJoCo replay (mujoco_replay): the Franka gripper squeezing the box holds it;
-# the same grasp with the hand moved 30 cm away (fingers close on air) does not; an edited list is
-# refused unless --unsealed; --multiccd gives a flat pad more contact points; --start pregrasp refuses a list without motion (exit 2); a mug grasp
-# of the SAH replays in every mode; the results do not depend on the thread count; the mug's
-# pieces keep its cavity and its handle's hole.
+# --multiccd gives its flat pad more contact points; the same grasp with the hand moved 30 cm away
+# (fingers close on air) does not hold; an edited list is refused unless --unsealed; --start
+# pregrasp refuses a list without motion (exit 2); a mug grasp of the SAH replays in every mode;
+# the results do not depend on the thread count; the mug's pieces keep its cavity and its
+# handle's hole.
 # usage: replay_test.sh BIN_DIR SOURCE_DIR
 set -uo pipefail
 bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
