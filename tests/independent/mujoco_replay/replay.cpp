@@ -71,8 +71,9 @@ mjModel* compile(const std::string& xml) {
   return m;
 }
 
-// a MuJoCo quaternion (w x y z at w)
+// a MuJoCo quaternion (w x y z at w), read and written
 Quat quatAt(const mjtNum* w) { return Quat(w[0], w[1], w[2], w[3]); }
+void putQuat(mjtNum* w, const Quat& q) { w[0] = q.w(), w[1] = q.x(), w[2] = q.y(), w[3] = q.z(); }
 
 double rotationDeg(const Quat& q) {
   return 2.0 * std::acos(std::min(1.0, std::abs(q.w()))) * 180.0 / M_PI;
@@ -111,20 +112,20 @@ struct Replayer::Impl {
 
   void setState(mjData* d, const PalmPose& palm, const Eigen::VectorXd& q) const {
     d->qpos[hand_q + 0] = palm.p.x(), d->qpos[hand_q + 1] = palm.p.y(), d->qpos[hand_q + 2] = palm.p.z();
-    d->qpos[hand_q + 3] = palm.q.w(), d->qpos[hand_q + 4] = palm.q.x(), d->qpos[hand_q + 5] = palm.q.y(), d->qpos[hand_q + 6] = palm.q.z();
+    putQuat(d->qpos + hand_q + 3, palm.q);
     setMocap(d, palm);
     for (std::size_t j = 0; j < joints.size(); ++j) d->qpos[qadr[j]] = source[j].second * q[source[j].first] + offset[j];
     for (std::size_t a = 0; a < actuated.size(); ++a) d->ctrl[a] = q[a];
   }
   void setMocap(mjData* d, const PalmPose& palm) const {
     d->mocap_pos[3 * mocap + 0] = palm.p.x(), d->mocap_pos[3 * mocap + 1] = palm.p.y(), d->mocap_pos[3 * mocap + 2] = palm.p.z();
-    d->mocap_quat[4 * mocap + 0] = palm.q.w(), d->mocap_quat[4 * mocap + 1] = palm.q.x();
-    d->mocap_quat[4 * mocap + 2] = palm.q.y(), d->mocap_quat[4 * mocap + 3] = palm.q.z();
+    putQuat(d->mocap_quat + 4 * mocap, palm.q);
   }
 
-  // object displacement from the start: COM translation (m) and rotation (deg)
+  // object displacement from the start: COM translation (m), and with moved its rotation (deg)
+  double shifted(const mjData* d, const Vec3& com0) const { return (Eigen::Map<const Vec3>(d->xipos + 3 * obj_body) - com0).norm(); }
   std::pair<double, double> moved(const mjData* d, const Vec3& com0) const {
-    return {(Eigen::Map<const Vec3>(d->xipos + 3 * obj_body) - com0).norm(), rotationDeg(quatAt(d->xquat + 4 * obj_body))};
+    return {shifted(d, com0), rotationDeg(quatAt(d->xquat + 4 * obj_body))};
   }
 
   // REPLAY_DEBUG under a load: the object's rotation axis (world) and the palm's offset from the
@@ -173,7 +174,7 @@ struct Replayer::Impl {
       for (std::size_t a = 0; a < actuated.size(); ++a) d->ctrl[a] = q[a];
       for (int s = 0; s < pr.stage_inner; ++s) {
         mj_step(m, d);
-        worst = std::max(worst, moved(d, com0).first);
+        worst = std::max(worst, shifted(d, com0));  // every step: the translation only
       }
       if (debug) debugState(d, com0, ("  t " + std::to_string(t)).c_str());
     }
@@ -397,7 +398,7 @@ GraspResult Replayer::run(const ListGrasp& g, Start start) const {
   if (I.debug) I.debugState(d, com0, "closed");
   I.stage(d, grasp_pose, grasp_pose, q_grasp, q_squeeze, com0);
   if (I.debug) I.debugState(d, com0, "squeezed");
-  r.squeezed_mm = 1000.0 * I.moved(d, com0).first;
+  r.squeezed_mm = 1000.0 * I.shifted(d, com0);
   for (int i = 0; i < mjNWARNING; ++i) r.warnings += d->warning[i].number;
   I.loads(d, com0, r);
   mj_deleteData(d);
