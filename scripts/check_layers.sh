@@ -6,7 +6,7 @@
 # each below the job, the only layer that runs a whole job.
 set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
-layers=(core io mesh kinematics hand collision grasp physics select job)
+layers=(core io mesh kinematics statics hand collision grasp physics select job)
 rank() { local i; for i in "${!layers[@]}"; do [ "${layers[$i]}" = "$1" ] && { echo "$i"; return; }; done; echo -1; }
 bad=0
 for dir in "$root"/lib/graspgen/*/; do

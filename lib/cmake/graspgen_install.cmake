@@ -65,7 +65,7 @@ foreach(h ${GRASPGEN_INSTALLED_HEADERS})
   install(FILES lib/graspgen/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspgen/${dir})
 endforeach()
 
-set(GRASPGEN_STAGES core io mesh kinematics hand collision physics grasp select job)
+set(GRASPGEN_STAGES core io mesh kinematics statics hand collision physics grasp select job)
 list(TRANSFORM GRASPGEN_STAGES PREPEND graspgen_ OUTPUT_VARIABLE stage_targets)
 install(TARGETS ${stage_targets} graspgen_lib EXPORT graspgenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

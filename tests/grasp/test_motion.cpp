@@ -340,7 +340,7 @@ TEST(Motion, SqueezeOfAPlanarTwoLinkFingerIsTheClosedForm) {
   const Vec3 tip(L1 * c1 + L2 * c12, L1 * s1 + L2 * s12, 0);
   ASSERT_NEAR((data.X_PL[hand->linkIndex("l2")] * Vec3(L2, 0, 0) - tip).norm(), 0, 1e-12);
   const Vec3 n = Vec3(1, 2, 0).normalized();  // the object's outward normal there
-  const VecX qs = squeezePosture(*hand, data, q, {{hand->linkIndex("l2"), tip, n}}, f, K, 1000.0);
+  const VecX qs = squeezePosture(*hand, data, q, {{hand->linkIndex("l2"), tip, -f * n}}, K, 1000.0);
   const Eigen::Vector2d F(-f * n.x(), -f * n.y());
   Eigen::Matrix2d J;
   J << -L1 * s1 - L2 * s12, -L2 * s12, L1 * c1 + L2 * c12, L2 * c12;
@@ -350,7 +350,7 @@ TEST(Motion, SqueezeOfAPlanarTwoLinkFingerIsTheClosedForm) {
   forwardKinematics(*hand, data, qs);
   EXPECT_LT((data.X_PL[hand->linkIndex("l2")] * Vec3(L2, 0, 0) - tip).dot(n), 0.0) << "the tip moves into the object";
   // a force no joint range can take: the targets stop at the limits
-  const VecX big = squeezePosture(*hand, data, q, {{hand->linkIndex("l2"), tip, n}}, 1e5, K, 1000.0);
+  const VecX big = squeezePosture(*hand, data, q, {{hand->linkIndex("l2"), tip, -1e5 * n}}, K, 1000.0);
   for (int i = 0; i < 2; ++i) EXPECT_TRUE(big[i] == hand->q_lower[i] || big[i] == hand->q_upper[i]) << big[i];
 }
 

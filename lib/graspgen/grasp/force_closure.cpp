@@ -9,7 +9,7 @@
 #include <string>
 
 #include "graspgen/core/error.hpp"
-#include "graspgen/grasp/glpk_thread.hpp"
+#include "graspgen/statics/glpk_thread.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
 
 namespace graspgen {

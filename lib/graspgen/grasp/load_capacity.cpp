@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "graspgen/core/parallel.hpp"
-#include "graspgen/grasp/glpk_thread.hpp"
+#include "graspgen/statics/glpk_thread.hpp"
 #include "graspgen/grasp/grasp_wrench.hpp"
 #include "graspgen/grasp/robust_quality.hpp"
 #include "graspgen/hand/hand_model.hpp"

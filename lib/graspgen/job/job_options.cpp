@@ -107,7 +107,7 @@ std::vector<JobKey> motionKeys() {
      "stand-off -> pre-grasp palm pose along the approach (m)"},
     {"motion.retreat_distance", GRASPGEN_MEMBER(planner.motion.retreat_distance), 1e-3, 1.0, "the way out from the grasp (m)"},
     {"motion.squeeze_force", GRASPGEN_MEMBER(planner.motion.squeeze_force), 0.0, 1000.0,
-     "the squeeze posture presses each contact with about this (N) along its inward normal"},
+     "the squeeze posture presses each contact with at most this (N) normal force, the forces balanced (no net force or torque on the object)"},
     {"motion.stiffness", GRASPGEN_MEMBER(planner.motion.stiffness), 1e-3, 1e6,
      "joint stiffness of the position-controlled fingers the squeeze posture is for (N m/rad; DexGraspBench's kp; the shake's stiffer drives press twice the squeeze_force)"},
     {"motion.stiffness_linear", GRASPGEN_MEMBER(planner.motion.stiffness_linear), 1e-3, 1e8,

@@ -7,11 +7,10 @@
 #include <cmath>
 #include <thread>
 
-#include <glpk.h>
 
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/parallel.hpp"
-#include "graspgen/grasp/glpk_thread.hpp"
+#include "graspgen/statics/squeeze_forces.hpp"
 #include "graspgen/hand/hand_model.hpp"
 #include "graspgen/hand/kinematics.hpp"
 #include "graspgen/io/number_format.hpp"
@@ -19,64 +18,8 @@
 namespace graspgen {
 namespace {
 
-// balanced internal forces inside the friction cones (polyhedral, 8 edges, mu_in = 0.8 mu): the
-// LP  max sum lambda  s.t.  G E lambda = 0, 0.25 <= (normal part of finger i) <= 1, lambda >= 0.
-// Returns false when no such forces exist (the grasp cannot be squeezed without slipping).
-bool conesSqueeze(const MatX& G, const std::vector<Vec3>& n_in, double mu, VecX& x) {
-  const int k = int(n_in.size()), m = 8;
-  std::vector<Vec3> e(size_t(k * m));
-  for (int i = 0; i < k; ++i) {
-    const Vec3 n = n_in[size_t(i)].normalized();
-    Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
-    for (int j = 0; j < m; ++j) {
-      const double a = 2 * M_PI * j / m;
-      e[size_t(i * m + j)] = n + 0.8 * mu * (std::cos(a) * t1 + std::sin(a) * t2);
-    }
-  }
-  freeGlpkAtThreadExit();
-  glp_term_out(GLP_OFF);
-  glp_prob* lp = glp_create_prob();
-  glp_set_obj_dir(lp, GLP_MAX);
-  glp_add_cols(lp, k * m);
-  for (int c = 0; c < k * m; ++c) {
-    glp_set_col_bnds(lp, c + 1, GLP_LO, 0.0, 0.0);
-    glp_set_obj_coef(lp, c + 1, 1.0);
-  }
-  glp_add_rows(lp, 6 + k);
-  for (int r = 0; r < 6; ++r) glp_set_row_bnds(lp, r + 1, GLP_FX, 0.0, 0.0);
-  for (int i = 0; i < k; ++i) glp_set_row_bnds(lp, 6 + i + 1, GLP_DB, 0.25, 1.0);
-  std::vector<int> ia(1), ja(1);
-  std::vector<double> ar(1);
-  for (int i = 0; i < k; ++i)
-    for (int j = 0; j < m; ++j) {
-      const int c = i * m + j + 1;
-      const Vec6 w = G.block<6, 3>(0, 3 * i) * e[size_t(i * m + j)];
-      for (int r = 0; r < 6; ++r)
-        if (w[r] != 0) { ia.push_back(r + 1); ja.push_back(c); ar.push_back(w[r]); }
-      ia.push_back(6 + i + 1); ja.push_back(c); ar.push_back(1.0);  // normal part of each edge is 1
-    }
-  glp_load_matrix(lp, int(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_ON;
-  parm.it_lim = 2000;  // a few dozen pivots normally; a degenerate problem must not cycle (no time limit: no clock)
-  const int ret = glp_simplex(lp, &parm);
-  const bool ok = ret == 0 && glp_get_status(lp) == GLP_OPT;
-  if (ok) {
-    x = VecX::Zero(3 * k);
-    for (int i = 0; i < k; ++i)
-      for (int j = 0; j < m; ++j) x.segment<3>(3 * i) += glp_get_col_prim(lp, i * m + j + 1) * e[size_t(i * m + j)];
-  }
-  glp_delete_prob(lp);
-  return ok;
-}
-
-// The squeeze: one force per touching finger, balanced (zero net force and torque on the object,
-// G the 6 x 3k grasp matrix about the centre of mass) so the squeeze alone does not push the
-// object away: inside the friction cones when possible (conesSqueeze, scaled by squeeze_force),
-// else the balanced forces closest (least squares) to squeeze_force along every inward normal,
-// f = f0 - G^T (G G^T)^-1 G f0, whose tangential parts then exceed friction somewhere.
+// The squeeze: one force per touching finger, balanced about the centre of mass so the squeeze
+// alone does not push the object away (grasp/squeeze_forces.hpp).
 // Returns the feed-forward torque of every joint of the hand (URDF joint index), palm frame.
 std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const VecX& q, const Vec3& com_P,
                                    double force, double mu) {
@@ -96,25 +39,9 @@ std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const 
   }
   const Eigen::Index k = Eigen::Index(fingers.size());
   if (k == 0 || !(force > 0)) return tau;
-  MatX G = MatX::Zero(6, 3 * k);
-  VecX x0(3 * k);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    G.block<3, 3>(0, 3 * i).setIdentity();
-    const Vec3 r = p[size_t(i)] - com_P;
-    Mat3 cross;
-    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-    G.block<3, 3>(3, 3 * i) = cross;
-    x0.segment<3>(3 * i) = f0[size_t(i)];
-  }
-  VecX x;
   std::vector<Vec3> n_in;
   for (const Vec3& f : f0) n_in.push_back(f.normalized());
-  if (conesSqueeze(G, n_in, mu, x)) {
-    x *= force;
-  } else {
-    const MatX GGt = G * G.transpose() + 1e-12 * MatX::Identity(6, 6);
-    x = x0 - G.transpose() * GGt.ldlt().solve(G * x0);
-  }
+  const VecX x = balancedSqueezeForces(p, n_in, com_P, force, mu).f;
   for (Eigen::Index i = 0; i < k; ++i) {
     const Finger& F = hand.fingers[size_t(fingers[size_t(i)])];
     const Vec3 tip = fingertipCentre(hand, data, fingers[size_t(i)]);

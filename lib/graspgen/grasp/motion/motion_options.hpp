@@ -10,7 +10,7 @@ struct MotionOptions {
   double clearance = 0.01;         // m: every link of the pre-grasp posture is at least this far from the object
   double approach_distance = 0.1;  // m: stand-off -> pre-grasp palm pose
   double retreat_distance = 0.1;   // m: the way out, joints at the grasp
-  double squeeze_force = FingerDrives::squeeze_force;  // N per contact, along its inward normal
+  double squeeze_force = FingerDrives::squeeze_force;  // N: the most normal force of a contact (balanced forces)
   // joint stiffness of the position-controlled fingers the squeeze posture is planned for:
   // DexGraspBench's position actuators (kp 5, the softest controller the lists are known to be
   // replayed on), half the shake's drives (FingerDrives::stiffness), where the posture presses

@@ -6,6 +6,7 @@
 #include "graspgen/grasp/motion/motion_model.hpp"
 #include "graspgen/grasp/motion/squeeze_posture.hpp"
 #include "graspgen/grasp/motion/way_in.hpp"
+#include "graspgen/statics/squeeze_forces.hpp"
 #include "graspgen/grasp/stage_timer.hpp"
 #include "graspgen/hand/hand_model.hpp"
 
@@ -28,18 +29,28 @@ void markContactLinks(const PlannerModel& m, PlannerData& d, const Grasp& g) {
     if (const int l = contactLink(m.hand, c, -1); l >= 0) d.motion.contact[l] = 1;
 }
 
-// the squeeze posture of the grasp's counted contacts (its force-closure set)
+// the squeeze posture of the grasp's counted contacts (its force-closure set), pressed with
+// balanced forces (about the contacts' centroid: the balance does not depend on the point)
 VecX squeezeOf(const PlannerModel& m, PlannerData& d, const Grasp& g) {
   std::vector<SqueezeContact> contacts;
+  std::vector<Vec3> p, n_in;
+  const Pose X_PO = d.motion.X_grasp.inverse();
   for (const auto* list : {&g.fingers, &g.link_contacts})
     for (size_t i = 0; i < list->size(); ++i) {
       const FingerContact& c = (*list)[i];
       const int l = contactLink(m.hand, c, list == &g.fingers ? int(i) : -1);
-      if (c.in_contact && l >= 0) contacts.push_back({l, d.motion.X_grasp.inverse() * c.p_O, d.motion.X_grasp.linear().transpose() * c.n_O});
+      if (!c.in_contact || l < 0) continue;
+      contacts.push_back({l, X_PO * c.p_O, Vec3::Zero()});
+      p.push_back(contacts.back().p_P);
+      n_in.push_back(-(X_PO.linear() * c.n_O));
     }
-  forwardKinematics(m.hand, d.hand, d.motion.q_grasp);
   const MotionOptions& o = m.options.motion;
-  return squeezePosture(m.hand, d.hand, d.motion.q_grasp, contacts, o.squeeze_force, o.stiffness, o.stiffness_linear);
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& x : p) centroid += x / double(p.size());
+  const VecX f = balancedSqueezeForces(p, n_in, centroid, o.squeeze_force, m.options.friction).f;
+  for (size_t i = 0; i < contacts.size(); ++i) contacts[i].f_P = f.segment<3>(3 * Eigen::Index(i));
+  forwardKinematics(m.hand, d.hand, d.motion.q_grasp);
+  return squeezePosture(m.hand, d.hand, d.motion.q_grasp, contacts, o.stiffness, o.stiffness_linear);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 namespace graspgen {
 
 VecX squeezePosture(const HandModel& hand, const HandData& data, const VecX& q, const std::vector<SqueezeContact>& contacts,
-                    double force, double stiffness, double stiffness_linear) {
+                    double stiffness, double stiffness_linear) {
   const int nq = hand.nq();
   std::vector<int> columns(nq);
   std::iota(columns.begin(), columns.end(), 0);
@@ -17,7 +17,7 @@ VecX squeezePosture(const HandModel& hand, const HandData& data, const VecX& q, 
       chain.push_back(j);
     MatX J = MatX::Zero(3, nq);
     chainJacobian(hand, data, chain, columns, c.p_P, J);
-    tau += J.transpose() * (-force * c.n_P);
+    tau += J.transpose() * c.f_P;
   }
   VecX k = VecX::Constant(nq, stiffness);
   for (const HandJoint& J : hand.joints)
