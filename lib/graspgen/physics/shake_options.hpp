@@ -55,7 +55,10 @@ struct ShakeOptions : WorldOptions {
   // a grasp with a planned motion (GraspMotion, io/grasp_list.hpp) is replayed before the load:
   // stand-off -> approach -> close -> squeeze (physics/shake_replay.hpp)
   double approach_speed = 0.25;       // m/s, the palm along its approach (a fast robot: few steps)
-  double close_time = 0.1;            // s, joints pregrasp -> grasp (no faster than approach_speed for the palm)
+  // s, joints pregrasp -> grasp (and no faster than approach_speed for the palm): the 0.4 s of
+  // DexGraspBench's stage (10 x 10 steps of 4 ms). Closed in 0.1-0.24 s the fingers knocked the
+  // object: the LEAP Hand's capsule, first 30, held 9, closed in 0.4 s 14 (from the grasp 15)
+  double close_time = 0.4;
   double squeeze_ramp_time = 0.1;     // s, joint targets grasp -> squeeze; then squeeze_time at most to settle
   bool replay_approach = true;        // false: start at the pre-grasp pose, no stand-off (DexGraspBench)
   bool from_grasp = false;            // start every grasp at its grasp posture, motions or not (today's shake)
