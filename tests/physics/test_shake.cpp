@@ -391,6 +391,42 @@ TEST(ShakeWorld, RestoredWorldGoesOnFromTheState) {
   EXPECT_GT((a.jointPositions() - c.jointPositions()).norm(), 1e-3);
 }
 
+TEST(ShakeWorld, DrivesTrackAMovingTargetWhenItsRateIsFedForward) {
+  // the SAH's joints driven from 0.2 to 0.6 of their ranges in 0.4 s, no object near: a drive
+  // without the rate falls a time constant behind (dt / gain: the LEAP Hand's closes lagged
+  // 0.064 rad); with it, a tenth of that (the spring's bound, K x error, caps what it pushes)
+  const auto hand = loadHand(std::string(GRASPGEN_SOURCE_DIR) + "/hands/sah/hand.yaml");
+  const auto object = buildObjectModel(makeBox(Vec3(0.04, 0.04, 0.04)), "box", ObjectModelOptions{});
+  const auto model = makeShakeModel(hand, *object, 0.2);
+  ShakeScratch scratch = makeShakeScratch(*model);
+  const VecX span = hand->q_upper - hand->q_lower;
+  const VecX qa = hand->q_lower + 0.2 * span, qb = hand->q_lower + 0.6 * span;
+  Pose far = Pose::Identity();
+  far.translation() = Vec3(1, 0, 0);
+  WorldOptions wo;
+  const int steps = int(std::lround(0.4 / wo.time_step));
+  const VecX qdot = (qb - qa) / (steps * wo.time_step);
+  // the largest joint lag behind the target over the second half of the move
+  const auto lag = [&](bool feed) {
+    ShakeWorld w(*model, scratch, wo, qa, {}, far);
+    double worst = 0;
+    for (int s = 0; s < steps; ++s) {
+      const VecX qt = qa + (qb - qa) * (double(s + 1) / steps);
+      w.setDriveTargets(qt, feed ? qdot : VecX());
+      w.step();
+      if (2 * s < steps) continue;
+      const VecX qp = w.jointPositions();
+      for (int i = 0; i < qp.size(); ++i)
+        if (model->links[size_t(i)].driven)
+          worst = std::max(worst, std::abs(qp[i] - jointValue(hand->joints[size_t(model->links[size_t(i)].joint)], qt)));
+    }
+    return worst;
+  };
+  const double without = lag(false), with = lag(true);
+  EXPECT_GT(without, 0.01) << "precondition: an undriven rate lags";
+  EXPECT_LT(with, 0.2 * without) << without;  // 0.0057 vs 0.052 rad here
+}
+
 TEST_F(ShakePinch, CancelFlagStopsTheShake) {
   const auto model = makeShakeModel(hand_, *object_, 0.2);
   const std::vector<Grasp> grasps(3, pinch(false));

@@ -72,8 +72,9 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   // close: the palm on by the backoff along the close direction, the joints linearly pregrasp -> grasp
   const Vec3 v_close = close.speed * c_P;
   world.setObjectVelocity(world.objectVelocity() - (v_close - v_approach));
+  const VecX qdot = (r.q - q_pre) / (close.steps * dt);  // the close's joint rates, fed forward
   for (int s = 0; s < close.steps; ++s) {
-    world.setDriveTargets(q_pre + (r.q - q_pre) * (double(s + 1) / close.steps));
+    world.setDriveTargets(q_pre + (r.q - q_pre) * (double(s + 1) / close.steps), s + 1 < close.steps ? qdot : VecX());
     world.step();
     to_go -= v_close * dt;
     track();

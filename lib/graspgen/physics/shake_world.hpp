@@ -80,9 +80,11 @@ class ShakeWorld {
   ShakeWorld& operator=(const ShakeWorld&) = delete;
 
   void setGravity(const Vec3& g_P);  // acceleration on the object, palm frame (m/s^2)
-  // the replay's controls (shake_replay.hpp): the motors' targets from the hand's q, their
-  // feed-forward torques ([hand joints], as in the constructor), the object's velocity
-  void setDriveTargets(const VecX& q);
+  // the replay's controls (shake_replay.hpp): the motors' targets from the hand's q (and the
+  // targets' rate qdot, fed forward so that a drive tracks a moving target without lagging; none:
+  // the targets stand still), their feed-forward torques ([hand joints], as in the constructor),
+  // the object's velocity
+  void setDriveTargets(const VecX& q, const VecX& qdot = VecX());
   void setFeedTorques(const std::vector<double>& tau);
   void setObjectVelocity(const Vec3& v_P);
   double penetration();              // deepest hand-object penetration now (m, >= 0; runs the collision detection)
