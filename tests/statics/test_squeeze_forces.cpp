@@ -1,4 +1,4 @@
-// Balanced squeeze forces (grasp/squeeze_forces.hpp): against the analytic antipodal pair, the
+// Balanced squeeze forces (statics/squeeze_forces.hpp): against the analytic antipodal pair, the
 // balance of every answer (zero net force and torque about any point), the friction cones and
 // normal bounds of the LP's answer, and the least-squares fallback's closed form.
 #include <gtest/gtest.h>

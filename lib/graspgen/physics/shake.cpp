@@ -7,7 +7,6 @@
 #include <cmath>
 #include <thread>
 
-
 #include "graspgen/core/error.hpp"
 #include "graspgen/core/parallel.hpp"
 #include "graspgen/statics/squeeze_forces.hpp"
@@ -19,7 +18,7 @@ namespace graspgen {
 namespace {
 
 // The squeeze: one force per touching finger, balanced about the centre of mass so the squeeze
-// alone does not push the object away (grasp/squeeze_forces.hpp).
+// alone does not push the object away (statics/squeeze_forces.hpp).
 // Returns the feed-forward torque of every joint of the hand (URDF joint index), palm frame.
 std::vector<double> squeezeTorques(const HandModel& hand, const Grasp& g, const VecX& q, const Vec3& com_P,
                                    double force, double mu) {

@@ -72,9 +72,12 @@ Squeezed replaySqueeze(const ShakeRun& r, const Grasp& g, ShakeOutcome& out) {
   // close: the palm on by the backoff along the close direction, the joints linearly pregrasp -> grasp
   const Vec3 v_close = close.speed * c_P;
   world.setObjectVelocity(world.objectVelocity() - (v_close - v_approach));
-  const VecX qdot = (r.q - q_pre) / (close.steps * dt);  // the close's joint rates, fed forward
+  const VecX dq = r.q - q_pre;
+  const VecX qdot = dq / (close.steps * dt), at_rest;  // the close's joint rates, fed forward; none at its end
+  VecX target(dq.size());
   for (int s = 0; s < close.steps; ++s) {
-    world.setDriveTargets(q_pre + (r.q - q_pre) * (double(s + 1) / close.steps), s + 1 < close.steps ? qdot : VecX());
+    target = q_pre + dq * (double(s + 1) / close.steps);
+    world.setDriveTargets(target, s + 1 < close.steps ? qdot : at_rest);
     world.step();
     to_go -= v_close * dt;
     track();

@@ -352,13 +352,14 @@ void ShakeWorld::setGravity(const Vec3& g_P) { impl_->object->setGravity(bt(g_P)
 void ShakeWorld::setDriveTargets(const VecX& q, const VecX& qdot) {
   Impl& I = *impl_;
   const HandModel& H = *I.model->hand;
+  // a joint value is affine in q (mimic: m q + o), so its rate is the difference of two values
+  const bool moving = qdot.size() == q.size();
+  const VecX q_ahead = moving ? VecX(q + qdot) : VecX();
   for (size_t k = 0; k < I.motors.size(); ++k) {
     const HandJoint& J = H.joints[size_t(I.motor_joint[k])];
     I.motor_target[k] = jointValue(J, q);
     I.motors[k]->setPositionTarget(I.motor_target[k], I.motor_gain);
-    // a joint value is affine in q (mimic: m q + o), so its rate is the difference of two values
-    const double v = qdot.size() == q.size() ? jointValue(J, q + qdot) - I.motor_target[k] : 0.0;
-    I.motors[k]->setVelocityTarget(v, 1.0);
+    I.motors[k]->setVelocityTarget(moving ? jointValue(J, q_ahead) - I.motor_target[k] : 0.0, 1.0);
   }
 }
 

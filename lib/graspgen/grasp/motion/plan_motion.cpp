@@ -32,7 +32,7 @@ void markContactLinks(const PlannerModel& m, PlannerData& d, const Grasp& g) {
 // the squeeze posture of the grasp's counted contacts (its force-closure set), pressed with
 // balanced forces (about the contacts' centroid: the balance does not depend on the point)
 VecX squeezeOf(const PlannerModel& m, PlannerData& d, const Grasp& g) {
-  std::vector<SqueezeContact> contacts;
+  std::vector<int> links;
   std::vector<Vec3> p, n_in;
   const Pose X_PO = d.motion.X_grasp.inverse();
   for (const auto* list : {&g.fingers, &g.link_contacts})
@@ -40,15 +40,16 @@ VecX squeezeOf(const PlannerModel& m, PlannerData& d, const Grasp& g) {
       const FingerContact& c = (*list)[i];
       const int l = contactLink(m.hand, c, list == &g.fingers ? int(i) : -1);
       if (!c.in_contact || l < 0) continue;
-      contacts.push_back({l, X_PO * c.p_O, Vec3::Zero()});
-      p.push_back(contacts.back().p_P);
+      links.push_back(l);
+      p.push_back(X_PO * c.p_O);
       n_in.push_back(-(X_PO.linear() * c.n_O));
     }
   const MotionOptions& o = m.options.motion;
   Vec3 centroid = Vec3::Zero();
   for (const Vec3& x : p) centroid += x / double(p.size());
   const VecX f = balancedSqueezeForces(p, n_in, centroid, o.squeeze_force, m.options.friction).f;
-  for (size_t i = 0; i < contacts.size(); ++i) contacts[i].f_P = f.segment<3>(3 * Eigen::Index(i));
+  std::vector<SqueezeContact> contacts;
+  for (size_t i = 0; i < links.size(); ++i) contacts.push_back({links[i], p[i], f.segment<3>(3 * Eigen::Index(i))});
   forwardKinematics(m.hand, d.hand, d.motion.q_grasp);
   return squeezePosture(m.hand, d.hand, d.motion.q_grasp, contacts, o.stiffness, o.stiffness_linear);
 }

@@ -4,7 +4,7 @@
 // K (q_s - q), and a contact force F at a point whose Jacobian is J_c takes the torques J_c^T F:
 //   q_squeeze = q + K^-1 sum_c J_c^T F_c
 // clamped to the joint limits (mimic joints follow their masters through FK). The forces F_c
-// are balanced (grasp/squeeze_forces.hpp): pressed along the bare normals, contacts unequal in
+// are balanced (statics/squeeze_forces.hpp): pressed along the bare normals, contacts unequal in
 // number or lever push the object away before it is lifted (the LEAP Hand's link grasps were
 // knocked 8-60 mm by their squeeze, and 4-32 of 100 held).
 #include <vector>
